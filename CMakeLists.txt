@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+project(arcverify VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ARCVERIFY_BUILD_TESTS "Build the Boost.Test suites" ON)
+option(ARCVERIFY_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(ARCVERIFY_WERROR "Treat compiler warnings as errors" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Every target of ours gets these; -ffp-contract=off keeps results identical across compilers
+# (no fused multiply-add unless written).
+add_library(arcverify_warnings INTERFACE)
+target_compile_options(arcverify_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                                                    -ffp-contract=off)
+if(ARCVERIFY_WERROR)
+  target_compile_options(arcverify_warnings INTERFACE -Werror)
+endif()
+
+find_package(Boost 1.74 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+find_package(NLopt 2.7 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
+find_package(fmt 9 REQUIRED)
+
+execute_process(COMMAND git rev-parse --short=12 HEAD
+                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE ARCVERIFY_GIT_REVISION
+                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT ARCVERIFY_GIT_REVISION)
+  set(ARCVERIFY_GIT_REVISION "unknown")
+endif()
+
+add_subdirectory(solver)
+add_subdirectory(verify)
+
+if(ARCVERIFY_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ARCVERIFY_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,82 @@
+// Time per call of every method on a fixed set of cases, both regimes and the switch.
+// Run: build/bench/bench_methods --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <vector>
+
+#include "arcverify/solver/certified_max.hpp"
+#include "arcverify/solver/methods.hpp"
+#include "arcverify/verify/registry.hpp"
+
+namespace {
+
+using arcverify::Problem;
+
+// The paper's example, both regimes at larger n, and near the switch.
+const std::vector<Problem>& cases() {
+  static const std::vector<Problem> list = [] {
+    std::vector<Problem> out{{3, 5, 1, 1},    {4, 5, 1, 1},  {5, 5, 1, 1},    {8, 2, 0.01, 1},
+                             {8, 10, 1e4, 1}, {20, 3, 1, 2}, {30, 20, 1e5, 1}};
+    const int n = 6;
+    const double root = (n - 1.0) * std::pow((n - 1.0) / (n - 2.0), n - 2);
+    out.push_back({n, root * (1 + 1e-9), 1, 1});
+    return out;
+  }();
+  return list;
+}
+
+void BM_method(benchmark::State& state, const char* name) {
+  const auto* spec = arcverify::find_method(name);
+  if (!spec) {
+    state.SkipWithError("unknown method");
+    return;
+  }
+  const arcverify::OptionOverrides none;
+  const auto& list = cases();
+  const auto options = arcverify::merged_options(*spec, none);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    auto r = spec->run(list[i++ % list.size()], options);
+    benchmark::DoNotOptimize(r);
+  }
+  state.SetLabel("per case, mean over " + std::to_string(list.size()) + " cases");
+}
+
+void BM_certified_max(benchmark::State& state) {
+  const auto& list = cases();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto& p = list[i++ % list.size()];
+    const auto k = arcverify::closed_form_bounds(p.n, arcverify::kappa(p));
+    auto m = arcverify::certified_max_accel_ratio(
+        p.n, arcverify::kappa(p),
+        arcverify::at_rest_at_end(p.n, std::min(k.velocity_peak, k.end_deceleration)));
+    benchmark::DoNotOptimize(m);
+  }
+}
+
+// The closed form's formula alone (eqs. 8a, 8b), without the certified check of its result
+// that the closed_form method adds.
+void BM_closed_form_formula(benchmark::State& state) {
+  const auto& list = cases();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto& p = list[i++ % list.size()];
+    const auto k = arcverify::closed_form_bounds(p.n, arcverify::kappa(p));
+    const double lambda2 = std::min(k.velocity_peak, k.end_deceleration) / std::pow(p.tf, p.n - 1);
+    const double lambda1 = -(p.n - 1.0) / (p.n * p.tf) * lambda2;
+    benchmark::DoNotOptimize(lambda1);
+    benchmark::DoNotOptimize(lambda2);
+  }
+}
+
+}  // namespace
+
+BENCHMARK(BM_closed_form_formula);
+BENCHMARK(BM_certified_max);
+BENCHMARK_CAPTURE(BM_method, closed_form, "closed_form");
+BENCHMARK_CAPTURE(BM_method, paper_printed, "paper_printed");
+BENCHMARK_CAPTURE(BM_method, certified, "certified");
+
+BENCHMARK_MAIN();

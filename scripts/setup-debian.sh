@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package arcverify needs to build, test and report.
+# Idempotent: when everything is present it only checks (dpkg-query) and returns.
+# Usage: scripts/setup-debian.sh   (as root, or with sudo available)
+set -euo pipefail
+
+packages=(
+  # toolchain
+  g++ make cmake pkg-config git clang-format ca-certificates
+  # solver core
+  libeigen3-dev libboost-dev
+  # optimizers
+  coinor-libipopt-dev libnlopt-cxx-dev
+  # command line, grid files, JSON, formatting
+  libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev
+  # tests and benchmarks
+  libboost-test-dev libbenchmark-dev parallel
+  # plots
+  libgnuplot-iostream-dev libboost-iostreams-dev gnuplot-nox
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "setup: installing ${missing[*]}"
+SUDO=""
+if [ "$(id -u)" != 0 ]; then SUDO=sudo; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+echo "setup: done"

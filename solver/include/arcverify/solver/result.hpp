@@ -1,0 +1,65 @@
+#pragma once
+// The one result struct every method returns (house rule 3).
+#include <optional>
+#include <ostream>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <variant>
+#include <vector>
+
+namespace arcverify {
+
+enum class Status {
+  ok,          // the method reached its own convergence test
+  failed,      // the method stopped without converging (limit, error, roundoff)
+  infeasible,  // the method reports (or its point is) infeasible
+  timeout,     // the method passed its time limit
+  crashed,     // the method's process died
+  invalid,     // the input was outside the method's domain
+};
+std::string_view to_string(Status status);
+std::optional<Status> status_from_string(std::string_view text);
+
+// Which constraint of the closed form binds (DESIGN §1).
+enum class ActiveBound {
+  unknown,           // the method does not know (JSON null)
+  velocity_peak,     // |a| = Phi at the velocity peak t* = (n-2)/(n-1) t_f
+  end_deceleration,  // |a| = Phi at t = t_f
+  both,              // both, at an exact tie
+  interior,          // |a| = Phi somewhere else: a finding about the paper's reasoning
+};
+std::string_view to_string(ActiveBound bound);
+std::optional<ActiveBound> active_bound_from_string(std::string_view text);
+
+inline std::ostream& operator<<(std::ostream& out, Status s) {
+  return out << to_string(s);
+}
+inline std::ostream& operator<<(std::ostream& out, ActiveBound b) {
+  return out << to_string(b);
+}
+
+// An option a method used, echoed in every result.
+using OptionValue = std::variant<long long, double, std::string>;
+using Options = std::vector<std::pair<std::string, OptionValue>>;
+
+struct MethodResult {
+  std::string method;
+  Status status = Status::failed;
+  std::string message;
+  double lambda1 = 0.0;  // [rad/s^n]
+  double lambda2 = 0.0;  // [rad/s^(n-1)]
+  double s_max = 0.0;    // distance s(t_f) [m]
+  ActiveBound active_bound = ActiveBound::unknown;
+  double max_accel_ratio = 0.0;  // certified max over [0, t_f] of |a|/Phi [-]
+  double max_accel_at = 0.0;     // where it is reached [s]
+  double end_velocity = 0.0;     // v(t_f) [m/s]
+  long long iterations = 0;      // the method's own iterations (0 for closed forms)
+  long long evaluations = 0;     // function evaluations
+  double wall_time_s = 0.0;      // [s]
+  Options options;               // every option the method used
+  std::optional<std::pair<double, double>> lambda2_interval;  // certified only [rad/s^(n-1)]
+  std::optional<double> example_s_max;  // paper_printed only: printed example's s(t_f) [m]
+};
+
+}  // namespace arcverify

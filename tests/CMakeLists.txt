@@ -1,0 +1,16 @@
+find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
+
+# One Boost.Test program per suite; CTest runs each with its small default family. Larger
+# families: build/tests/test_solver -- --count 100000 --seed 7
+function(arcverify_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARGN} Boost::unit_test_framework arcverify_warnings)
+  target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK
+                                             ARCVERIFY_EXE="$<TARGET_FILE:arcverify>")
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME ${name} COMMAND ${name} --color_output=no --log_level=message)
+endfunction()
+
+arcverify_test(test_solver arcverify::solver)
+arcverify_test(test_cli arcverify::verify)
+add_dependencies(test_cli arcverify)

@@ -1,0 +1,301 @@
+// The solver core against independent truth: the paper's example, hand-derived values, the
+// certified reference, and dense sampling of |a(t)|.
+#define BOOST_TEST_MODULE solver
+#include <algorithm>
+#include <boost/test/unit_test.hpp>
+#include <cmath>
+#include <random>
+
+#include "arcverify/solver/certified_max.hpp"
+#include "arcverify/solver/errata.hpp"
+#include "arcverify/solver/methods.hpp"
+#include "arcverify/solver/tolerances.hpp"
+#include "test_support.hpp"
+
+using namespace arcverify;
+using test::describe;
+using test::rel_diff;
+
+namespace {
+
+// Values given as exact fractions are checked to a few ulps.
+constexpr double exact_fraction = 1e-15;
+// Dense sampling resolves the maximum of |a|/Phi to about this (relative).
+constexpr double sampling_resolution = 1e-6;
+
+double sampled_max_ratio(int n, double k, ScaledCoefficients s, int samples) {
+  double best = 0.0;
+  for (int i = 0; i <= samples; ++i) {
+    best = std::max(best, accel_ratio(n, k, s, static_cast<double>(i) / samples));
+  }
+  return best;
+}
+
+struct Known {
+  int n;
+  double tf, phi, c;
+  double lambda2, s_max;
+  ActiveBound bound;
+};
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(paper_example)
+
+// Paper §3: t_f = 5 s, Phi = 1 m/s^2, c = 1 m.
+BOOST_AUTO_TEST_CASE(lambda2_and_s_max_for_n_3_4_5) {
+  const Known cases[] = {{3, 5, 1, 1, 0.4, 10.0 / 3, ActiveBound::velocity_peak},
+                         {4, 5, 1, 1, 1.0 / 15, 25.0 / 12, ActiveBound::end_deceleration},
+                         {5, 5, 1, 1, 0.01, 1.25, ActiveBound::end_deceleration}};
+  for (const auto& k : cases) {
+    const Problem p{k.n, k.tf, k.phi, k.c};
+    for (const auto& r : {closed_form(p), certified(p)}) {
+      BOOST_TEST_CONTEXT(r.method << " " << describe(p)) {
+        BOOST_TEST(r.status == Status::ok);
+        BOOST_TEST(rel_diff(r.lambda2, k.lambda2) <= exact_fraction);
+        BOOST_TEST(rel_diff(r.s_max, k.s_max) <= exact_fraction);
+        BOOST_TEST(rel_diff(r.lambda1, -(k.n - 1.0) / (k.n * k.tf) * k.lambda2) <=
+                   4 * exact_fraction);
+        BOOST_TEST(r.max_accel_ratio <= 1.0 + tol::closed_form_feasibility);
+        BOOST_TEST(std::abs(r.end_velocity) <= 1e-14);
+        BOOST_TEST(to_string(r.active_bound) == to_string(k.bound));
+      }
+    }
+    // The printed examples are right at c = 1 (their missing factor c is 1 here).
+    const auto printed = paper_printed(p);
+    BOOST_REQUIRE(printed.example_s_max.has_value());
+    BOOST_TEST(rel_diff(*printed.example_s_max, k.s_max) <= exact_fraction);
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(hand_derived)
+
+// Derivations: velocity peak binds when sqrt(kappa) > (n-1) ((n-1)/(n-2))^(n-2); then
+// theta2 = sqrt(kappa) ((n-1)/(n-2))^(n-2), else kappa/(n-1); lambda2 = theta2/tf^(n-1),
+// s = c theta2 / n.
+BOOST_AUTO_TEST_CASE(both_regimes_and_the_switch) {
+  const Known cases[] = {
+      // n = 3, kappa = 100: theta2 = 10 * 2 = 20 < 50.
+      {3, 10, 1, 1, 0.2, 20.0 / 3, ActiveBound::velocity_peak},
+      // n = 4, kappa = 400: theta2 = 20 * 9/4 = 45 < 400/3.
+      {4, 10, 4, 1, 0.045, 11.25, ActiveBound::velocity_peak},
+      // n = 5, kappa = 24: theta2 = 24/4 = 6 < sqrt(24) (4/3)^3.
+      {5, 2, 3, 0.5, 0.375, 0.6, ActiveBound::end_deceleration},
+      // n = 3 switch, kappa = 16: both bounds are 8.
+      {3, 4, 1, 1, 0.5, 8.0 / 3, ActiveBound::both},
+      // n = 4 switch, kappa = (27/4)^2: both bounds are 243/16.
+      {4, 6.75, 1, 1, 243.0 / 16 / (6.75 * 6.75 * 6.75), 243.0 / 64, ActiveBound::both},
+  };
+  for (const auto& k : cases) {
+    const Problem p{k.n, k.tf, k.phi, k.c};
+    for (const auto& r : {closed_form(p), certified(p)}) {
+      BOOST_TEST_CONTEXT(r.method << " " << describe(p)) {
+        BOOST_TEST(rel_diff(r.lambda2, k.lambda2) <= 4 * exact_fraction);
+        BOOST_TEST(rel_diff(r.s_max, k.s_max) <= 4 * exact_fraction);
+        BOOST_TEST(to_string(r.active_bound) == to_string(k.bound));
+      }
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(trajectory_evaluation_matches_the_raw_polynomial) {
+  // theta = l1 t^4 + l2 t^3: theta' = 4 l1 t^3 + 3 l2 t^2, theta'' = 12 l1 t^2 + 6 l2 t.
+  const Problem p{4, 5, 1, 2};
+  const Coefficients k{-0.01, 1.0 / 15};
+  const double t = 2.0;
+  const auto s = evaluate(p, k, t);
+  const double theta = k.lambda1 * 16 + k.lambda2 * 8;
+  const double dtheta = 4 * k.lambda1 * 8 + 3 * k.lambda2 * 4;
+  const double ddtheta = 12 * k.lambda1 * 4 + 6 * k.lambda2 * 2;
+  BOOST_TEST(rel_diff(s.theta, theta) <= 1e-14);
+  BOOST_TEST(rel_diff(s.s, 2 * theta) <= 1e-14);
+  BOOST_TEST(rel_diff(s.v, 2 * dtheta) <= 1e-14);
+  BOOST_TEST(rel_diff(s.a_t, 2 * ddtheta) <= 1e-14);
+  BOOST_TEST(rel_diff(s.a_c, 2 * dtheta * dtheta) <= 1e-14);
+  BOOST_TEST(rel_diff(s.a, std::hypot(2 * ddtheta, 2 * dtheta * dtheta)) <= 1e-14);
+  const auto profile = sample_profile(p, k, 11);
+  BOOST_TEST(profile.size() == 11u);
+  BOOST_TEST(profile.back().t == 5.0);
+  BOOST_TEST(std::abs(profile.back().v) <= 1e-15);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(random_family)
+
+// closed_form against certified: n 3..40, kappa 1e-4..1e8. Size and seed from the command line:
+// test_solver -- --count 100000 --seed 7
+BOOST_AUTO_TEST_CASE(closed_form_agrees_with_certified) {
+  const long long count = test::family_count(400);
+  std::mt19937_64 rng(test::family_seed());
+  int redraws = 0;
+  double worst = 0.0, worst_violation = 0.0, worst_width = 0.0;
+  for (long long i = 0; i < count; ++i) {
+    const Problem p = test::random_problem(rng, 3, 40, 1e-4, 1e8, &redraws);
+    const auto closed = closed_form(p);
+    const auto cert = certified(p);
+    BOOST_TEST_CONTEXT(describe(p)) {
+      BOOST_TEST_REQUIRE(cert.status == Status::ok);
+      const double e =
+          std::max(rel_diff(closed.lambda2, cert.lambda2), rel_diff(closed.s_max, cert.s_max));
+      worst = std::max(worst, e);
+      BOOST_TEST(e <= tol::closed_form_vs_certified,
+                 "closed_form " << closed.s_max << " vs certified " << cert.s_max);
+      worst_violation = std::max(worst_violation, closed.max_accel_ratio - 1.0);
+      BOOST_TEST(closed.max_accel_ratio <= 1.0 + tol::closed_form_feasibility);
+      const auto [lo, hi] = *cert.lambda2_interval;
+      worst_width = std::max(worst_width, (hi - lo) / hi);
+      BOOST_TEST((hi - lo) / hi <= tol::certified_interval_width);
+      // The lower end is feasible on the whole interval.
+      const auto at_lo = certified_max_accel_ratio(
+          p.n, kappa(p), at_rest_at_end(p.n, lo * std::pow(p.tf, p.n - 1)));
+      BOOST_TEST(at_lo.ratio + at_lo.error_bound <= 1.0);
+      // Where the two bounds differ, both methods name the same one.
+      if (closed.active_bound != ActiveBound::both && cert.active_bound != ActiveBound::both) {
+        BOOST_TEST(to_string(closed.active_bound) == to_string(cert.active_bound));
+      }
+    }
+  }
+  BOOST_TEST_MESSAGE("closed_form vs certified over "
+                     << count << " cases (" << redraws << " redraws): worst relative difference "
+                     << worst << ", worst violation " << worst_violation << ", widest interval "
+                     << worst_width);
+}
+
+// Near the switch, where the active bound changes, in a band of 1e-6 relative in kappa.
+BOOST_AUTO_TEST_CASE(closed_form_agrees_with_certified_near_the_switch) {
+  std::mt19937_64 rng(test::family_seed() + 1);
+  std::uniform_real_distribution<double> offset(-1e-6, 1e-6);
+  for (int n = 3; n <= 40; ++n) {
+    const double root = (n - 1.0) * std::pow((n - 1.0) / (n - 2.0), n - 2);
+    const double k = root * root * (1.0 + offset(rng));
+    const Problem p{n, std::sqrt(k), 1.0, 1.0};
+    const auto closed = closed_form(p);
+    const auto cert = certified(p);
+    BOOST_TEST_CONTEXT(describe(p)) {
+      BOOST_TEST(rel_diff(closed.s_max, cert.s_max) <= tol::closed_form_vs_certified);
+      BOOST_TEST(closed.max_accel_ratio <= 1.0 + tol::closed_form_feasibility);
+    }
+  }
+}
+
+// Equal (n, kappa) must give equal normalized answers, whatever t_f, Phi and c.
+BOOST_AUTO_TEST_CASE(equal_kappa_equal_normalized_answers) {
+  std::mt19937_64 rng(test::family_seed() + 2);
+  for (int i = 0; i < 50; ++i) {
+    const Problem a = test::random_problem(rng, 3, 40, 1e-4, 1e8);
+    Problem b = a;
+    b.tf = a.tf * test::log_uniform(rng, 0.5, 2.0);
+    b.c = a.c * test::log_uniform(rng, 0.5, 2.0);
+    b.phi = kappa(a) * b.c / (b.tf * b.tf);
+    for (const auto& [ra, rb] :
+         {std::pair{certified(a), certified(b)}, std::pair{closed_form(a), closed_form(b)}}) {
+      const double theta_a = ra.lambda2 * std::pow(a.tf, a.n - 1);
+      const double theta_b = rb.lambda2 * std::pow(b.tf, b.n - 1);
+      BOOST_TEST_CONTEXT(ra.method << " " << describe(a) << " vs " << describe(b)) {
+        BOOST_TEST(rel_diff(theta_a, theta_b) <= 1e-13);
+        BOOST_TEST(rel_diff(ra.s_max / a.c, rb.s_max / b.c) <= 1e-13);
+      }
+    }
+  }
+}
+
+// The certified maximum of |a|/Phi for arbitrary coefficients (not at rest, either sign)
+// against dense sampling: never below the sampled maximum, and no further above it than the
+// sampling resolves.
+BOOST_AUTO_TEST_CASE(certified_max_against_dense_sampling) {
+  const long long count = test::family_count(400) / 4;
+  std::mt19937_64 rng(test::family_seed() + 3);
+  std::uniform_int_distribution<int> degree(3, 40);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (long long i = 0; i < count; ++i) {
+    const int n = degree(rng);
+    const double k = test::log_uniform(rng, 1e-4, 1e8);
+    const ScaledCoefficients s{unit(rng) * test::log_uniform(rng, 1e-3, 1e3),
+                               unit(rng) * test::log_uniform(rng, 1e-3, 1e3)};
+    const auto certified_max = certified_max_accel_ratio(n, k, s);
+    const double sampled = sampled_max_ratio(n, k, s, 20000);
+    BOOST_TEST_CONTEXT("n=" << n << " kappa=" << k << " theta1=" << s.theta1
+                            << " theta2=" << s.theta2) {
+      BOOST_TEST(sampled <= certified_max.ratio + certified_max.error_bound);
+      BOOST_TEST(certified_max.ratio - sampled <= sampling_resolution * certified_max.ratio);
+      BOOST_TEST(std::abs(accel_ratio(n, k, s, certified_max.tau) - certified_max.ratio) == 0.0);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(errata)
+
+const ErratumCheck& find(const std::vector<ErratumCheck>& list, const std::string& id) {
+  const auto it = std::find_if(list.begin(), list.end(), [&](const auto& e) { return e.id == id; });
+  BOOST_REQUIRE(it != list.end());
+  return *it;
+}
+
+BOOST_AUTO_TEST_CASE(each_erratum_detected_where_it_bites) {
+  // Paper example, n = 4: Phi/c = 1 hides the power erratum; the sign erratum always bites.
+  const auto at_paper = check_errata({4, 5, 1, 1});
+  BOOST_TEST(!find(at_paper, "end-condition-power").bites);
+  const auto& sign = find(at_paper, "second-term-sign");
+  BOOST_TEST(sign.bites);
+  BOOST_TEST(rel_diff(sign.printed, -25.0 / 12) <= exact_fraction);
+  BOOST_TEST(!find(at_paper, "examples-missing-c").bites);
+  BOOST_TEST(find(at_paper, "strict-inequality").bites);
+
+  // Phi = 4, c = 1, n = 4, t_f = 5: printed end bound sqrt(4)/(3*5), corrected 4/(3*5).
+  const auto& power = find(check_errata({4, 5, 4, 1}), "end-condition-power");
+  BOOST_TEST(power.bites);
+  BOOST_TEST(rel_diff(power.printed, 2.0 / 15) <= exact_fraction);
+  BOOST_TEST(rel_diff(power.corrected, 4.0 / 15) <= exact_fraction);
+
+  // c = 2: the printed example gives theta(t_f), half of s(t_f).
+  const auto& missing_c = find(check_errata({5, 5, 2, 2}), "examples-missing-c");
+  BOOST_TEST(missing_c.bites);
+  BOOST_TEST(rel_diff(missing_c.printed * 2, missing_c.corrected) <= exact_fraction);
+
+  // The printed general formula gives a negative distance and, with Phi/c != 1, a bound that
+  // is wrong by sqrt(Phi/c).
+  const Problem p{6, 3, 2, 0.5};
+  const auto printed = paper_printed(p);
+  const auto corrected = closed_form(p);
+  BOOST_TEST(printed.s_max < 0.0);
+  BOOST_TEST(printed.lambda2 < 0.0);
+  BOOST_TEST(rel_diff(-printed.lambda2, corrected.lambda2) > 1e-3);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(validation)
+
+BOOST_AUTO_TEST_CASE(bad_input_rejected_naming_the_value) {
+  const double nan = std::nan("");
+  const double inf = INFINITY;
+  for (double bad : {2.0, 3.5, -3.0, nan, inf, 5001.0}) {
+    BOOST_CHECK_THROW(checked_degree(bad), InvalidInput);
+  }
+  BOOST_TEST(checked_degree(3.0) == 3);
+  for (double bad : {0.0, -1.0, nan, inf, -inf}) {
+    BOOST_CHECK_THROW(validate({4, bad, 1, 1}), InvalidInput);
+    BOOST_CHECK_THROW(validate({4, 1, bad, 1}), InvalidInput);
+    BOOST_CHECK_THROW(validate({4, 1, 1, bad}), InvalidInput);
+  }
+  try {
+    validate({4, -2.5, 1, 1});
+    BOOST_FAIL("negative tf accepted");
+  } catch (const InvalidInput& e) {
+    BOOST_TEST(std::string(e.what()).find("tf") != std::string::npos);
+    BOOST_TEST(std::string(e.what()).find("-2.5") != std::string::npos);
+  }
+  // Past double precision: t_f^n overflows, kappa out of range, lambda2 underflows.
+  BOOST_CHECK_THROW(validate({200, 1e2, 1, 1}), InvalidInput);
+  BOOST_CHECK_THROW(validate({4, 1, 1e200, 1}), InvalidInput);
+  BOOST_CHECK_THROW(validate({60, 1e6, 1e-6, 1e6}), InvalidInput);
+  BOOST_CHECK_NO_THROW(validate({40, 100, 1, 1}));
+  BOOST_TEST(to_string(closed_form({2, 1, 1, 1}).status) == "invalid");
+}
+
+BOOST_AUTO_TEST_SUITE_END()

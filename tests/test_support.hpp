@@ -1,0 +1,104 @@
+#pragma once
+// Helpers shared by the suites: command-line family size and seed, random problems, and
+// running the arcverify executable.
+#include <sys/wait.h>
+#include <unistd.h>
+#include <boost/test/unit_test.hpp>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+
+#include "arcverify/solver/problem.hpp"
+
+namespace arcverify::test {
+
+// `--count N` and `--seed S` after `--` on the test program's command line.
+inline long long argument(const char* name, long long fallback) {
+  const auto& suite = boost::unit_test::framework::master_test_suite();
+  for (int i = 1; i + 1 < suite.argc; ++i) {
+    if (std::string(suite.argv[i]) == name) return std::atoll(suite.argv[i + 1]);
+  }
+  return fallback;
+}
+inline long long family_count(long long fallback) {
+  return argument("--count", fallback);
+}
+inline unsigned family_seed() {
+  return static_cast<unsigned>(argument("--seed", 20261214));
+}
+
+inline double log_uniform(std::mt19937_64& rng, double lo, double hi) {
+  std::uniform_real_distribution<double> u(std::log(lo), std::log(hi));
+  return std::exp(u(rng));
+}
+
+// A valid problem with n in [n_lo, n_hi] and kappa log-uniform in [kappa_lo, kappa_hi]; invalid
+// draws are redrawn, and the count of redraws is reported.
+inline Problem random_problem(std::mt19937_64& rng, int n_lo, int n_hi, double kappa_lo,
+                              double kappa_hi, int* redraws = nullptr) {
+  std::uniform_int_distribution<int> degree(n_lo, n_hi);
+  for (;;) {
+    Problem p;
+    p.n = degree(rng);
+    const double k = log_uniform(rng, kappa_lo, kappa_hi);
+    p.tf = log_uniform(rng, 0.2, 5.0);
+    p.c = log_uniform(rng, 0.1, 10.0);
+    p.phi = k * p.c / (p.tf * p.tf);
+    try {
+      validate(p);
+      return p;
+    } catch (const InvalidInput&) {
+      if (redraws) ++*redraws;
+    }
+  }
+}
+
+inline std::string describe(const Problem& p) {
+  std::ostringstream out;
+  out.precision(17);
+  out << "n=" << p.n << " tf=" << p.tf << " phi=" << p.phi << " c=" << p.c << " kappa=" << kappa(p);
+  return out.str();
+}
+
+inline double rel_diff(double a, double b) {
+  return std::abs(a - b) / std::abs(b);
+}
+
+struct Run {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+inline std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Runs `arcverify ARGS` through the shell, capturing both streams.
+inline Run run_arcverify(const std::string& args) {
+  char out_path[] = "/tmp/arcverify-test-out-XXXXXX";
+  char err_path[] = "/tmp/arcverify-test-err-XXXXXX";
+  const int out_fd = mkstemp(out_path);
+  const int err_fd = mkstemp(err_path);
+  const std::string cmd = std::string("'") + ARCVERIFY_EXE + "' " + args + " >" + out_path + " 2>" +
+                          err_path + " </dev/null";
+  const int status = std::system(cmd.c_str());
+  Run r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out_path);
+  r.err = slurp(err_path);
+  std::remove(out_path);
+  std::remove(err_path);
+  if (out_fd >= 0) close(out_fd);
+  if (err_fd >= 0) close(err_fd);
+  return r;
+}
+
+}  // namespace arcverify::test

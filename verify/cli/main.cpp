@@ -1,0 +1,36 @@
+// arcverify: cross-verification of the arc-trajectory closed form against a certified reference
+// and optimizers. See README.md.
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+
+#include "arcverify/solver/problem.hpp"
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  namespace cli = arcverify::cli;
+  CLI::App app{
+      "arcverify: checks the closed-form optimal arc trajectory against a certified "
+      "reference, Ipopt and NLopt"};
+  app.set_version_flag("--version", std::string("arcverify ") + ARCVERIFY_VERSION + " (" +
+                                        ARCVERIFY_GIT_REVISION + ")");
+  app.require_subcommand(1);
+  std::function<int()> run;
+  cli::add_solve_command(app, run);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    std::cerr << "arcverify: " << e.what() << "\n";
+    return cli::exit_code::bad_input;
+  }
+  try {
+    return run ? run() : cli::exit_code::bad_input;
+  } catch (const arcverify::InvalidInput& e) {
+    std::cerr << "arcverify: " << e.what() << "\n";
+    return cli::exit_code::bad_input;
+  } catch (const std::exception& e) {
+    std::cerr << "arcverify: internal failure: " << e.what() << "\n";
+    return cli::exit_code::internal_failure;
+  }
+}

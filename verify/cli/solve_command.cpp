@@ -1,0 +1,101 @@
+#include <fmt/format.h>
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+
+#include "arcverify/solver/problem.hpp"
+#include "arcverify/verify/json_io.hpp"
+#include "arcverify/verify/registry.hpp"
+#include "commands.hpp"
+
+namespace arcverify::cli {
+namespace {
+
+struct SolveArgs {
+  double n = 0;
+  double tf = 0;
+  double phi = 0;
+  double c = 0;
+  std::string methods = "all";
+  std::string format = "table";
+  std::vector<std::string> options;
+};
+
+std::string show(double v) {
+  return std::isfinite(v) ? fmt::format("{:.10g}", v) : "-";
+}
+
+void print_table(const Problem& problem, const std::vector<MethodResult>& results) {
+  fmt::print("case: n = {}, tf = {} s, phi = {} m/s^2, c = {} m, kappa = phi tf^2/c = {}\n",
+             problem.n, show(problem.tf), show(problem.phi), show(problem.c), show(kappa(problem)));
+  double reference = NAN;
+  for (const auto& r : results) {
+    if (r.method == "certified" && r.status == Status::ok) reference = r.s_max;
+  }
+  fmt::print("{:<14} {:<10} {:>17} {:>17} {:>17} {:>10} {:>17} {:>9} {:>10} {:<16} {:>6} {:>9}\n",
+             "method", "status", "lambda1", "lambda2", "s_max [m]", "rel.diff", "max|a|/phi",
+             "at [s]", "v(tf)[m/s]", "active bound", "iters", "time[ms]");
+  for (const auto& r : results) {
+    const std::string diff =
+        std::isfinite(reference) && std::isfinite(r.s_max)
+            ? fmt::format("{:.2e}", (r.s_max - reference) / std::abs(reference))
+            : "-";
+    fmt::print(
+        "{:<14} {:<10} {:>17.10e} {:>17.10e} {:>17.14g} {:>10} {:>17.14g} {:>9.4g} "
+        "{:>10.2e} {:<16} {:>6} {:>9.4f}\n",
+        r.method, to_string(r.status), r.lambda1, r.lambda2, r.s_max, diff, r.max_accel_ratio,
+        r.max_accel_at, r.end_velocity,
+        r.active_bound == ActiveBound::unknown ? "-" : to_string(r.active_bound), r.iterations,
+        r.wall_time_s * 1e3);
+  }
+  fmt::print("rel.diff: (s_max - s_max of certified) / s_max of certified\n");
+  for (const auto& r : results) {
+    if (r.status != Status::ok) fmt::print("{}: {}\n", r.method, r.message);
+  }
+}
+
+}  // namespace
+
+void add_solve_command(CLI::App& app, std::function<int()>& run) {
+  auto args = std::make_shared<SolveArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "solve", "Solve one case with every chosen method and print them side by side");
+  cmd->add_option("--n", args->n, "polynomial degree, integer >= 3")->required();
+  cmd->add_option("--tf", args->tf, "final time t_f [s], > 0")->required();
+  cmd->add_option("--phi", args->phi, "acceleration limit Phi [m/s^2], > 0")->required();
+  cmd->add_option("--c", args->c, "arc radius c [m], > 0")->required();
+  std::string known;
+  for (const auto& name : method_names()) known += (known.empty() ? "" : ",") + name;
+  cmd->add_option("--method,--methods", args->methods,
+                  "comma-separated methods, or all (default): " + known);
+  cmd->add_option("--format", args->format, "table (for people) or json (the contract)")
+      ->check(CLI::IsMember({"table", "json"}));
+  cmd->add_option("--option,-o", args->options,
+                  "method option override method.key=value (repeatable)");
+  cmd->callback([args, &run] {
+    run = [args] {
+      Problem problem;
+      problem.n = checked_degree(args->n);
+      problem.tf = args->tf;
+      problem.phi = args->phi;
+      problem.c = args->c;
+      validate(problem);
+      const auto names = parse_method_list(args->methods);
+      OptionOverrides overrides;
+      for (const auto& o : args->options) add_override(overrides, o);
+      std::vector<MethodResult> results;
+      for (const auto& name : names) {
+        results.push_back(run_method(*find_method(name), problem, overrides));
+      }
+      if (args->format == "json") {
+        std::cout << solve_to_json(problem, results).dump(2) << "\n";
+      } else {
+        print_table(problem, results);
+      }
+      return exit_code::ok;
+    };
+  });
+}
+
+}  // namespace arcverify::cli
