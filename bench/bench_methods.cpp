@@ -2,7 +2,10 @@
 // Run: build/bench/bench_methods --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "arcverify/solver/certified_max.hpp"
@@ -32,9 +35,19 @@ void BM_method(benchmark::State& state, const char* name) {
     state.SkipWithError("unknown method");
     return;
   }
-  const arcverify::OptionOverrides none;
+  // ARCVERIFY_BENCH_OPTIONS="ipopt.nodes=8,ipopt.tol=1e-10" times other option sets.
+  arcverify::OptionOverrides overrides;
+  if (const char* env = std::getenv("ARCVERIFY_BENCH_OPTIONS")) {
+    std::string list = env;
+    for (std::size_t start = 0; start < list.size();) {
+      const std::size_t end = std::min(list.find(',', start), list.size());
+      const std::string item = list.substr(start, end - start);
+      if (item.rfind(spec->name + ".", 0) == 0) arcverify::add_override(overrides, item);
+      start = end + 1;
+    }
+  }
   const auto& list = cases();
-  const auto options = arcverify::merged_options(*spec, none);
+  const auto options = arcverify::merged_options(*spec, overrides);
   std::size_t i = 0;
   for (auto _ : state) {
     auto r = spec->run(list[i++ % list.size()], options);
@@ -78,5 +91,11 @@ BENCHMARK(BM_certified_max);
 BENCHMARK_CAPTURE(BM_method, closed_form, "closed_form");
 BENCHMARK_CAPTURE(BM_method, paper_printed, "paper_printed");
 BENCHMARK_CAPTURE(BM_method, certified, "certified");
+BENCHMARK_CAPTURE(BM_method, ipopt, "ipopt");
+BENCHMARK_CAPTURE(BM_method, nlopt_slsqp, "nlopt_slsqp");
+BENCHMARK_CAPTURE(BM_method, nlopt_cobyla, "nlopt_cobyla");
+BENCHMARK_CAPTURE(BM_method, nlopt_mma, "nlopt_mma");
+BENCHMARK_CAPTURE(BM_method, nlopt_auglag, "nlopt_auglag");
+BENCHMARK_CAPTURE(BM_method, nlopt_isres, "nlopt_isres");
 
 BENCHMARK_MAIN();

@@ -3,7 +3,11 @@
 add_library(arcverify_verify
   src/registry.cpp
   src/json_io.cpp
-  src/optimizers.cpp)
+  src/optimizers.cpp
+  src/formulation.cpp
+  src/exchange.cpp
+  src/ipopt_adapter.cpp
+  src/nlopt_adapter.cpp)
 add_library(arcverify::verify ALIAS arcverify_verify)
 target_include_directories(arcverify_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(arcverify_verify

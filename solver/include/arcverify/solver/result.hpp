@@ -59,7 +59,9 @@ struct MethodResult {
   double wall_time_s = 0.0;      // [s]
   Options options;               // every option the method used
   std::optional<std::pair<double, double>> lambda2_interval;  // certified only [rad/s^(n-1)]
-  std::optional<double> example_s_max;  // paper_printed only: printed example's s(t_f) [m]
+  std::optional<double> example_s_max;       // paper_printed only: printed example's s(t_f) [m]
+  std::optional<long long> exchange_rounds;  // optimizers: solves of the exchange method
+  std::optional<long long> node_count;       // optimizers: final number of tau nodes
 };
 
 }  // namespace arcverify

@@ -1,0 +1,168 @@
+// Every optimizer against the certified reference, failure paths, and Ipopt from two threads.
+#define BOOST_TEST_MODULE optimizers
+#include <boost/test/unit_test.hpp>
+#include <cmath>
+#include <map>
+#include <random>
+#include <thread>
+
+#include "arcverify/solver/methods.hpp"
+#include "arcverify/solver/tolerances.hpp"
+#include "arcverify/verify/registry.hpp"
+#include "test_support.hpp"
+
+using namespace arcverify;
+using test::describe;
+using test::rel_diff;
+
+namespace {
+
+const char* const optimizers[] = {"ipopt",     "nlopt_slsqp",  "nlopt_cobyla",
+                                  "nlopt_mma", "nlopt_auglag", "nlopt_isres"};
+
+// Methods that must converge on every case (issue 3): the rest may fail, flagged by status.
+bool must_converge(const std::string& method) {
+  return method == "ipopt" || method == "nlopt_slsqp";
+}
+
+struct Tally {
+  int cases = 0, ok = 0;
+  double worst_error = 0.0, worst_violation = -1.0;
+  std::map<std::string, int> failures;
+};
+
+void check_against_certified(const Problem& p, std::map<std::string, Tally>& tallies) {
+  const auto reference = certified(p);
+  BOOST_TEST_REQUIRE(reference.status == Status::ok, describe(p));
+  for (const char* name : optimizers) {
+    const auto r = run_method(*find_method(name), p, {});
+    const auto* tolerance = tol::method_tolerance(name);
+    auto& t = tallies[name];
+    ++t.cases;
+    BOOST_TEST_CONTEXT(name << " " << describe(p) << ": " << r.message) {
+      if (must_converge(name)) BOOST_TEST(r.status == Status::ok);
+      if (r.status != Status::ok) {
+        ++t.failures[r.message];
+        continue;
+      }
+      ++t.ok;
+      const double error = rel_diff(r.s_max, reference.s_max);
+      t.worst_error = std::max(t.worst_error, error);
+      t.worst_violation = std::max(t.worst_violation, r.max_accel_ratio - 1.0);
+      BOOST_TEST(error <= tolerance->s_max_rel,
+                 name << " s_max " << r.s_max << " vs certified " << reference.s_max);
+      BOOST_TEST(r.max_accel_ratio - 1.0 <= tolerance->feasibility);
+      BOOST_TEST(std::abs(r.end_velocity) <= 1e-9 * std::abs(r.s_max / p.tf));
+    }
+  }
+}
+
+void report(const std::map<std::string, Tally>& tallies) {
+  for (const auto& [name, t] : tallies) {
+    BOOST_TEST_MESSAGE(name << ": " << t.ok << "/" << t.cases << " ok, worst s_max error "
+                            << t.worst_error << ", worst violation " << t.worst_violation);
+    for (const auto& [message, count] : t.failures) {
+      BOOST_TEST_MESSAGE("  " << count << " x " << message);
+    }
+  }
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(paper_example) {
+  std::map<std::string, Tally> tallies;
+  for (int n : {3, 4, 5}) check_against_certified({n, 5, 1, 1}, tallies);
+  for (const auto& [name, t] : tallies) {
+    if (must_converge(name)) BOOST_TEST(t.ok == t.cases, name);
+  }
+  report(tallies);
+}
+
+// n 3..30, kappa 1e-2..1e6 (both regimes), and one case per n near the switch.
+// Size and seed: test_optimizers -- --count 500 --seed 7
+BOOST_AUTO_TEST_CASE(random_family_against_certified) {
+  const long long count = test::family_count(40);
+  std::mt19937_64 rng(test::family_seed());
+  std::map<std::string, Tally> tallies;
+  for (long long i = 0; i < count; ++i) {
+    check_against_certified(test::random_problem(rng, 3, 30, 1e-2, 1e6), tallies);
+  }
+  std::uniform_real_distribution<double> offset(-1e-3, 1e-3);
+  for (int n = 3; n <= 30; n += 3) {
+    const double root = (n - 1.0) * std::pow((n - 1.0) / (n - 2.0), n - 2);
+    check_against_certified({n, root * (1.0 + offset(rng)), 1.0, 1.0}, tallies);
+  }
+  report(tallies);
+}
+
+BOOST_AUTO_TEST_CASE(failure_paths_give_a_status_never_an_exception) {
+  const Problem p{6, 3, 2, 0.5};
+  struct Case {
+    const char* method;
+    const char* option;
+  };
+  const Case cases[] = {
+      {"ipopt", "ipopt.max_iter=1"},
+      {"ipopt", "ipopt.tol=1e-300"},
+      {"nlopt_slsqp", "nlopt_slsqp.maxeval=1"},
+      {"nlopt_cobyla", "nlopt_cobyla.maxeval=2"},
+      {"nlopt_mma", "nlopt_mma.maxeval=1"},
+      {"nlopt_auglag", "nlopt_auglag.maxeval=1"},
+      {"nlopt_isres", "nlopt_isres.maxeval=3"},
+      {"ipopt", "ipopt.max_rounds=1"},
+  };
+  for (const auto& c : cases) {
+    OptionOverrides overrides;
+    add_override(overrides, c.option);
+    MethodResult r;
+    BOOST_CHECK_NO_THROW(r = run_method(*find_method(c.method), p, overrides));
+    BOOST_TEST_CONTEXT(c.option << ": " << r.message) {
+      if (std::string(c.option) == "ipopt.max_rounds=1") {
+        // One round on 16 nodes misses the binding point between nodes: flagged, not hidden.
+        BOOST_TEST((r.status == Status::ok) == (r.max_accel_ratio <= 1.0 + 1e-10));
+      } else {
+        BOOST_TEST(r.status != Status::ok);
+      }
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(exchange_adds_the_worst_point) {
+  // n = 12, kappa = 900: the velocity peak tau* = 10/11 is not one of 16 uniform nodes, so
+  // the first solve overshoots between nodes and the exchange must add it.
+  const Problem p{12, 3, 100, 1};
+  const auto reference = certified(p);
+  const auto r = run_method(*find_method("ipopt"), p, {});
+  BOOST_TEST(r.status == Status::ok, r.message);
+  BOOST_TEST(*r.exchange_rounds >= 2);
+  BOOST_TEST(*r.node_count > 16 - 1);
+  BOOST_TEST(rel_diff(r.s_max, reference.s_max) <= tol::method_tolerance("ipopt")->s_max_rel);
+  BOOST_TEST(r.max_accel_ratio <= 1.0 + tol::method_tolerance("ipopt")->feasibility);
+}
+
+// Ipopt 3.11 with sequential MUMPS is not thread-safe; the adapter serializes. Two threads,
+// 200 solves, every answer right.
+BOOST_AUTO_TEST_CASE(ipopt_from_two_threads_is_serialized_and_correct) {
+  const int per_thread = static_cast<int>(test::argument("--thread-solves", 100));
+  std::vector<Problem> problems;
+  std::mt19937_64 rng(test::family_seed() + 5);
+  for (int i = 0; i < 2 * per_thread; ++i) {
+    problems.push_back(test::random_problem(rng, 3, 20, 1e-2, 1e4));
+  }
+  std::vector<MethodResult> results(problems.size());
+  auto work = [&](int offset) {
+    for (int i = offset; i < static_cast<int>(problems.size()); i += 2) {
+      results[i] = run_method(*find_method("ipopt"), problems[i], {});
+    }
+  };
+  std::thread a(work, 0), b(work, 1);
+  a.join();
+  b.join();
+  for (std::size_t i = 0; i < problems.size(); ++i) {
+    const auto reference = certified(problems[i]);
+    BOOST_TEST_CONTEXT(describe(problems[i]) << ": " << results[i].message) {
+      BOOST_TEST(results[i].status == Status::ok);
+      BOOST_TEST(rel_diff(results[i].s_max, reference.s_max) <= 1e-8);
+    }
+  }
+}

@@ -1,0 +1,84 @@
+#include "arcverify/verify/exchange.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "arcverify/solver/certified_max.hpp"
+#include "arcverify/solver/methods.hpp"
+
+namespace arcverify {
+
+MethodResult solve_with_exchange(const Problem& problem, const ExchangeOptions& options,
+                                 const InnerSolve& solve) {
+  MethodResult r;
+  try {
+    validate(problem);
+  } catch (const InvalidInput& e) {
+    r.status = Status::invalid;
+    r.message = e.what();
+    r.lambda1 = r.lambda2 = r.s_max = std::numeric_limits<double>::quiet_NaN();
+    r.max_accel_ratio = r.max_accel_at = r.end_velocity = std::numeric_limits<double>::quiet_NaN();
+    return r;
+  }
+  Formulation formulation(problem, options.nodes);
+  std::array<double, 2> start = formulation.start(options.start);
+  InnerOutcome last;
+  AccelMax worst;
+  long long rounds = 0;
+  std::string exchange_note;
+  bool have_point = false;
+  while (rounds < options.max_rounds) {
+    ++rounds;
+    last = solve(formulation, start);
+    r.iterations += last.iterations;
+    r.evaluations += last.evaluations;
+    if (!last.point_usable) break;
+    have_point = true;
+    worst = certified_max_accel_ratio(problem.n, formulation.kappa(),
+                                      formulation.to_scaled(last.y.data()));
+    if (worst.ratio <= 1.0 + options.feasibility_tol) break;
+    if (formulation.has_node(worst.tau)) {
+      exchange_note = "worst point already a node: the solver's own constraint tolerance";
+      break;
+    }
+    if (rounds == options.max_rounds) {
+      exchange_note = "violation remains after max_rounds";
+      break;
+    }
+    formulation.add_node(worst.tau);
+    start = last.y;
+  }
+  r.exchange_rounds = rounds;
+  r.node_count = formulation.node_count();
+  r.message = last.message;
+  if (!have_point) {
+    r.status = last.status == Status::ok ? Status::failed : last.status;
+    r.lambda1 = r.lambda2 = r.s_max = std::numeric_limits<double>::quiet_NaN();
+    r.max_accel_ratio = r.max_accel_at = r.end_velocity = std::numeric_limits<double>::quiet_NaN();
+    return r;
+  }
+  const auto coefficients = unscale(problem, formulation.to_scaled(last.y.data()));
+  r.lambda1 = coefficients.lambda1;
+  r.lambda2 = coefficients.lambda2;
+  fill_derived(problem, r);
+  const bool feasible = r.max_accel_ratio <= 1.0 + options.feasibility_tol;
+  const bool active = r.max_accel_ratio >= 1.0 - options.active_tol;
+  r.status = last.status;
+  if (last.judge_point) {
+    r.status = feasible && active ? Status::ok : Status::failed;
+    r.message += feasible && active ? "; point judged feasible and active by the certified check"
+                                    : "; point judged not optimal by the certified check";
+  }
+  if (r.status == Status::ok && !feasible) {
+    r.status = Status::infeasible;
+    r.message += "; certified max |a|/phi - 1 = " + std::to_string(r.max_accel_ratio - 1.0) +
+                 " > feasibility_tol (" + exchange_note + ")";
+  } else if (r.status == Status::ok && !active) {
+    r.status = Status::failed;
+    r.message += "; stopped with the constraint inactive (certified max |a|/phi = " +
+                 std::to_string(r.max_accel_ratio) + " < 1 - active_tol): not an optimum";
+  }
+  return r;
+}
+
+}  // namespace arcverify
