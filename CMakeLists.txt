@@ -30,14 +30,8 @@ find_package(NLopt 2.7 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(fmt 9 REQUIRED)
+find_package(tomlplusplus 3 REQUIRED)
 
-execute_process(COMMAND git rev-parse --short=12 HEAD
-                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE ARCVERIFY_GIT_REVISION
-                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT ARCVERIFY_GIT_REVISION)
-  set(ARCVERIFY_GIT_REVISION "unknown")
-endif()
 
 add_subdirectory(solver)
 add_subdirectory(verify)

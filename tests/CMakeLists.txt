@@ -6,7 +6,8 @@ function(arcverify_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ${ARGN} Boost::unit_test_framework arcverify_warnings)
   target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK
-                                             ARCVERIFY_EXE="$<TARGET_FILE:arcverify>")
+                                             ARCVERIFY_EXE="$<TARGET_FILE:arcverify>"
+                                             ARCVERIFY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME ${name} COMMAND ${name} --color_output=no --log_level=message)
 endfunction()
@@ -15,3 +16,8 @@ arcverify_test(test_solver arcverify::solver)
 arcverify_test(test_cli arcverify::verify)
 add_dependencies(test_cli arcverify)
 arcverify_test(test_optimizers arcverify::verify)
+arcverify_test(test_sweep arcverify::verify)
+add_dependencies(test_sweep arcverify)
+add_dependencies(test_optimizers arcverify)
+# The fault-injection methods exist only with this variable set.
+set_tests_properties(test_sweep PROPERTIES ENVIRONMENT "ARCVERIFY_FAULT_METHODS=1")

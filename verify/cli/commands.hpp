@@ -3,6 +3,11 @@
 // through a callback: 0 success, 1 new flags, 2 bad input, 3 internal failure.
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <string>
+#include <vector>
+
+#include "arcverify/verify/grid.hpp"
+#include "arcverify/verify/sweep.hpp"
 
 namespace arcverify::cli {
 
@@ -15,5 +20,13 @@ inline constexpr int internal_failure = 3;
 
 // Sets `run` to the subcommand's action when it is chosen.
 void add_solve_command(CLI::App& app, std::function<int()>& run);
+void add_sweep_command(CLI::App& app, std::function<int()>& run);
+void add_merge_command(CLI::App& app, std::function<int()>& run);
+
+// Shared by sweep and run.
+int default_jobs();
+Grid grid_from(const std::string& path, const std::string& methods,
+               const std::vector<std::string>& options);
+SweepSummary sweep_and_report_progress(const Grid& grid, const SweepOptions& options);
 
 }  // namespace arcverify::cli

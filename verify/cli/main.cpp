@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "arcverify/solver/problem.hpp"
+#include "arcverify/verify/git_revision.hpp"
 #include "commands.hpp"
 
 int main(int argc, char** argv) {
@@ -13,10 +14,12 @@ int main(int argc, char** argv) {
       "arcverify: checks the closed-form optimal arc trajectory against a certified "
       "reference, Ipopt and NLopt"};
   app.set_version_flag("--version", std::string("arcverify ") + ARCVERIFY_VERSION + " (" +
-                                        ARCVERIFY_GIT_REVISION + ")");
+                                        arcverify::git_revision() + ")");
   app.require_subcommand(1);
   std::function<int()> run;
   cli::add_solve_command(app, run);
+  cli::add_sweep_command(app, run);
+  cli::add_merge_command(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -9,5 +9,6 @@ namespace arcverify::detail {
 
 MethodSpec ipopt_method();
 std::vector<MethodSpec> nlopt_methods();
+std::vector<MethodSpec> fault_methods();
 
 }  // namespace arcverify::detail

@@ -151,6 +151,12 @@ InnerOutcome solve_once(const AlgorithmSpec& spec, const Options& o, const Formu
     if (algorithm_name == "LN_COBYLA") {
       opt.set_initial_step(std::vector<double>(dim, option_double(o, "initial_step")));
     }
+    if (algorithm_name == "LD_MMA" || algorithm_name == "LD_CCSAQ") {
+      // The MMA dual subproblem is itself an optimization; at the switch (two constraints
+      // active on one variable) it is degenerate and, left unbounded, takes seconds.
+      opt.set_param("inner_maxeval", static_cast<double>(option_int(o, "inner_maxeval")));
+      opt.set_param("dual_maxeval", static_cast<double>(option_int(o, "dual_maxeval")));
+    }
     if (algorithm_name == "AUGLAG") {
       nlopt::opt local(algorithm_by_name(option_string(o, "local_algorithm")), dim);
       local.set_ftol_rel(option_double(o, "local_ftol_rel"));
@@ -264,7 +270,9 @@ std::vector<MethodSpec> nlopt_methods() {
                    {"xtol_rel", 1e-14},
                    {"maxeval", 2000LL},
                    {"max_time_s", 10.0},
-                   {"box", 2.0}}));
+                   {"box", 2.0},
+                   {"inner_maxeval", 0LL},
+                   {"dual_maxeval", 100000LL}}));
   methods.push_back(make_method(
       {"nlopt_auglag", "NLopt AUGLAG with LD_LBFGS, one variable after eliminating lambda1",
        Form::one_variable, false},

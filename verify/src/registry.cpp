@@ -6,6 +6,7 @@
 #include <cmath>
 #include <exception>
 
+#include "adapters.hpp"
 #include "arcverify/solver/methods.hpp"
 #include "arcverify/verify/optimizers.hpp"
 
@@ -60,6 +61,7 @@ std::vector<MethodSpec> build_methods() {
                                             static_cast<int>(option_int(o, "samples"))});
                      }});
   for (auto& spec : optimizer_methods()) methods.push_back(std::move(spec));
+  for (auto& spec : detail::fault_methods()) methods.push_back(std::move(spec));
   return methods;
 }
 

@@ -1,0 +1,267 @@
+// The sweep through the command line: jobs 1 vs 2, resume after kill -9, shards through GNU
+// parallel and merge, merge refusals, injected crash and hang, malformed grid files.
+#define BOOST_TEST_MODULE sweep
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <boost/test/unit_test.hpp>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <thread>
+
+#include "test_support.hpp"
+
+using arcverify::test::run_arcverify;
+using arcverify::test::slurp;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct TempDir {
+  std::string path;
+  TempDir() {
+    char tmpl[] = "/tmp/arcverify-sweep-XXXXXX";
+    path = mkdtemp(tmpl);
+  }
+  ~TempDir() { fs::remove_all(path); }
+};
+
+std::string write_file(const std::string& dir, const std::string& name, const std::string& text) {
+  const std::string path = dir + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+// results.jsonl as a set of lines without wall_time_s (the only field that may differ).
+std::multiset<std::string> result_set(const std::string& dir) {
+  std::multiset<std::string> out;
+  std::ifstream in(dir + "/results.jsonl");
+  std::string line;
+  while (std::getline(in, line)) {
+    auto j = nlohmann::json::parse(line);
+    j.erase("wall_time_s");
+    out.insert(j.dump());
+  }
+  return out;
+}
+
+// 3 n x (2 kappa + 1 switch) x 2 tf = 18 cases.
+const char* const small_grid = R"(
+[grid]
+n = [3, 4, 5]
+kappa = [1.0, 300.0]
+switch_offsets = [0.0]
+tf = [1.0, 3.0]
+c = [1.0]
+[run]
+methods = ["closed_form", "certified", "ipopt", "nlopt_slsqp", "nlopt_isres"]
+)";
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(jobs_one_and_two_give_the_same_results) {
+  TempDir t;
+  const auto grid = write_file(t.path, "g.toml", small_grid);
+  const auto one = run_arcverify("sweep -q --grid " + grid + " --out " + t.path + "/j1 --jobs 1");
+  const auto two = run_arcverify("sweep -q --grid " + grid + " --out " + t.path + "/j2 --jobs 2");
+  BOOST_TEST_REQUIRE(one.exit_code == 0, one.err);
+  BOOST_TEST_REQUIRE(two.exit_code == 0, two.err);
+  const auto a = result_set(t.path + "/j1");
+  const auto b = result_set(t.path + "/j2");
+  BOOST_TEST(a.size() == 18u * 5u);
+  BOOST_TEST((a == b));
+  const auto manifest = nlohmann::json::parse(slurp(t.path + "/j2/manifest.json"));
+  BOOST_TEST(manifest["complete"].get<bool>());
+  BOOST_TEST(manifest["jobs"].get<int>() == 2);
+  BOOST_TEST(manifest["grid"]["cases"].get<int>() == 18);
+  for (const char* key : {"ipopt", "nlopt", "boost", "compiler", "git_revision"}) {
+    BOOST_TEST(manifest["versions"].contains(key), key);
+  }
+  // An existing run is not overwritten without --resume.
+  const auto again = run_arcverify("sweep -q --grid " + grid + " --out " + t.path + "/j1");
+  BOOST_TEST(again.exit_code == 2);
+}
+
+BOOST_AUTO_TEST_CASE(resume_after_kill_9_completes_to_the_same_results) {
+  TempDir t;
+  // ~190 Ipopt solves: long enough to be killed in the middle.
+  const auto grid = write_file(t.path, "g.toml", R"(
+[grid]
+n = { range = [3, 8] }
+kappa = { logspace = [0.1, 1e4, 8] }
+tf = [1.0, 2.0, 4.0, 8.0]
+c = [1.0]
+[run]
+methods = ["closed_form", "ipopt"]
+)");
+  const auto full =
+      run_arcverify("sweep -q --grid " + grid + " --out " + t.path + "/full --jobs 2");
+  BOOST_TEST_REQUIRE(full.exit_code == 0, full.err);
+
+  const std::string out = t.path + "/killed";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execl(ARCVERIFY_EXE, ARCVERIFY_EXE, "sweep", "-q", "--grid", grid.c_str(), "--out", out.c_str(),
+          "--jobs", "2", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Kill once some, not all, results are on disk.
+  const std::size_t expected = result_set(t.path + "/full").size();
+  std::size_t seen = 0;
+  for (int i = 0; i < 400; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    std::ifstream in(out + "/results.jsonl");
+    seen = std::count(std::istreambuf_iterator<char>(in), {}, '\n');
+    if (seen >= expected / 4) break;
+  }
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  BOOST_TEST(WIFSIGNALED(status));
+  const std::size_t after_kill = result_set(out).size();
+  BOOST_TEST_MESSAGE("killed with " << after_kill << " of " << expected << " results on disk");
+  BOOST_TEST_REQUIRE(after_kill < expected, "the sweep finished before the kill: grid too small");
+
+  const auto resumed = run_arcverify("sweep -q --grid " + grid + " --out " + out + " --resume");
+  BOOST_TEST_REQUIRE(resumed.exit_code == 0, resumed.err);
+  BOOST_TEST((result_set(out) == result_set(t.path + "/full")));
+  // Resuming a complete run does nothing and changes nothing.
+  const auto noop = run_arcverify("sweep -q --grid " + grid + " --out " + out + " --resume");
+  BOOST_TEST(noop.exit_code == 0);
+  BOOST_TEST(result_set(out).size() == expected);
+  // Resuming with another grid is refused.
+  const auto other = write_file(t.path, "other.toml", small_grid);
+  const auto refused = run_arcverify("sweep -q --grid " + other + " --out " + out + " --resume");
+  BOOST_TEST(refused.exit_code == 2);
+  BOOST_TEST(refused.err.find("refusing to resume") != std::string::npos, refused.err);
+}
+
+BOOST_AUTO_TEST_CASE(shards_through_gnu_parallel_merge_to_the_single_run) {
+  TempDir t;
+  const auto grid = write_file(t.path, "g.toml", small_grid);
+  const auto single = run_arcverify("sweep -q --grid " + grid + " --out " + t.path + "/single");
+  BOOST_TEST_REQUIRE(single.exit_code == 0, single.err);
+  const std::string cmd = "parallel --halt now,fail=1 '" + std::string(ARCVERIFY_EXE) +
+                          "' sweep -q --grid " + grid + " --jobs 1 --out " + t.path +
+                          "/shard{} --shard {}/3 ::: 1 2 3 >/dev/null 2>&1";
+  BOOST_TEST_REQUIRE(std::system(cmd.c_str()) == 0, "GNU parallel failed: " << cmd);
+  const std::string shards = t.path + "/shard1 " + t.path + "/shard2 " + t.path + "/shard3";
+  const auto merged = run_arcverify("merge " + shards + " --out " + t.path + "/merged");
+  BOOST_TEST_REQUIRE(merged.exit_code == 0, merged.err);
+  BOOST_TEST((result_set(t.path + "/merged") == result_set(t.path + "/single")));
+
+  // Refusals: a missing shard, a shard given twice, a shard of another grid.
+  const auto missing =
+      run_arcverify("merge " + t.path + "/shard1 " + t.path + "/shard2 --out " + t.path + "/m2");
+  BOOST_TEST(missing.exit_code == 2);
+  BOOST_TEST(missing.err.find("missing shards") != std::string::npos, missing.err);
+  const auto twice =
+      run_arcverify("merge " + shards + " " + t.path + "/shard2 --out " + t.path + "/m3");
+  BOOST_TEST(twice.exit_code == 2);
+  BOOST_TEST(twice.err.find("given twice") != std::string::npos, twice.err);
+  const auto other = write_file(
+      t.path, "other.toml",
+      std::string(small_grid).replace(std::string(small_grid).find("300.0"), 5, "301.0"));
+  const auto other_run =
+      run_arcverify("sweep -q --grid " + other + " --out " + t.path + "/other --shard 3/3");
+  BOOST_TEST_REQUIRE(other_run.exit_code == 0, other_run.err);
+  const auto mismatched = run_arcverify("merge " + t.path + "/shard1 " + t.path + "/shard2 " +
+                                        t.path + "/other --out " + t.path + "/m4");
+  BOOST_TEST(mismatched.exit_code == 2);
+  BOOST_TEST(mismatched.err.find("mismatched grids") != std::string::npos, mismatched.err);
+  // A duplicated result line.
+  fs::create_directories(t.path + "/dup");
+  fs::copy(t.path + "/shard3", t.path + "/dup", fs::copy_options::recursive);
+  {
+    const std::string first_line =
+        slurp(t.path + "/shard3/results.jsonl")
+            .substr(0, slurp(t.path + "/shard3/results.jsonl").find('\n') + 1);
+    std::ofstream(t.path + "/dup/results.jsonl", std::ios::app) << first_line;
+  }
+  const auto duplicate = run_arcverify("merge " + t.path + "/shard1 " + t.path + "/shard2 " +
+                                       t.path + "/dup --out " + t.path + "/m5");
+  BOOST_TEST(duplicate.exit_code == 2);
+  BOOST_TEST(duplicate.err.find("duplicate result") != std::string::npos, duplicate.err);
+}
+
+BOOST_AUTO_TEST_CASE(injected_crash_and_hang_cost_only_their_case) {
+  TempDir t;
+  const auto grid = write_file(t.path, "g.toml", R"(
+[grid]
+n = [3, 4, 5, 6]
+kappa = [10.0]
+tf = [1.0]
+c = [1.0]
+[run]
+methods = ["closed_form", "fault_crash", "fault_hang"]
+case_timeout_s = 1.5
+)");
+  const auto r = run_arcverify("sweep -q --grid " + grid + " --out " + t.path + "/f --jobs 2");
+  BOOST_TEST_REQUIRE(r.exit_code == 0, r.err);
+  int crashed = 0, timed_out = 0, ok = 0;
+  std::ifstream in(t.path + "/f/results.jsonl");
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto j = nlohmann::json::parse(line);
+    const int n = j["case"]["n"].get<int>();
+    const std::string method = j["method"], status = j["status"];
+    if (method == "fault_crash" && n == 4) {
+      BOOST_TEST(status == "crashed", line);
+      ++crashed;
+    } else if (method == "fault_hang" && n == 5) {
+      BOOST_TEST(status == "timeout", line);
+      ++timed_out;
+    } else {
+      BOOST_TEST(status == "ok", line);
+      ++ok;
+    }
+  }
+  BOOST_TEST(crashed == 1);
+  BOOST_TEST(timed_out == 1);
+  BOOST_TEST(ok == 4 * 3 - 2);
+}
+
+BOOST_AUTO_TEST_CASE(malformed_grid_files_exit_2_naming_the_line) {
+  TempDir t;
+  struct Bad {
+    const char* name;
+    const char* text;
+    const char* line;  // "file:LINE:" must appear
+    const char* says;
+  };
+  const Bad cases[] = {
+      {"syntax", "[grid]\nn = [3, 4\ntf = [1.0]\n", ":3:", "syntax error"},
+      {"unknown", "[grid]\nn = [3]\ntf = [1.0]\nphi = [1.0]\nc = [1.0]\ncolour = 1\n",
+       ":6:", "unknown key"},
+      {"empty", "[grid]\nn = [3]\ntf = []\nphi = [1.0]\nc = [1.0]\n", ":3:", "empty list"},
+      {"n2", "[grid]\nn = [2, 3]\ntf = [1.0]\nphi = [1.0]\nc = [1.0]\n",
+       ":2:", "n must be an integer"},
+      {"negative", "[grid]\nn = [3]\ntf = [1.0, -2.0]\nphi = [1.0]\nc = [1.0]\n", ":3:", "> 0"},
+      {"method",
+       "[grid]\nn = [3]\ntf = [1.0]\nphi = [1.0]\nc = [1.0]\n[run]\nmethods = [\"nope\"]\n",
+       ":7:", "unknown method"},
+      {"option", "[grid]\nn = [3]\ntf = [1.0]\nphi = [1.0]\nc = [1.0]\n[options.ipopt]\ntoll = 1\n",
+       ":7:", "no option"},
+  };
+  for (const auto& bad : cases) {
+    const auto path = write_file(t.path, std::string(bad.name) + ".toml", bad.text);
+    const auto r = run_arcverify("sweep -q --grid " + path + " --out " + t.path + "/o");
+    BOOST_TEST_CONTEXT(bad.name << ": " << r.err) {
+      BOOST_TEST(r.exit_code == 2);
+      BOOST_TEST(r.err.find(path + bad.line) != std::string::npos);
+      BOOST_TEST(r.err.find(bad.says) != std::string::npos);
+      BOOST_TEST(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(example_grid_file_parses) {
+  TempDir t;
+  const auto r = run_arcverify(std::string("sweep -q --grid ") + ARCVERIFY_SOURCE_DIR +
+                               "/grids/example.toml --out " + t.path + "/e --methods closed_form");
+  BOOST_TEST(r.exit_code == 0, r.err);
+}

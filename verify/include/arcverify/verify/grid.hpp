@@ -1,0 +1,62 @@
+#pragma once
+// Grid files (TOML) and their deterministic expansion into cases (DESIGN §3).
+//
+//   [grid]                      # each axis: a list, or { linspace = [start, stop, count] },
+//   n = { range = [3, 12] }     # { logspace = [start, stop, count] } (values, geometric), and
+//   tf = [0.5, 2, 8]            # for n also { range = [first, last] }
+//   phi = [1.0]                 # give phi, or kappa (then phi = kappa c / tf^2), not both
+//   c = [1.0]
+//   switch_offsets = [-1e-6, 0, 1e-6]   # optional, with kappa: adds kappa_switch(n) (1 + d)
+//   [run]
+//   methods = ["closed_form", "certified"]   # or "all"
+//   case_timeout_s = 60.0
+//   [options.ipopt]             # per-method options, as --option ipopt.tol=1e-10
+//   tol = 1e-10
+//   [tolerances.nlopt_isres]    # per-method tolerance overrides for the report
+//   s_max_rel = 5e-2
+#include <map>
+#include <string>
+#include <vector>
+
+#include "arcverify/solver/problem.hpp"
+#include "arcverify/verify/json_io.hpp"
+#include "arcverify/verify/registry.hpp"
+
+namespace arcverify {
+
+struct GridCase {
+  std::string id;  // stable: from the values, not the position
+  Problem problem;
+};
+
+struct ToleranceOverride {
+  double s_max_rel = 0.0;    // 0: the method's default
+  double feasibility = 0.0;  // 0: the method's default
+};
+
+struct Grid {
+  std::string source;  // the file, or "built-in default"
+  std::string text;    // the TOML itself, kept in every manifest
+  std::vector<GridCase> cases;
+  std::vector<std::string> methods;
+  OptionOverrides options;
+  std::map<std::string, ToleranceOverride> tolerances;
+  double case_timeout_s = 60.0;  // per case and method [s]
+  std::string hash;              // of the expansion, methods, options and tolerances
+};
+
+// Throws InvalidInput naming the file, line and key.
+Grid parse_grid(const std::string& text, const std::string& source);
+Grid load_grid_file(const std::string& path);
+Grid default_grid();
+const std::string& default_grid_text();
+
+// Replaces the grid's methods (from --methods) and recomputes the hash.
+void set_methods(Grid& grid, const std::vector<std::string>& methods);
+
+// kappa at which the two closed-form bounds are equal for degree n.
+double switch_kappa(int n);
+
+std::string case_id(const Problem& problem);
+
+}  // namespace arcverify

@@ -1,0 +1,52 @@
+#pragma once
+// The sweep (DESIGN §3): a grid's cases x methods, run by worker processes, streamed to
+// DIR/results.jsonl one line per (case, method) as they finish, beside DIR/manifest.json.
+#include <string>
+#include <vector>
+
+#include "arcverify/verify/grid.hpp"
+#include "arcverify/verify/json_io.hpp"
+
+namespace arcverify {
+
+struct Shard {
+  int k = 1;  // this slice, 1-based
+  int n = 1;  // slices in all
+};
+// Parses "K/N"; throws InvalidInput naming the text.
+Shard parse_shard(const std::string& text);
+// Case i (0-based, in expansion order) belongs to slice (i mod N) + 1.
+bool in_shard(std::size_t case_index, const Shard& shard);
+
+struct SweepOptions {
+  std::string out_dir;
+  int jobs = 1;  // worker processes
+  Shard shard;
+  bool resume = false;
+  bool progress = true;  // progress on stderr (a bar on a terminal, plain lines otherwise)
+  std::string command;   // the command line, for the manifest
+};
+
+struct SweepSummary {
+  long long expected = 0;  // (case, method) pairs in this shard
+  long long skipped = 0;   // already in results.jsonl (resume)
+  long long written = 0;   // written by this run
+  long long not_ok = 0;    // written with a status other than ok
+  double wall_time_s = 0.0;
+};
+
+// Runs the sweep; throws InvalidInput for bad input (existing results without --resume, a
+// manifest from another grid) and std::runtime_error for internal failure.
+SweepSummary run_sweep(const Grid& grid, const SweepOptions& options);
+
+// One results.jsonl line: case_id, case, and the result's fields.
+Json result_line(const GridCase& c, const MethodResult& r);
+
+// Versions of everything that computes, for manifests.
+Json tool_versions();
+
+// DIR/manifest.json, written atomically (temporary file and rename).
+void write_json_atomically(const std::string& path, const Json& j);
+Json read_json_file(const std::string& path);
+
+}  // namespace arcverify
