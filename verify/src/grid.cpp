@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <toml++/toml.h>
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -110,6 +111,14 @@ std::vector<double> axis_values(const std::string& source, const toml::node& nod
   return values;
 }
 
+void unique_in_order(std::vector<double>& values) {
+  std::vector<double> out;
+  for (double v : values) {
+    if (std::find(out.begin(), out.end(), v) == out.end()) out.push_back(v);
+  }
+  values = out;
+}
+
 std::string option_text(const toml::node& node) {
   if (const auto s = node.value<std::string>()) return *s;
   if (node.is_integer()) return std::to_string(*node.value<long long>());
@@ -118,8 +127,7 @@ std::string option_text(const toml::node& node) {
   return "";
 }
 
-std::uint64_t fnv1a(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ull;
+std::uint64_t fnv1a(std::uint64_t h, const std::string& text) {
   for (unsigned char ch : text) {
     h ^= ch;
     h *= 1099511628211ull;
@@ -127,11 +135,11 @@ std::uint64_t fnv1a(const std::string& text) {
   return h;
 }
 
+// Streams the case ids into the hash: no copy of the expansion is built.
 void rehash(Grid& grid) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const auto& c : grid.cases) h = fnv1a(h, c.id() + "\n");
   Json j;
-  Json cases = Json::array();
-  for (const auto& c : grid.cases) cases.push_back(c.id);
-  j["cases"] = cases;
   j["methods"] = grid.methods;
   Json options = Json::object();
   for (const auto& [method, list] : grid.options) {
@@ -146,7 +154,7 @@ void rehash(Grid& grid) {
   }
   j["tolerances"] = tolerances;
   j["case_timeout_s"] = grid.case_timeout_s;
-  grid.hash = fmt::format("{:016x}", fnv1a(j.dump()));
+  grid.hash = fmt::format("{:016x}", fnv1a(h, j.dump()));
 }
 
 }  // namespace
@@ -231,14 +239,16 @@ Grid parse_grid(const std::string& text, const std::string& source) {
   }
 
   // Expansion: n, then kappa (or phi), then tf, then c, in the order given; switch points after
-  // the kappa list. Duplicates keep their first position.
-  std::set<std::string> seen;
+  // the kappa list. Duplicate values on an axis keep their first position, so every case of
+  // the product is distinct.
+  for (auto& [name, values] : axes) unique_in_order(values);
   const int line = g->source().begin.line;
   for (double n_value : axes["n"]) {
     const int n = static_cast<int>(n_value);
     std::vector<double> strengths = by_kappa ? axes["kappa"] : axes["phi"];
     if (by_kappa) {
       for (double d : axes["switch_offsets"]) strengths.push_back(switch_kappa(n) * (1.0 + d));
+      unique_in_order(strengths);
     }
     for (double strength : strengths) {
       for (double tf : axes["tf"]) {
@@ -250,8 +260,7 @@ Grid parse_grid(const std::string& text, const std::string& source) {
             throw InvalidInput(fmt::format("{}:{}: grid: case n={} tf={} phi={} c={}: {}", source,
                                            line, n, tf, p.phi, c, e.what()));
           }
-          GridCase gc{case_id(p), p};
-          if (seen.insert(gc.id).second) grid.cases.push_back(gc);
+          grid.cases.push_back({p});
         }
       }
     }

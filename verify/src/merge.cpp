@@ -64,7 +64,7 @@ MergeSummary merge_sweeps(const std::vector<std::string>& dirs, const std::strin
   std::unordered_map<std::string, std::size_t> order;
   for (std::size_t c = 0; c < grid.cases.size(); ++c) {
     for (std::size_t m = 0; m < grid.methods.size(); ++m) {
-      order[grid.cases[c].id + '\x1f' + grid.methods[m]] = c * grid.methods.size() + m;
+      order[grid.cases[c].id() + '\x1f' + grid.methods[m]] = c * grid.methods.size() + m;
     }
   }
   std::vector<std::string> lines(order.size());

@@ -49,12 +49,19 @@ std::string host_name() {
 }
 
 struct Task {
-  std::size_t case_index;
-  std::size_t method_index;
+  std::uint32_t case_index;
+  std::uint32_t method_index;
 };
 
-std::string task_key(const std::string& case_id, const std::string& method) {
-  return case_id + '\x1f' + method;
+// Results already on disk, by a 64-bit hash of (case id, method): 8 bytes a result, however
+// long the ids. A collision could only skip a result, and merge's exact check would catch it.
+std::uint64_t task_key(const std::string& id, const std::string& method) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char ch : id + '\x1f' + method) {
+    h ^= ch;
+    h *= 1099511628211ull;
+  }
+  return h;
 }
 
 bool write_all(int fd, const std::string& data) {
@@ -160,8 +167,8 @@ void on_interrupt(int) {
 
 // Reads results.jsonl, keeps the complete lines, and truncates a torn last line (a kill in
 // the middle of a write). Returns the keys already done.
-std::unordered_set<std::string> load_done(const std::string& path, long long& lines) {
-  std::unordered_set<std::string> done;
+std::unordered_set<std::uint64_t> load_done(const std::string& path, long long& lines) {
+  std::unordered_set<std::uint64_t> done;
   std::ifstream in(path, std::ios::binary);
   std::string line;
   std::streamoff good = 0;
@@ -201,7 +208,7 @@ bool in_shard(std::size_t case_index, const Shard& shard) {
 }
 
 Json result_line(const GridCase& c, const MethodResult& r) {
-  Json j{{"case_id", c.id}, {"case", case_to_json(c.problem)}};
+  Json j{{"case_id", c.id()}, {"case", case_to_json(c.problem)}};
   const Json fields = result_to_json(r);
   for (const auto& [key, value] : fields.items()) j[key] = value;
   return j;
@@ -254,7 +261,7 @@ SweepSummary run_sweep(const Grid& grid, const SweepOptions& options) {
   const std::string manifest_path = options.out_dir + "/manifest.json";
 
   SweepSummary summary;
-  std::unordered_set<std::string> done;
+  std::unordered_set<std::uint64_t> done;
   long long previous_lines = 0;
   Json manifest;
   if (fs::exists(manifest_path) || fs::exists(results_path)) {
@@ -315,11 +322,11 @@ SweepSummary run_sweep(const Grid& grid, const SweepOptions& options) {
     if (!in_shard(i, options.shard)) continue;
     for (std::size_t m = 0; m < grid.methods.size(); ++m) {
       ++summary.expected;
-      if (done.count(task_key(grid.cases[i].id, grid.methods[m]))) {
+      if (done.count(task_key(grid.cases[i].id(), grid.methods[m]))) {
         ++summary.skipped;
         continue;
       }
-      tasks.push_back({i, m});
+      tasks.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(m)});
     }
   }
   write_json_atomically(manifest_path, manifest);

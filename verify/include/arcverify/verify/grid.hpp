@@ -24,9 +24,12 @@
 
 namespace arcverify {
 
+std::string case_id(const Problem& problem);
+
+// Kept small (no strings): a grid's cases are held in memory for the whole sweep.
 struct GridCase {
-  std::string id;  // stable: from the values, not the position
   Problem problem;
+  std::string id() const { return case_id(problem); }  // stable: from the values
 };
 
 struct ToleranceOverride {
@@ -56,7 +59,5 @@ void set_methods(Grid& grid, const std::vector<std::string>& methods);
 
 // kappa at which the two closed-form bounds are equal for degree n.
 double switch_kappa(int n);
-
-std::string case_id(const Problem& problem);
 
 }  // namespace arcverify
