@@ -35,6 +35,9 @@ find_package(tomlplusplus 3 REQUIRED)
 
 add_subdirectory(solver)
 add_subdirectory(verify)
+add_subdirectory(reports)
+# The command line sits on top of everything (it lives in verify/cli, as the layout asks).
+add_subdirectory(verify/cli)
 
 if(ARCVERIFY_BUILD_TESTS)
   enable_testing()

@@ -8,7 +8,7 @@ packages=(
   # toolchain
   g++ make cmake pkg-config git clang-format ca-certificates
   # solver core
-  libeigen3-dev libboost-dev
+  libboost-dev
   # optimizers
   coinor-libipopt-dev libnlopt-cxx-dev
   # command line, grid files, JSON, formatting
@@ -16,7 +16,9 @@ packages=(
   # tests and benchmarks
   libboost-test-dev libbenchmark-dev parallel
   # plots
-  libgnuplot-iostream-dev libboost-iostreams-dev gnuplot-nox
+  libgnuplot-iostream-dev libboost-iostreams-dev libboost-filesystem-dev gnuplot-nox
+  # report tests: XML well-formedness of report.html
+  libxml2-utils
 )
 
 missing=()

@@ -21,3 +21,12 @@ add_dependencies(test_sweep arcverify)
 add_dependencies(test_optimizers arcverify)
 # The fault-injection methods exist only with this variable set.
 set_tests_properties(test_sweep PROPERTIES ENVIRONMENT "ARCVERIFY_FAULT_METHODS=1")
+arcverify_test(test_reports arcverify::verify)
+add_dependencies(test_reports arcverify)
+
+# The README's main job on the built-in default grid (2,160 cases x 9 methods, ~1 minute on
+# 2 cores): a clean run must exit 0 with every method and every erratum in the report.
+add_test(NAME default_run
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:arcverify>
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/default_run -P ${CMAKE_CURRENT_SOURCE_DIR}/default_run.cmake)
+set_tests_properties(default_run PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS long)

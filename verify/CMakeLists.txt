@@ -12,7 +12,9 @@ add_library(arcverify_verify
   src/sweep.cpp
   src/progress.cpp
   src/merge.cpp
-  src/fault_methods.cpp)
+  src/fault_methods.cpp
+  src/comparison.cpp
+  src/selftest.cpp)
 add_library(arcverify::verify ALIAS arcverify_verify)
 
 set(ARCVERIFY_GENERATED ${CMAKE_CURRENT_BINARY_DIR}/generated)
@@ -30,4 +32,3 @@ target_link_libraries(arcverify_verify
   PUBLIC arcverify::solver nlohmann_json::nlohmann_json
   PRIVATE arcverify_warnings PkgConfig::IPOPT NLopt::nlopt fmt::fmt tomlplusplus::tomlplusplus)
 
-add_subdirectory(cli)

@@ -98,7 +98,7 @@ ClosedFormBounds closed_form_bounds(int n, double kap) {
   return {std::sqrt(kap) * std::pow((n - 1.0) / (n - 2.0), n - 2), kap / (n - 1.0)};
 }
 
-MethodResult closed_form(const Problem& problem) {
+MethodResult closed_form(const Problem& problem, double constant_perturbation) {
   const auto start = Clock::now();
   try {
     validate(problem);
@@ -106,7 +106,9 @@ MethodResult closed_form(const Problem& problem) {
     return invalid_result("closed_form", e);
   }
   const int n = problem.n;
-  const auto bounds = closed_form_bounds(n, kappa(problem));
+  auto bounds = closed_form_bounds(n, kappa(problem));
+  bounds.velocity_peak *= 1.0 + constant_perturbation;
+  bounds.end_deceleration *= 1.0 + constant_perturbation;
   MethodResult r;
   r.method = "closed_form";
   r.status = Status::ok;

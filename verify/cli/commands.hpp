@@ -22,6 +22,7 @@ inline constexpr int internal_failure = 3;
 void add_solve_command(CLI::App& app, std::function<int()>& run);
 void add_sweep_command(CLI::App& app, std::function<int()>& run);
 void add_merge_command(CLI::App& app, std::function<int()>& run);
+void add_report_commands(CLI::App& app, std::function<int()>& run);
 
 // Shared by sweep and run.
 int default_jobs();

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   cli::add_solve_command(app, run);
   cli::add_sweep_command(app, run);
   cli::add_merge_command(app, run);
+  cli::add_report_commands(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

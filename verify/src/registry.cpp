@@ -43,8 +43,11 @@ std::vector<MethodSpec> build_methods() {
   std::vector<MethodSpec> methods;
   methods.push_back({"closed_form",
                      "the paper's closed form, errata corrected (eqs. 8a, 8b, 10)",
-                     {},
-                     [](const Problem& p, const Options&) { return closed_form(p); }});
+                     // Fault injection for selftest only; 0 in every real run.
+                     {{"constant_perturbation", 0.0}},
+                     [](const Problem& p, const Options& o) {
+                       return closed_form(p, option_double(o, "constant_perturbation"));
+                     }});
   methods.push_back({"paper_printed",
                      "eqs. (8a)-(10) exactly as printed",
                      {},

@@ -14,8 +14,9 @@ struct ClosedFormBounds {
 };
 ClosedFormBounds closed_form_bounds(int n, double kappa);
 
-// Eqs. (8a), (8b), (10) with the errata corrected.
-MethodResult closed_form(const Problem& problem);
+// Eqs. (8a), (8b), (10) with the errata corrected. constant_perturbation is a fault-injection
+// switch for `arcverify selftest` only: it scales both bounds' constants by (1 + it).
+MethodResult closed_form(const Problem& problem, double constant_perturbation = 0.0);
 
 // Eqs. (8a)-(10) exactly as printed: the second bound is sqrt(Phi/c) (-1/(n-1)) / t_f^(n-3).
 MethodResult paper_printed(const Problem& problem);

@@ -1,0 +1,44 @@
+#pragma once
+// Documents from results and flags: report.md, report.html (self-contained, inline SVG plots),
+// results.csv, summary.json, junit.xml, the baseline diff; and the paper reproduction.
+#include <string>
+#include <vector>
+
+namespace arcverify::reports {
+
+struct ReportOptions {
+  std::string results_dir;    // holds results.jsonl and manifest.json
+  std::string out_dir;        // where the documents go (default: results_dir)
+  std::string baseline_dir;   // optional: a previous report (its summary.json)
+  std::string registry_path;  // known findings (default: default_registry_path())
+};
+
+struct ReportOutcome {
+  long long new_flags = 0;
+  long long known_flags = 0;
+  long long stale_findings = 0;
+  bool plots_written = false;
+  std::string plot_problem;  // why there are no plots
+  std::vector<std::string> files;
+  std::string verdict;  // one line
+};
+
+// Throws InvalidInput for bad input (missing files, bad registry) and std::runtime_error for
+// internal failure.
+ReportOutcome write_report(const ReportOptions& options);
+
+std::string default_registry_path();
+
+struct PaperOutcome {
+  bool reproduced = false;
+  std::string verdict;
+  bool plots_written = false;
+  std::string plot_problem;
+  std::vector<std::string> files;
+};
+
+// The paper's example (t_f = 5 s, Phi = 1 m/s^2, c = 1 m; n = 3, 4, 5) against its printed
+// values, Fig. 2 reproduced, and each erratum shown where it bites.
+PaperOutcome write_paper(const std::string& out_dir);
+
+}  // namespace arcverify::reports

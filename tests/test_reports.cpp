@@ -1,0 +1,183 @@
+// Reports: a planted error is flagged and exits 1, selftest catches every fault, the errata
+// are known and a clean run exits 0, the HTML is well-formed and holds every plot, no gnuplot
+// still gives a report, the baseline diff, and the paper reproduction.
+#define BOOST_TEST_MODULE reports
+#include <unistd.h>
+
+#include <boost/test/unit_test.hpp>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "test_support.hpp"
+
+using arcverify::test::run_arcverify;
+using arcverify::test::slurp;
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+struct TempDir {
+  std::string path;
+  TempDir() {
+    char tmpl[] = "/tmp/arcverify-report-XXXXXX";
+    path = mkdtemp(tmpl);
+  }
+  ~TempDir() { fs::remove_all(path); }
+};
+
+// Both regimes, every method; away from the switch so the known switch weaknesses stay out.
+const char* const grid_text = R"(
+[grid]
+n = [3, 4, 6]
+kappa = [0.3, 20.0, 3000.0]
+tf = [1.0, 4.0]
+c = [0.5, 2.0]
+[run]
+methods = "all"
+)";
+
+std::string sweep(const TempDir& t, const std::string& name, const std::string& text) {
+  std::ofstream(t.path + "/" + name + ".toml") << text;
+  const auto r = run_arcverify("sweep -q --grid " + t.path + "/" + name + ".toml --out " + t.path +
+                               "/" + name);
+  BOOST_TEST_REQUIRE(r.exit_code == 0, r.err);
+  return t.path + "/" + name;
+}
+
+// Plot scratch directories (arcverify-plot-*) in the temporary directory.
+long plot_scratch_dirs() {
+  long n = 0;
+  for (const auto& e : fs::directory_iterator(fs::temp_directory_path())) {
+    n += e.path().filename().string().rfind("arcverify-plot-", 0) == 0;
+  }
+  return n;
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(clean_run_exits_0_errata_known_html_well_formed_with_every_plot) {
+  TempDir t;
+  const auto dir = sweep(t, "clean", grid_text);
+  const auto r = run_arcverify("report " + dir);
+  BOOST_TEST_REQUIRE(r.exit_code == 0, r.out << r.err);
+  const json summary = json::parse(slurp(dir + "/summary.json"));
+  BOOST_TEST(summary["new_flags"].get<int>() == 0);
+  for (const char* erratum : {"erratum-end-condition-power", "erratum-second-term-sign",
+                              "erratum-examples-missing-c", "erratum-strict-inequality"}) {
+    bool matched = false;
+    for (const auto& k : summary["registry"]) {
+      if (k["id"] == erratum) matched = k["matched"].get<int>() > 0;
+    }
+    BOOST_TEST(matched, erratum << " not matched as known");
+  }
+  const std::string html = slurp(dir + "/report.html");
+  BOOST_TEST(std::system(("xmllint --noout " + dir + "/report.html").c_str()) == 0,
+             "report.html is not well-formed XML");
+  for (const char* id : {"id=\"fig2\"", "id=\"regime\"", "id=\"errors\"", "id=\"time\""}) {
+    BOOST_TEST(html.find(id) != std::string::npos, id);
+  }
+  BOOST_TEST(count(html, "<svg") == 4u);
+  BOOST_TEST(html.find("http://") == html.find("http://www.w3.org"), "external reference");
+  const std::string md = slurp(dir + "/report.md");
+  for (const char* method : {"closed_form", "paper_printed", "certified", "ipopt", "nlopt_slsqp",
+                             "nlopt_cobyla", "nlopt_mma", "nlopt_auglag", "nlopt_isres"}) {
+    BOOST_TEST(md.find("| " + std::string(method) + " |") != std::string::npos, method);
+  }
+  BOOST_TEST(std::system(("xmllint --noout " + dir + "/junit.xml").c_str()) == 0);
+  const std::string csv = slurp(dir + "/results.csv");
+  BOOST_TEST(count(csv, "\n") == 1u + 36u * 9u);
+}
+
+BOOST_AUTO_TEST_CASE(planted_error_is_flagged_exit_1_and_in_the_baseline_diff) {
+  TempDir t;
+  const auto dir = sweep(t, "clean", grid_text);
+  BOOST_TEST_REQUIRE(run_arcverify("report " + dir).exit_code == 0);
+  // One nlopt_slsqp result's s_max made 1e-4 too large.
+  const std::string bad = t.path + "/bad";
+  fs::create_directories(bad);
+  fs::copy_file(dir + "/manifest.json", bad + "/manifest.json");
+  std::ifstream in(dir + "/results.jsonl");
+  std::ofstream out(bad + "/results.jsonl");
+  std::string line, planted_case;
+  while (std::getline(in, line)) {
+    json j = json::parse(line);
+    if (planted_case.empty() && j["method"] == "nlopt_slsqp") {
+      j["s_max"] = j["s_max"].get<double>() * (1.0 + 1e-4);
+      planted_case = j["case_id"];
+    }
+    out << j.dump() << "\n";
+  }
+  out.close();
+  const auto r = run_arcverify("report " + bad + " --baseline " + dir);
+  BOOST_TEST(r.exit_code == 1, r.out << r.err);
+  const json summary = json::parse(slurp(bad + "/summary.json"));
+  BOOST_TEST(summary["new_flags"].get<int>() == 1);
+  bool found = false;
+  for (const auto& f : summary["flags"]) {
+    if (!f["known"].get<bool>()) {
+      found = f["case_id"] == planted_case && f["method"] == "nlopt_slsqp" &&
+              f["kind"] == "s_max_error" && std::abs(f["size"].get<double>() - 1e-4) < 1e-6;
+    }
+  }
+  BOOST_TEST(found, "the planted s_max error is not the new flag");
+  BOOST_TEST(summary["baseline"]["appeared"].get<int>() == 1);
+  BOOST_TEST(summary["baseline"]["vanished"].get<int>() == 0);
+  const std::string junit = slurp(bad + "/junit.xml");
+  BOOST_TEST(count(junit, "<failure") == 1u);
+  BOOST_TEST(junit.find("<skipped") != std::string::npos);  // the known errata
+}
+
+BOOST_AUTO_TEST_CASE(without_gnuplot_the_report_is_written_without_plots) {
+  TempDir t;
+  const auto dir = sweep(t, "clean", grid_text);
+  const long before = plot_scratch_dirs();
+  const auto r = run_arcverify("report " + dir + " --out " + t.path + "/noplots");
+  BOOST_TEST_REQUIRE(r.exit_code == 0);  // with gnuplot, for contrast below
+  setenv("ARCVERIFY_GNUPLOT", "/nonexistent/gnuplot", 1);
+  const auto none = run_arcverify("report " + dir + " --out " + t.path + "/noplots");
+  unsetenv("ARCVERIFY_GNUPLOT");
+  BOOST_TEST(none.exit_code == 0, none.err);
+  BOOST_TEST(none.err.find("gnuplot not found") != std::string::npos, none.err);
+  const std::string html = slurp(t.path + "/noplots/report.html");
+  BOOST_TEST(html.find("Plots not written") != std::string::npos);
+  BOOST_TEST(count(html, "<svg") == 0u);
+  BOOST_TEST(std::system(("xmllint --noout " + t.path + "/noplots/report.html").c_str()) == 0);
+  BOOST_TEST(plot_scratch_dirs() == before, "plot scratch directories left behind");
+  std::size_t files = std::distance(fs::directory_iterator(t.path + "/noplots"), {});
+  BOOST_TEST(files == 5u);  // report.md, report.html, results.csv, summary.json, junit.xml
+}
+
+BOOST_AUTO_TEST_CASE(selftest_catches_every_planted_fault) {
+  const auto r = run_arcverify("selftest");
+  BOOST_TEST(r.exit_code == 0, r.out << r.err);
+  BOOST_TEST(count(r.out, " caught ") == 4u, r.out);
+  BOOST_TEST(r.out.find("MISSED") == std::string::npos, r.out);
+  BOOST_TEST(r.out.find("0 new flags") != std::string::npos, r.out);
+}
+
+BOOST_AUTO_TEST_CASE(paper_reproduces_the_example_and_fig2) {
+  TempDir t;
+  const auto r = run_arcverify("paper --out " + t.path + "/paper");
+  BOOST_TEST(r.exit_code == 0, r.out << r.err);
+  BOOST_TEST(r.out.find("REPRODUCED") == 0u, r.out);
+  const std::string html = slurp(t.path + "/paper/paper.html");
+  BOOST_TEST(count(html, "<svg") == 1u);
+  for (const char* erratum :
+       {"end-condition-power", "second-term-sign", "examples-missing-c", "strict-inequality"}) {
+    BOOST_TEST(html.find(erratum) != std::string::npos, erratum);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(bad_input_to_report_exits_2) {
+  const auto r = run_arcverify("report /nonexistent/dir");
+  BOOST_TEST(r.exit_code == 2);
+  BOOST_TEST(r.err.find("/nonexistent/dir") != std::string::npos, r.err);
+}
