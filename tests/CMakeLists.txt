@@ -30,3 +30,17 @@ add_test(NAME default_run
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:arcverify>
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/default_run -P ${CMAKE_CURRENT_SOURCE_DIR}/default_run.cmake)
 set_tests_properties(default_run PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS long)
+
+# Formatting is part of the test run: any diff against .clang-format fails it.
+find_program(ARCVERIFY_CLANG_FORMAT clang-format)
+if(ARCVERIFY_CLANG_FORMAT)
+  file(GLOB_RECURSE ARCVERIFY_SOURCES CONFIGURE_DEPENDS
+       ${CMAKE_SOURCE_DIR}/solver/*.cpp ${CMAKE_SOURCE_DIR}/solver/*.hpp
+       ${CMAKE_SOURCE_DIR}/verify/*.cpp ${CMAKE_SOURCE_DIR}/verify/*.hpp
+       ${CMAKE_SOURCE_DIR}/reports/*.cpp ${CMAKE_SOURCE_DIR}/reports/*.hpp
+       ${CMAKE_SOURCE_DIR}/tests/*.cpp ${CMAKE_SOURCE_DIR}/tests/*.hpp
+       ${CMAKE_SOURCE_DIR}/bench/*.cpp)
+  add_test(NAME clang_format
+           COMMAND ${ARCVERIFY_CLANG_FORMAT} --dry-run --Werror ${ARCVERIFY_SOURCES}
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endif()

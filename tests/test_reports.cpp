@@ -13,19 +13,11 @@
 
 using arcverify::test::run_arcverify;
 using arcverify::test::slurp;
+using arcverify::test::TempDir;
 namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-struct TempDir {
-  std::string path;
-  TempDir() {
-    char tmpl[] = "/tmp/arcverify-report-XXXXXX";
-    path = mkdtemp(tmpl);
-  }
-  ~TempDir() { fs::remove_all(path); }
-};
 
 // Both regimes, every method; away from the switch so the known switch weaknesses stay out.
 const char* const grid_text = R"(

@@ -17,18 +17,10 @@
 
 using arcverify::test::run_arcverify;
 using arcverify::test::slurp;
+using arcverify::test::TempDir;
 namespace fs = std::filesystem;
 
 namespace {
-
-struct TempDir {
-  std::string path;
-  TempDir() {
-    char tmpl[] = "/tmp/arcverify-sweep-XXXXXX";
-    path = mkdtemp(tmpl);
-  }
-  ~TempDir() { fs::remove_all(path); }
-};
 
 std::string write_file(const std::string& dir, const std::string& name, const std::string& text) {
   const std::string path = dir + "/" + name;
@@ -145,7 +137,7 @@ BOOST_AUTO_TEST_CASE(shards_through_gnu_parallel_merge_to_the_single_run) {
   const auto grid = write_file(t.path, "g.toml", small_grid);
   const auto single = run_arcverify("sweep -q --grid " + grid + " --out " + t.path + "/single");
   BOOST_TEST_REQUIRE(single.exit_code == 0, single.err);
-  const std::string cmd = "parallel --halt now,fail=1 '" + std::string(ARCVERIFY_EXE) +
+  const std::string cmd = "parallel --will-cite --halt now,fail=1 '" + std::string(ARCVERIFY_EXE) +
                           "' sweep -q --grid " + grid + " --jobs 1 --out " + t.path +
                           "/shard{} --shard {}/3 ::: 1 2 3 >/dev/null 2>&1";
   BOOST_TEST_REQUIRE(std::system(cmd.c_str()) == 0, "GNU parallel failed: " << cmd);

@@ -1,6 +1,8 @@
 #include "document.hpp"
 
+#include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 namespace arcverify::reports {
 namespace {
@@ -51,6 +53,12 @@ pre { padding: 0.8em; overflow-x: auto; } figure { margin: 1em 0; } figcaption {
 )";
 
 }  // namespace
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::trunc);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write " + path);
+}
 
 std::string escape_xml(const std::string& text) {
   std::string out;

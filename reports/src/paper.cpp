@@ -21,12 +21,6 @@ std::string sci(double v) {
   return std::isfinite(v) ? fmt::format("{:.2e}", v) : "-";
 }
 
-void write_text(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::trunc);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write " + path);
-}
-
 }  // namespace
 
 PaperOutcome write_paper(const std::string& out_dir) {

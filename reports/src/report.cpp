@@ -59,12 +59,6 @@ std::string csv_field(const std::string& s) {
   return out + "\"";
 }
 
-void write_text(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::trunc);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write " + path);
-}
-
 struct BaselineDiff {
   bool present = false;
   std::vector<Json> appeared, vanished;

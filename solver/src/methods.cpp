@@ -23,8 +23,7 @@ MethodResult invalid_result(const std::string& method, const InvalidInput& error
   r.method = method;
   r.status = Status::invalid;
   r.message = error.what();
-  r.lambda1 = r.lambda2 = r.s_max = std::numeric_limits<double>::quiet_NaN();
-  r.max_accel_ratio = r.max_accel_at = r.end_velocity = std::numeric_limits<double>::quiet_NaN();
+  clear_numbers(r);
   return r;
 }
 

@@ -16,8 +16,7 @@ MethodResult solve_with_exchange(const Problem& problem, const ExchangeOptions& 
   } catch (const InvalidInput& e) {
     r.status = Status::invalid;
     r.message = e.what();
-    r.lambda1 = r.lambda2 = r.s_max = std::numeric_limits<double>::quiet_NaN();
-    r.max_accel_ratio = r.max_accel_at = r.end_velocity = std::numeric_limits<double>::quiet_NaN();
+    clear_numbers(r);
     return r;
   }
   Formulation formulation(problem, options.nodes);
@@ -53,8 +52,7 @@ MethodResult solve_with_exchange(const Problem& problem, const ExchangeOptions& 
   r.message = last.message;
   if (!have_point) {
     r.status = last.status == Status::ok ? Status::failed : last.status;
-    r.lambda1 = r.lambda2 = r.s_max = std::numeric_limits<double>::quiet_NaN();
-    r.max_accel_ratio = r.max_accel_at = r.end_velocity = std::numeric_limits<double>::quiet_NaN();
+    clear_numbers(r);
     return r;
   }
   const auto coefficients = unscale(problem, formulation.to_scaled(last.y.data()));

@@ -154,8 +154,7 @@ MethodResult lost_result(const Grid& grid, const Task& t, Status status, const s
   r.method = grid.methods[t.method_index];
   r.status = status;
   r.message = why;
-  r.lambda1 = r.lambda2 = r.s_max = NAN;
-  r.max_accel_ratio = r.max_accel_at = r.end_velocity = NAN;
+  clear_numbers(r);
   r.options = merged_options(*find_method(r.method), grid.options);
   return r;
 }

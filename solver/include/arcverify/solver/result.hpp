@@ -1,5 +1,6 @@
 #pragma once
 // The one result struct every method returns (house rule 3).
+#include <limits>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -63,5 +64,12 @@ struct MethodResult {
   std::optional<long long> exchange_rounds;  // optimizers: solves of the exchange method
   std::optional<long long> node_count;       // optimizers: final number of tau nodes
 };
+
+// Marks every number of a result as absent (NaN, null in JSON): for a method that produced no
+// point (invalid input, a crash, a timeout, a solver that wrote nothing).
+inline void clear_numbers(MethodResult& r) {
+  r.lambda1 = r.lambda2 = r.s_max = std::numeric_limits<double>::quiet_NaN();
+  r.max_accel_ratio = r.max_accel_at = r.end_velocity = std::numeric_limits<double>::quiet_NaN();
+}
 
 }  // namespace arcverify
