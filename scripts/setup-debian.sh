@@ -8,7 +8,7 @@ packages=(
   # toolchain
   g++ make cmake pkg-config git clang-format ca-certificates
   # solver core
-  libboost-dev
+  libboost-dev libboost-system-dev
   # optimizers
   coinor-libipopt-dev libnlopt-cxx-dev
   # command line, grid files, JSON, formatting

@@ -241,6 +241,7 @@ InnerOutcome solve_once(const Options& o, const Formulation& formulation,
     opts.SetIntegerValue("max_iter", static_cast<int>(option_int(o, "max_iter")));
     opts.SetNumericValue("max_cpu_time", option_double(o, "max_time_s"));
     opts.SetStringValue("mu_strategy", option_string(o, "mu_strategy"));
+    opts.SetNumericValue("mu_init", option_double(o, "mu_init"));
     opts.SetStringValue("nlp_scaling_method", option_string(o, "nlp_scaling_method"));
     opts.SetIntegerValue("mumps_mem_percent", static_cast<int>(option_int(o, "mumps_mem_percent")));
     Ipopt::SmartPtr<ArcTnlp> tnlp = new ArcTnlp(formulation, start);
@@ -282,6 +283,7 @@ MethodSpec ipopt_method() {
            {"max_iter", 200LL},
            {"max_time_s", 10.0},
            {"mu_strategy", std::string("monotone")},
+           {"mu_init", 1e-6},
            {"nlp_scaling_method", std::string("none")},
            {"mumps_mem_percent", 1000LL}},
           [](const Problem& p, const Options& o) {
