@@ -185,14 +185,15 @@ BOOST_AUTO_TEST_CASE(injected_crash_and_hang_cost_only_their_case) {
   const auto grid = write_file(t.path, "g.toml", R"(
 [grid]
 n = [3, 4, 5, 6]
-kappa = [10.0]
+kappa = [10.0, 20.0, 30.0]
 tf = [1.0]
 c = [1.0]
 [run]
 methods = ["closed_form", "fault_crash", "fault_hang"]
-case_timeout_s = 1.5
+case_timeout_s = 1.0
 )");
-  const auto r = run_arcverify("sweep -q --grid " + grid + " --out " + t.path + "/f --jobs 2");
+  // One worker: three crashes and three hangs in a row, each replacement must work.
+  const auto r = run_arcverify("sweep -q --grid " + grid + " --out " + t.path + "/f --jobs 1");
   BOOST_TEST_REQUIRE(r.exit_code == 0, r.err);
   int crashed = 0, timed_out = 0, ok = 0;
   std::ifstream in(t.path + "/f/results.jsonl");
@@ -212,9 +213,9 @@ case_timeout_s = 1.5
       ++ok;
     }
   }
-  BOOST_TEST(crashed == 1);
-  BOOST_TEST(timed_out == 1);
-  BOOST_TEST(ok == 4 * 3 - 2);
+  BOOST_TEST(crashed == 3);
+  BOOST_TEST(timed_out == 3);
+  BOOST_TEST(ok == 4 * 3 * 3 - 6);
 }
 
 BOOST_AUTO_TEST_CASE(malformed_grid_files_exit_2_naming_the_line) {

@@ -6,6 +6,7 @@
 
 #include "arcverify/solver/problem.hpp"
 #include "arcverify/verify/git_revision.hpp"
+#include "arcverify/verify/sweep.hpp"
 #include "commands.hpp"
 
 int main(int argc, char** argv) {
@@ -30,6 +31,9 @@ int main(int argc, char** argv) {
   }
   try {
     return run ? run() : cli::exit_code::bad_input;
+  } catch (const arcverify::Interrupted& e) {
+    std::cerr << "arcverify: " << e.what() << "\n";
+    return 130;  // the shell's convention for a run stopped by SIGINT
   } catch (const arcverify::InvalidInput& e) {
     std::cerr << "arcverify: " << e.what() << "\n";
     return cli::exit_code::bad_input;

@@ -415,6 +415,7 @@ SweepSummary run_sweep(const Grid& grid, const SweepOptions& options) {
         int status = 0;
         close(w.to);
         close(w.from);
+        w.to = w.from = -1;  // or the replacement's child would close its own new pipes
         waitpid(w.pid, &status, 0);
         if (w.busy) {
           const std::string why =
@@ -445,9 +446,8 @@ SweepSummary run_sweep(const Grid& grid, const SweepOptions& options) {
 
   summary.wall_time_s = std::chrono::duration<double>(Clock::now() - start).count();
   if (interrupted) {
-    throw std::runtime_error(
-        fmt::format("interrupted after {} of {} results; `--resume` completes {}", summary.written,
-                    tasks.size(), options.out_dir));
+    throw Interrupted(fmt::format("interrupted after {} of {} results; `--resume` completes {}",
+                                  summary.written, tasks.size(), options.out_dir));
   }
   manifest["end"] = now_iso();
   manifest["complete"] = true;

@@ -1,6 +1,7 @@
 #pragma once
 // The sweep (DESIGN §3): a grid's cases x methods, run by worker processes, streamed to
 // DIR/results.jsonl one line per (case, method) as they finish, beside DIR/manifest.json.
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -35,8 +36,15 @@ struct SweepSummary {
   double wall_time_s = 0.0;
 };
 
-// Runs the sweep; throws InvalidInput for bad input (existing results without --resume, a
-// manifest from another grid) and std::runtime_error for internal failure.
+// SIGINT or SIGTERM stopped the sweep; what finished is on disk.
+class Interrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Runs the sweep; throws Interrupted when stopped by a signal, InvalidInput for bad input (existing
+// results without --resume, a manifest from another grid) and std::runtime_error for internal
+// failure.
 SweepSummary run_sweep(const Grid& grid, const SweepOptions& options);
 
 // One results.jsonl line: case_id, case, and the result's fields.
