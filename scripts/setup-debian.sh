@@ -11,6 +11,8 @@ packages=(
   libboost-dev libboost-system-dev
   # optimizers
   coinor-libipopt-dev libnlopt-cxx-dev
+  # ipopt.pc links -llapack -lblas, which coinor-libipopt-dev does not pull in
+  liblapack-dev libblas-dev
   # command line, grid files, JSON, formatting
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev
   # tests and benchmarks
