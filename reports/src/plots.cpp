@@ -178,6 +178,12 @@ std::optional<Plot> error_maps(Plotter& plotter, const Comparison& comparison) {
                    << ' ' << std::log10(std::max(e, 1e-17)) << '\n';
   }
   if (methods.empty()) return std::nullopt;
+  // The report's method order, not the order the results arrived in.
+  std::vector<std::string> ordered;
+  for (const auto& m : comparison.method_order) {
+    if (std::find(methods.begin(), methods.end(), m) != methods.end()) ordered.push_back(m);
+  }
+  methods = ordered;
   const int columns = std::min<int>(3, static_cast<int>(methods.size()));
   const int rows = (static_cast<int>(methods.size()) + columns - 1) / columns;
   std::ostringstream script;
