@@ -21,6 +21,14 @@ MethodResult solve_with_exchange(const Problem& problem, const ExchangeOptions& 
   }
   Formulation formulation(problem, options.nodes);
   std::array<double, 2> start = formulation.start(options.start);
+  // Optionally, a first exchange step at the start point: its worst tau (the velocity peak,
+  // say, which does not move with the scale of theta2) becomes a node before any solve, which
+  // saves a whole re-solve in most cases.
+  if (options.start_exchange) {
+    const auto at_start = certified_max_accel_ratio(problem.n, formulation.kappa(),
+                                                    formulation.to_scaled(start.data()));
+    if (!formulation.has_node(at_start.tau)) formulation.add_node(at_start.tau);
+  }
   InnerOutcome last;
   AccelMax worst;
   long long rounds = 0;

@@ -269,32 +269,34 @@ InnerOutcome solve_once(const Options& o, const Formulation& formulation,
 }  // namespace
 
 MethodSpec ipopt_method() {
-  return {"ipopt",
-          "Ipopt 3.11 interior point, exact Hessian, two variables with the equality",
-          {{"nodes", 16LL},
-           {"max_rounds", 20LL},
-           {"start", 0.5},
-           {"feasibility_tol", 1e-10},
-           {"active_tol", 1e-9},
-           {"tol", 1e-12},
-           {"constr_viol_tol", 1e-13},
-           {"acceptable_tol", 1e-9},
-           {"bound_relax_factor", 0.0},
-           {"max_iter", 200LL},
-           {"max_time_s", 10.0},
-           {"mu_strategy", std::string("monotone")},
-           {"mu_init", 1e-6},
-           {"nlp_scaling_method", std::string("none")},
-           {"mumps_mem_percent", 1000LL}},
-          [](const Problem& p, const Options& o) {
-            const ExchangeOptions exchange{
-                static_cast<int>(option_int(o, "nodes")),
-                static_cast<int>(option_int(o, "max_rounds")), option_double(o, "feasibility_tol"),
-                option_double(o, "start"), option_double(o, "active_tol")};
-            return solve_with_exchange(p, exchange, [&](const Formulation& f, const auto& start) {
-              return solve_once(o, f, start);
-            });
-          }};
+  return {
+      "ipopt",
+      "Ipopt 3.11 interior point, exact Hessian, two variables with the equality",
+      {{"nodes", 16LL},
+       {"max_rounds", 20LL},
+       {"start", 0.5},
+       {"start_exchange", 1LL},
+       {"feasibility_tol", 1e-10},
+       {"active_tol", 1e-9},
+       {"tol", 1e-12},
+       {"constr_viol_tol", 1e-13},
+       {"acceptable_tol", 1e-9},
+       {"bound_relax_factor", 0.0},
+       {"max_iter", 200LL},
+       {"max_time_s", 10.0},
+       {"mu_strategy", std::string("monotone")},
+       {"mu_init", 1e-6},
+       {"nlp_scaling_method", std::string("none")},
+       {"mumps_mem_percent", 1000LL}},
+      [](const Problem& p, const Options& o) {
+        const ExchangeOptions exchange{
+            static_cast<int>(option_int(o, "nodes")), static_cast<int>(option_int(o, "max_rounds")),
+            option_double(o, "feasibility_tol"),      option_double(o, "start"),
+            option_double(o, "active_tol"),           option_int(o, "start_exchange") != 0};
+        return solve_with_exchange(p, exchange, [&](const Formulation& f, const auto& start) {
+          return solve_once(o, f, start);
+        });
+      }};
 }
 
 }  // namespace arcverify::detail

@@ -214,21 +214,19 @@ InnerOutcome solve_once(const AlgorithmSpec& spec, const Options& o, const Formu
 MethodSpec make_method(const AlgorithmSpec& spec, Options algorithm_options) {
   // A stochastic global method is not restarted: its budget is its stop.
   const long long restarts = spec.maxeval_is_normal_stop ? 0 : 3;
-  Options defaults{{"nodes", 16LL},
-                   {"max_rounds", 20LL},
-                   {"start", 0.5},
-                   {"restarts", restarts},
-                   {"restart_inactive", 1e-6}};
+  Options defaults{{"nodes", 16LL},        {"max_rounds", 20LL},    {"start", 0.5},
+                   {"restarts", restarts}, {"start_exchange", 0LL}, {"restart_inactive", 1e-6}};
   for (auto& option : algorithm_options) defaults.push_back(std::move(option));
-  return {spec.method, spec.description, defaults, [spec](const Problem& p, const Options& o) {
-            const ExchangeOptions exchange{
-                static_cast<int>(option_int(o, "nodes")),
-                static_cast<int>(option_int(o, "max_rounds")), option_double(o, "feasibility_tol"),
-                option_double(o, "start"), option_double(o, "active_tol")};
-            return solve_with_exchange(p, exchange, [&](const Formulation& f, const auto& start) {
-              return solve_once(spec, o, f, start);
-            });
-          }};
+  return {
+      spec.method, spec.description, defaults, [spec](const Problem& p, const Options& o) {
+        const ExchangeOptions exchange{
+            static_cast<int>(option_int(o, "nodes")), static_cast<int>(option_int(o, "max_rounds")),
+            option_double(o, "feasibility_tol"),      option_double(o, "start"),
+            option_double(o, "active_tol"),           option_int(o, "start_exchange") != 0};
+        return solve_with_exchange(p, exchange, [&](const Formulation& f, const auto& start) {
+          return solve_once(spec, o, f, start);
+        });
+      }};
 }
 
 }  // namespace

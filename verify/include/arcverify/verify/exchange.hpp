@@ -20,6 +20,10 @@ struct ExchangeOptions {
   // along v(t_f) = 0, and |a| with |theta2|): a point whose certified max |a|/Phi is below
   // 1 - active_tol is not optimal, whatever the solver said [-].
   double active_tol = 1e-8;
+  // Add the start point's worst tau as a node before the first solve. Ipopt: 134 -> 64
+  // iterations over the benchmark cases. SLSQP: off, it then stops on roundoff on a few
+  // velocity-peak cases (n = 21, kappa ~ 3e4) that it solves without.
+  bool start_exchange = false;
 };
 
 // What one solve on a fixed node set reports; the adapter only translates.
