@@ -1,5 +1,7 @@
 #include "arcverify/verify/exchange.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <limits>
 
@@ -77,12 +79,14 @@ MethodResult solve_with_exchange(const Problem& problem, const ExchangeOptions& 
   }
   if (r.status == Status::ok && !feasible) {
     r.status = Status::infeasible;
-    r.message += "; certified max |a|/phi - 1 = " + std::to_string(r.max_accel_ratio - 1.0) +
-                 " > feasibility_tol (" + exchange_note + ")";
+    r.message += fmt::format("; certified max |a|/phi - 1 = {:.3e} > feasibility_tol ({})",
+                             r.max_accel_ratio - 1.0, exchange_note);
   } else if (r.status == Status::ok && !active) {
     r.status = Status::failed;
-    r.message += "; stopped with the constraint inactive (certified max |a|/phi = " +
-                 std::to_string(r.max_accel_ratio) + " < 1 - active_tol): not an optimum";
+    r.message += fmt::format(
+        "; stopped with the constraint inactive (certified max |a|/phi = {:.6g} < 1 - "
+        "active_tol): not an optimum",
+        r.max_accel_ratio);
   }
   return r;
 }
