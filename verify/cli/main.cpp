@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
-    std::cerr << "arcverify: " << e.what() << "\n";
+    std::cerr << "arcverify: " << e.what() << " (see arcverify --help)\n";
     return cli::exit_code::bad_input;
   }
   try {
