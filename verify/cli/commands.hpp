@@ -28,6 +28,6 @@ void add_report_commands(CLI::App& app, std::function<int()>& run);
 int default_jobs();
 Grid grid_from(const std::string& path, const std::string& methods,
                const std::vector<std::string>& options);
-SweepSummary sweep_and_report_progress(const Grid& grid, const SweepOptions& options);
+SweepSummary sweep_with_summary(const Grid& grid, const SweepOptions& options);
 
 }  // namespace arcverify::cli

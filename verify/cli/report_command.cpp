@@ -74,7 +74,7 @@ void add_report_commands(CLI::App& app, std::function<int()>& run) {
         s.progress = !a->quiet;
         s.command =
             "arcverify run" + (a->grid.empty() ? "" : " --grid " + a->grid) + " --out " + a->out;
-        sweep_and_report_progress(grid, s);
+        sweep_with_summary(grid, s);
         reports::ReportOptions r;
         r.results_dir = a->out;
         r.baseline_dir = a->baseline;

@@ -73,6 +73,10 @@ void add_solve_command(CLI::App& app, std::function<int()>& run) {
       ->check(CLI::IsMember({"table", "json"}));
   cmd->add_option("--option,-o", args->options,
                   "method option override method.key=value (repeatable)");
+  std::string methods_help = "\nMethods:\n";
+  for (const auto& m : all_methods())
+    methods_help += fmt::format("  {:<15} {}\n", m.name, m.description);
+  cmd->footer(methods_help);
   cmd->callback([args, &run] {
     run = [args] {
       Problem problem;

@@ -36,12 +36,12 @@ Grid grid_from(const std::string& path, const std::string& methods,
   if (!methods.empty()) set_methods(grid, parse_method_list(methods));
   if (!options.empty()) {
     for (const auto& o : options) add_override(grid.options, o);
-    set_methods(grid, grid.methods);  // rehash with the options
+    refresh_hash(grid);
   }
   return grid;
 }
 
-SweepSummary sweep_and_report_progress(const Grid& grid, const SweepOptions& options) {
+SweepSummary sweep_with_summary(const Grid& grid, const SweepOptions& options) {
   const SweepSummary s = run_sweep(grid, options);
   std::cerr << fmt::format(
       "sweep: {} results written ({} not ok), {} already present, {} expected; {:.1f} s wall, "
@@ -77,7 +77,7 @@ void add_sweep_command(CLI::App& app, std::function<int()>& run) {
       options.progress = !args->quiet;
       options.command = "arcverify sweep" + (args->grid.empty() ? "" : " --grid " + args->grid) +
                         " --out " + args->out + " --shard " + args->shard;
-      sweep_and_report_progress(grid, options);
+      sweep_with_summary(grid, options);
       return exit_code::ok;
     };
   });

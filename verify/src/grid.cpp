@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <set>
 #include <sstream>
 
 namespace arcverify {
@@ -135,8 +134,10 @@ std::uint64_t fnv1a(std::uint64_t h, const std::string& text) {
   return h;
 }
 
+}  // namespace
+
 // Streams the case ids into the hash: no copy of the expansion is built.
-void rehash(Grid& grid) {
+void refresh_hash(Grid& grid) {
   std::uint64_t h = 1469598103934665603ull;
   for (const auto& c : grid.cases) h = fnv1a(h, c.id() + "\n");
   Json j;
@@ -156,8 +157,6 @@ void rehash(Grid& grid) {
   j["case_timeout_s"] = grid.case_timeout_s;
   grid.hash = fmt::format("{:016x}", fnv1a(h, j.dump()));
 }
-
-}  // namespace
 
 double switch_kappa(int n) {
   const double root = (n - 1.0) * std::pow((n - 1.0) / (n - 2.0), n - 2);
@@ -345,13 +344,13 @@ Grid parse_grid(const std::string& text, const std::string& source) {
       grid.tolerances[m] = o;
     }
   }
-  rehash(grid);
+  refresh_hash(grid);
   return grid;
 }
 
 void set_methods(Grid& grid, const std::vector<std::string>& methods) {
   grid.methods = methods;
-  rehash(grid);
+  refresh_hash(grid);
 }
 
 }  // namespace arcverify

@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <set>
 #include <unordered_map>
 
 #include "arcverify/verify/grid.hpp"

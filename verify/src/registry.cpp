@@ -1,7 +1,6 @@
 #include "arcverify/verify/registry.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <exception>

@@ -380,9 +380,9 @@ SweepSummary run_sweep(const Grid& grid, const SweepOptions& options) {
         w.task = next++;
         w.busy = true;
         w.started = Clock::now();
-        if (!write_all(w.to, std::to_string(w.task) + "\n")) {
-          w.buffer.clear();  // the worker is gone; the poll below sees its end
-        }
+        // A failed write means the worker is gone: the poll below sees its end and records
+        // this task as crashed.
+        write_all(w.to, std::to_string(w.task) + "\n");
       }
     }
     std::vector<pollfd> fds;

@@ -24,7 +24,6 @@ class Formulation {
 
   int degree() const { return n_; }
   double kappa() const { return kappa_; }
-  double scale() const { return scale_; }  // U [rad]
   int node_count() const { return static_cast<int>(nodes_.size()); }
   double node_tau(int j) const { return nodes_[j].tau; }
   bool has_node(double tau) const;

@@ -56,6 +56,8 @@ const std::string& default_grid_text();
 
 // Replaces the grid's methods (from --methods) and recomputes the hash.
 void set_methods(Grid& grid, const std::vector<std::string>& methods);
+// Recomputes the hash after the grid's options or tolerances changed.
+void refresh_hash(Grid& grid);
 
 // kappa at which the two closed-form bounds are equal for degree n.
 double switch_kappa(int n);
