@@ -8,9 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "arcverify/methods/catalogue.hpp"
+#include "arcverify/solver/certified.hpp"
 #include "arcverify/solver/certified_max.hpp"
-#include "arcverify/solver/methods.hpp"
-#include "arcverify/verify/registry.hpp"
+#include "arcverify/solver/closed_form.hpp"
 
 namespace {
 
@@ -22,8 +23,7 @@ const std::vector<Problem>& cases() {
     std::vector<Problem> out{{3, 5, 1, 1},    {4, 5, 1, 1},  {5, 5, 1, 1},    {8, 2, 0.01, 1},
                              {8, 10, 1e4, 1}, {20, 3, 1, 2}, {30, 20, 1e5, 1}};
     const int n = 6;
-    const double root = (n - 1.0) * std::pow((n - 1.0) / (n - 2.0), n - 2);
-    out.push_back({n, root * (1 + 1e-9), 1, 1});
+    out.push_back({n, std::sqrt(arcverify::switch_kappa(n)) * (1 + 1e-9), 1, 1});
     return out;
   }();
   return list;

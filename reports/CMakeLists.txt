@@ -1,7 +1,13 @@
-# Documents from results and flags: tables, plots (gnuplot-iostream), baseline diff.
+# Documents from comparisons: the report (Markdown and HTML from one document model, with
+# gnuplot SVG plots), summary.json, results.csv, junit.xml, the baseline diff, the paper.
 find_package(Boost 1.74 REQUIRED COMPONENTS iostreams filesystem system)
 add_library(arcverify_reports
   src/report.cpp
+  src/report_document.cpp
+  src/summary_json.cpp
+  src/baseline.cpp
+  src/results_csv.cpp
+  src/junit.cpp
   src/paper.cpp
   src/document.cpp
   src/plots.cpp)

@@ -19,8 +19,13 @@ arcverify_test(test_optimizers arcverify::verify)
 arcverify_test(test_sweep arcverify::verify)
 add_dependencies(test_sweep arcverify)
 add_dependencies(test_optimizers arcverify)
-# The fault-injection methods exist only with this variable set.
-set_tests_properties(test_sweep PROPERTIES ENVIRONMENT "ARCVERIFY_FAULT_METHODS=1")
+# `arcverify` with test-only methods that crash and hang: a program of the tests, not a switch in
+# the shipping binary.
+add_executable(arcverify_with_faults fault_methods.cpp)
+target_link_libraries(arcverify_with_faults PRIVATE arcverify::cli arcverify_warnings)
+add_dependencies(test_sweep arcverify_with_faults)
+target_compile_definitions(test_sweep PRIVATE
+                           ARCVERIFY_WITH_FAULTS_EXE="$<TARGET_FILE:arcverify_with_faults>")
 arcverify_test(test_reports arcverify::verify)
 add_dependencies(test_reports arcverify)
 

@@ -6,9 +6,9 @@
 #include <random>
 #include <thread>
 
-#include "arcverify/solver/methods.hpp"
-#include "arcverify/solver/tolerances.hpp"
-#include "arcverify/verify/registry.hpp"
+#include "arcverify/methods/catalogue.hpp"
+#include "arcverify/solver/certified.hpp"
+#include "arcverify/solver/closed_form.hpp"
 #include "test_support.hpp"
 
 using namespace arcverify;
@@ -36,7 +36,7 @@ void check_against_certified(const Problem& p, std::map<std::string, Tally>& tal
   BOOST_TEST_REQUIRE(reference.status == Status::ok, describe(p));
   for (const char* name : optimizers) {
     const auto r = run_method(*find_method(name), p, {});
-    const auto* tolerance = tol::method_tolerance(name);
+    const auto& tolerance = find_method(name)->tolerance;
     auto& t = tallies[name];
     ++t.cases;
     BOOST_TEST_CONTEXT(name << " " << describe(p) << ": " << r.message) {
@@ -89,8 +89,8 @@ BOOST_AUTO_TEST_CASE(random_family_against_certified) {
   }
   std::uniform_real_distribution<double> offset(-1e-3, 1e-3);
   for (int n = 3; n <= 30; n += 3) {
-    const double root = (n - 1.0) * std::pow((n - 1.0) / (n - 2.0), n - 2);
-    check_against_certified({n, root * (1.0 + offset(rng)), 1.0, 1.0}, tallies);
+    check_against_certified({n, std::sqrt(switch_kappa(n)) * (1.0 + offset(rng)), 1.0, 1.0},
+                            tallies);
   }
   report(tallies);
 }
@@ -136,8 +136,8 @@ BOOST_AUTO_TEST_CASE(exchange_adds_the_worst_point) {
   BOOST_TEST(r.status == Status::ok, r.message);
   BOOST_TEST(*r.exchange_rounds >= 2);
   BOOST_TEST(*r.node_count > 16 - 1);
-  BOOST_TEST(rel_diff(r.s_max, reference.s_max) <= tol::method_tolerance("ipopt")->s_max_rel);
-  BOOST_TEST(r.max_accel_ratio <= 1.0 + tol::method_tolerance("ipopt")->feasibility);
+  BOOST_TEST(rel_diff(r.s_max, reference.s_max) <= tol::method::ipopt.s_max_rel);
+  BOOST_TEST(r.max_accel_ratio <= 1.0 + tol::method::ipopt.feasibility);
 }
 
 // Ipopt 3.11 with sequential MUMPS is not thread-safe; the adapter serializes. Two threads,

@@ -6,9 +6,12 @@
 #include <cmath>
 #include <random>
 
+#include "arcverify/solver/certified.hpp"
 #include "arcverify/solver/certified_max.hpp"
+#include "arcverify/solver/closed_form.hpp"
+#include "arcverify/solver/derived.hpp"
 #include "arcverify/solver/errata.hpp"
-#include "arcverify/solver/methods.hpp"
+#include "arcverify/solver/paper_printed.hpp"
 #include "arcverify/solver/tolerances.hpp"
 #include "test_support.hpp"
 
@@ -169,8 +172,7 @@ BOOST_AUTO_TEST_CASE(closed_form_agrees_with_certified_near_the_switch) {
   std::mt19937_64 rng(test::family_seed() + 1);
   std::uniform_real_distribution<double> offset(-1e-6, 1e-6);
   for (int n = 3; n <= 40; ++n) {
-    const double root = (n - 1.0) * std::pow((n - 1.0) / (n - 2.0), n - 2);
-    const double k = root * root * (1.0 + offset(rng));
+    const double k = switch_kappa(n) * (1.0 + offset(rng));
     const Problem p{n, std::sqrt(k), 1.0, 1.0};
     const auto closed = closed_form(p);
     const auto cert = certified(p);

@@ -94,14 +94,14 @@ inline std::string slurp(const std::string& path) {
   return s.str();
 }
 
-// Runs `arcverify ARGS` through the shell, capturing both streams.
-inline Run run_arcverify(const std::string& args) {
+// Runs `EXE ARGS` through the shell, capturing both streams.
+inline Run run_program(const std::string& exe, const std::string& args) {
   char out_path[] = "/tmp/arcverify-test-out-XXXXXX";
   char err_path[] = "/tmp/arcverify-test-err-XXXXXX";
   const int out_fd = mkstemp(out_path);
   const int err_fd = mkstemp(err_path);
-  const std::string cmd = std::string("'") + ARCVERIFY_EXE + "' " + args + " >" + out_path + " 2>" +
-                          err_path + " </dev/null";
+  const std::string cmd =
+      "'" + exe + "' " + args + " >" + out_path + " 2>" + err_path + " </dev/null";
   const int status = std::system(cmd.c_str());
   Run r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -112,6 +112,11 @@ inline Run run_arcverify(const std::string& args) {
   if (out_fd >= 0) close(out_fd);
   if (err_fd >= 0) close(err_fd);
   return r;
+}
+
+// Runs `arcverify ARGS`.
+inline Run run_arcverify(const std::string& args) {
+  return run_program(ARCVERIFY_EXE, args);
 }
 
 }  // namespace arcverify::test

@@ -193,7 +193,8 @@ methods = ["closed_form", "fault_crash", "fault_hang"]
 case_timeout_s = 1.0
 )");
   // One worker: three crashes and three hangs in a row, each replacement must work.
-  const auto r = run_arcverify("sweep -q --grid " + grid + " --out " + t.path + "/f --jobs 1");
+  const auto r = arcverify::test::run_program(
+      ARCVERIFY_WITH_FAULTS_EXE, "sweep -q --grid " + grid + " --out " + t.path + "/f --jobs 1");
   BOOST_TEST_REQUIRE(r.exit_code == 0, r.err);
   int crashed = 0, timed_out = 0, ok = 0;
   std::ifstream in(t.path + "/f/results.jsonl");

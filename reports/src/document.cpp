@@ -54,12 +54,6 @@ pre { padding: 0.8em; overflow-x: auto; } figure { margin: 1em 0; } figcaption {
 
 }  // namespace
 
-void write_text(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::trunc);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write " + path);
-}
-
 std::string escape_xml(const std::string& text) {
   std::string out;
   for (char ch : text) {

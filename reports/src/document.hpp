@@ -40,7 +40,5 @@ struct Document {
 std::string to_markdown(const Document& d);
 std::string to_html(const Document& d);
 std::string escape_xml(const std::string& text);
-// Writes a whole file; throws std::runtime_error if it cannot.
-void write_text(const std::string& path, const std::string& text);
 
 }  // namespace arcverify::reports

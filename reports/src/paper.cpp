@@ -5,20 +5,20 @@
 #include <fstream>
 
 #include "arcverify/reports/report.hpp"
+#include "arcverify/results/atomic_file.hpp"
+#include "arcverify/solver/certified.hpp"
+#include "arcverify/solver/closed_form.hpp"
 #include "arcverify/solver/errata.hpp"
-#include "arcverify/solver/methods.hpp"
 #include "arcverify/solver/tolerances.hpp"
 #include "document.hpp"
 #include "plots.hpp"
+#include "text_format.hpp"
 
 namespace arcverify::reports {
 namespace {
 
 std::string num(double v) {
   return std::isfinite(v) ? fmt::format("{:.15g}", v) : "-";
-}
-std::string sci(double v) {
-  return std::isfinite(v) ? fmt::format("{:.2e}", v) : "-";
 }
 
 }  // namespace
@@ -98,8 +98,8 @@ PaperOutcome write_paper(const std::string& out_dir) {
     doc.paragraph("**Fig. 2 not drawn: " + outcome.plot_problem + ".**");
   }
   std::filesystem::create_directories(out_dir);
-  write_text(out_dir + "/paper.md", to_markdown(doc));
-  write_text(out_dir + "/paper.html", to_html(doc));
+  write_text_atomically(out_dir + "/paper.md", to_markdown(doc));
+  write_text_atomically(out_dir + "/paper.html", to_html(doc));
   outcome.files = {out_dir + "/paper.md", out_dir + "/paper.html"};
   return outcome;
 }

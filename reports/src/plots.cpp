@@ -13,7 +13,9 @@
 #include <map>
 #include <sstream>
 
-#include "arcverify/solver/methods.hpp"
+#include "arcverify/methods/catalogue.hpp"
+#include "arcverify/solver/closed_form.hpp"
+#include "arcverify/solver/trajectory.hpp"
 
 namespace arcverify::reports {
 namespace {
@@ -132,7 +134,9 @@ std::optional<Plot> regime_map(Plotter& plotter, const Comparison& comparison) {
   std::map<std::string, std::ostringstream> by_bound;
   int n_min = 1000, n_max = 0;
   for (const auto& row : comparison.rows) {
-    if (row.result.method != "certified" || row.result.status != Status::ok) continue;
+    if (!has_role(row.result.method, MethodRole::reference) || row.result.status != Status::ok) {
+      continue;
+    }
     by_bound[std::string(to_string(row.result.active_bound))] << row.problem.n << ' '
                                                               << kappa(row.problem) << '\n';
     n_min = std::min(n_min, row.problem.n);
@@ -167,7 +171,9 @@ std::optional<Plot> error_maps(Plotter& plotter, const Comparison& comparison) {
   int n_min = 1000, n_max = 0;
   for (std::size_t i = 0; i < comparison.rows.size(); ++i) {
     const auto& r = comparison.rows[i].result;
-    if (r.method == "certified" || r.method == "paper_printed") continue;
+    if (has_role(r.method, MethodRole::reference) || has_role(r.method, MethodRole::printed)) {
+      continue;
+    }
     if (!data.count(r.method)) methods.push_back(r.method);
     data[r.method];
     n_min = std::min(n_min, comparison.rows[i].problem.n);

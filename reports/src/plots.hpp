@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "arcverify/verify/comparison.hpp"
+#include "arcverify/compare/comparison.hpp"
 
 namespace arcverify::reports {
 

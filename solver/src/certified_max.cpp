@@ -145,11 +145,12 @@ AccelMax certified_max_accel_ratio(int n, double kappa, ScaledCoefficients k) {
       std::pow(tau, n - 2) * (std::abs(a * tau) + (n - 1.0) * std::abs(k.theta2));
   const double q = normalized_derivatives(n, k, tau).q;
   double bound = (u * p_terms + 2.0 * std::abs(q) * u * q_terms) / kappa + u * best.ratio;
-  // A maximum inside a root bracket lies between neighbouring candidates that are adjacent
-  // doubles apart; charge the difference of the values at the neighbours.
+  // A maximum inside a root bracket lies between neighbouring candidates at most
+  // tol::root_bracket_width apart; charge the difference of the values at the neighbours.
   for (const std::size_t j : {best_index - 1, best_index + 1}) {
-    if (j < candidates.size() && candidates[j] - candidates[best_index] <= 1e-14 &&
-        candidates[best_index] - candidates[j] <= 1e-14) {
+    if (j < candidates.size() &&
+        candidates[j] - candidates[best_index] <= tol::root_bracket_width &&
+        candidates[best_index] - candidates[j] <= tol::root_bracket_width) {
       bound += std::abs(best.ratio - accel_ratio(n, kappa, k, candidates[j]));
     }
   }

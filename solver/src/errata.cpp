@@ -3,7 +3,8 @@
 #include <cmath>
 #include <limits>
 
-#include "arcverify/solver/methods.hpp"
+#include "arcverify/solver/closed_form.hpp"
+#include "arcverify/solver/paper_printed.hpp"
 #include "arcverify/solver/tolerances.hpp"
 
 namespace arcverify {

@@ -6,8 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "arcverify/verify/grid.hpp"
-#include "arcverify/verify/sweep.hpp"
+#include "arcverify/reports/report.hpp"
+#include "arcverify/sweep/grid.hpp"
+#include "arcverify/sweep/sweep.hpp"
 
 namespace arcverify::cli {
 
@@ -16,18 +17,27 @@ inline constexpr int ok = 0;
 inline constexpr int new_flags = 1;
 inline constexpr int bad_input = 2;
 inline constexpr int internal_failure = 3;
+inline constexpr int interrupted = 130;  // the shell's convention for a run stopped by SIGINT
 }  // namespace exit_code
 
-// Sets `run` to the subcommand's action when it is chosen.
+// Each sets `run` to the subcommand's action when it is chosen.
 void add_solve_command(CLI::App& app, std::function<int()>& run);
 void add_sweep_command(CLI::App& app, std::function<int()>& run);
 void add_merge_command(CLI::App& app, std::function<int()>& run);
-void add_report_commands(CLI::App& app, std::function<int()>& run);
+void add_report_command(CLI::App& app, std::function<int()>& run);
+void add_run_command(CLI::App& app, std::function<int()>& run);
+void add_paper_command(CLI::App& app, std::function<int()>& run);
+void add_selftest_command(CLI::App& app, std::function<int()>& run);
 
-// Shared by sweep and run.
+// Shared by sweep and run (sweep_settings.cpp).
 int default_jobs();
+// --jobs as given (0: the number of cores); throws InvalidInput for a negative count.
+int jobs_from(int requested);
 Grid grid_from(const std::string& path, const std::string& methods,
                const std::vector<std::string>& options);
 SweepSummary sweep_with_summary(const Grid& grid, const SweepOptions& options);
+
+// Shared by report and run (report_command.cpp): prints the verdict and the files.
+int report_and_exit(const reports::ReportOptions& options);
 
 }  // namespace arcverify::cli

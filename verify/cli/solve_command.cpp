@@ -4,9 +4,9 @@
 #include <iostream>
 #include <memory>
 
+#include "arcverify/methods/catalogue.hpp"
+#include "arcverify/results/result_json.hpp"
 #include "arcverify/solver/problem.hpp"
-#include "arcverify/verify/json_io.hpp"
-#include "arcverify/verify/registry.hpp"
 #include "commands.hpp"
 
 namespace arcverify::cli {
@@ -31,7 +31,7 @@ void print_table(const Problem& problem, const std::vector<MethodResult>& result
              problem.n, show(problem.tf), show(problem.phi), show(problem.c), show(kappa(problem)));
   double reference = NAN;
   for (const auto& r : results) {
-    if (r.method == "certified" && r.status == Status::ok) reference = r.s_max;
+    if (has_role(r.method, MethodRole::reference) && r.status == Status::ok) reference = r.s_max;
   }
   fmt::print("{:<14} {:<10} {:>17} {:>17} {:>17} {:>10} {:>17} {:>9} {:>10} {:<16} {:>6} {:>9}\n",
              "method", "status", "lambda1", "lambda2", "s_max [m]", "rel.diff", "max|a|/phi",
@@ -53,6 +53,28 @@ void print_table(const Problem& problem, const std::vector<MethodResult>& result
   for (const auto& r : results) {
     if (r.status != Status::ok) fmt::print("{}: {}\n", r.method, r.message);
   }
+}
+
+int solve(const SolveArgs& args) {
+  Problem problem;
+  problem.n = checked_degree(args.n);
+  problem.tf = args.tf;
+  problem.phi = args.phi;
+  problem.c = args.c;
+  validate(problem);
+  const auto names = parse_method_list(args.methods);
+  OptionOverrides overrides;
+  for (const auto& o : args.options) add_override(overrides, o);
+  std::vector<MethodResult> results;
+  for (const auto& name : names) {
+    results.push_back(run_method(*find_method(name), problem, overrides));
+  }
+  if (args.format == "json") {
+    std::cout << solve_to_json(problem, results).dump(2) << "\n";
+  } else {
+    print_table(problem, results);
+  }
+  return exit_code::ok;
 }
 
 }  // namespace
@@ -77,29 +99,7 @@ void add_solve_command(CLI::App& app, std::function<int()>& run) {
   for (const auto& m : all_methods())
     methods_help += fmt::format("  {:<15} {}\n", m.name, m.description);
   cmd->footer(methods_help);
-  cmd->callback([args, &run] {
-    run = [args] {
-      Problem problem;
-      problem.n = checked_degree(args->n);
-      problem.tf = args->tf;
-      problem.phi = args->phi;
-      problem.c = args->c;
-      validate(problem);
-      const auto names = parse_method_list(args->methods);
-      OptionOverrides overrides;
-      for (const auto& o : args->options) add_override(overrides, o);
-      std::vector<MethodResult> results;
-      for (const auto& name : names) {
-        results.push_back(run_method(*find_method(name), problem, overrides));
-      }
-      if (args->format == "json") {
-        std::cout << solve_to_json(problem, results).dump(2) << "\n";
-      } else {
-        print_table(problem, results);
-      }
-      return exit_code::ok;
-    };
-  });
+  cmd->callback([args, &run] { run = [args] { return solve(*args); }; });
 }
 
 }  // namespace arcverify::cli

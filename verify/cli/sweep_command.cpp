@@ -1,12 +1,6 @@
-#include <fmt/format.h>
-#include <unistd.h>
-
-#include <iostream>
 #include <memory>
 
-#include "arcverify/verify/grid.hpp"
-#include "arcverify/verify/merge.hpp"
-#include "arcverify/verify/sweep.hpp"
+#include "arcverify/sweep/sweep.hpp"
 #include "commands.hpp"
 
 namespace arcverify::cli {
@@ -24,32 +18,6 @@ struct SweepArgs {
 };
 
 }  // namespace
-
-int default_jobs() {
-  const long cores = sysconf(_SC_NPROCESSORS_ONLN);
-  return cores > 0 ? static_cast<int>(cores) : 1;
-}
-
-Grid grid_from(const std::string& path, const std::string& methods,
-               const std::vector<std::string>& options) {
-  Grid grid = path.empty() ? default_grid() : load_grid_file(path);
-  if (!methods.empty()) set_methods(grid, parse_method_list(methods));
-  if (!options.empty()) {
-    for (const auto& o : options) add_override(grid.options, o);
-    refresh_hash(grid);
-  }
-  return grid;
-}
-
-SweepSummary sweep_with_summary(const Grid& grid, const SweepOptions& options) {
-  const SweepSummary s = run_sweep(grid, options);
-  std::cerr << fmt::format(
-      "sweep: {} results written ({} not ok), {} already present, {} expected; {:.1f} s wall, "
-      "{:.1f} results/s\n",
-      s.written, s.not_ok, s.skipped, s.expected, s.wall_time_s,
-      s.wall_time_s > 0 ? s.written / s.wall_time_s : 0.0);
-  return s;
-}
 
 void add_sweep_command(CLI::App& app, std::function<int()>& run) {
   auto args = std::make_shared<SweepArgs>();
@@ -69,31 +37,13 @@ void add_sweep_command(CLI::App& app, std::function<int()>& run) {
       Grid grid = grid_from(args->grid, args->methods, args->options);
       SweepOptions options;
       options.out_dir = args->out;
-      options.jobs = args->jobs > 0 ? args->jobs : default_jobs();
-      if (args->jobs < 0)
-        throw InvalidInput("--jobs must be >= 1, got " + std::to_string(args->jobs));
+      options.jobs = jobs_from(args->jobs);
       options.shard = parse_shard(args->shard);
       options.resume = args->resume;
       options.progress = !args->quiet;
       options.command = "arcverify sweep" + (args->grid.empty() ? "" : " --grid " + args->grid) +
                         " --out " + args->out + " --shard " + args->shard;
       sweep_with_summary(grid, options);
-      return exit_code::ok;
-    };
-  });
-}
-
-void add_merge_command(CLI::App& app, std::function<int()>& run) {
-  auto dirs = std::make_shared<std::vector<std::string>>();
-  auto out = std::make_shared<std::string>();
-  CLI::App* cmd = app.add_subcommand(
-      "merge", "Combine the shards of one grid into one run; refuses mismatches and gaps");
-  cmd->add_option("dirs", *dirs, "shard output directories")->required();
-  cmd->add_option("--out", *out, "output directory")->required();
-  cmd->callback([dirs, out, &run] {
-    run = [dirs, out] {
-      const auto s = merge_sweeps(*dirs, *out);
-      std::cerr << fmt::format("merge: {} shards, {} results -> {}\n", s.shards, s.lines, *out);
       return exit_code::ok;
     };
   });

@@ -2,8 +2,6 @@
 // Every tolerance of arcverify, each named and explained in one line. Every comparison names
 // the one it uses, and the reports print them.
 
-#include <string_view>
-
 namespace arcverify::tol {
 
 // Relative width of the certified reference's interval [lambda2_lo, lambda2_hi].
@@ -22,36 +20,14 @@ inline constexpr double binding_cluster = 1e-3;
 // n theta1, its product with tau, (n-2) theta2 and the sum each round once (<= 2u on the terms),
 // the power and the final products round twice more (<= 2u on the result); 4 bounds both.
 inline constexpr double accel_rounding_ulps = 4.0;
+// Candidates of the certified maximum closer than this in tau are the two ends of one root
+// bracket (TOMS 748 stops within a few ulps of tau <= 1): a maximum between them is charged the
+// difference of their values.
+inline constexpr double root_bracket_width = 1e-14;
 
 // closed_form against certified (issue 2): relative error of s_max and lambda2.
 inline constexpr double closed_form_vs_certified = 1e-12;
 // Certified max |a|/Phi of a method's optimum may exceed 1 by this much and still be feasible.
 inline constexpr double closed_form_feasibility = 1e-12;
-
-// Per method, against certified: relative error of s_max, and how far the certified max |a|/Phi
-// of its result may exceed 1. COBYLA, MMA, AUGLAG and ISRES stop on looser criteria.
-struct MethodTolerance {
-  const char* method;
-  double s_max_rel;    // |s_max - s_max(certified)| / s_max(certified) [-]
-  double feasibility;  // certified max |a|/Phi - 1 [-]
-};
-inline constexpr MethodTolerance method_tolerances[] = {
-    {"closed_form", closed_form_vs_certified, closed_form_feasibility},
-    {"certified", certified_interval_width, closed_form_feasibility},
-    {"ipopt", 1e-8, 1e-9},
-    {"nlopt_slsqp", 1e-8, 1e-9},
-    {"nlopt_cobyla", 1e-7, 1e-8},
-    {"nlopt_mma", 1e-7, 1e-7},
-    {"nlopt_auglag", 1e-7, 1e-8},
-    {"nlopt_isres", 1e-2, 1e-6},
-};
-// The tolerance of a method by name; nullptr for a method without one (paper_printed: its
-// numbers are expected to differ).
-inline constexpr const MethodTolerance* method_tolerance(std::string_view method) {
-  for (const auto& t : method_tolerances) {
-    if (method == t.method) return &t;
-  }
-  return nullptr;
-}
 
 }  // namespace arcverify::tol

@@ -1,0 +1,246 @@
+#include "report_document.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <map>
+
+#include "arcverify/compare/check_tolerances.hpp"
+#include "arcverify/methods/catalogue.hpp"
+#include "arcverify/solver/errata.hpp"
+#include "text_format.hpp"
+
+namespace arcverify::reports {
+namespace {
+
+constexpr std::size_t kListedFlags = 200;  // in the documents; all of them in CSV and JSON
+
+Table flag_table(const std::vector<const Flag*>& flags) {
+  Table t{{"case", "method", "kind", "size", "tolerance", "detail"}, {}};
+  for (std::size_t i = 0; i < flags.size() && i < kListedFlags; ++i) {
+    const Flag& f = *flags[i];
+    t.rows.push_back({f.case_id, f.method, f.kind, sci(f.size), sci(f.tolerance), f.detail});
+  }
+  return t;
+}
+
+void run_section(Document& doc, const ReportInputs& in) {
+  const Json& manifest = in.manifest;
+  doc.paragraph("**" + in.verdict + "**");
+  doc.paragraph(fmt::format(
+      "Run: grid `{}` (hash `{}`), {} results over {} methods; shard {}/{}; jobs {}; host `{}`; "
+      "{} to {}. arcverify {} ({}).",
+      manifest["grid"].value("source", "?"), manifest["grid"].value("hash", "?"),
+      in.comparison.rows.size(), in.comparison.method_order.size(), manifest["shard"].value("k", 1),
+      manifest["shard"].value("n", 1), manifest.value("jobs", 0), manifest.value("host", "?"),
+      manifest.value("start", "?"),
+      manifest["end"].is_string() ? manifest["end"].get<std::string>()
+                                  : std::string("(not finished)"),
+      manifest["versions"].value("arcverify", "?"),
+      manifest["versions"].value("git_revision", "?")));
+  doc.paragraph(
+      "Every result is compared with `" + reference_method() +
+      "`, the certified optimum of the two-term problem "
+      "(an interval of relative width <= 1e-12 whose lower end is certified feasible on the whole "
+      "interval). Feasibility of every method is the certified maximum of |a|/phi over the "
+      "continuous interval, never an optimizer's grid.");
+}
+
+void summary_section(Document& doc, const Comparison& cmp) {
+  doc.heading("Summary per method");
+  Table table{
+      {"method", "results", "ok", "worst s_max error", "median s_max error", "worst violation",
+       "median time", "tolerance (s_max / feas.)", "new flags", "known flags"},
+      {}};
+  for (const auto& m : cmp.method_order) {
+    const auto& s = cmp.methods.at(m);
+    const bool has_tol = std::isfinite(s.tolerance_s_max) && s.tolerance_s_max > 0;
+    const bool printed = has_role(m, MethodRole::printed);
+    table.rows.push_back(
+        {m, std::to_string(s.results), std::to_string(s.ok),
+         printed ? "(errata)" : sci(s.worst_error), printed ? "(errata)" : sci(s.median_error),
+         sci(s.worst_violation), seconds(s.median_time_s),
+         has_tol ? sci(s.tolerance_s_max) + " / " + sci(s.tolerance_feasibility) : "-",
+         std::to_string(s.new_flags), std::to_string(s.known_flags)});
+  }
+  doc.table(table);
+}
+
+void flags_sections(Document& doc, const ReportInputs& in) {
+  const Comparison& cmp = in.comparison;
+  std::vector<const Flag*> new_flags, known_flags;
+  for (const auto& f : cmp.flags) (f.known() ? known_flags : new_flags).push_back(&f);
+  doc.heading("New flags");
+  if (new_flags.empty()) {
+    doc.paragraph("None.");
+  } else {
+    doc.paragraph(fmt::format(
+        "{} new flags{}; every one is in results.csv and summary.json.", new_flags.size(),
+        new_flags.size() > kListedFlags ? fmt::format(" (the first {} listed)", kListedFlags)
+                                        : ""));
+    doc.table(flag_table(new_flags));
+  }
+  doc.heading("Known findings");
+  doc.paragraph(
+      "Flags the registry (" + in.registry_path +
+      ") expects, each with its reason; they do not fail a run. Every one is in results.csv and "
+      "summary.json.");
+  std::map<std::string, std::string> example;
+  for (const Flag* f : known_flags) {
+    if (!example.count(f->known_id)) example[f->known_id] = f->case_id + " (" + f->method + ")";
+  }
+  Table known{{"finding", "flags matched", "for example", "reason"}, {}};
+  std::string stale;
+  for (const auto& k : cmp.registry) {
+    known.rows.push_back(
+        {k.id, std::to_string(k.matched), example.count(k.id) ? example[k.id] : "-", k.reason});
+    if (k.matched == 0) stale += (stale.empty() ? "" : ", ") + k.id;
+  }
+  doc.table(known);
+  doc.paragraph(stale.empty()
+                    ? "No stale registry entries."
+                    : "Stale registry entries (matched nothing in this run): " + stale + ".");
+}
+
+void errata_section(Document& doc, const Comparison& cmp) {
+  doc.heading("The paper's errata");
+  std::map<std::string, std::pair<long long, double>> bites;
+  long long printed_cases = 0;
+  for (const auto& row : cmp.rows)
+    printed_cases += has_role(row.result.method, MethodRole::printed);
+  for (const auto& f : cmp.flags) {
+    if (f.kind != "erratum") continue;
+    auto& b = bites[f.detail];
+    ++b.first;
+    b.second = std::max(b.second, std::abs(f.size));
+  }
+  Table errata{{"erratum", "equations", "bites in", "largest relative effect", "what is wrong"},
+               {}};
+  for (const auto& e : check_errata({4, 5, 1, 1})) {
+    const auto it = bites.find(e.id);
+    errata.rows.push_back(
+        {e.id, e.equations,
+         fmt::format("{} of {} cases", it == bites.end() ? 0 : it->second.first, printed_cases),
+         it == bites.end() ? "-" : sci(it->second.second), e.description});
+  }
+  doc.table(errata);
+}
+
+void plots_section(Document& doc, const ReportInputs& in) {
+  doc.heading("Plots");
+  if (!in.plot_problem.empty()) {
+    doc.paragraph("**Plots not written: " + in.plot_problem +
+                  ".** The rest of the report is complete.");
+  }
+  for (const auto& p : in.plots) {
+    doc.heading(p.title, 3);
+    doc.plot(p);
+  }
+}
+
+std::string ratio_text(const Json& j) {
+  return j.is_number() ? fmt::format("{:.2f}", j.get<double>()) : "-";
+}
+
+void baseline_section(Document& doc, const BaselineDiff& baseline, const std::string& dir) {
+  if (!baseline.present) return;
+  doc.heading("Changes since the baseline");
+  doc.paragraph(fmt::format("Baseline `{}`: {} flags appeared, {} vanished.", dir,
+                            baseline.appeared.size(), baseline.vanished.size()));
+  Table changes{
+      {"method", "ok before → now", "worst error before → now", "median time ratio", "regression"},
+      {}};
+  auto text = [](const Json& j) { return j.is_number() ? sci(j.get<double>()) : std::string("-"); };
+  for (const auto& [m, c] : baseline.methods.items()) {
+    std::string regression;
+    if (c["accuracy_regression"].get<bool>()) regression += "accuracy ";
+    if (c["speed_regression"].get<bool>()) regression += "speed";
+    changes.rows.push_back({m, c["ok_before"].dump() + " → " + c["ok_now"].dump(),
+                            text(c["worst_error_before"]) + " → " + text(c["worst_error_now"]),
+                            ratio_text(c["median_time_ratio"]),
+                            regression.empty() ? "none" : regression});
+  }
+  doc.table(changes);
+  for (const auto& [title, list] :
+       {std::pair{"Appeared", &baseline.appeared}, std::pair{"Vanished", &baseline.vanished}}) {
+    if (list->empty()) continue;
+    Table t{{"case", "method", "kind", "detail", "known"}, {}};
+    for (std::size_t i = 0; i < list->size() && i < kListedFlags; ++i) {
+      const Json& f = (*list)[i];
+      t.rows.push_back({f["case_id"], f["method"], f["kind"], f["detail"],
+                        f["known"].get<bool>() ? "known" : "new"});
+    }
+    doc.heading(title, 3);
+    doc.table(t);
+  }
+}
+
+std::string methods_with_role(MethodRole a, MethodRole b) {
+  std::string names;
+  for (const auto& m : all_methods()) {
+    if (m.role == a || m.role == b) names += (names.empty() ? "" : ", ") + m.name;
+  }
+  return names;
+}
+
+void tolerances_section(Document& doc, const ToleranceOverrides& overrides) {
+  doc.heading("Tolerances");
+  Table t{{"check", "method", "tolerance", "meaning"}, {}};
+  for (const auto& m : all_methods()) {
+    if (!m.tolerance) continue;
+    const auto eff = effective_tolerance(m.name, overrides);
+    t.rows.push_back({"s_max_error, lambda1_error, lambda2_error", m.name, sci(eff.s_max_rel),
+                      "relative error against " + reference_method()});
+    t.rows.push_back({"infeasible", m.name, sci(eff.feasibility), "certified max |a|/phi - 1"});
+  }
+  t.rows.push_back(
+      {"end_velocity", "all", sci(check_tol::end_velocity_rel), "|v(t_f)| t_f / s_max(certified)"});
+  t.rows.push_back({"consistency", methods_with_role(MethodRole::subject, MethodRole::reference),
+                    sci(check_tol::consistency_exact),
+                    "equal (n, kappa): spread of lambda2 t_f^(n-1)"});
+  t.rows.push_back({"consistency", "optimizers",
+                    fmt::format("{} x s_max tolerance", check_tol::consistency_optimizer_factor),
+                    "equal (n, kappa): spread of lambda2 t_f^(n-1)"});
+  t.rows.push_back({"erratum", methods_with_role(MethodRole::printed, MethodRole::printed),
+                    sci(tol::closed_form_vs_certified), "printed against corrected value"});
+  t.rows.push_back({"status",
+                    "all but " + methods_with_role(MethodRole::printed, MethodRole::printed), "ok",
+                    "the method's own verdict"});
+  doc.table(t);
+}
+
+void manifest_section(Document& doc, const Json& manifest) {
+  doc.heading("Manifest");
+  Json shown = manifest;
+  shown.erase("options");
+  std::string grid_text;
+  if (shown.contains("grid") && shown["grid"].contains("text")) {
+    grid_text = shown["grid"]["text"].get<std::string>();
+    shown["grid"].erase("text");
+  }
+  doc.preformatted(shown.dump(2));
+  if (!grid_text.empty()) {
+    doc.heading("Grid", 3);
+    doc.preformatted(grid_text);
+  }
+  doc.heading("Method options", 3);
+  doc.preformatted(manifest.contains("options") ? manifest["options"].dump(2) : "{}");
+}
+
+}  // namespace
+
+Document report_document(const ReportInputs& in) {
+  Document doc;
+  doc.title = "arcverify report";
+  run_section(doc, in);
+  summary_section(doc, in.comparison);
+  flags_sections(doc, in);
+  errata_section(doc, in.comparison);
+  plots_section(doc, in);
+  baseline_section(doc, in.baseline, in.baseline_dir);
+  tolerances_section(doc, in.overrides);
+  manifest_section(doc, in.manifest);
+  return doc;
+}
+
+}  // namespace arcverify::reports

@@ -1,0 +1,28 @@
+#pragma once
+// The report as one document (rendered as report.md and report.html): verdict, run, summary per
+// method, flags, known findings, errata, plots, baseline changes, tolerances, manifest.
+#include <string>
+#include <vector>
+
+#include "arcverify/compare/comparison.hpp"
+#include "arcverify/results/result_json.hpp"
+#include "baseline.hpp"
+#include "document.hpp"
+
+namespace arcverify::reports {
+
+struct ReportInputs {
+  const Comparison& comparison;
+  const Json& manifest;
+  const std::string& verdict;
+  const std::string& registry_path;
+  const std::vector<Plot>& plots;
+  const std::string& plot_problem;  // empty when every plot was drawn
+  const BaselineDiff& baseline;
+  const std::string& baseline_dir;
+  const ToleranceOverrides& overrides;
+};
+
+Document report_document(const ReportInputs& in);
+
+}  // namespace arcverify::reports

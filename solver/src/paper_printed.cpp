@@ -1,0 +1,64 @@
+#include "arcverify/solver/paper_printed.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "arcverify/solver/derived.hpp"
+
+namespace arcverify {
+namespace {
+
+// The printed examples (eqs. 12, 16, 19) use |phi c^-1 / (-(n-1) tf^(n-3))| and print
+// s(t) = theta(t), without the factor c.
+std::optional<double> printed_example_s_max(const Problem& problem) {
+  const double tf = problem.tf;
+  const double root = std::sqrt(problem.phi / problem.c);
+  if (problem.n == 3) {
+    const double l2 = std::min(std::abs(2.0 * root / tf), std::abs(problem.phi / problem.c / -2.0));
+    return (-(2.0 / (3.0 * tf)) * std::pow(tf, 3) + tf * tf) * l2;  // eq. (12)
+  }
+  if (problem.n == 4) {
+    const double l2 = std::min(std::abs(9.0 / 4.0 * root / (tf * tf)),
+                               std::abs(problem.phi / problem.c / (-3.0 * tf)));
+    return (-(3.0 / (4.0 * tf)) * std::pow(tf, 4) + std::pow(tf, 3)) * l2;  // eq. (16)
+  }
+  if (problem.n == 5) {
+    const double l2 = std::min(std::pow(4.0 / 3.0, 3) * root / std::pow(tf, 3),
+                               std::abs(problem.phi / problem.c / (-4.0 * tf * tf)));
+    return (-(4.0 / (5.0 * tf)) * std::pow(tf, 5) + std::pow(tf, 4)) * l2;  // eq. (19)
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+MethodResult paper_printed(const Problem& problem) {
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    validate(problem);
+  } catch (const InvalidInput& e) {
+    return invalid_result("paper_printed", e);
+  }
+  const int n = problem.n;
+  const double tf = problem.tf;
+  const double root = std::sqrt(problem.phi / problem.c);  // Phi^(1/2) c^(-1/2)
+  // Eq. (8a) as printed.
+  const double first = root / std::pow(tf, n - 2) * std::pow((n - 1.0) / (n - 2.0), n - 2);
+  const double second = root * (-1.0 / (n - 1.0)) / std::pow(tf, n - 3);
+  MethodResult r;
+  r.method = "paper_printed";
+  r.status = Status::ok;
+  r.lambda2 = std::min(first, second);
+  r.lambda1 = -(n - 1.0) / (n * tf) * r.lambda2;  // eq. (8b) as printed
+  r.active_bound = second < first ? ActiveBound::end_deceleration : ActiveBound::velocity_peak;
+  fill_derived(problem, r);
+  r.s_max = problem.c * std::pow(tf, n - 1) * r.lambda2 / n;  // eq. (10) as printed
+  r.message =
+      "eqs. (8a)-(10) as printed: second bound sqrt(phi/c)(-1/(n-1))/tf^(n-3) is negative, so "
+      "min() picks it";
+  r.example_s_max = printed_example_s_max(problem);
+  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+}  // namespace arcverify

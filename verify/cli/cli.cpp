@@ -1,0 +1,50 @@
+#include "cli.hpp"
+
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+
+#include "arcverify/results/git_revision.hpp"
+#include "arcverify/solver/problem.hpp"
+#include "arcverify/sweep/sweep.hpp"
+#include "commands.hpp"
+
+namespace arcverify::cli {
+
+int run_cli(int argc, char** argv) {
+  CLI::App app{
+      "arcverify: checks the closed-form optimal arc trajectory against a certified "
+      "reference, Ipopt and NLopt"};
+  app.set_version_flag("--version",
+                       std::string("arcverify ") + ARCVERIFY_VERSION + " (" + git_revision() + ")");
+  app.require_subcommand(1);
+  std::function<int()> run;
+  add_solve_command(app, run);
+  add_sweep_command(app, run);
+  add_merge_command(app, run);
+  add_report_command(app, run);
+  add_run_command(app, run);
+  add_paper_command(app, run);
+  add_selftest_command(app, run);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    std::cerr << "arcverify: " << e.what() << " (see arcverify --help)\n";
+    return exit_code::bad_input;
+  }
+  try {
+    return run ? run() : exit_code::bad_input;
+  } catch (const Interrupted& e) {
+    std::cerr << "arcverify: " << e.what() << "\n";
+    return exit_code::interrupted;
+  } catch (const InvalidInput& e) {
+    std::cerr << "arcverify: " << e.what() << "\n";
+    return exit_code::bad_input;
+  } catch (const std::exception& e) {
+    std::cerr << "arcverify: internal failure: " << e.what() << "\n";
+    return exit_code::internal_failure;
+  }
+}
+
+}  // namespace arcverify::cli

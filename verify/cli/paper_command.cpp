@@ -1,0 +1,27 @@
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+
+namespace arcverify::cli {
+
+void add_paper_command(CLI::App& app, std::function<int()>& run) {
+  auto out = std::make_shared<std::string>("arcverify-paper");
+  CLI::App* cmd = app.add_subcommand(
+      "paper",
+      "Reproduce the paper's example and Fig. 2, show each erratum, print a verdict. "
+      "Exit 0: reproduced, 1: not");
+  cmd->add_option("--out", *out,
+                  "output directory for paper.md and paper.html (default: arcverify-paper)");
+  cmd->callback([out, &run] {
+    run = [out] {
+      const auto p = reports::write_paper(*out);
+      if (!p.plots_written) std::cerr << "arcverify: " << p.plot_problem << "; Fig. 2 not drawn\n";
+      std::cout << p.verdict << "\n";
+      for (const auto& f : p.files) std::cout << "  " << f << "\n";
+      return p.reproduced ? exit_code::ok : exit_code::new_flags;
+    };
+  });
+}
+
+}  // namespace arcverify::cli

@@ -1,0 +1,44 @@
+// What sweep and run share: the grid with the command line's overrides, the worker count, and
+// the one-line summary of a finished sweep.
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <iostream>
+
+#include "arcverify/methods/catalogue.hpp"
+#include "commands.hpp"
+
+namespace arcverify::cli {
+
+int default_jobs() {
+  const long cores = sysconf(_SC_NPROCESSORS_ONLN);
+  return cores > 0 ? static_cast<int>(cores) : 1;
+}
+
+int jobs_from(int requested) {
+  if (requested < 0) throw InvalidInput("--jobs must be >= 1, got " + std::to_string(requested));
+  return requested > 0 ? requested : default_jobs();
+}
+
+Grid grid_from(const std::string& path, const std::string& methods,
+               const std::vector<std::string>& options) {
+  Grid grid = path.empty() ? default_grid() : load_grid_file(path);
+  if (!methods.empty()) set_methods(grid, parse_method_list(methods));
+  if (!options.empty()) {
+    for (const auto& o : options) add_override(grid.options, o);
+    refresh_hash(grid);
+  }
+  return grid;
+}
+
+SweepSummary sweep_with_summary(const Grid& grid, const SweepOptions& options) {
+  const SweepSummary s = run_sweep(grid, options);
+  std::cerr << fmt::format(
+      "sweep: {} results written ({} not ok), {} already present, {} expected; {:.1f} s wall, "
+      "{:.1f} results/s\n",
+      s.written, s.not_ok, s.skipped, s.expected, s.wall_time_s,
+      s.wall_time_s > 0 ? s.written / s.wall_time_s : 0.0);
+  return s;
+}
+
+}  // namespace arcverify::cli

@@ -1,0 +1,15 @@
+#pragma once
+// The tolerances of the checks that are the same for every method, each named and explained in
+// one line (the per-method ones are in methods/method_tolerances.hpp). The report prints them.
+namespace arcverify::check_tol {
+
+// |v(t_f)| t_f / s_max(certified): the end condition v(t_f) = 0, relative to the distance.
+inline constexpr double end_velocity_rel = 1e-9;
+// Spread of lambda2 t_f^(n-1) over cases with equal (n, kappa), for the reference and the
+// subject: both are exact up to rounding.
+inline constexpr double consistency_exact = 1e-12;
+// The same spread for an optimizer, as a multiple of its s_max tolerance: two results each
+// within the tolerance of the reference may differ by twice it.
+inline constexpr double consistency_optimizer_factor = 2.0;
+
+}  // namespace arcverify::check_tol

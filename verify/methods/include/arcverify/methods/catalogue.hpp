@@ -1,0 +1,59 @@
+#pragma once
+// Every method arcverify runs, by name, with its role, its tolerance, its options and their
+// defaults. Callers ask a method's role, never compare its name.
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "arcverify/methods/method_options.hpp"
+#include "arcverify/methods/method_tolerances.hpp"
+#include "arcverify/solver/problem.hpp"
+#include "arcverify/solver/result.hpp"
+
+namespace arcverify {
+
+enum class MethodRole {
+  reference,  // the certified optimum every other result of its case is compared with
+  subject,    // the closed form under test: exact against the reference
+  printed,    // the formula as printed: expected to differ, judged by its errata
+  optimizer,  // a numerical optimizer of the same problem: within its own tolerance
+};
+std::string_view to_string(MethodRole role);
+
+struct MethodSpec {
+  std::string name;         // as on the command line and in every report
+  std::string description;  // one line
+  MethodRole role = MethodRole::optimizer;
+  std::optional<MethodTolerance> tolerance;  // against the reference; none for `printed`
+  Options defaults;                          // every option the method takes, with its default
+  // Runs the method with a complete option set (defaults merged with overrides). Never throws
+  // for a valid problem: failures are statuses.
+  std::function<MethodResult(const Problem&, const Options&)> run;
+};
+
+// In report order: closed forms, reference, optimizers, then methods added at start-up.
+const std::vector<MethodSpec>& all_methods();
+const MethodSpec* find_method(std::string_view name);
+std::vector<std::string> method_names();
+
+// The role of a method by name; nullopt for a name the catalogue does not hold (results written
+// by another build).
+std::optional<MethodRole> role_of(std::string_view method);
+bool has_role(std::string_view method, MethodRole role);
+// The name of the one reference method.
+const std::string& reference_method();
+
+// Adds a method before any run (a test's fault methods; external candidates). Throws
+// InvalidInput for a name the catalogue holds already. Invalidates pointers from find_method.
+void add_method(MethodSpec spec);
+
+// Parses "all" or a comma-separated list; throws InvalidInput naming an unknown method.
+std::vector<std::string> parse_method_list(std::string_view list);
+
+// Runs one method with the given overrides; times it; never throws for a valid problem.
+MethodResult run_method(const MethodSpec& spec, const Problem& problem,
+                        const OptionOverrides& overrides);
+
+}  // namespace arcverify

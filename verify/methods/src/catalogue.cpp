@@ -1,0 +1,150 @@
+#include "arcverify/methods/catalogue.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <exception>
+
+#include "adapters.hpp"
+#include "arcverify/solver/certified.hpp"
+#include "arcverify/solver/closed_form.hpp"
+#include "arcverify/solver/paper_printed.hpp"
+
+namespace arcverify {
+namespace {
+
+std::vector<MethodSpec> closed_methods() {
+  std::vector<MethodSpec> methods;
+  methods.push_back({"closed_form",
+                     "the paper's closed form, errata corrected (eqs. 8a, 8b, 10)",
+                     MethodRole::subject,
+                     tol::method::closed_form,
+                     {},
+                     [](const Problem& p, const Options&) { return closed_form(p); }});
+  methods.push_back({"paper_printed",
+                     "eqs. (8a)-(10) exactly as printed",
+                     MethodRole::printed,
+                     std::nullopt,
+                     {},
+                     [](const Problem& p, const Options&) { return paper_printed(p); }});
+  const auto certified_defaults = default_certified_options();
+  methods.push_back({"certified",
+                     "certified optimum of the two-term problem, as an interval",
+                     MethodRole::reference,
+                     tol::method::certified,
+                     {{"lower_step", certified_defaults.lower_step},
+                      {"max_rounds", static_cast<long long>(certified_defaults.max_rounds)},
+                      {"samples", static_cast<long long>(certified_defaults.samples)}},
+                     [](const Problem& p, const Options& o) {
+                       return certified(p, {option_double(o, "lower_step"),
+                                            static_cast<int>(option_int(o, "max_rounds")),
+                                            static_cast<int>(option_int(o, "samples"))});
+                     }});
+  return methods;
+}
+
+std::vector<MethodSpec>& catalogue() {
+  static std::vector<MethodSpec> methods = [] {
+    std::vector<MethodSpec> all = closed_methods();
+    all.push_back(detail::ipopt_method());
+    for (auto& spec : detail::nlopt_methods()) all.push_back(std::move(spec));
+    return all;
+  }();
+  return methods;
+}
+
+}  // namespace
+
+std::string_view to_string(MethodRole role) {
+  switch (role) {
+    case MethodRole::reference:
+      return "reference";
+    case MethodRole::subject:
+      return "subject";
+    case MethodRole::printed:
+      return "printed";
+    case MethodRole::optimizer:
+      return "optimizer";
+  }
+  return "optimizer";
+}
+
+const std::vector<MethodSpec>& all_methods() {
+  return catalogue();
+}
+
+const MethodSpec* find_method(std::string_view name) {
+  for (const auto& m : catalogue()) {
+    if (m.name == name) return &m;
+  }
+  return nullptr;
+}
+
+std::vector<std::string> method_names() {
+  std::vector<std::string> names;
+  for (const auto& m : catalogue()) names.push_back(m.name);
+  return names;
+}
+
+std::optional<MethodRole> role_of(std::string_view method) {
+  const MethodSpec* spec = find_method(method);
+  return spec ? std::optional<MethodRole>(spec->role) : std::nullopt;
+}
+
+bool has_role(std::string_view method, MethodRole role) {
+  return role_of(method) == role;
+}
+
+const std::string& reference_method() {
+  static const std::string name = [] {
+    for (const auto& m : catalogue()) {
+      if (m.role == MethodRole::reference) return m.name;
+    }
+    return std::string();
+  }();
+  return name;
+}
+
+void add_method(MethodSpec spec) {
+  if (find_method(spec.name)) {
+    throw InvalidInput("method '" + spec.name + "' is defined twice");
+  }
+  catalogue().push_back(std::move(spec));
+}
+
+std::vector<std::string> parse_method_list(std::string_view list) {
+  if (list == "all") return method_names();
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= list.size()) {
+    const std::size_t end = std::min(list.find(',', start), list.size());
+    const std::string name(list.substr(start, end - start));
+    if (!find_method(name)) {
+      std::string known;
+      for (const auto& n : method_names()) known += (known.empty() ? "" : ", ") + n;
+      throw InvalidInput("unknown method '" + name + "'; known: all, " + known);
+    }
+    if (std::find(out.begin(), out.end(), name) == out.end()) out.push_back(name);
+    start = end + 1;
+  }
+  return out;
+}
+
+MethodResult run_method(const MethodSpec& spec, const Problem& problem,
+                        const OptionOverrides& overrides) {
+  const Options options = merged_options(spec, overrides);
+  const auto start = std::chrono::steady_clock::now();
+  MethodResult r;
+  try {
+    r = spec.run(problem, options);
+  } catch (const std::exception& e) {
+    r = MethodResult{};
+    r.status = Status::failed;
+    r.message = std::string("exception: ") + e.what();
+  }
+  r.method = spec.name;
+  r.options = options;
+  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+}  // namespace arcverify

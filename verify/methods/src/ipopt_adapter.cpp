@@ -1,0 +1,309 @@
+// Ipopt adapter: the shared formulation as a TNLP with the exact Hessian. It only translates.
+#include <IpoptConfig.h>
+#include <malloc.h>
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+
+#include <cmath>
+#include <mutex>
+#include <string>
+
+#include "adapters.hpp"
+#include "arcverify/methods/exchange.hpp"
+
+namespace arcverify::detail {
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+
+// Ipopt 3.11 with Debian's sequential MUMPS is not thread-safe: two solves at once in one
+// process crash inside dmumps or return a wrong answer (DESIGN §3). Every solve in this process
+// holds this lock; parallelism comes from worker processes.
+std::mutex& ipopt_lock() {
+  static std::mutex lock;
+  return lock;
+}
+
+class ArcTnlp final : public Ipopt::TNLP {
+ public:
+  ArcTnlp(const Formulation& formulation, const std::array<double, 2>& start)
+      : f_(formulation), start_(start), solution_(start) {}
+
+  const std::array<double, 2>& solution() const { return solution_; }
+  bool finalized() const { return finalized_; }
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
+                    IndexStyleEnum& index_style) override {
+    n = 2;
+    m = 1 + f_.node_count();
+    nnz_jac_g = 2 * m;
+    nnz_h_lag = 3;
+    index_style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Index, Number* x_l, Number* x_u, Index m, Number* g_l,
+                       Number* g_u) override {
+    for (int i = 0; i < 2; ++i) {
+      x_l[i] = -1e19;  // Ipopt's "no bound"
+      x_u[i] = 1e19;
+    }
+    g_l[0] = g_u[0] = 0.0;  // v(t_f) = 0
+    for (Index j = 1; j < m; ++j) {
+      g_l[j] = -1e19;
+      g_u[j] = 0.0;
+    }
+    return true;
+  }
+
+  bool get_starting_point(Index, bool init_x, Number* x, bool init_z, Number*, Number*, Index,
+                          bool init_lambda, Number*) override {
+    if (!init_x || init_z || init_lambda) return false;
+    x[0] = start_[0];
+    x[1] = start_[1];
+    return true;
+  }
+
+  bool eval_f(Index, const Number* x, bool, Number& obj_value) override {
+    obj_value = f_.objective(x);
+    return true;
+  }
+
+  bool eval_grad_f(Index, const Number*, bool, Number* grad_f) override {
+    const auto g = f_.objective_gradient();
+    grad_f[0] = g[0];
+    grad_f[1] = g[1];
+    return true;
+  }
+
+  bool eval_g(Index, const Number* x, bool, Index m, Number* g) override {
+    g[0] = f_.equality(x);
+    for (Index j = 1; j < m; ++j) g[j] = f_.inequality(j - 1, x);
+    return true;
+  }
+
+  bool eval_jac_g(Index, const Number* x, bool, Index m, Index, Index* rows, Index* cols,
+                  Number* values) override {
+    if (!values) {
+      for (Index j = 0; j < m; ++j) {
+        rows[2 * j] = rows[2 * j + 1] = j;
+        cols[2 * j] = 0;
+        cols[2 * j + 1] = 1;
+      }
+      return true;
+    }
+    const auto e = f_.equality_gradient();
+    values[0] = e[0];
+    values[1] = e[1];
+    for (Index j = 1; j < m; ++j) {
+      const auto g = f_.inequality_gradient(j - 1, x);
+      values[2 * j] = g[0];
+      values[2 * j + 1] = g[1];
+    }
+    return true;
+  }
+
+  bool eval_h(Index, const Number* x, bool, Number, Index m, const Number* lambda, bool, Index,
+              Index* rows, Index* cols, Number* values) override {
+    if (!values) {
+      rows[0] = 0, cols[0] = 0;
+      rows[1] = 1, cols[1] = 0;
+      rows[2] = 1, cols[2] = 1;
+      return true;
+    }
+    // The objective and the equality are linear: only the node constraints curve.
+    values[0] = values[1] = values[2] = 0.0;
+    for (Index j = 1; j < m; ++j) {
+      const auto h = f_.inequality_hessian(j - 1, x);
+      for (int k = 0; k < 3; ++k) values[k] += lambda[j] * h[k];
+    }
+    return true;
+  }
+
+  void finalize_solution(Ipopt::SolverReturn, Index, const Number* x, const Number*, const Number*,
+                         Index, const Number*, const Number*, Number, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
+    if (x && std::isfinite(x[0]) && std::isfinite(x[1])) {
+      solution_ = {x[0], x[1]};
+      finalized_ = true;
+    }
+  }
+
+ private:
+  const Formulation& f_;
+  std::array<double, 2> start_;
+  std::array<double, 2> solution_;
+  bool finalized_ = false;
+};
+
+const char* status_text(Ipopt::ApplicationReturnStatus s) {
+  switch (s) {
+    case Ipopt::Solve_Succeeded:
+      return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level:
+      return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected:
+      return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small:
+      return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates:
+      return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop:
+      return "User_Requested_Stop";
+    case Ipopt::Feasible_Point_Found:
+      return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed:
+      return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation:
+      return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom:
+      return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition:
+      return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option:
+      return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected:
+      return "Invalid_Number_Detected";
+    case Ipopt::Unrecoverable_Exception:
+      return "Unrecoverable_Exception";
+    case Ipopt::NonIpopt_Exception_Thrown:
+      return "NonIpopt_Exception_Thrown";
+    case Ipopt::Insufficient_Memory:
+      return "Insufficient_Memory";
+    case Ipopt::Internal_Error:
+      return "Internal_Error";
+  }
+  return "unknown Ipopt status";
+}
+
+Status to_status(Ipopt::ApplicationReturnStatus s) {
+  switch (s) {
+    case Ipopt::Solve_Succeeded:
+      return Status::ok;
+    case Ipopt::Infeasible_Problem_Detected:
+      return Status::infeasible;
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return Status::timeout;
+    default:
+      return Status::failed;  // including Solved_To_Acceptable_Level: not converged
+  }
+}
+
+// Solved_To_Acceptable_Level and a few failures still leave a point worth judging.
+bool point_usable(Ipopt::ApplicationReturnStatus s) {
+  return s == Ipopt::Solve_Succeeded || s == Ipopt::Solved_To_Acceptable_Level ||
+         s == Ipopt::Maximum_Iterations_Exceeded || s == Ipopt::Maximum_CpuTime_Exceeded ||
+         s == Ipopt::Search_Direction_Becomes_Too_Small || s == Ipopt::Feasible_Point_Found ||
+         s == Ipopt::Restoration_Failed;
+}
+
+InnerOutcome solve_once(const Options& o, const Formulation& formulation,
+                        const std::array<double, 2>& start) {
+  InnerOutcome out;
+  std::lock_guard<std::mutex> serialized(ipopt_lock());
+  try {
+    // One application per process, reused: creating one (its option registry and MUMPS
+    // set-up) costs more than a whole solve of this two-variable problem.
+    static Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+    static bool initialized = false;
+    if (!initialized) {
+      // MUMPS allocates and frees its workspace on every factorization; above glibc's default
+      // mmap threshold each one is a fresh mapping and page faults. Keeping such blocks on the
+      // heap made a solve ~2x faster here (bench/bench_methods). Process-wide, set once.
+      mallopt(M_MMAP_THRESHOLD, 256 << 20);
+      mallopt(M_TRIM_THRESHOLD, 512 << 20);
+      app = IpoptApplicationFactory();
+      app->Options()->SetIntegerValue("print_level", 0);
+      app->Options()->SetStringValue("sb", "yes");
+      // "" so that no ./ipopt.opt is read.
+      const auto init = app->Initialize("");
+      if (init != Ipopt::Solve_Succeeded) {
+        out.status = Status::failed;
+        out.message = std::string("Ipopt Initialize: ") + status_text(init);
+        return out;
+      }
+      initialized = true;
+    }
+    auto& opts = *app->Options();
+    // Silence first: no banner (sb), no iteration log (print_level 0).
+    opts.SetIntegerValue("print_level", 0);
+    opts.SetStringValue("sb", "yes");
+    opts.SetStringValue("hessian_approximation", "exact");
+    opts.SetNumericValue("tol", option_double(o, "tol"));
+    opts.SetNumericValue("constr_viol_tol", option_double(o, "constr_viol_tol"));
+    opts.SetNumericValue("acceptable_tol", option_double(o, "acceptable_tol"));
+    opts.SetNumericValue("bound_relax_factor", option_double(o, "bound_relax_factor"));
+    opts.SetIntegerValue("max_iter", static_cast<int>(option_int(o, "max_iter")));
+    opts.SetNumericValue("max_cpu_time", option_double(o, "max_time_s"));
+    opts.SetStringValue("mu_strategy", option_string(o, "mu_strategy"));
+    opts.SetNumericValue("mu_init", option_double(o, "mu_init"));
+    opts.SetStringValue("nlp_scaling_method", option_string(o, "nlp_scaling_method"));
+    opts.SetIntegerValue("mumps_mem_percent", static_cast<int>(option_int(o, "mumps_mem_percent")));
+    Ipopt::SmartPtr<ArcTnlp> tnlp = new ArcTnlp(formulation, start);
+    const auto status = app->OptimizeTNLP(tnlp);
+    out.status = to_status(status);
+    out.message = std::string("Ipopt: ") + status_text(status);
+    out.y = tnlp->solution();
+    out.point_usable = tnlp->finalized() && point_usable(status);
+    if (auto stats = app->Statistics(); Ipopt::IsValid(stats)) {
+      out.iterations = stats->IterationCount();
+      Index f = 0, gf = 0, g = 0, jg = 0, h = 0;
+      stats->NumberOfEvaluations(f, gf, g, jg, h);
+      out.evaluations = f;
+    }
+  } catch (const std::exception& e) {
+    out.status = Status::failed;
+    out.message = std::string("Ipopt threw: ") + e.what();
+  } catch (...) {
+    out.status = Status::failed;
+    out.message = "Ipopt threw a non-standard exception";
+  }
+  return out;
+}
+
+// Ipopt's departures from the shared exchange defaults, each for a measured reason.
+ExchangeOptions ipopt_exchange_defaults() {
+  ExchangeOptions e;
+  e.start_exchange = true;  // saves a whole re-solve in most cases (README, Speed)
+  e.active_tol = 1e-9;      // Ipopt converges to 1e-12: a tighter test of optimality holds
+  return e;
+}
+
+}  // namespace
+
+std::string ipopt_version() {
+  return IPOPT_VERSION;
+}
+
+MethodSpec ipopt_method() {
+  Options defaults = exchange_option_list(ipopt_exchange_defaults());
+  const Options own{{"tol", 1e-12},
+                    {"constr_viol_tol", 1e-13},
+                    {"acceptable_tol", 1e-9},
+                    {"bound_relax_factor", 0.0},
+                    {"max_iter", 200LL},
+                    {"max_time_s", 10.0},
+                    {"mu_strategy", std::string("monotone")},
+                    {"mu_init", 1e-6},
+                    {"nlp_scaling_method", std::string("none")},
+                    {"mumps_mem_percent", 1000LL}};
+  defaults.insert(defaults.end(), own.begin(), own.end());
+  return {"ipopt",
+          "Ipopt 3.11 interior point, exact Hessian, two variables with the equality",
+          MethodRole::optimizer,
+          tol::method::ipopt,
+          defaults,
+          [](const Problem& p, const Options& o) {
+            return solve_with_exchange(
+                p, exchange_options_from(o),
+                [&](const Formulation& f, const auto& start) { return solve_once(o, f, start); });
+          }};
+}
+
+}  // namespace arcverify::detail

@@ -1,0 +1,321 @@
+// NLopt adapters: the shared formulation, in its two-variable form (with the equality) or its
+// one-variable form (equality eliminated), for several algorithms. They only translate.
+#include <nlopt.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "adapters.hpp"
+#include "arcverify/methods/exchange.hpp"
+
+namespace arcverify::detail {
+namespace {
+
+enum class Form { two_variables, one_variable };
+
+struct Callback {
+  const Formulation* f;
+  long long evaluations = 0;
+};
+
+// Callbacks only do arithmetic on valid data: nothing in them can throw through NLopt's C code.
+double objective_2d(unsigned, const double* y, double* grad, void* data) {
+  auto* cb = static_cast<Callback*>(data);
+  ++cb->evaluations;
+  if (grad) {
+    const auto g = cb->f->objective_gradient();
+    grad[0] = g[0];
+    grad[1] = g[1];
+  }
+  return cb->f->objective(y);
+}
+
+double equality_2d(unsigned, const double* y, double* grad, void* data) {
+  auto* cb = static_cast<Callback*>(data);
+  if (grad) {
+    const auto g = cb->f->equality_gradient();
+    grad[0] = g[0];
+    grad[1] = g[1];
+  }
+  return cb->f->equality(y);
+}
+
+void inequalities_2d(unsigned m, double* result, unsigned, const double* y, double* grad,
+                     void* data) {
+  auto* cb = static_cast<Callback*>(data);
+  for (unsigned j = 0; j < m; ++j) {
+    result[j] = cb->f->inequality(static_cast<int>(j), y);
+    if (grad) {
+      const auto g = cb->f->inequality_gradient(static_cast<int>(j), y);
+      grad[2 * j] = g[0];
+      grad[2 * j + 1] = g[1];
+    }
+  }
+}
+
+double objective_1d(unsigned, const double* y, double* grad, void* data) {
+  ++static_cast<Callback*>(data)->evaluations;
+  if (grad) grad[0] = -1.0;
+  return -y[0];
+}
+
+void inequalities_1d(unsigned m, double* result, unsigned, const double* y, double* grad,
+                     void* data) {
+  auto* cb = static_cast<Callback*>(data);
+  for (unsigned j = 0; j < m; ++j) {
+    result[j] = cb->f->inequality_1d(static_cast<int>(j), y[0]);
+    if (grad) grad[j] = cb->f->inequality_1d_derivative(static_cast<int>(j), y[0]);
+  }
+}
+
+// The largest node constraint c_j(x) (0 when a node binds, < 0 when all are slack).
+double most_active(const Formulation& f, const std::vector<double>& x, bool two) {
+  const std::array<double, 2> y = two ? std::array<double, 2>{x[0], x[1]} : f.expand_1d(x[0]);
+  double most = -std::numeric_limits<double>::infinity();
+  for (int j = 0; j < f.node_count(); ++j) most = std::max(most, f.inequality(j, y.data()));
+  return most;
+}
+
+struct AlgorithmSpec {
+  const char* method;
+  const char* description;
+  Form form;
+  bool maxeval_is_normal_stop;  // a global stochastic method stops by its evaluation budget
+};
+
+nlopt::algorithm algorithm_by_name(const std::string& name) {
+  if (name == "LD_SLSQP") return nlopt::LD_SLSQP;
+  if (name == "LN_COBYLA") return nlopt::LN_COBYLA;
+  if (name == "LD_MMA") return nlopt::LD_MMA;
+  if (name == "LD_CCSAQ") return nlopt::LD_CCSAQ;
+  if (name == "AUGLAG") return nlopt::AUGLAG;
+  if (name == "LD_LBFGS") return nlopt::LD_LBFGS;
+  if (name == "GN_ISRES") return nlopt::GN_ISRES;
+  throw InvalidInput(
+      "NLopt algorithm must be one of LD_SLSQP, LN_COBYLA, LD_MMA, LD_CCSAQ, "
+      "AUGLAG, LD_LBFGS, GN_ISRES; got '" +
+      name + "'");
+}
+
+Status to_status(nlopt::result r, bool maxeval_is_normal_stop) {
+  switch (r) {
+    case nlopt::SUCCESS:
+    case nlopt::STOPVAL_REACHED:
+    case nlopt::FTOL_REACHED:
+    case nlopt::XTOL_REACHED:
+      return Status::ok;
+    case nlopt::MAXEVAL_REACHED:
+      return maxeval_is_normal_stop ? Status::ok : Status::failed;
+    case nlopt::MAXTIME_REACHED:
+      return Status::timeout;
+    default:
+      return Status::failed;
+  }
+}
+
+InnerOutcome solve_once(const AlgorithmSpec& spec, const Options& o, const Formulation& f,
+                        const std::array<double, 2>& start) {
+  InnerOutcome out;
+  Callback cb{&f};
+  const bool two = spec.form == Form::two_variables;
+  const unsigned dim = two ? 2 : 1;
+  std::vector<double> x =
+      two ? std::vector<double>{start[0], start[1]} : std::vector<double>{start[1]};
+  double value = 0.0;
+  nlopt::result code = nlopt::FAILURE;
+  std::string thrown;
+  try {
+    const std::string algorithm_name = option_string(o, "algorithm");
+    nlopt::opt opt(algorithm_by_name(algorithm_name), dim);
+    // Bounds from the problem's own scale: U bounds theta2*, so y2* <= 1 and y1* in [-1, 0].
+    const double box = option_double(o, "box");
+    opt.set_lower_bounds(std::vector<double>(dim, two ? -box : 0.0));
+    opt.set_upper_bounds(std::vector<double>(dim, box));
+    const std::vector<double> tolerances(f.node_count(), option_double(o, "constraint_tol"));
+    if (two) {
+      opt.set_min_objective(objective_2d, &cb);
+      opt.add_equality_constraint(equality_2d, &cb, option_double(o, "constraint_tol"));
+      opt.add_inequality_mconstraint(inequalities_2d, &cb, tolerances);
+    } else {
+      opt.set_min_objective(objective_1d, &cb);
+      opt.add_inequality_mconstraint(inequalities_1d, &cb, tolerances);
+    }
+    opt.set_ftol_rel(option_double(o, "ftol_rel"));
+    opt.set_xtol_rel(option_double(o, "xtol_rel"));
+    opt.set_maxeval(static_cast<int>(option_int(o, "maxeval")));
+    opt.set_maxtime(option_double(o, "max_time_s"));
+    if (algorithm_name == "LN_COBYLA") {
+      opt.set_initial_step(std::vector<double>(dim, option_double(o, "initial_step")));
+    }
+    if (algorithm_name == "LD_MMA" || algorithm_name == "LD_CCSAQ") {
+      // The MMA dual subproblem is itself an optimization; at the switch (two constraints
+      // active on one variable) it is degenerate and, left unbounded, takes seconds.
+      opt.set_param("inner_maxeval", static_cast<double>(option_int(o, "inner_maxeval")));
+      opt.set_param("dual_maxeval", static_cast<double>(option_int(o, "dual_maxeval")));
+    }
+    if (algorithm_name == "AUGLAG") {
+      nlopt::opt local(algorithm_by_name(option_string(o, "local_algorithm")), dim);
+      local.set_ftol_rel(option_double(o, "local_ftol_rel"));
+      local.set_xtol_rel(option_double(o, "local_xtol_rel"));
+      local.set_maxeval(static_cast<int>(option_int(o, "maxeval")));
+      opt.set_local_optimizer(local);
+    }
+    if (algorithm_name == "GN_ISRES") {
+      // NLopt's generator is global: seed it right before each solve for reproducibility.
+      nlopt::srand(static_cast<unsigned long>(option_int(o, "seed")));
+      if (const long long population = option_int(o, "population"); population > 0) {
+        opt.set_population(static_cast<unsigned>(population));
+      }
+    }
+    // A stop on roundoff or a failed line search leaves a usable x; a fresh start from there
+    // (new quasi-Newton model, new penalty) usually gets past it. Up to `restarts` times.
+    const long long restarts = option_int(o, "restarts");
+    for (long long attempt = 0; attempt <= restarts; ++attempt) {
+      thrown.clear();
+      try {
+        code = opt.optimize(x, value);
+      } catch (const nlopt::roundoff_limited&) {
+        code = nlopt::ROUNDOFF_LIMITED;  // x was written before the throw
+      } catch (const nlopt::forced_stop&) {
+        code = nlopt::FORCED_STOP;
+      } catch (const std::exception& e) {
+        code = opt.last_optimize_result();
+        thrown = e.what();
+      }
+      if (!std::isfinite(x[0]) || (two && !std::isfinite(x[1]))) break;
+      const bool stalled = code == nlopt::ROUNDOFF_LIMITED || code == nlopt::FAILURE;
+      // A stop with every node constraint clearly inactive is a stall, not an optimum: at the
+      // optimum of this problem some node binds.
+      if (!stalled && most_active(f, x, two) >= -option_double(o, "restart_inactive")) break;
+    }
+  } catch (const InvalidInput&) {
+    throw;  // a bad option value is bad input, not a solver failure
+  } catch (const std::exception& e) {
+    out.status = Status::failed;
+    out.message = std::string("NLopt setup failed: ") + e.what();
+    return out;
+  }
+  out.status = to_status(code, spec.maxeval_is_normal_stop);
+  out.message = std::string("NLopt: ") + nlopt_result_to_string(static_cast<nlopt_result>(code));
+  if (!thrown.empty()) out.message += " (" + thrown + ")";
+  out.evaluations = cb.evaluations;
+  out.iterations = cb.evaluations;  // NLopt counts no iterations of its own
+  const bool finite = std::isfinite(x[0]) && (!two || std::isfinite(x[1]));
+  out.point_usable = finite && code != nlopt::INVALID_ARGS && code != nlopt::OUT_OF_MEMORY;
+  out.y = two ? std::array<double, 2>{x[0], x[1]} : f.expand_1d(x[0]);
+  out.judge_point = code == nlopt::ROUNDOFF_LIMITED || code == nlopt::FAILURE;
+  return out;
+}
+
+// One NLopt method: its exchange options (the shared defaults with its departures), then the
+// restart options, then the algorithm's own.
+MethodSpec make_method(const AlgorithmSpec& spec, MethodTolerance tolerance,
+                       const ExchangeOptions& exchange, Options algorithm_options) {
+  // A stochastic global method is not restarted: its budget is its stop.
+  const long long restarts = spec.maxeval_is_normal_stop ? 0 : 3;
+  Options defaults = exchange_option_list(exchange);
+  defaults.emplace_back("restarts", restarts);
+  defaults.emplace_back("restart_inactive", 1e-6);
+  for (auto& option : algorithm_options) defaults.push_back(std::move(option));
+  return {spec.method,
+          spec.description,
+          MethodRole::optimizer,
+          tolerance,
+          defaults,
+          [spec](const Problem& p, const Options& o) {
+            return solve_with_exchange(p, exchange_options_from(o),
+                                       [&](const Formulation& f, const auto& start) {
+                                         return solve_once(spec, o, f, start);
+                                       });
+          }};
+}
+
+// The shared exchange defaults with a method's own feasibility and activity tests: each stops
+// on its own criterion, so each certifies against what it can reach.
+ExchangeOptions judged_at(double feasibility_tol, double active_tol) {
+  ExchangeOptions e;
+  e.feasibility_tol = feasibility_tol;
+  e.active_tol = active_tol;
+  return e;
+}
+
+}  // namespace
+
+std::string nlopt_version() {
+  int major = 0, minor = 0, bugfix = 0;
+  nlopt::version(major, minor, bugfix);
+  return std::to_string(major) + "." + std::to_string(minor) + "." + std::to_string(bugfix);
+}
+
+std::vector<MethodSpec> nlopt_methods() {
+  std::vector<MethodSpec> methods;
+  methods.push_back(make_method({"nlopt_slsqp", "NLopt LD_SLSQP, two variables with the equality",
+                                 Form::two_variables, false},
+                                tol::method::nlopt_slsqp, judged_at(1e-10, 1e-9),
+                                {{"algorithm", std::string("LD_SLSQP")},
+                                 {"constraint_tol", 1e-14},
+                                 {"ftol_rel", 1e-15},
+                                 {"xtol_rel", 1e-14},
+                                 {"maxeval", 1000LL},
+                                 {"max_time_s", 10.0},
+                                 {"box", 2.0}}));
+  methods.push_back(make_method(
+      {"nlopt_cobyla", "NLopt LN_COBYLA (derivative-free), one variable after eliminating lambda1",
+       Form::one_variable, false},
+      tol::method::nlopt_cobyla, judged_at(1e-8, 1e-8),
+      {{"algorithm", std::string("LN_COBYLA")},
+       {"constraint_tol", 0.0},
+       {"ftol_rel", 1e-15},
+       {"xtol_rel", 1e-13},
+       {"maxeval", 2000LL},
+       {"max_time_s", 10.0},
+       {"box", 2.0},
+       {"initial_step", 0.1}}));
+  methods.push_back(
+      make_method({"nlopt_mma", "NLopt LD_MMA, one variable after eliminating lambda1",
+                   Form::one_variable, false},
+                  tol::method::nlopt_mma, judged_at(1e-7, 1e-7),
+                  {{"algorithm", std::string("LD_MMA")},
+                   {"constraint_tol", 1e-14},
+                   {"ftol_rel", 1e-15},
+                   {"xtol_rel", 1e-14},
+                   {"maxeval", 2000LL},
+                   {"max_time_s", 10.0},
+                   {"box", 2.0},
+                   {"inner_maxeval", 0LL},
+                   {"dual_maxeval", 100000LL}}));
+  methods.push_back(make_method(
+      {"nlopt_auglag", "NLopt AUGLAG with LD_LBFGS, one variable after eliminating lambda1",
+       Form::one_variable, false},
+      tol::method::nlopt_auglag, judged_at(1e-8, 1e-8),
+      {{"algorithm", std::string("AUGLAG")},
+       {"local_algorithm", std::string("LD_LBFGS")},
+       {"constraint_tol", 1e-12},
+       {"ftol_rel", 1e-14},
+       {"xtol_rel", 1e-13},
+       {"local_ftol_rel", 1e-14},
+       {"local_xtol_rel", 1e-13},
+       {"maxeval", 20000LL},
+       {"max_time_s", 10.0},
+       {"box", 2.0}}));
+  methods.push_back(
+      make_method({"nlopt_isres", "NLopt GN_ISRES (global, stochastic, seeded), one variable",
+                   Form::one_variable, true},
+                  tol::method::nlopt_isres, judged_at(1e-6, 1e-2),
+                  {{"algorithm", std::string("GN_ISRES")},
+                   {"constraint_tol", 0.0},
+                   {"ftol_rel", 1e-14},
+                   {"xtol_rel", 1e-12},
+                   {"maxeval", 4000LL},
+                   {"max_time_s", 10.0},
+                   {"box", 2.0},
+                   {"seed", 20261214LL},
+                   {"population", 0LL}}));
+  return methods;
+}
+
+}  // namespace arcverify::detail

@@ -1,0 +1,25 @@
+#pragma once
+// The JSON contract of `arcverify solve --format json` and of the fields of results.jsonl lines:
+// every number with round-trip precision, NaN and infinities as null.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "arcverify/solver/problem.hpp"
+#include "arcverify/solver/result.hpp"
+
+namespace arcverify {
+
+using Json = nlohmann::ordered_json;
+
+Json case_to_json(const Problem& problem);
+Json result_to_json(const MethodResult& result);
+Json solve_to_json(const Problem& problem, const std::vector<MethodResult>& results);
+
+Problem case_from_json(const Json& j);
+MethodResult result_from_json(const Json& j);
+
+// Round-trip text for a double (nlohmann's shortest form; NaN and infinities as null).
+std::string number_text(double value);
+
+}  // namespace arcverify

@@ -1,0 +1,26 @@
+#pragma once
+// One line of results.jsonl: the case's id, the case, and the fields of the method's result.
+#include <string>
+#include <vector>
+
+#include "arcverify/results/result_json.hpp"
+#include "arcverify/solver/problem.hpp"
+#include "arcverify/solver/result.hpp"
+
+namespace arcverify {
+
+struct ResultRow {
+  std::string case_id;
+  Problem problem;
+  MethodResult result;
+};
+
+Json result_line(const std::string& case_id, const Problem& problem, const MethodResult& result);
+// Throws (nlohmann's exceptions) for a line without the fields of the contract.
+ResultRow row_from_line(const Json& line);
+
+// Every row of a results file, by the policy of scan_jsonl; a torn last line is left out, and
+// `torn_tail`, when given, says whether there was one.
+std::vector<ResultRow> read_results(const std::string& path, bool* torn_tail = nullptr);
+
+}  // namespace arcverify

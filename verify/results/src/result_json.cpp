@@ -1,0 +1,106 @@
+#include "arcverify/results/result_json.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace arcverify {
+namespace {
+
+Json number(double v) {
+  return std::isfinite(v) ? Json(v) : Json(nullptr);
+}
+
+double number_or_nan(const Json& j) {
+  return j.is_number() ? j.get<double>() : std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace
+
+std::string number_text(double value) {
+  return number(value).dump();
+}
+
+Json case_to_json(const Problem& p) {
+  return Json{{"n", p.n}, {"tf", p.tf}, {"phi", p.phi}, {"c", p.c}, {"kappa", number(kappa(p))}};
+}
+
+Json result_to_json(const MethodResult& r) {
+  Json options = Json::object();
+  for (const auto& [key, value] : r.options) {
+    std::visit([&](const auto& v) { options[key] = v; }, value);
+  }
+  Json j{{"method", r.method},
+         {"status", std::string(to_string(r.status))},
+         {"message", r.message},
+         {"lambda1", number(r.lambda1)},
+         {"lambda2", number(r.lambda2)},
+         {"s_max", number(r.s_max)},
+         {"active_bound", r.active_bound == ActiveBound::unknown
+                              ? Json(nullptr)
+                              : Json(std::string(to_string(r.active_bound)))},
+         {"max_accel_ratio", number(r.max_accel_ratio)},
+         {"max_accel_at", number(r.max_accel_at)},
+         {"end_velocity", number(r.end_velocity)},
+         {"iterations", r.iterations},
+         {"evaluations", r.evaluations},
+         {"wall_time_s", r.wall_time_s},
+         {"options", options}};
+  if (r.lambda2_interval) {
+    j["lambda2_interval"] = {number(r.lambda2_interval->first), number(r.lambda2_interval->second)};
+  }
+  if (r.example_s_max) j["example_s_max"] = number(*r.example_s_max);
+  if (r.exchange_rounds) j["exchange_rounds"] = *r.exchange_rounds;
+  if (r.node_count) j["nodes"] = *r.node_count;
+  return j;
+}
+
+Json solve_to_json(const Problem& problem, const std::vector<MethodResult>& results) {
+  Json list = Json::array();
+  for (const auto& r : results) list.push_back(result_to_json(r));
+  return Json{{"case", case_to_json(problem)}, {"results", list}};
+}
+
+Problem case_from_json(const Json& j) {
+  return {j.at("n").get<int>(), j.at("tf").get<double>(), j.at("phi").get<double>(),
+          j.at("c").get<double>()};
+}
+
+MethodResult result_from_json(const Json& j) {
+  MethodResult r;
+  r.method = j.at("method").get<std::string>();
+  r.status = status_from_string(j.at("status").get<std::string>()).value_or(Status::failed);
+  r.message = j.value("message", "");
+  r.lambda1 = number_or_nan(j.at("lambda1"));
+  r.lambda2 = number_or_nan(j.at("lambda2"));
+  r.s_max = number_or_nan(j.at("s_max"));
+  const auto& bound = j.at("active_bound");
+  r.active_bound =
+      bound.is_string()
+          ? active_bound_from_string(bound.get<std::string>()).value_or(ActiveBound::unknown)
+          : ActiveBound::unknown;
+  r.max_accel_ratio = number_or_nan(j.at("max_accel_ratio"));
+  r.max_accel_at = number_or_nan(j.at("max_accel_at"));
+  r.end_velocity = number_or_nan(j.at("end_velocity"));
+  r.iterations = j.value("iterations", 0LL);
+  r.evaluations = j.value("evaluations", 0LL);
+  r.wall_time_s = number_or_nan(j.at("wall_time_s"));
+  for (const auto& [key, value] : j.at("options").items()) {
+    if (value.is_number_integer()) {
+      r.options.emplace_back(key, value.get<long long>());
+    } else if (value.is_number()) {
+      r.options.emplace_back(key, value.get<double>());
+    } else {
+      r.options.emplace_back(key, value.is_string() ? value.get<std::string>() : value.dump());
+    }
+  }
+  if (j.contains("lambda2_interval")) {
+    r.lambda2_interval = std::make_pair(number_or_nan(j["lambda2_interval"][0]),
+                                        number_or_nan(j["lambda2_interval"][1]));
+  }
+  if (j.contains("example_s_max")) r.example_s_max = number_or_nan(j["example_s_max"]);
+  if (j.contains("exchange_rounds")) r.exchange_rounds = j["exchange_rounds"].get<long long>();
+  if (j.contains("nodes")) r.node_count = j["nodes"].get<long long>();
+  return r;
+}
+
+}  // namespace arcverify

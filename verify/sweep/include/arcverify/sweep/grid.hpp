@@ -1,0 +1,56 @@
+#pragma once
+// Grid files (TOML) and their deterministic expansion into cases (DESIGN §3).
+//
+//   [grid]                      # each axis: a list, or { linspace = [start, stop, count] },
+//   n = { range = [3, 12] }     # { logspace = [start, stop, count] } (values, geometric), and
+//   tf = [0.5, 2, 8]            # for n also { range = [first, last] }
+//   phi = [1.0]                 # give phi, or kappa (then phi = kappa c / tf^2), not both
+//   c = [1.0]
+//   switch_offsets = [-1e-6, 0, 1e-6]   # optional, with kappa: adds kappa_switch(n) (1 + d)
+//   [run]
+//   methods = ["closed_form", "certified"]   # or "all"
+//   case_timeout_s = 60.0
+//   [options.ipopt]             # per-method options, as --option ipopt.tol=1e-10
+//   tol = 1e-10
+//   [tolerances.ipopt]          # per-method tolerance overrides for the report
+//   s_max_rel = 5e-2
+#include <map>
+#include <string>
+#include <vector>
+
+#include "arcverify/methods/method_options.hpp"
+#include "arcverify/methods/method_tolerances.hpp"
+#include "arcverify/results/case_id.hpp"
+#include "arcverify/solver/problem.hpp"
+
+namespace arcverify {
+
+// Kept small (no strings): a grid's cases are held in memory for the whole sweep.
+struct GridCase {
+  Problem problem;
+  std::string id() const { return case_id(problem); }  // stable: from the values
+};
+
+struct Grid {
+  std::string source;  // the file, or "built-in default"
+  std::string text;    // the TOML itself, kept in every manifest
+  std::vector<GridCase> cases;
+  std::vector<std::string> methods;
+  OptionOverrides options;
+  ToleranceOverrides tolerances;
+  double case_timeout_s = 60.0;  // per case and method [s]
+  std::string hash;              // of the expansion, methods, options and tolerances
+};
+
+// Throws InvalidInput naming the file, line and key.
+Grid parse_grid(const std::string& text, const std::string& source);
+Grid load_grid_file(const std::string& path);
+Grid default_grid();
+const std::string& default_grid_text();
+
+// Replaces the grid's methods (from --methods) and recomputes the hash.
+void set_methods(Grid& grid, const std::vector<std::string>& methods);
+// Recomputes the hash after the grid's options or tolerances changed.
+void refresh_hash(Grid& grid);
+
+}  // namespace arcverify

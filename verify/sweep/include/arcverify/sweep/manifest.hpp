@@ -1,0 +1,22 @@
+#pragma once
+// DIR/manifest.json of a sweep: what ran, with what, where and when (DESIGN §3).
+#include "arcverify/results/result_json.hpp"
+#include "arcverify/sweep/grid.hpp"
+#include "arcverify/sweep/sweep.hpp"
+
+namespace arcverify {
+
+// The time now, UTC, as the manifests write it (2026-12-15T01:02:03Z).
+std::string utc_now();
+
+// Versions of everything that computes: arcverify and its revision, the optimizers (asked of
+// methods/), the libraries, the compiler.
+Json tool_versions();
+
+// The manifest of a sweep that starts now: end null, complete false.
+Json new_manifest(const Grid& grid, const SweepOptions& options);
+
+// Throws InvalidInput unless `manifest` holds this grid and shard (a resume may not mix runs).
+void check_resumable(const Json& manifest, const Grid& grid, const SweepOptions& options);
+
+}  // namespace arcverify

@@ -1,0 +1,17 @@
+#pragma once
+// A deterministic slice of a grid, so that the grid runs as a job array (DESIGN §3).
+#include <cstddef>
+#include <string>
+
+namespace arcverify {
+
+struct Shard {
+  int k = 1;  // this slice, 1-based
+  int n = 1;  // slices in all
+};
+// Parses "K/N"; throws InvalidInput naming the text.
+Shard parse_shard(const std::string& text);
+// Case i (0-based, in expansion order) belongs to slice (i mod N) + 1.
+bool in_shard(std::size_t case_index, const Shard& shard);
+
+}  // namespace arcverify

@@ -1,0 +1,105 @@
+#include "arcverify/sweep/manifest.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <toml++/toml.h>
+#include <boost/version.hpp>
+#include <ctime>
+
+#include "arcverify/methods/catalogue.hpp"
+#include "arcverify/methods/library_versions.hpp"
+#include "arcverify/results/git_revision.hpp"
+
+namespace arcverify {
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buffer[32];
+  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buffer;
+}
+
+namespace {
+
+std::string host_name() {
+  char buffer[256] = {};
+  gethostname(buffer, sizeof buffer - 1);
+  return buffer;
+}
+
+std::string compiler() {
+#if defined(__clang__)
+  return std::string("clang ") + __clang_version__;
+#elif defined(__GNUC__)
+  return std::string("g++ ") + __VERSION__;
+#else
+  return "unknown compiler";
+#endif
+}
+
+Json method_options(const Grid& grid) {
+  Json all = Json::object();
+  for (const auto& m : grid.methods) {
+    Json o = Json::object();
+    for (const auto& [k, v] : merged_options(*find_method(m), grid.options)) {
+      std::visit([&](const auto& x) { o[k] = x; }, v);
+    }
+    all[m] = o;
+  }
+  return all;
+}
+
+}  // namespace
+
+Json tool_versions() {
+  Json v{{"arcverify", ARCVERIFY_VERSION_STRING}, {"git_revision", git_revision()}};
+  for (const auto& [library, version] : optimizer_library_versions()) v[library] = version;
+  v["eigen"] = "not linked (no part of arcverify needs it)";
+  v["boost"] = fmt::format("{}.{}.{}", BOOST_VERSION / 100000, BOOST_VERSION / 100 % 1000,
+                           BOOST_VERSION % 100);
+  v["tomlplusplus"] = fmt::format("{}.{}.{}", TOML_LIB_MAJOR, TOML_LIB_MINOR, TOML_LIB_PATCH);
+  v["nlohmann_json"] = fmt::format("{}.{}.{}", NLOHMANN_JSON_VERSION_MAJOR,
+                                   NLOHMANN_JSON_VERSION_MINOR, NLOHMANN_JSON_VERSION_PATCH);
+  v["compiler"] = compiler();
+  return v;
+}
+
+Json new_manifest(const Grid& grid, const SweepOptions& options) {
+  return Json{{"tool", "arcverify"},
+              {"versions", tool_versions()},
+              {"command", options.command},
+              {"grid",
+               {{"source", grid.source},
+                {"hash", grid.hash},
+                {"cases", grid.cases.size()},
+                {"text", grid.text}}},
+              {"methods", grid.methods},
+              {"options", method_options(grid)},
+              {"case_timeout_s", grid.case_timeout_s},
+              {"shard", {{"k", options.shard.k}, {"n", options.shard.n}}},
+              {"jobs", options.jobs},
+              {"host", host_name()},
+              {"start", utc_now()},
+              {"end", nullptr},
+              {"complete", false},
+              {"resumed", Json::array()}};
+}
+
+void check_resumable(const Json& manifest, const Grid& grid, const SweepOptions& options) {
+  const std::string previous = manifest.at("grid").at("hash").get<std::string>();
+  if (previous != grid.hash) {
+    throw InvalidInput("refusing to resume " + options.out_dir + ": it holds grid " + previous +
+                       ", this is grid " + grid.hash);
+  }
+  const Json shard = manifest.at("shard");
+  if (shard.at("k").get<int>() != options.shard.k || shard.at("n").get<int>() != options.shard.n) {
+    throw InvalidInput("refusing to resume " + options.out_dir + ": it holds shard " +
+                       std::to_string(shard.at("k").get<int>()) + "/" +
+                       std::to_string(shard.at("n").get<int>()));
+  }
+}
+
+}  // namespace arcverify

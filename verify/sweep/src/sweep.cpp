@@ -1,0 +1,187 @@
+#include "arcverify/sweep/sweep.hpp"
+
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
+
+#include "arcverify/results/atomic_file.hpp"
+#include "arcverify/sweep/manifest.hpp"
+#include "done_set.hpp"
+#include "progress.hpp"
+#include "worker_pool.hpp"
+
+namespace arcverify {
+namespace {
+
+namespace fs = std::filesystem;
+using detail::Task;
+
+volatile std::sig_atomic_t interrupted = 0;
+void on_interrupt(int) {
+  interrupted = 1;
+}
+
+// SIGINT and SIGTERM stop the sweep between results; SIGPIPE is ignored (a worker's pipe may
+// close under a write). The previous dispositions come back however the sweep ends.
+class SignalScope {
+ public:
+  SignalScope() {
+    interrupted = 0;
+    struct sigaction action {};
+    action.sa_handler = on_interrupt;
+    sigaction(SIGINT, &action, &old_int_);
+    sigaction(SIGTERM, &action, &old_term_);
+    struct sigaction ignore {};
+    ignore.sa_handler = SIG_IGN;
+    sigaction(SIGPIPE, &ignore, &old_pipe_);
+  }
+  ~SignalScope() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+    sigaction(SIGPIPE, &old_pipe_, nullptr);
+  }
+  SignalScope(const SignalScope&) = delete;
+  SignalScope& operator=(const SignalScope&) = delete;
+
+ private:
+  struct sigaction old_int_ {};
+  struct sigaction old_term_ {};
+  struct sigaction old_pipe_ {};
+};
+
+// results.jsonl, appended one whole line at a time and flushed, so that a kill loses only what
+// is in flight. Every write is checked: the first failure (a full disk) stops the sweep.
+class ResultsFile {
+ public:
+  explicit ResultsFile(const std::string& path) : path_(path) {
+    file_ = std::fopen(path.c_str(), "ab");
+    if (!file_) throw std::runtime_error("cannot open " + path + ": " + std::strerror(errno));
+  }
+  ~ResultsFile() {
+    if (file_) std::fclose(file_);
+  }
+  ResultsFile(const ResultsFile&) = delete;
+  ResultsFile& operator=(const ResultsFile&) = delete;
+
+  void append(const std::string& line) {
+    if (std::fwrite(line.data(), 1, line.size(), file_) != line.size() ||
+        std::fputc('\n', file_) == EOF || std::fflush(file_) != 0) {
+      throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
+    }
+  }
+  void close() {
+    const int failed = std::fclose(file_);
+    file_ = nullptr;
+    if (failed != 0)
+      throw std::runtime_error("cannot close " + path_ + ": " + std::strerror(errno));
+  }
+
+ private:
+  std::string path_;
+  std::FILE* file_ = nullptr;
+};
+
+// The manifest of this run: a new one, or the one being resumed (checked to be the same grid
+// and shard), with the results already on disk in `done`.
+Json open_run(const Grid& grid, const SweepOptions& options, detail::DoneSet& done) {
+  const std::string results_path = options.out_dir + "/results.jsonl";
+  const std::string manifest_path = options.out_dir + "/manifest.json";
+  Json manifest;
+  if (fs::exists(manifest_path) || fs::exists(results_path)) {
+    if (!options.resume) {
+      throw InvalidInput(options.out_dir +
+                         " already holds a sweep: use --resume to complete it, or another --out");
+    }
+    if (!fs::exists(manifest_path)) {
+      throw InvalidInput(options.out_dir + ": results.jsonl without manifest.json; cannot resume");
+    }
+    manifest = read_json_file(manifest_path);
+    check_resumable(manifest, grid, options);
+    done = detail::load_done(results_path);
+    manifest["resumed"].push_back(utc_now());
+  } else {
+    manifest = new_manifest(grid, options);
+  }
+  manifest["jobs"] = options.jobs;
+  return manifest;
+}
+
+std::vector<Task> plan_tasks(const Grid& grid, const Shard& shard, const detail::DoneSet& done,
+                             SweepSummary& summary) {
+  std::vector<Task> tasks;
+  for (std::size_t i = 0; i < grid.cases.size(); ++i) {
+    if (!in_shard(i, shard)) continue;
+    for (std::size_t m = 0; m < grid.methods.size(); ++m) {
+      ++summary.expected;
+      if (done.keys.count(detail::task_key(grid.cases[i].id(), grid.methods[m]))) {
+        ++summary.skipped;
+        continue;
+      }
+      tasks.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(m)});
+    }
+  }
+  return tasks;
+}
+
+void announce(const Grid& grid, const SweepOptions& options, std::size_t to_run,
+              const SweepSummary& summary, int jobs) {
+  std::fprintf(stderr,
+               "sweep: grid %s (%s), %zu cases x %zu methods, shard %d/%d: %zu to run, %lld "
+               "already done; jobs %d; out %s\n",
+               grid.source.c_str(), grid.hash.c_str(), grid.cases.size(), grid.methods.size(),
+               options.shard.k, options.shard.n, to_run, summary.skipped, jobs,
+               options.out_dir.c_str());
+}
+
+}  // namespace
+
+SweepSummary run_sweep(const Grid& grid, const SweepOptions& options) {
+  if (options.jobs < 1 || options.jobs > 256) {
+    throw InvalidInput("--jobs must be in [1, 256], got " + std::to_string(options.jobs));
+  }
+  const auto start = std::chrono::steady_clock::now();
+  fs::create_directories(options.out_dir);
+  const std::string manifest_path = options.out_dir + "/manifest.json";
+  detail::DoneSet done;
+  Json manifest = open_run(grid, options, done);
+  SweepSummary summary;
+  const std::vector<Task> tasks = plan_tasks(grid, options.shard, done, summary);
+  write_json_atomically(manifest_path, manifest);
+
+  ResultsFile results(options.out_dir + "/results.jsonl");
+  const int jobs = std::min<int>(options.jobs, std::max<std::size_t>(tasks.size(), 1));
+  Progress progress(static_cast<long long>(tasks.size()), options.progress);
+  if (options.progress) announce(grid, options, tasks.size(), summary, jobs);
+  {
+    SignalScope signals;
+    detail::WorkerPool pool(grid, tasks, jobs, [&](const std::string& line, bool ok) {
+      results.append(line);
+      ++summary.written;
+      if (!ok) ++summary.not_ok;
+      progress.step(!ok);
+    });
+    pool.run(interrupted);
+    pool.shutdown(interrupted != 0);
+    results.close();
+    progress.finish();
+  }
+  summary.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (interrupted) {
+    throw Interrupted(fmt::format("interrupted after {} of {} results; `--resume` completes {}",
+                                  summary.written, tasks.size(), options.out_dir));
+  }
+  manifest["end"] = utc_now();
+  manifest["complete"] = true;
+  manifest["results"] = {{"lines", done.lines + summary.written}, {"expected", summary.expected}};
+  write_json_atomically(manifest_path, manifest);
+  return summary;
+}
+
+}  // namespace arcverify

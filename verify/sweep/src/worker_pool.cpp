@@ -1,0 +1,224 @@
+#include "worker_pool.hpp"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <poll.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+
+#include "arcverify/methods/catalogue.hpp"
+#include "arcverify/results/result_line.hpp"
+
+namespace arcverify::detail {
+namespace {
+
+bool write_all(int fd, const std::string& data) {
+  std::size_t done = 0;
+  while (done < data.size()) {
+    const ssize_t w = ::write(fd, data.data() + done, data.size() - done);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) return false;
+    done += static_cast<std::size_t>(w);
+  }
+  return true;
+}
+
+// A worker: reads task indices, one a line, and answers each with one results line. Nothing
+// may unwind out of it into the parent's code: any exception ends the process (exit code 3),
+// which the parent records as the task's crash.
+[[noreturn]] void worker_main(int task_fd, int result_fd, const Grid& grid,
+                              const std::vector<Task>& tasks) {
+  prctl(PR_SET_PDEATHSIG, SIGKILL);  // never outlive the sweep (kill -9 of the parent)
+  signal(SIGINT, SIG_IGN);           // the parent decides what an interrupt means
+  signal(SIGTERM, SIG_DFL);          // not the parent's handler
+  try {
+    std::string buffer;
+    char chunk[256];
+    while (true) {
+      const std::size_t newline = buffer.find('\n');
+      if (newline == std::string::npos) {
+        const ssize_t r = ::read(task_fd, chunk, sizeof chunk);
+        if (r < 0 && errno == EINTR) continue;
+        if (r <= 0) _exit(0);
+        buffer.append(chunk, static_cast<std::size_t>(r));
+        continue;
+      }
+      const std::size_t index = std::stoul(buffer.substr(0, newline));
+      buffer.erase(0, newline + 1);
+      const Task& t = tasks.at(index);
+      const GridCase& c = grid.cases[t.case_index];
+      const MethodResult r =
+          run_method(*find_method(grid.methods[t.method_index]), c.problem, grid.options);
+      if (!write_all(result_fd, result_line(c.id(), c.problem, r).dump() + "\n")) _exit(1);
+    }
+  } catch (...) {
+    _exit(3);
+  }
+}
+
+}  // namespace
+
+WorkerPool::WorkerPool(const Grid& grid, const std::vector<Task>& tasks, int jobs, Record record)
+    : grid_(grid), tasks_(tasks), record_(std::move(record)) {
+  for (int i = 0; i < jobs && !tasks.empty(); ++i) workers_.push_back(spawn());
+}
+
+WorkerPool::~WorkerPool() {
+  shutdown(true);
+}
+
+WorkerPool::Worker WorkerPool::spawn() {
+  int task_pipe[2], result_pipe[2];
+  if (pipe2(task_pipe, O_CLOEXEC) != 0) {
+    throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+  }
+  if (pipe2(result_pipe, O_CLOEXEC) != 0) {
+    const int error = errno;
+    close(task_pipe[0]);
+    close(task_pipe[1]);
+    throw std::runtime_error(std::string("pipe: ") + std::strerror(error));
+  }
+  std::fflush(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) {
+    const int error = errno;
+    for (int fd : {task_pipe[0], task_pipe[1], result_pipe[0], result_pipe[1]}) close(fd);
+    throw std::runtime_error(std::string("fork: ") + std::strerror(error));
+  }
+  if (pid == 0) {
+    for (auto& w : workers_) {
+      if (w.to >= 0) close(w.to);
+      if (w.from >= 0) close(w.from);
+    }
+    close(task_pipe[1]);
+    close(result_pipe[0]);
+    worker_main(task_pipe[0], result_pipe[1], grid_, tasks_);
+  }
+  close(task_pipe[0]);
+  close(result_pipe[1]);
+  Worker w;
+  w.pid = pid;
+  w.to = task_pipe[1];
+  w.from = result_pipe[0];
+  return w;
+}
+
+void WorkerPool::stop_worker(Worker& w, bool kill) {
+  if (w.to >= 0) close(w.to);
+  if (w.from >= 0) close(w.from);
+  w.to = w.from = -1;
+  if (w.pid > 0) {
+    if (kill) ::kill(w.pid, SIGKILL);
+    int status = 0;
+    while (waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {
+    }
+  }
+  w.pid = -1;
+}
+
+void WorkerPool::shutdown(bool kill) {
+  for (auto& w : workers_) stop_worker(w, kill);
+  workers_.clear();
+}
+
+void WorkerPool::record_lost(const Worker& w, Status status, const std::string& why) {
+  const Task& t = tasks_[w.task];
+  MethodResult r;
+  r.method = grid_.methods[t.method_index];
+  r.status = status;
+  r.message = why;
+  clear_numbers(r);
+  r.options = merged_options(*find_method(r.method), grid_.options);
+  const GridCase& c = grid_.cases[t.case_index];
+  record_(result_line(c.id(), c.problem, r).dump(), false);
+  ++finished_;
+}
+
+void WorkerPool::dispatch() {
+  for (auto& w : workers_) {
+    if (w.busy || next_ >= tasks_.size()) continue;
+    w.task = next_++;
+    w.busy = true;
+    w.started = Clock::now();
+    // A failed write means the worker is gone: the poll sees its end and records this task
+    // as crashed.
+    write_all(w.to, std::to_string(w.task) + "\n");
+  }
+}
+
+void WorkerPool::read_from(Worker& w) {
+  char chunk[65536];
+  const ssize_t r = ::read(w.from, chunk, sizeof chunk);
+  if (r < 0 && errno == EINTR) return;  // a signal, not a dead worker
+  if (r <= 0) {
+    replace_dead(w);
+    return;
+  }
+  w.buffer.append(chunk, static_cast<std::size_t>(r));
+  std::size_t newline;
+  while ((newline = w.buffer.find('\n')) != std::string::npos) {
+    const std::string line = w.buffer.substr(0, newline);
+    w.buffer.erase(0, newline + 1);
+    bool ok = false;
+    try {
+      ok = Json::parse(line).at("status").get<std::string>() == "ok";
+    } catch (const std::exception&) {
+    }
+    record_(line, ok);
+    w.busy = false;
+    ++finished_;
+  }
+}
+
+// End of file: the worker died. What it was doing is lost; say so, and start another.
+void WorkerPool::replace_dead(Worker& w) {
+  int status = 0;
+  close(w.to);
+  close(w.from);
+  w.to = w.from = -1;  // or the replacement's child would close its own new pipes
+  while (waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (w.busy) {
+    const std::string why = WIFSIGNALED(status)
+                                ? fmt::format("worker died on signal {} ({})", WTERMSIG(status),
+                                              strsignal(WTERMSIG(status)))
+                                : fmt::format("worker exited with code {}", WEXITSTATUS(status));
+    record_lost(w, Status::crashed, why);
+  }
+  w = spawn();
+}
+
+void WorkerPool::replace_hung(Worker& w) {
+  stop_worker(w, true);
+  record_lost(
+      w, Status::timeout,
+      fmt::format("no result within case_timeout_s = {} s; worker killed", grid_.case_timeout_s));
+  w = spawn();
+}
+
+void WorkerPool::run(const volatile std::sig_atomic_t& stop) {
+  const auto timeout = std::chrono::duration<double>(grid_.case_timeout_s);
+  while (finished_ < tasks_.size() && !stop) {
+    dispatch();
+    std::vector<pollfd> fds;
+    for (auto& w : workers_) fds.push_back({w.from, POLLIN, 0});
+    const int ready = poll(fds.data(), fds.size(), 100);
+    if (ready < 0 && errno != EINTR) throw std::runtime_error("poll failed");
+    for (std::size_t i = 0; i < workers_.size(); ++i) {
+      Worker& w = workers_[i];
+      if (ready > 0 && (fds[i].revents & (POLLIN | POLLHUP | POLLERR))) {
+        read_from(w);
+      } else if (w.busy && Clock::now() - w.started > timeout) {
+        replace_hung(w);
+      }
+    }
+  }
+}
+
+}  // namespace arcverify::detail

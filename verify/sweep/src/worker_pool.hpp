@@ -1,0 +1,67 @@
+#pragma once
+// Internal to the sweep: worker processes fed over pipes (DESIGN §3). Ipopt 3.11 is not
+// thread-safe, and a process also isolates a crash: a worker that dies or passes the case
+// timeout costs its task alone, recorded as crashed / timeout, and is replaced.
+#include <sys/types.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "arcverify/solver/result.hpp"
+#include "arcverify/sweep/grid.hpp"
+
+namespace arcverify::detail {
+
+struct Task {
+  std::uint32_t case_index;
+  std::uint32_t method_index;
+};
+
+class WorkerPool {
+ public:
+  // Called once per finished task with its results line; ok: its status is ok.
+  using Record = std::function<void(const std::string& line, bool ok)>;
+
+  WorkerPool(const Grid& grid, const std::vector<Task>& tasks, int jobs, Record record);
+  ~WorkerPool();  // kills and reaps any worker still running (an exception's path)
+  WorkerPool(const WorkerPool&) = delete;
+  WorkerPool& operator=(const WorkerPool&) = delete;
+
+  // Runs until every task is recorded or `stop` is set (by a signal handler).
+  void run(const volatile std::sig_atomic_t& stop);
+  // Ends the workers: they finish when their task pipe closes, or are killed.
+  void shutdown(bool kill);
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  struct Worker {
+    pid_t pid = -1;
+    int to = -1;    // task pipe, parent's end
+    int from = -1;  // result pipe, parent's end
+    std::string buffer;
+    bool busy = false;
+    std::size_t task = 0;
+    Clock::time_point started;
+  };
+
+  Worker spawn();
+  void dispatch();
+  void read_from(Worker& w);
+  void replace_dead(Worker& w);
+  void replace_hung(Worker& w);
+  void record_lost(const Worker& w, Status status, const std::string& why);
+  static void stop_worker(Worker& w, bool kill);
+
+  const Grid& grid_;
+  const std::vector<Task>& tasks_;
+  Record record_;
+  std::vector<Worker> workers_;
+  std::size_t next_ = 0;
+  std::size_t finished_ = 0;
+};
+
+}  // namespace arcverify::detail
