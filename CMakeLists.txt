@@ -23,6 +23,18 @@ if(ARCVERIFY_WERROR)
   target_compile_options(arcverify_warnings INTERFACE -Werror)
 endif()
 
+# One library target per folder (house rule 1): arcverify_NAME with the alias arcverify::NAME,
+# its include/ public, the warnings above private.
+#   arcverify_library(NAME SOURCES a.cpp ... [PUBLIC targets...] [PRIVATE targets...])
+function(arcverify_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  add_library(arcverify_${name} ${ARG_SOURCES})
+  add_library(arcverify::${name} ALIAS arcverify_${name})
+  target_include_directories(arcverify_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(arcverify_${name} PUBLIC ${ARG_PUBLIC}
+                                          PRIVATE arcverify_warnings ${ARG_PRIVATE})
+endfunction()
+
 find_package(Boost 1.74 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
@@ -31,7 +43,6 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(fmt 9 REQUIRED)
 find_package(tomlplusplus 3 REQUIRED)
-
 
 add_subdirectory(solver)
 add_subdirectory(verify)

@@ -49,3 +49,28 @@ if(ARCVERIFY_CLANG_FORMAT)
            COMMAND ${ARCVERIFY_CLANG_FORMAT} --dry-run --Werror ${ARCVERIFY_SOURCES}
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endif()
+
+# clang-tidy (.clang-tidy: function size, bugprone and a few more) on every source of solver/,
+# verify/ and reports/; any finding fails it. Then its function-size check shown at its boundary.
+find_program(ARCVERIFY_CLANG_TIDY clang-tidy)
+find_program(ARCVERIFY_RUN_CLANG_TIDY run-clang-tidy)
+if(ARCVERIFY_CLANG_TIDY AND ARCVERIFY_RUN_CLANG_TIDY)
+  add_test(NAME clang_tidy
+           COMMAND ${ARCVERIFY_RUN_CLANG_TIDY} -p ${CMAKE_BINARY_DIR} -quiet -j 2
+                   -clang-tidy-binary ${ARCVERIFY_CLANG_TIDY}
+                   "${CMAKE_SOURCE_DIR}/(solver|verify|reports)/.*[.]cpp$")
+  set_tests_properties(clang_tidy PROPERTIES TIMEOUT 900 LABELS lint)
+  foreach(case "80;quiet" "81;fire" "100;fire")
+    list(GET case 0 lines)
+    list(GET case 1 expect)
+    add_test(NAME clang_tidy_function_of_${lines}_lines_${expect}s
+             COMMAND ${CMAKE_COMMAND} -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR} -DLINES=${lines}
+                     -DEXPECT=${expect} -DCLANG_TIDY=${ARCVERIFY_CLANG_TIDY}
+                     -DCONFIG=${CMAKE_SOURCE_DIR}/.clang-tidy
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/tidy/function_size.cmake)
+    set_tests_properties(clang_tidy_function_of_${lines}_lines_${expect}s PROPERTIES LABELS lint)
+  endforeach()
+else()
+  message(WARNING "clang-tidy or run-clang-tidy not found: the clang_tidy tests are not defined "
+                  "(scripts/setup-debian.sh installs them)")
+endif()

@@ -1,12 +1,13 @@
 # The result and manifest formats: the JSON contract, case ids, the one JSON-lines reader,
 # atomic files, the build's git revision. Depends on solver only.
-add_library(arcverify_results
+arcverify_library(results SOURCES
   src/result_json.cpp
   src/case_id.cpp
   src/result_line.cpp
   src/jsonl.cpp
-  src/atomic_file.cpp)
-add_library(arcverify::results ALIAS arcverify_results)
+  src/atomic_file.cpp
+  PUBLIC arcverify::solver nlohmann_json::nlohmann_json
+  PRIVATE fmt::fmt)
 
 set(ARCVERIFY_GENERATED ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_custom_target(arcverify_git_revision
@@ -16,8 +17,4 @@ add_custom_target(arcverify_git_revision
   BYPRODUCTS ${ARCVERIFY_GENERATED}/arcverify/results/git_revision.hpp
   COMMENT "git revision")
 add_dependencies(arcverify_results arcverify_git_revision)
-target_include_directories(arcverify_results PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                                                    ${ARCVERIFY_GENERATED})
-target_link_libraries(arcverify_results
-  PUBLIC arcverify::solver nlohmann_json::nlohmann_json
-  PRIVATE arcverify_warnings fmt::fmt)
+target_include_directories(arcverify_results PUBLIC ${ARCVERIFY_GENERATED})

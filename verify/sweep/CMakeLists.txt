@@ -1,5 +1,5 @@
 # Grid files, the worker pool, progress, resume, shards, manifests and merge.
-add_library(arcverify_sweep
+arcverify_library(sweep SOURCES
   src/grid.cpp
   src/grid_axis.cpp
   src/default_grid.cpp
@@ -9,10 +9,7 @@ add_library(arcverify_sweep
   src/worker_pool.cpp
   src/progress.cpp
   src/sweep.cpp
-  src/merge.cpp)
-add_library(arcverify::sweep ALIAS arcverify_sweep)
-target_include_directories(arcverify_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(arcverify_sweep
+  src/merge.cpp
   PUBLIC arcverify::methods arcverify::results
-  PRIVATE arcverify_warnings fmt::fmt tomlplusplus::tomlplusplus)
+  PRIVATE fmt::fmt tomlplusplus::tomlplusplus)
 target_compile_definitions(arcverify_sweep PRIVATE ARCVERIFY_VERSION_STRING="${PROJECT_VERSION}")

@@ -88,9 +88,10 @@ class ArcTnlp final : public Ipopt::TNLP {
                   Number* values) override {
     if (!values) {
       for (Index j = 0; j < m; ++j) {
-        rows[2 * j] = rows[2 * j + 1] = j;
-        cols[2 * j] = 0;
-        cols[2 * j + 1] = 1;
+        const std::size_t k = 2 * static_cast<std::size_t>(j);
+        rows[k] = rows[k + 1] = j;
+        cols[k] = 0;
+        cols[k + 1] = 1;
       }
       return true;
     }
@@ -99,8 +100,9 @@ class ArcTnlp final : public Ipopt::TNLP {
     values[1] = e[1];
     for (Index j = 1; j < m; ++j) {
       const auto g = f_.inequality_gradient(j - 1, x);
-      values[2 * j] = g[0];
-      values[2 * j + 1] = g[1];
+      const std::size_t k = 2 * static_cast<std::size_t>(j);
+      values[k] = g[0];
+      values[k + 1] = g[1];
     }
     return true;
   }

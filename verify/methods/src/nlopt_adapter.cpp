@@ -51,8 +51,8 @@ void inequalities_2d(unsigned m, double* result, unsigned, const double* y, doub
     result[j] = cb->f->inequality(static_cast<int>(j), y);
     if (grad) {
       const auto g = cb->f->inequality_gradient(static_cast<int>(j), y);
-      grad[2 * j] = g[0];
-      grad[2 * j + 1] = g[1];
+      grad[2 * static_cast<std::size_t>(j)] = g[0];
+      grad[2 * static_cast<std::size_t>(j) + 1] = g[1];
     }
   }
 }
@@ -117,6 +117,90 @@ Status to_status(nlopt::result r, bool maxeval_is_normal_stop) {
   }
 }
 
+// The problem on the node set (objective, constraints, bounds from the problem's own scale:
+// U bounds theta2*, so y2* <= 1 and y1* in [-1, 0]) and every stopping rule, all from options.
+void define_problem(nlopt::opt& opt, bool two, const Options& o, const Formulation& f,
+                    Callback& cb) {
+  const unsigned dim = two ? 2 : 1;
+  const double box = option_double(o, "box");
+  opt.set_lower_bounds(std::vector<double>(dim, two ? -box : 0.0));
+  opt.set_upper_bounds(std::vector<double>(dim, box));
+  const std::vector<double> tolerances(f.node_count(), option_double(o, "constraint_tol"));
+  if (two) {
+    opt.set_min_objective(objective_2d, &cb);
+    opt.add_equality_constraint(equality_2d, &cb, option_double(o, "constraint_tol"));
+    opt.add_inequality_mconstraint(inequalities_2d, &cb, tolerances);
+  } else {
+    opt.set_min_objective(objective_1d, &cb);
+    opt.add_inequality_mconstraint(inequalities_1d, &cb, tolerances);
+  }
+  opt.set_ftol_rel(option_double(o, "ftol_rel"));
+  opt.set_xtol_rel(option_double(o, "xtol_rel"));
+  opt.set_maxeval(static_cast<int>(option_int(o, "maxeval")));
+  opt.set_maxtime(option_double(o, "max_time_s"));
+}
+
+// What one algorithm needs beyond the common options.
+void set_algorithm_options(nlopt::opt& opt, const std::string& algorithm, unsigned dim,
+                           const Options& o) {
+  if (algorithm == "LN_COBYLA") {
+    opt.set_initial_step(std::vector<double>(dim, option_double(o, "initial_step")));
+  }
+  if (algorithm == "LD_MMA" || algorithm == "LD_CCSAQ") {
+    // The MMA dual subproblem is itself an optimization; at the switch (two constraints
+    // active on one variable) it is degenerate and, left unbounded, takes seconds.
+    opt.set_param("inner_maxeval", static_cast<double>(option_int(o, "inner_maxeval")));
+    opt.set_param("dual_maxeval", static_cast<double>(option_int(o, "dual_maxeval")));
+  }
+  if (algorithm == "AUGLAG") {
+    nlopt::opt local(algorithm_by_name(option_string(o, "local_algorithm")), dim);
+    local.set_ftol_rel(option_double(o, "local_ftol_rel"));
+    local.set_xtol_rel(option_double(o, "local_xtol_rel"));
+    local.set_maxeval(static_cast<int>(option_int(o, "maxeval")));
+    opt.set_local_optimizer(local);
+  }
+  if (algorithm == "GN_ISRES") {
+    // NLopt's generator is global: seed it right before each solve for reproducibility.
+    nlopt::srand(static_cast<unsigned long>(option_int(o, "seed")));
+    if (const long long population = option_int(o, "population"); population > 0) {
+      opt.set_population(static_cast<unsigned>(population));
+    }
+  }
+}
+
+struct Stop {
+  nlopt::result code = nlopt::FAILURE;
+  std::string thrown;  // the text of an exception NLopt threw, if any
+};
+
+// A stop on roundoff or a failed line search leaves a usable x; a fresh start from there (new
+// quasi-Newton model, new penalty) usually gets past it. Up to `restarts` times.
+Stop optimize_with_restarts(nlopt::opt& opt, std::vector<double>& x, bool two, const Options& o,
+                            const Formulation& f) {
+  Stop stop;
+  double value = 0.0;
+  const long long restarts = option_int(o, "restarts");
+  for (long long attempt = 0; attempt <= restarts; ++attempt) {
+    stop.thrown.clear();
+    try {
+      stop.code = opt.optimize(x, value);
+    } catch (const nlopt::roundoff_limited&) {
+      stop.code = nlopt::ROUNDOFF_LIMITED;  // x was written before the throw
+    } catch (const nlopt::forced_stop&) {
+      stop.code = nlopt::FORCED_STOP;
+    } catch (const std::exception& e) {
+      stop.code = opt.last_optimize_result();
+      stop.thrown = e.what();
+    }
+    if (!std::isfinite(x[0]) || (two && !std::isfinite(x[1]))) break;
+    const bool stalled = stop.code == nlopt::ROUNDOFF_LIMITED || stop.code == nlopt::FAILURE;
+    // A stop with every node constraint clearly inactive is a stall, not an optimum: at the
+    // optimum of this problem some node binds.
+    if (!stalled && most_active(f, x, two) >= -option_double(o, "restart_inactive")) break;
+  }
+  return stop;
+}
+
 InnerOutcome solve_once(const AlgorithmSpec& spec, const Options& o, const Formulation& f,
                         const std::array<double, 2>& start) {
   InnerOutcome out;
@@ -125,73 +209,13 @@ InnerOutcome solve_once(const AlgorithmSpec& spec, const Options& o, const Formu
   const unsigned dim = two ? 2 : 1;
   std::vector<double> x =
       two ? std::vector<double>{start[0], start[1]} : std::vector<double>{start[1]};
-  double value = 0.0;
-  nlopt::result code = nlopt::FAILURE;
-  std::string thrown;
+  Stop stop;
   try {
-    const std::string algorithm_name = option_string(o, "algorithm");
-    nlopt::opt opt(algorithm_by_name(algorithm_name), dim);
-    // Bounds from the problem's own scale: U bounds theta2*, so y2* <= 1 and y1* in [-1, 0].
-    const double box = option_double(o, "box");
-    opt.set_lower_bounds(std::vector<double>(dim, two ? -box : 0.0));
-    opt.set_upper_bounds(std::vector<double>(dim, box));
-    const std::vector<double> tolerances(f.node_count(), option_double(o, "constraint_tol"));
-    if (two) {
-      opt.set_min_objective(objective_2d, &cb);
-      opt.add_equality_constraint(equality_2d, &cb, option_double(o, "constraint_tol"));
-      opt.add_inequality_mconstraint(inequalities_2d, &cb, tolerances);
-    } else {
-      opt.set_min_objective(objective_1d, &cb);
-      opt.add_inequality_mconstraint(inequalities_1d, &cb, tolerances);
-    }
-    opt.set_ftol_rel(option_double(o, "ftol_rel"));
-    opt.set_xtol_rel(option_double(o, "xtol_rel"));
-    opt.set_maxeval(static_cast<int>(option_int(o, "maxeval")));
-    opt.set_maxtime(option_double(o, "max_time_s"));
-    if (algorithm_name == "LN_COBYLA") {
-      opt.set_initial_step(std::vector<double>(dim, option_double(o, "initial_step")));
-    }
-    if (algorithm_name == "LD_MMA" || algorithm_name == "LD_CCSAQ") {
-      // The MMA dual subproblem is itself an optimization; at the switch (two constraints
-      // active on one variable) it is degenerate and, left unbounded, takes seconds.
-      opt.set_param("inner_maxeval", static_cast<double>(option_int(o, "inner_maxeval")));
-      opt.set_param("dual_maxeval", static_cast<double>(option_int(o, "dual_maxeval")));
-    }
-    if (algorithm_name == "AUGLAG") {
-      nlopt::opt local(algorithm_by_name(option_string(o, "local_algorithm")), dim);
-      local.set_ftol_rel(option_double(o, "local_ftol_rel"));
-      local.set_xtol_rel(option_double(o, "local_xtol_rel"));
-      local.set_maxeval(static_cast<int>(option_int(o, "maxeval")));
-      opt.set_local_optimizer(local);
-    }
-    if (algorithm_name == "GN_ISRES") {
-      // NLopt's generator is global: seed it right before each solve for reproducibility.
-      nlopt::srand(static_cast<unsigned long>(option_int(o, "seed")));
-      if (const long long population = option_int(o, "population"); population > 0) {
-        opt.set_population(static_cast<unsigned>(population));
-      }
-    }
-    // A stop on roundoff or a failed line search leaves a usable x; a fresh start from there
-    // (new quasi-Newton model, new penalty) usually gets past it. Up to `restarts` times.
-    const long long restarts = option_int(o, "restarts");
-    for (long long attempt = 0; attempt <= restarts; ++attempt) {
-      thrown.clear();
-      try {
-        code = opt.optimize(x, value);
-      } catch (const nlopt::roundoff_limited&) {
-        code = nlopt::ROUNDOFF_LIMITED;  // x was written before the throw
-      } catch (const nlopt::forced_stop&) {
-        code = nlopt::FORCED_STOP;
-      } catch (const std::exception& e) {
-        code = opt.last_optimize_result();
-        thrown = e.what();
-      }
-      if (!std::isfinite(x[0]) || (two && !std::isfinite(x[1]))) break;
-      const bool stalled = code == nlopt::ROUNDOFF_LIMITED || code == nlopt::FAILURE;
-      // A stop with every node constraint clearly inactive is a stall, not an optimum: at the
-      // optimum of this problem some node binds.
-      if (!stalled && most_active(f, x, two) >= -option_double(o, "restart_inactive")) break;
-    }
+    const std::string algorithm = option_string(o, "algorithm");
+    nlopt::opt opt(algorithm_by_name(algorithm), dim);
+    define_problem(opt, two, o, f, cb);
+    set_algorithm_options(opt, algorithm, dim, o);
+    stop = optimize_with_restarts(opt, x, two, o, f);
   } catch (const InvalidInput&) {
     throw;  // a bad option value is bad input, not a solver failure
   } catch (const std::exception& e) {
@@ -199,9 +223,10 @@ InnerOutcome solve_once(const AlgorithmSpec& spec, const Options& o, const Formu
     out.message = std::string("NLopt setup failed: ") + e.what();
     return out;
   }
+  const nlopt::result code = stop.code;
   out.status = to_status(code, spec.maxeval_is_normal_stop);
   out.message = std::string("NLopt: ") + nlopt_result_to_string(static_cast<nlopt_result>(code));
-  if (!thrown.empty()) out.message += " (" + thrown + ")";
+  if (!stop.thrown.empty()) out.message += " (" + stop.thrown + ")";
   out.evaluations = cb.evaluations;
   out.iterations = cb.evaluations;  // NLopt counts no iterations of its own
   const bool finite = std::isfinite(x[0]) && (!two || std::isfinite(x[1]));

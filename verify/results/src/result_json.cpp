@@ -24,11 +24,15 @@ Json case_to_json(const Problem& p) {
   return Json{{"n", p.n}, {"tf", p.tf}, {"phi", p.phi}, {"c", p.c}, {"kappa", number(kappa(p))}};
 }
 
-Json result_to_json(const MethodResult& r) {
-  Json options = Json::object();
-  for (const auto& [key, value] : r.options) {
-    std::visit([&](const auto& v) { options[key] = v; }, value);
+Json options_to_json(const Options& options) {
+  Json j = Json::object();
+  for (const auto& option : options) {
+    std::visit([&](const auto& v) { j[option.first] = v; }, option.second);
   }
+  return j;
+}
+
+Json result_to_json(const MethodResult& r) {
   Json j{{"method", r.method},
          {"status", std::string(to_string(r.status))},
          {"message", r.message},
@@ -44,7 +48,7 @@ Json result_to_json(const MethodResult& r) {
          {"iterations", r.iterations},
          {"evaluations", r.evaluations},
          {"wall_time_s", r.wall_time_s},
-         {"options", options}};
+         {"options", options_to_json(r.options)}};
   if (r.lambda2_interval) {
     j["lambda2_interval"] = {number(r.lambda2_interval->first), number(r.lambda2_interval->second)};
   }

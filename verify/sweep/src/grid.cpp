@@ -213,11 +213,7 @@ void refresh_hash(Grid& grid) {
   Json j;
   j["methods"] = grid.methods;
   Json options = Json::object();
-  for (const auto& [method, list] : grid.options) {
-    for (const auto& [key, value] : list) {
-      std::visit([&](const auto& v) { options[method][key] = v; }, value);
-    }
-  }
+  for (const auto& [method, list] : grid.options) options[method] = options_to_json(list);
   j["options"] = options;
   Json tolerances = Json::object();
   for (const auto& [method, t] : grid.tolerances) {

@@ -43,11 +43,7 @@ std::string compiler() {
 Json method_options(const Grid& grid) {
   Json all = Json::object();
   for (const auto& m : grid.methods) {
-    Json o = Json::object();
-    for (const auto& [k, v] : merged_options(*find_method(m), grid.options)) {
-      std::visit([&](const auto& x) { o[k] = x; }, v);
-    }
-    all[m] = o;
+    all[m] = options_to_json(merged_options(*find_method(m), grid.options));
   }
   return all;
 }
@@ -94,7 +90,7 @@ void check_resumable(const Json& manifest, const Grid& grid, const SweepOptions&
     throw InvalidInput("refusing to resume " + options.out_dir + ": it holds grid " + previous +
                        ", this is grid " + grid.hash);
   }
-  const Json shard = manifest.at("shard");
+  const Json& shard = manifest.at("shard");
   if (shard.at("k").get<int>() != options.shard.k || shard.at("n").get<int>() != options.shard.n) {
     throw InvalidInput("refusing to resume " + options.out_dir + ": it holds shard " +
                        std::to_string(shard.at("k").get<int>()) + "/" +

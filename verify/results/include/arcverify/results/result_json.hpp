@@ -14,6 +14,8 @@ using Json = nlohmann::ordered_json;
 
 Json case_to_json(const Problem& problem);
 Json result_to_json(const MethodResult& result);
+// A method's options as one JSON object, in their order.
+Json options_to_json(const Options& options);
 Json solve_to_json(const Problem& problem, const std::vector<MethodResult>& results);
 
 Problem case_from_json(const Json& j);
