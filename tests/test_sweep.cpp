@@ -1,7 +1,9 @@
 // The sweep through the command line: jobs 1 vs 2, resume after kill -9, shards through GNU
 // parallel and merge, merge refusals, injected crash and hang, malformed grid files.
 #define BOOST_TEST_MODULE sweep
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -117,6 +119,16 @@ methods = ["closed_form", "ipopt"]
   const std::size_t after_kill = result_set(out).size();
   BOOST_TEST_MESSAGE("killed with " << after_kill << " of " << expected << " results on disk");
   BOOST_TEST_REQUIRE(after_kill < expected, "the sweep finished before the kill: grid too small");
+
+  // A killed sweep is not a pass: INCOMPLETE, exit 1, every missing result counted.
+  const auto incomplete =
+      run_arcverify("report " + out + " --out " + t.path + "/incomplete-report");
+  BOOST_TEST(incomplete.exit_code == 1, incomplete.out + incomplete.err);
+  const std::string missing = std::to_string(expected - after_kill) + " of " +
+                              std::to_string(expected) + " results missing";
+  BOOST_TEST(incomplete.out.find("INCOMPLETE: " + missing) != std::string::npos, incomplete.out);
+  const auto csv = slurp(t.path + "/incomplete-report/results.csv");
+  BOOST_TEST(static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')) == expected + 1);
 
   const auto resumed = run_arcverify("sweep -q --grid " + grid + " --out " + out + " --resume");
   BOOST_TEST_REQUIRE(resumed.exit_code == 0, resumed.err);
@@ -258,4 +270,82 @@ BOOST_AUTO_TEST_CASE(example_grid_file_parses) {
   const auto r = run_arcverify(std::string("sweep -q --grid ") + ARCVERIFY_SOURCE_DIR +
                                "/grids/example.toml --out " + t.path + "/e --methods closed_form");
   BOOST_TEST(r.exit_code == 0, r.err);
+}
+
+BOOST_AUTO_TEST_CASE(resume_refuses_a_corrupt_middle_line_naming_it) {
+  TempDir t;
+  const auto grid = write_file(t.path, "g.toml", small_grid);
+  const std::string out = t.path + "/r";
+  BOOST_TEST_REQUIRE(run_arcverify("sweep -q --grid " + grid + " --out " + out).exit_code == 0);
+  const std::string path = out + "/results.jsonl";
+  std::string text = slurp(path);
+  const std::size_t second = text.find('\n') + 1;
+  text.replace(second, 10, "garbage!!!");  // line 2 of the file: no longer JSON
+  std::ofstream(path, std::ios::trunc) << text;
+  const auto before = fs::file_size(path);
+  const auto r = run_arcverify("sweep -q --grid " + grid + " --out " + out + " --resume");
+  BOOST_TEST(r.exit_code == 2, r.err);
+  BOOST_TEST(r.err.find("results.jsonl:2: not a result line") != std::string::npos, r.err);
+  BOOST_TEST(fs::file_size(path) == before);  // nothing cut, nothing appended
+}
+
+BOOST_AUTO_TEST_CASE(report_refuses_duplicate_results_naming_the_first) {
+  TempDir t;
+  const auto grid = write_file(t.path, "g.toml", small_grid);
+  const std::string out = t.path + "/d";
+  BOOST_TEST_REQUIRE(run_arcverify("sweep -q --grid " + grid + " --out " + out).exit_code == 0);
+  const std::string path = out + "/results.jsonl";
+  const std::string text = slurp(path);
+  std::ofstream(path, std::ios::app) << text.substr(0, text.find('\n') + 1);
+  const auto lines = std::count(text.begin(), text.end(), '\n');
+  const auto r = run_arcverify("report " + out);
+  BOOST_TEST(r.exit_code == 2, r.err);
+  const std::string expected = "results.jsonl:" + std::to_string(lines + 1) +
+                               ": not a result line: duplicate result for case";
+  BOOST_TEST(r.err.find(expected) != std::string::npos, r.err);
+  BOOST_TEST(r.err.find("(first at line 1)") != std::string::npos, r.err);
+}
+
+BOOST_AUTO_TEST_CASE(a_second_sweep_into_a_busy_directory_is_refused_naming_the_pid) {
+  TempDir t;
+  // The first sweep hangs on its first case (fault_hang at n = 3) for up to 30 s.
+  const auto grid = write_file(t.path, "g.toml", R"(
+[grid]
+n = [3]
+kappa = [1.0]
+tf = [1.0]
+c = [1.0]
+[run]
+methods = ["fault_hang"]
+case_timeout_s = 30.0
+[options.fault_hang]
+hang_n = 3
+)");
+  const std::string out = t.path + "/busy";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execl(ARCVERIFY_WITH_FAULTS_EXE, ARCVERIFY_WITH_FAULTS_EXE, "sweep", "-q", "--grid",
+          grid.c_str(), "--out", out.c_str(), "--jobs", "1", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  for (int i = 0; i < 500 && !fs::exists(out + "/manifest.json"); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  const auto second = arcverify::test::run_program(
+      ARCVERIFY_WITH_FAULTS_EXE, "sweep -q --grid " + grid + " --out " + out + " --resume");
+  kill(pid, SIGTERM);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  BOOST_TEST(second.exit_code == 2, second.err);
+  BOOST_TEST(second.err.find("being written by another sweep (pid " + std::to_string(pid) + ")") !=
+                 std::string::npos,
+             second.err);
+  BOOST_TEST(!fs::exists(out + "/results.jsonl.tmp"));
+  // Once the first is gone (SIGTERM: it stops between results), the kernel has let go.
+  BOOST_TEST(WIFEXITED(status));
+  BOOST_TEST(WEXITSTATUS(status) == 130);
+  const int fd = open((out + "/.arcverify.lock").c_str(), O_RDWR);
+  BOOST_TEST_REQUIRE(fd >= 0);
+  BOOST_TEST(flock(fd, LOCK_EX | LOCK_NB) == 0);
+  close(fd);
 }

@@ -4,10 +4,14 @@
 
 #include <filesystem>
 
+#include <unordered_set>
 #include "arcverify/compare/comparison.hpp"
 #include "arcverify/results/atomic_file.hpp"
 #include "arcverify/results/result_line.hpp"
+
 #include "arcverify/sweep/grid.hpp"
+#include "arcverify/sweep/manifest.hpp"
+#include "arcverify/sweep/shard.hpp"
 #include "baseline.hpp"
 #include "junit.hpp"
 #include "plots.hpp"
@@ -26,14 +30,45 @@ ToleranceOverrides grid_tolerances(const Json& manifest) {
       .tolerances;
 }
 
-std::string verdict_line(const Comparison& cmp, bool complete) {
-  std::string verdict =
+// A row for every (case, method) of the manifest's grid and shard that has no result on disk:
+// an unfinished sweep is not a pass, and each missing result is a flag of its own.
+std::vector<ResultRow> missing_rows(const Json& manifest, const std::vector<ResultRow>& rows,
+                                    const std::string& where) {
+  if (!manifest.contains("grid") || !manifest["grid"].contains("text")) return {};
+  const Grid grid = recorded_grid(manifest, where);
+  const Shard shard{manifest.at("shard").at("k").get<int>(),
+                    manifest.at("shard").at("n").get<int>()};
+  std::unordered_set<std::string> present;
+  for (const auto& r : rows) present.insert(r.case_id + '\x1f' + r.result.method);
+  std::vector<ResultRow> missing;
+  for (std::size_t i = 0; i < grid.cases.size(); ++i) {
+    if (!in_shard(i, shard)) continue;
+    const GridCase& c = grid.cases[i];
+    for (const auto& m : grid.methods) {
+      if (present.count(c.id() + '\x1f' + m)) continue;
+      MethodResult r;
+      r.method = m;
+      r.status = Status::missing;
+      r.message = "no result: the sweep did not finish this case (--resume completes it)";
+      clear_numbers(r);
+      r.wall_time_s = 0.0;
+      missing.push_back({c.id(), c.problem, r});
+    }
+  }
+  return missing;
+}
+
+std::string verdict_line(const Comparison& cmp, long long missing) {
+  const std::string flags =
       cmp.new_flags == 0
-          ? fmt::format("PASS: no new flags ({} known flags, all expected by the registry)",
+          ? fmt::format("no new flags ({} known flags, all expected by the registry)",
                         cmp.known_flags)
-          : fmt::format("FAIL: {} new flags ({} known)", cmp.new_flags, cmp.known_flags);
-  if (!complete) verdict += "; the sweep is incomplete (resume it)";
-  return verdict;
+          : fmt::format("{} new flags ({} known)", cmp.new_flags, cmp.known_flags);
+  if (missing > 0) {
+    return fmt::format("INCOMPLETE: {} of {} results missing (resume the sweep); {}", missing,
+                       cmp.rows.size(), flags);
+  }
+  return (cmp.new_flags == 0 ? "PASS: " : "FAIL: ") + flags;
 }
 
 std::vector<Plot> draw_plots(const Comparison& cmp, ReportOutcome& outcome) {
@@ -67,15 +102,18 @@ ReportOutcome write_report(const ReportOptions& options) {
   const ToleranceOverrides overrides = grid_tolerances(manifest);
   const std::string registry_path =
       options.registry_path.empty() ? default_registry_path() : options.registry_path;
-  const Comparison cmp = compare(read_results(options.results_dir + "/results.jsonl"), overrides,
-                                 load_registry(registry_path));
+  std::vector<ResultRow> rows = read_results(options.results_dir + "/results.jsonl");
+  const std::vector<ResultRow> missing = missing_rows(manifest, rows, options.results_dir);
+  rows.insert(rows.end(), missing.begin(), missing.end());
+  const Comparison cmp = compare(std::move(rows), overrides, load_registry(registry_path));
   std::filesystem::create_directories(out_dir);
 
   ReportOutcome outcome;
   outcome.new_flags = cmp.new_flags;
   outcome.known_flags = cmp.known_flags;
   for (const auto& k : cmp.registry) outcome.stale_findings += k.matched == 0;
-  outcome.verdict = verdict_line(cmp, manifest.value("complete", false));
+  outcome.missing = static_cast<long long>(missing.size());
+  outcome.verdict = verdict_line(cmp, outcome.missing);
 
   Json summary = summary_json(cmp, manifest, outcome.verdict, overrides);
   const BaselineDiff baseline = diff_baseline(options.baseline_dir, summary);

@@ -16,13 +16,15 @@ std::string_view to_string(Status status) {
       return "crashed";
     case Status::invalid:
       return "invalid";
+    case Status::missing:
+      return "missing";
   }
   return "failed";
 }
 
 std::optional<Status> status_from_string(std::string_view text) {
   for (Status s : {Status::ok, Status::failed, Status::infeasible, Status::timeout, Status::crashed,
-                   Status::invalid}) {
+                   Status::invalid, Status::missing}) {
     if (to_string(s) == text) return s;
   }
   return std::nullopt;

@@ -15,7 +15,8 @@ int report_and_exit(const reports::ReportOptions& options) {
   if (r.stale_findings > 0) {
     std::cout << "  " << r.stale_findings << " registry entries matched nothing (stale)\n";
   }
-  return r.new_flags == 0 ? exit_code::ok : exit_code::new_flags;
+  // An incomplete sweep is not a pass, whatever the registry says of its missing results.
+  return r.new_flags == 0 && r.missing == 0 ? exit_code::ok : exit_code::new_flags;
 }
 
 void add_report_command(CLI::App& app, std::function<int()>& run) {

@@ -5,6 +5,7 @@ arcverify_library(sweep SOURCES
   src/default_grid.cpp
   src/shard.cpp
   src/manifest.cpp
+  src/directory_lock.cpp
   src/done_set.cpp
   src/worker_pool.cpp
   src/progress.cpp

@@ -1,5 +1,10 @@
 #include "arcverify/results/result_line.hpp"
 
+#include <fmt/format.h>
+
+#include <stdexcept>
+#include <unordered_map>
+
 #include "arcverify/results/jsonl.hpp"
 
 namespace arcverify {
@@ -17,8 +22,16 @@ ResultRow row_from_line(const Json& j) {
 
 std::vector<ResultRow> read_results(const std::string& path, bool* torn_tail) {
   std::vector<ResultRow> rows;
-  const JsonlScan scan = scan_jsonl(path, [&](const std::string&, const Json& j, long long) {
-    rows.push_back(row_from_line(j));
+  std::unordered_map<std::string, long long> first_line;  // case id and method -> line
+  const JsonlScan scan = scan_jsonl(path, [&](const std::string&, const Json& j, long long line) {
+    ResultRow row = row_from_line(j);
+    const auto [at, fresh] = first_line.emplace(row.case_id + '\x1f' + row.result.method, line);
+    if (!fresh) {
+      throw std::invalid_argument(
+          fmt::format("duplicate result for case {} method {} (first at line {})", row.case_id,
+                      row.result.method, at->second));
+    }
+    rows.push_back(std::move(row));
   });
   if (torn_tail) *torn_tail = scan.torn_tail;
   return rows;

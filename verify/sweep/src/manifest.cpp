@@ -84,6 +84,18 @@ Json new_manifest(const Grid& grid, const SweepOptions& options) {
               {"resumed", Json::array()}};
 }
 
+Grid recorded_grid(const Json& manifest, const std::string& where) {
+  Grid grid = parse_grid(manifest.at("grid").at("text").get<std::string>(),
+                         manifest.at("grid").at("source").get<std::string>());
+  set_methods(grid, manifest.at("methods").get<std::vector<std::string>>());
+  const std::string recorded = manifest.at("grid").at("hash").get<std::string>();
+  if (grid.hash != recorded) {
+    throw InvalidInput(fmt::format("{}: the grid text expands to {}, not the recorded {}", where,
+                                   grid.hash, recorded));
+  }
+  return grid;
+}
+
 void check_resumable(const Json& manifest, const Grid& grid, const SweepOptions& options) {
   const std::string previous = manifest.at("grid").at("hash").get<std::string>();
   if (previous != grid.hash) {

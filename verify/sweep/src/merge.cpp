@@ -9,6 +9,7 @@
 #include "arcverify/results/atomic_file.hpp"
 #include "arcverify/results/jsonl.hpp"
 #include "arcverify/sweep/grid.hpp"
+#include "arcverify/sweep/manifest.hpp"
 
 namespace arcverify {
 namespace {
@@ -55,13 +56,7 @@ std::map<int, std::string> check_shards(const std::vector<std::string>& dirs,
 // (case id, method) -> position in expansion order, from the grid text every manifest carries.
 std::unordered_map<std::string, std::size_t> expected_results(const Json& manifest,
                                                               const std::string& dir) {
-  Grid grid = parse_grid(manifest.at("grid").at("text").get<std::string>(),
-                         manifest.at("grid").at("source").get<std::string>());
-  set_methods(grid, manifest.at("methods").get<std::vector<std::string>>());
-  if (grid.hash != grid_hash(manifest)) {
-    throw InvalidInput(fmt::format("{}: the grid text expands to {}, not the recorded {}", dir,
-                                   grid.hash, grid_hash(manifest)));
-  }
+  const Grid grid = recorded_grid(manifest, dir);
   std::unordered_map<std::string, std::size_t> order;
   for (std::size_t c = 0; c < grid.cases.size(); ++c) {
     for (std::size_t m = 0; m < grid.methods.size(); ++m) {

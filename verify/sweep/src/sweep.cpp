@@ -12,6 +12,7 @@
 
 #include "arcverify/results/atomic_file.hpp"
 #include "arcverify/sweep/manifest.hpp"
+#include "directory_lock.hpp"
 #include "done_set.hpp"
 #include "progress.hpp"
 #include "worker_pool.hpp"
@@ -147,6 +148,7 @@ SweepSummary run_sweep(const Grid& grid, const SweepOptions& options) {
   }
   const auto start = std::chrono::steady_clock::now();
   fs::create_directories(options.out_dir);
+  const detail::DirectoryLock lock(options.out_dir);
   const std::string manifest_path = options.out_dir + "/manifest.json";
   detail::DoneSet done;
   Json manifest = open_run(grid, options, done);

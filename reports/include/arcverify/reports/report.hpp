@@ -17,6 +17,7 @@ struct ReportOutcome {
   long long new_flags = 0;
   long long known_flags = 0;
   long long stale_findings = 0;
+  long long missing = 0;  // (case, method) of the grid with no result: the sweep is incomplete
   bool plots_written = false;
   std::string plot_problem;  // why there are no plots
   std::vector<std::string> files;

@@ -18,6 +18,7 @@ enum class Status {
   timeout,     // the method passed its time limit
   crashed,     // the method's process died
   invalid,     // the input was outside the method's domain
+  missing,     // no result on disk: the sweep never finished this (case, method)
 };
 std::string_view to_string(Status status);
 std::optional<Status> status_from_string(std::string_view text);

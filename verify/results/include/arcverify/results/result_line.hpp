@@ -20,7 +20,8 @@ Json result_line(const std::string& case_id, const Problem& problem, const Metho
 ResultRow row_from_line(const Json& line);
 
 // Every row of a results file, by the policy of scan_jsonl; a torn last line is left out, and
-// `torn_tail`, when given, says whether there was one.
+// `torn_tail`, when given, says whether there was one. A second line for the same (case, method)
+// is bad input (two sweeps wrote into one file), naming both lines.
 std::vector<ResultRow> read_results(const std::string& path, bool* torn_tail = nullptr);
 
 }  // namespace arcverify
