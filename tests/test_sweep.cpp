@@ -158,6 +158,22 @@ BOOST_AUTO_TEST_CASE(shards_through_gnu_parallel_merge_to_the_single_run) {
   BOOST_TEST_REQUIRE(merged.exit_code == 0, merged.err);
   BOOST_TEST((result_set(t.path + "/merged") == result_set(t.path + "/single")));
 
+  // Shards run with --methods and --option merge too (the landed merge refused them), and the
+  // manifest's command says how they were run.
+  const std::string tuned = "' sweep -q --grid " + grid +
+                            " --methods closed_form,ipopt -o ipopt.tol=1e-11 --jobs 1 --out " +
+                            t.path + "/tuned{} --shard {}/2 ::: 1 2 >/dev/null 2>&1";
+  const std::string tuned_cmd =
+      "parallel --will-cite --halt now,fail=1 '" + std::string(ARCVERIFY_EXE) + tuned;
+  BOOST_TEST_REQUIRE(std::system(tuned_cmd.c_str()) == 0, "GNU parallel failed: " << tuned_cmd);
+  const auto tuned_merge =
+      run_arcverify("merge " + t.path + "/tuned1 " + t.path + "/tuned2 --out " + t.path + "/tuned");
+  BOOST_TEST(tuned_merge.exit_code == 0, tuned_merge.err);
+  const auto tuned_manifest = nlohmann::json::parse(slurp(t.path + "/tuned/manifest.json"));
+  BOOST_TEST(tuned_manifest["command"].get<std::string>().find(
+                 "--methods closed_form,ipopt -o ipopt.tol=1e-11") != std::string::npos);
+  BOOST_TEST(tuned_manifest["options"]["ipopt"]["tol"].get<double>() == 1e-11);
+
   // Refusals: a missing shard, a shard given twice, a shard of another grid.
   const auto missing =
       run_arcverify("merge " + t.path + "/shard1 " + t.path + "/shard2 --out " + t.path + "/m2");

@@ -36,6 +36,8 @@ int jobs_from(int requested);
 Grid grid_from(const std::string& path, const std::string& methods,
                const std::vector<std::string>& options);
 SweepSummary sweep_with_summary(const Grid& grid, const SweepOptions& options);
+// " --methods LIST -o m.k=v ..." as given, for the manifest's command.
+std::string recorded_arguments(const std::string& methods, const std::vector<std::string>& options);
 
 // Shared by report and run (report_command.cpp): prints the verdict and the files.
 int report_and_exit(const reports::ReportOptions& options);

@@ -19,7 +19,8 @@ int run_main_job(const RunArgs& a) {
   s.jobs = jobs_from(a.jobs);
   s.resume = a.resume;
   s.progress = !a.quiet;
-  s.command = "arcverify run" + (a.grid.empty() ? "" : " --grid " + a.grid) + " --out " + a.out;
+  s.command = "arcverify run" + (a.grid.empty() ? "" : " --grid " + a.grid) + " --out " + a.out +
+              recorded_arguments(a.methods, a.options);
   sweep_with_summary(grid, s);
   reports::ReportOptions r;
   r.results_dir = a.out;

@@ -42,7 +42,8 @@ void add_sweep_command(CLI::App& app, std::function<int()>& run) {
       options.resume = args->resume;
       options.progress = !args->quiet;
       options.command = "arcverify sweep" + (args->grid.empty() ? "" : " --grid " + args->grid) +
-                        " --out " + args->out + " --shard " + args->shard;
+                        " --out " + args->out + " --shard " + args->shard +
+                        recorded_arguments(args->methods, args->options);
       sweep_with_summary(grid, options);
       return exit_code::ok;
     };

@@ -31,6 +31,13 @@ Grid grid_from(const std::string& path, const std::string& methods,
   return grid;
 }
 
+std::string recorded_arguments(const std::string& methods,
+                               const std::vector<std::string>& options) {
+  std::string text = methods.empty() ? "" : " --methods " + methods;
+  for (const auto& o : options) text += " -o " + o;
+  return text;
+}
+
 SweepSummary sweep_with_summary(const Grid& grid, const SweepOptions& options) {
   const SweepSummary s = run_sweep(grid, options);
   std::cerr << fmt::format(

@@ -48,6 +48,13 @@ Json method_options(const Grid& grid) {
   return all;
 }
 
+// Only what --option or [options] changed, as given: the grid's hash covers exactly these.
+Json overrides_json(const OptionOverrides& overrides) {
+  Json all = Json::object();
+  for (const auto& [method, list] : overrides) all[method] = options_to_json(list);
+  return all;
+}
+
 }  // namespace
 
 Json tool_versions() {
@@ -74,6 +81,7 @@ Json new_manifest(const Grid& grid, const SweepOptions& options) {
                 {"text", grid.text}}},
               {"methods", grid.methods},
               {"options", method_options(grid)},
+              {"overrides", overrides_json(grid.options)},
               {"case_timeout_s", grid.case_timeout_s},
               {"shard", {{"k", options.shard.k}, {"n", options.shard.n}}},
               {"jobs", options.jobs},
@@ -87,6 +95,14 @@ Json new_manifest(const Grid& grid, const SweepOptions& options) {
 Grid recorded_grid(const Json& manifest, const std::string& where) {
   Grid grid = parse_grid(manifest.at("grid").at("text").get<std::string>(),
                          manifest.at("grid").at("source").get<std::string>());
+  if (const auto it = manifest.find("overrides"); it != manifest.end()) {
+    for (const auto& [method, options] : it->items()) {
+      for (const auto& [key, value] : options.items()) {
+        const std::string text = value.is_string() ? value.get<std::string>() : value.dump();
+        add_override(grid.options, method + "." + key + "=" + text);
+      }
+    }
+  }
   set_methods(grid, manifest.at("methods").get<std::vector<std::string>>());
   const std::string recorded = manifest.at("grid").at("hash").get<std::string>();
   if (grid.hash != recorded) {

@@ -16,8 +16,8 @@ Json tool_versions();
 // The manifest of a sweep that starts now: end null, complete false.
 Json new_manifest(const Grid& grid, const SweepOptions& options);
 
-// The grid a manifest records (its text and methods), expanded again; throws InvalidInput naming
-// `where` when the text no longer expands to the recorded hash.
+// The grid a manifest records (its text, methods and option overrides), expanded again; throws
+// InvalidInput naming `where` when they no longer expand to the recorded hash.
 Grid recorded_grid(const Json& manifest, const std::string& where);
 
 // Throws InvalidInput unless `manifest` holds this grid and shard (a resume may not mix runs).
