@@ -288,11 +288,18 @@ BOOST_AUTO_TEST_CASE(example_grid_file_parses) {
   BOOST_TEST(r.exit_code == 0, r.err);
 }
 
+// The small grid swept into `out`; returns its grid file.
+std::string swept_small_grid(const TempDir& t, const std::string& out) {
+  const auto grid = write_file(t.path, "g.toml", small_grid);
+  const auto r = run_arcverify("sweep -q --grid " + grid + " --out " + out);
+  BOOST_TEST_REQUIRE(r.exit_code == 0, r.err);
+  return grid;
+}
+
 BOOST_AUTO_TEST_CASE(resume_refuses_a_corrupt_middle_line_naming_it) {
   TempDir t;
-  const auto grid = write_file(t.path, "g.toml", small_grid);
   const std::string out = t.path + "/r";
-  BOOST_TEST_REQUIRE(run_arcverify("sweep -q --grid " + grid + " --out " + out).exit_code == 0);
+  const auto grid = swept_small_grid(t, out);
   const std::string path = out + "/results.jsonl";
   std::string text = slurp(path);
   const std::size_t second = text.find('\n') + 1;
@@ -307,9 +314,8 @@ BOOST_AUTO_TEST_CASE(resume_refuses_a_corrupt_middle_line_naming_it) {
 
 BOOST_AUTO_TEST_CASE(report_refuses_duplicate_results_naming_the_first) {
   TempDir t;
-  const auto grid = write_file(t.path, "g.toml", small_grid);
   const std::string out = t.path + "/d";
-  BOOST_TEST_REQUIRE(run_arcverify("sweep -q --grid " + grid + " --out " + out).exit_code == 0);
+  swept_small_grid(t, out);
   const std::string path = out + "/results.jsonl";
   const std::string text = slurp(path);
   std::ofstream(path, std::ios::app) << text.substr(0, text.find('\n') + 1);

@@ -20,10 +20,10 @@ ResultRow row_from_line(const Json& j) {
   return {j.at("case_id").get<std::string>(), case_from_json(j.at("case")), result_from_json(j)};
 }
 
-std::vector<ResultRow> read_results(const std::string& path, bool* torn_tail) {
+std::vector<ResultRow> read_results(const std::string& path) {
   std::vector<ResultRow> rows;
   std::unordered_map<std::string, long long> first_line;  // case id and method -> line
-  const JsonlScan scan = scan_jsonl(path, [&](const std::string&, const Json& j, long long line) {
+  scan_jsonl(path, [&](const std::string&, const Json& j, long long line) {
     ResultRow row = row_from_line(j);
     const auto [at, fresh] = first_line.emplace(row.case_id + '\x1f' + row.result.method, line);
     if (!fresh) {
@@ -33,7 +33,6 @@ std::vector<ResultRow> read_results(const std::string& path, bool* torn_tail) {
     }
     rows.push_back(std::move(row));
   });
-  if (torn_tail) *torn_tail = scan.torn_tail;
   return rows;
 }
 

@@ -19,9 +19,9 @@ Json result_line(const std::string& case_id, const Problem& problem, const Metho
 // Throws (nlohmann's exceptions) for a line without the fields of the contract.
 ResultRow row_from_line(const Json& line);
 
-// Every row of a results file, by the policy of scan_jsonl; a torn last line is left out, and
-// `torn_tail`, when given, says whether there was one. A second line for the same (case, method)
+// Every row of a results file, by the policy of scan_jsonl; a torn last line is left out (its
+// result then counts as missing in a report). A second line for the same (case, method)
 // is bad input (two sweeps wrote into one file), naming both lines.
-std::vector<ResultRow> read_results(const std::string& path, bool* torn_tail = nullptr);
+std::vector<ResultRow> read_results(const std::string& path);
 
 }  // namespace arcverify
