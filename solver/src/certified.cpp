@@ -13,15 +13,6 @@
 namespace arcverify {
 namespace {
 
-void validate_options(const CertifiedOptions& options) {
-  if (!(options.lower_step > 0.0) || options.lower_step * 4 > tol::certified_interval_width) {
-    throw InvalidInput("certified.lower_step must be in (0, " +
-                       std::to_string(tol::certified_interval_width / 4) + "]");
-  }
-  if (options.max_rounds < 1) throw InvalidInput("certified.max_rounds must be >= 1");
-  if (options.samples < 1) throw InvalidInput("certified.samples must be >= 1");
-}
-
 // The largest feasible theta2 at any single tau bounds the optimum: seed the upper bound from a
 // uniform sample (no assumption about which points bind).
 double sampled_upper_bound(int n, double kap, int samples) {
@@ -124,6 +115,21 @@ double largest_feasible_theta2_at(int n, double kap, double tau) {
   const double denominator = p2 + std::hypot(p2, 2.0 * d.q * d.q * kap);
   if (denominator == 0.0) return std::numeric_limits<double>::infinity();
   return kap * std::sqrt(2.0 / denominator);
+}
+
+void validate_options(const CertifiedOptions& options) {
+  if (!(options.lower_step > 0.0) || options.lower_step * 4 > tol::certified_interval_width) {
+    throw InvalidInput("certified.lower_step must be in (0, " +
+                       std::to_string(tol::certified_interval_width / 4) + "]");
+  }
+  if (options.max_rounds < 1 || options.max_rounds > limits::certified_max_rounds) {
+    throw InvalidInput("certified.max_rounds must be in [1, " +
+                       std::to_string(limits::certified_max_rounds) + "]");
+  }
+  if (options.samples < 1 || options.samples > limits::certified_samples) {
+    throw InvalidInput("certified.samples must be in [1, " +
+                       std::to_string(limits::certified_samples) + "]");
+  }
 }
 
 CertifiedOptions default_certified_options() {

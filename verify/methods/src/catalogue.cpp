@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <climits>
 #include <exception>
+#include <stdexcept>
 
 #include "adapters.hpp"
 #include "arcverify/solver/certified.hpp"
@@ -12,6 +14,14 @@
 namespace arcverify {
 namespace {
 
+// Integers past int's range are clamped, so that validate_options names them.
+CertifiedOptions certified_options_from(const Options& o) {
+  auto as_int = [&](const char* key) {
+    return static_cast<int>(std::clamp<long long>(option_int(o, key), INT_MIN, INT_MAX));
+  };
+  return {option_double(o, "lower_step"), as_int("max_rounds"), as_int("samples")};
+}
+
 std::vector<MethodSpec> closed_methods() {
   std::vector<MethodSpec> methods;
   methods.push_back({"closed_form",
@@ -19,26 +29,26 @@ std::vector<MethodSpec> closed_methods() {
                      MethodRole::subject,
                      tol::method::closed_form,
                      {},
-                     [](const Problem& p, const Options&) { return closed_form(p); }});
+                     [](const Problem& p, const Options&) { return closed_form(p); },
+                     {}});
   methods.push_back({"paper_printed",
                      "eqs. (8a)-(10) exactly as printed",
                      MethodRole::printed,
                      std::nullopt,
                      {},
-                     [](const Problem& p, const Options&) { return paper_printed(p); }});
+                     [](const Problem& p, const Options&) { return paper_printed(p); },
+                     {}});
   const auto certified_defaults = default_certified_options();
-  methods.push_back({"certified",
-                     "certified optimum of the two-term problem, as an interval",
-                     MethodRole::reference,
-                     tol::method::certified,
-                     {{"lower_step", certified_defaults.lower_step},
-                      {"max_rounds", static_cast<long long>(certified_defaults.max_rounds)},
-                      {"samples", static_cast<long long>(certified_defaults.samples)}},
-                     [](const Problem& p, const Options& o) {
-                       return certified(p, {option_double(o, "lower_step"),
-                                            static_cast<int>(option_int(o, "max_rounds")),
-                                            static_cast<int>(option_int(o, "samples"))});
-                     }});
+  methods.push_back(
+      {"certified",
+       "certified optimum of the two-term problem, as an interval",
+       MethodRole::reference,
+       tol::method::certified,
+       {{"lower_step", certified_defaults.lower_step},
+        {"max_rounds", static_cast<long long>(certified_defaults.max_rounds)},
+        {"samples", static_cast<long long>(certified_defaults.samples)}},
+       [](const Problem& p, const Options& o) { return certified(p, certified_options_from(o)); },
+       [](const Options& o) { validate_options(certified_options_from(o)); }});
   return methods;
 }
 
@@ -106,7 +116,7 @@ const std::string& reference_method() {
 
 void add_method(MethodSpec spec) {
   if (find_method(spec.name)) {
-    throw InvalidInput("method '" + spec.name + "' is defined twice");
+    throw std::logic_error("method '" + spec.name + "' is defined twice");
   }
   catalogue().push_back(std::move(spec));
 }

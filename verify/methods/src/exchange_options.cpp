@@ -1,5 +1,7 @@
 #include "arcverify/methods/exchange_options.hpp"
 
+#include <cfloat>
+
 #include "arcverify/methods/method_options.hpp"
 
 namespace arcverify {
@@ -24,6 +26,16 @@ ExchangeOptions exchange_options_from(const Options& o) {
   e.active_tol = option_double(o, "active_tol");
   e.scale_samples = static_cast<int>(option_int(o, "scale_samples"));
   return e;
+}
+
+void check_exchange_options(const Options& o) {
+  require_between(o, "nodes", 2, 100000);
+  require_between(o, "max_rounds", 1, 10000);
+  require_between(o, "start", DBL_MIN, 1.0);
+  require_between(o, "start_exchange", 0, 1);
+  require_between(o, "feasibility_tol", 0.0, 1.0);
+  require_between(o, "active_tol", 0.0, 1.0);
+  require_between(o, "scale_samples", 1, 100000);
 }
 
 }  // namespace arcverify

@@ -5,6 +5,7 @@
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 
+#include <cfloat>
 #include <cmath>
 #include <mutex>
 #include <string>
@@ -277,6 +278,22 @@ ExchangeOptions ipopt_exchange_defaults() {
   return e;
 }
 
+// Ipopt's own domains (its options reference), so that a bad value is refused before a run
+// instead of ending every solve with an option error.
+void check_ipopt_options(const Options& o) {
+  check_exchange_options(o);
+  for (const char* key : {"tol", "constr_viol_tol", "acceptable_tol", "mu_init"}) {
+    require_between(o, key, DBL_MIN, 1e20);
+  }
+  require_between(o, "bound_relax_factor", 0.0, 1e20);
+  require_int_at_least(o, "max_iter", 0);
+  require_between(o, "max_time_s", DBL_MIN, 1e20);
+  require_one_of(o, "mu_strategy", {"monotone", "adaptive"});
+  require_one_of(o, "nlp_scaling_method",
+                 {"none", "user-scaling", "gradient-based", "equilibration-based"});
+  require_int_at_least(o, "mumps_mem_percent", 0);
+}
+
 }  // namespace
 
 std::string ipopt_version() {
@@ -305,7 +322,8 @@ MethodSpec ipopt_method() {
             return solve_with_exchange(
                 p, exchange_options_from(o),
                 [&](const Formulation& f, const auto& start) { return solve_once(o, f, start); });
-          }};
+          },
+          check_ipopt_options};
 }
 
 }  // namespace arcverify::detail

@@ -1,5 +1,10 @@
 #include "arcverify/methods/method_options.hpp"
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <climits>
 #include <cmath>
 #include <exception>
 #include <stdexcept>
@@ -68,13 +73,19 @@ void add_override(OptionOverrides& overrides, std::string_view assignment) {
   }
   auto& list = overrides[method];
   const OptionValue parsed = parse_like(*like, value, method + "." + key);
-  for (auto& [k, v] : list) {
-    if (k == key) {
-      v = parsed;
-      return;
-    }
+  const auto it =
+      std::find_if(list.begin(), list.end(), [&](const auto& kv) { return kv.first == key; });
+  if (it != list.end()) {
+    it->second = parsed;
+  } else {
+    list.emplace_back(key, parsed);
   }
-  list.emplace_back(key, parsed);
+  if (!spec->check) return;
+  try {
+    spec->check(merged_options(*spec, overrides));
+  } catch (const InvalidInput& e) {
+    throw InvalidInput("option '" + std::string(assignment) + "': " + e.what());
+  }
 }
 
 Options merged_options(const MethodSpec& spec, const OptionOverrides& overrides) {
@@ -99,6 +110,31 @@ long long option_int(const Options& options, std::string_view key) {
 
 std::string option_string(const Options& options, std::string_view key) {
   return std::get<std::string>(typed_option(options, key, 2, "a string"));
+}
+
+void require_between(const Options& options, std::string_view key, double lo, double hi) {
+  const OptionValue* v = find_option(options, key);
+  if (!v || std::holds_alternative<std::string>(*v)) {
+    throw std::logic_error("method option '" + std::string(key) + "' missing or not a number");
+  }
+  const double x = std::holds_alternative<long long>(*v)
+                       ? static_cast<double>(std::get<long long>(*v))
+                       : std::get<double>(*v);
+  if (!(x >= lo && x <= hi)) {
+    throw InvalidInput(fmt::format("{} must be in [{:g}, {:g}], got {:g}", key, lo, hi, x));
+  }
+}
+
+void require_int_at_least(const Options& options, std::string_view key, long long lo) {
+  require_between(options, key, static_cast<double>(lo), INT_MAX);
+}
+
+void require_one_of(const Options& options, std::string_view key,
+                    const std::vector<std::string>& allowed) {
+  const std::string value = option_string(options, key);
+  if (std::find(allowed.begin(), allowed.end(), value) != allowed.end()) return;
+  throw InvalidInput(
+      fmt::format("{} must be one of {}, got '{}'", key, fmt::join(allowed, ", "), value));
 }
 
 }  // namespace arcverify

@@ -3,6 +3,7 @@
 #include <nlopt.hpp>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <exception>
 #include <limits>
@@ -236,6 +237,56 @@ InnerOutcome solve_once(const AlgorithmSpec& spec, const Options& o, const Formu
   return out;
 }
 
+// The algorithms a method may be switched to: those whose own options (set_algorithm_options)
+// the method carries, and that take the constraints of its form (MMA and CCSA: no equality).
+struct AlgorithmNeeds {
+  const char* name;
+  std::vector<const char*> keys;
+  bool takes_equality;
+};
+const std::vector<AlgorithmNeeds>& algorithm_needs() {
+  static const std::vector<AlgorithmNeeds> table{
+      {"LD_SLSQP", {}, true},
+      {"LN_COBYLA", {"initial_step"}, true},
+      {"LD_MMA", {"inner_maxeval", "dual_maxeval"}, false},
+      {"LD_CCSAQ", {"inner_maxeval", "dual_maxeval"}, false},
+      {"AUGLAG", {"local_algorithm", "local_ftol_rel", "local_xtol_rel"}, true},
+      {"GN_ISRES", {"seed", "population"}, true}};
+  return table;
+}
+
+bool has_key(const Options& o, std::string_view key) {
+  return std::any_of(o.begin(), o.end(), [&](const auto& kv) { return kv.first == key; });
+}
+
+std::function<void(const Options&)> options_check(Form form) {
+  return [form](const Options& o) {
+    check_exchange_options(o);
+    std::vector<std::string> allowed;
+    for (const auto& a : algorithm_needs()) {
+      const bool carried = std::all_of(a.keys.begin(), a.keys.end(),
+                                       [&](const char* key) { return has_key(o, key); });
+      if (carried && (a.takes_equality || form == Form::one_variable)) allowed.emplace_back(a.name);
+    }
+    require_one_of(o, "algorithm", allowed);
+    if (has_key(o, "local_algorithm")) {
+      require_one_of(o, "local_algorithm", {"LD_LBFGS", "LD_SLSQP", "LD_MMA", "LD_CCSAQ"});
+    }
+    for (const char* key : {"constraint_tol", "ftol_rel", "xtol_rel", "local_ftol_rel",
+                            "local_xtol_rel", "restart_inactive"}) {
+      if (has_key(o, key)) require_between(o, key, 0.0, 1.0);
+    }
+    for (const char* key : {"max_time_s", "box", "initial_step"}) {
+      if (has_key(o, key)) require_between(o, key, DBL_MIN, 1e20);
+    }
+    require_int_at_least(o, "maxeval", 1);
+    require_between(o, "restarts", 0, 1000);
+    for (const char* key : {"inner_maxeval", "dual_maxeval", "population", "seed"}) {
+      if (has_key(o, key)) require_int_at_least(o, key, 0);
+    }
+  };
+}
+
 // One NLopt method: its exchange options (the shared defaults with its departures), then the
 // restart options, then the algorithm's own.
 MethodSpec make_method(const AlgorithmSpec& spec, MethodTolerance tolerance,
@@ -256,7 +307,8 @@ MethodSpec make_method(const AlgorithmSpec& spec, MethodTolerance tolerance,
                                        [&](const Formulation& f, const auto& start) {
                                          return solve_once(spec, o, f, start);
                                        });
-          }};
+          },
+          options_check(spec.form)};
 }
 
 // The shared exchange defaults with a method's own feasibility and activity tests: each stops

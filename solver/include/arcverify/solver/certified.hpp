@@ -14,6 +14,13 @@ struct CertifiedOptions {
 };
 CertifiedOptions default_certified_options();
 
+namespace limits {
+inline constexpr int certified_max_rounds = 1000000;
+inline constexpr int certified_samples = 10000000;
+}  // namespace limits
+// Throws InvalidInput naming the option and its allowed range.
+void validate_options(const CertifiedOptions& options);
+
 MethodResult certified(const Problem& problem, const CertifiedOptions& options);
 inline MethodResult certified(const Problem& problem) {
   return certified(problem, default_certified_options());

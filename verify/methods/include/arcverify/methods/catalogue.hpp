@@ -31,6 +31,9 @@ struct MethodSpec {
   // Runs the method with a complete option set (defaults merged with overrides). Never throws
   // for a valid problem: failures are statuses.
   std::function<MethodResult(const Problem&, const Options&)> run;
+  // Refuses an option set the method cannot run with (InvalidInput naming the option and what
+  // is allowed), before anything runs; empty: every value of the default's type is allowed.
+  std::function<void(const Options&)> check;
 };
 
 // In report order: closed forms, reference, optimizers, then methods added at start-up.
@@ -45,8 +48,9 @@ bool has_role(std::string_view method, MethodRole role);
 // The name of the one reference method.
 const std::string& reference_method();
 
-// Adds a method before any run (a test's fault methods; external candidates). Throws
-// InvalidInput for a name the catalogue holds already. Invalidates pointers from find_method.
+// Adds a method before any run (a test's fault methods; external candidates). A name the
+// catalogue holds already is a defect of the caller (std::logic_error): callers that take names
+// from input check them first. Invalidates pointers from find_method.
 void add_method(MethodSpec spec);
 
 // Parses "all" or a comma-separated list; throws InvalidInput naming an unknown method.

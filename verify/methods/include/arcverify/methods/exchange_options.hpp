@@ -26,5 +26,7 @@ struct ExchangeOptions {
 Options exchange_option_list(const ExchangeOptions& options);
 // Reads them back from a complete option set.
 ExchangeOptions exchange_options_from(const Options& options);
+// Refuses values the exchange method cannot run with (InvalidInput naming the option).
+void check_exchange_options(const Options& options);
 
 }  // namespace arcverify
