@@ -6,6 +6,7 @@
 
 #include "arcverify/reports/report.hpp"
 #include "arcverify/results/atomic_file.hpp"
+#include "arcverify/results/output_directory.hpp"
 #include "arcverify/solver/certified.hpp"
 #include "arcverify/solver/closed_form.hpp"
 #include "arcverify/solver/errata.hpp"
@@ -97,7 +98,7 @@ PaperOutcome write_paper(const std::string& out_dir) {
     outcome.plot_problem = plotter.problem();
     doc.paragraph("**Fig. 2 not drawn: " + outcome.plot_problem + ".**");
   }
-  std::filesystem::create_directories(out_dir);
+  make_output_directory(out_dir);
   write_text_atomically(out_dir + "/paper.md", to_markdown(doc));
   write_text_atomically(out_dir + "/paper.html", to_html(doc));
   outcome.files = {out_dir + "/paper.md", out_dir + "/paper.html"};

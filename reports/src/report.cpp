@@ -1,4 +1,5 @@
 #include "arcverify/reports/report.hpp"
+#include "arcverify/results/output_directory.hpp"
 
 #include <fmt/format.h>
 
@@ -22,9 +23,8 @@
 namespace arcverify::reports {
 namespace {
 
-// The grid's [tolerances], from the grid text the manifest carries.
+// The grid's [tolerances], from the grid text the manifest carries (read_manifest checked it).
 ToleranceOverrides grid_tolerances(const Json& manifest) {
-  if (!manifest.contains("grid") || !manifest["grid"].contains("text")) return {};
   return parse_grid(manifest["grid"]["text"].get<std::string>(),
                     manifest["grid"].value("source", "grid"))
       .tolerances;
@@ -34,7 +34,6 @@ ToleranceOverrides grid_tolerances(const Json& manifest) {
 // an unfinished sweep is not a pass, and each missing result is a flag of its own.
 std::vector<ResultRow> missing_rows(const Json& manifest, const std::vector<ResultRow>& rows,
                                     const std::string& where) {
-  if (!manifest.contains("grid") || !manifest["grid"].contains("text")) return {};
   const Grid grid = recorded_grid(manifest, where);
   const Shard shard{manifest.at("shard").at("k").get<int>(),
                     manifest.at("shard").at("n").get<int>()};
@@ -98,7 +97,7 @@ std::string default_registry_path() {
 
 ReportOutcome write_report(const ReportOptions& options) {
   const std::string out_dir = options.out_dir.empty() ? options.results_dir : options.out_dir;
-  const Json manifest = read_json_file(options.results_dir + "/manifest.json");
+  const Json manifest = read_manifest(options.results_dir + "/manifest.json");
   const ToleranceOverrides overrides = grid_tolerances(manifest);
   const std::string registry_path =
       options.registry_path.empty() ? default_registry_path() : options.registry_path;
@@ -106,7 +105,7 @@ ReportOutcome write_report(const ReportOptions& options) {
   const std::vector<ResultRow> missing = missing_rows(manifest, rows, options.results_dir);
   rows.insert(rows.end(), missing.begin(), missing.end());
   const Comparison cmp = compare(std::move(rows), overrides, load_registry(registry_path));
-  std::filesystem::create_directories(out_dir);
+  make_output_directory(out_dir);
 
   ReportOutcome outcome;
   outcome.new_flags = cmp.new_flags;

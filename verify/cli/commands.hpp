@@ -3,6 +3,7 @@
 // through a callback: 0 success, 1 new flags, 2 bad input, 3 internal failure.
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,8 +32,8 @@ void add_selftest_command(CLI::App& app, std::function<int()>& run);
 
 // Shared by sweep and run (sweep_settings.cpp).
 int default_jobs();
-// --jobs as given (0: the number of cores); throws InvalidInput for a negative count.
-int jobs_from(int requested);
+// --jobs as given (absent: the number of cores); throws InvalidInput outside [1, jobs_max].
+int jobs_from(std::optional<int> requested);
 Grid grid_from(const std::string& path, const std::string& methods,
                const std::vector<std::string>& options);
 SweepSummary sweep_with_summary(const Grid& grid, const SweepOptions& options);

@@ -1,4 +1,5 @@
 #include <memory>
+#include <optional>
 
 #include "commands.hpp"
 
@@ -7,7 +8,7 @@ namespace {
 
 struct RunArgs {
   std::string grid, out = "arcverify-run", baseline, methods, registry;
-  int jobs = 0;
+  std::optional<int> jobs;  // unset: the number of cores
   bool resume = false, quiet = false;
   std::vector<std::string> options;
 };

@@ -1,4 +1,5 @@
 #include <memory>
+#include <optional>
 
 #include "arcverify/sweep/sweep.hpp"
 #include "commands.hpp"
@@ -9,7 +10,7 @@ namespace {
 struct SweepArgs {
   std::string grid;
   std::string out;
-  int jobs = 0;
+  std::optional<int> jobs;  // unset: the number of cores
   std::string shard = "1/1";
   bool resume = false;
   bool quiet = false;

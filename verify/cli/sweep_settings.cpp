@@ -15,9 +15,13 @@ int default_jobs() {
   return cores > 0 ? static_cast<int>(cores) : 1;
 }
 
-int jobs_from(int requested) {
-  if (requested < 0) throw InvalidInput("--jobs must be >= 1, got " + std::to_string(requested));
-  return requested > 0 ? requested : default_jobs();
+int jobs_from(std::optional<int> requested) {
+  if (!requested) return default_jobs();
+  if (*requested < 1 || *requested > limits::jobs_max) {
+    throw InvalidInput("--jobs must be in [1, " + std::to_string(limits::jobs_max) + "], got " +
+                       std::to_string(*requested));
+  }
+  return *requested;
 }
 
 Grid grid_from(const std::string& path, const std::string& methods,

@@ -6,6 +6,7 @@ arcverify_library(results SOURCES
   src/result_line.cpp
   src/jsonl.cpp
   src/atomic_file.cpp
+  src/output_directory.cpp
   PUBLIC arcverify::solver nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt)
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "arcverify/methods/catalogue.hpp"
@@ -21,10 +22,27 @@ using Axes = std::map<std::string, std::vector<double>>;
 
 void unique_in_order(std::vector<double>& values) {
   std::vector<double> out;
+  std::set<double> seen;
   for (double v : values) {
-    if (std::find(out.begin(), out.end(), v) == out.end()) out.push_back(v);
+    if (seen.insert(v).second) out.push_back(v);
   }
   values = out;
+}
+
+// Before expanding: the product of the axes' sizes, against the bound of a grid.
+void check_grid_size(const Axes& axes, const std::string& source) {
+  const auto size = [&](const char* axis) {
+    const auto it = axes.find(axis);
+    return it == axes.end() ? 0.0 : static_cast<double>(it->second.size());
+  };
+  const double strengths = size("kappa") + size("phi") + size("switch_offsets");
+  const double cases = size("n") * strengths * size("tf") * size("c");
+  if (cases > detail::grid_cases_max) {
+    throw InvalidInput(
+        fmt::format("{}: [grid] expands to {:.0f} cases; at most {} (split it "
+                    "into several grids)",
+                    source, cases, detail::grid_cases_max));
+  }
 }
 
 std::string option_text(const toml::node& node) {
@@ -94,6 +112,7 @@ Axes parse_axes(const toml::table& g, const std::string& source) {
   }
   // Duplicate values on an axis keep their first position, so every case is distinct.
   for (auto& [name, values] : axes) unique_in_order(values);
+  check_grid_size(axes, source);
   return axes;
 }
 

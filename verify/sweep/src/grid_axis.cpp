@@ -24,9 +24,11 @@ std::vector<double> numbers(const std::string& source, const toml::array& list,
 std::vector<double> spaced(const std::string& source, const toml::node& spec,
                            const std::string& key, const std::string& name,
                            const std::vector<double>& a) {
-  if (a.size() != 3 || a[2] < 1 || a[2] != std::floor(a[2])) {
-    grid_error(source, spec, key + "." + name,
-               "must be [start, stop, count] with integer count >= 1");
+  if (a.size() != 3 || !(a[2] >= 1 && a[2] <= axis_values_max) || a[2] != std::floor(a[2])) {
+    grid_error(
+        source, spec, key + "." + name,
+        fmt::format("must be [start, stop, count] with integer count in [1, {}]{}", axis_values_max,
+                    a.size() == 3 ? fmt::format(", got count {}", a[2]) : ""));
   }
   if (name == "logspace" && !(a[0] > 0 && a[1] > 0)) {
     grid_error(source, spec, key + ".logspace",
@@ -51,7 +53,10 @@ std::vector<double> integer_range(const std::string& source, const toml::node& s
   if (a.size() != 2 || a[0] != std::floor(a[0]) || a[1] != std::floor(a[1]) || a[1] < a[0]) {
     grid_error(source, spec, key + ".range", "must be [first, last], integers, first <= last");
   }
-  if (a[1] - a[0] > 1e6) grid_error(source, spec, key + ".range", "more than 1e6 values");
+  if (a[1] - a[0] + 1 > axis_values_max) {
+    grid_error(source, spec, key + ".range",
+               fmt::format("{} values; at most {}", a[1] - a[0] + 1, axis_values_max));
+  }
   std::vector<double> values;
   for (double v = a[0]; v <= a[1]; ++v) values.push_back(v);
   return values;
@@ -88,6 +93,10 @@ std::vector<double> axis_values(const std::string& source, const toml::node& nod
   std::vector<double> values;
   if (const auto* list = node.as_array()) {
     values = numbers(source, *list, key, "list entries must be numbers");
+    if (static_cast<long long>(values.size()) > axis_values_max) {
+      grid_error(source, node, key,
+                 fmt::format("{} values; at most {}", values.size(), axis_values_max));
+    }
   } else if (const auto* table = node.as_table()) {
     values = spacing_table(source, *table, node, key, integer_axis);
   } else {

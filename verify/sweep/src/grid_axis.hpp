@@ -7,6 +7,12 @@
 
 namespace arcverify::detail {
 
+// An axis holds at most this many values, a grid at most this many cases: a grid's cases are
+// held in memory for the whole sweep (24 bytes each), and a bigger one is a typo or a job for
+// several grids.
+inline constexpr long long axis_values_max = 1000000;
+inline constexpr long long grid_cases_max = 10000000;
+
 [[noreturn]] void grid_error(const std::string& source, const toml::node& node,
                              const std::string& key, const std::string& what);
 

@@ -9,6 +9,7 @@
 
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/methods/library_versions.hpp"
+#include "arcverify/results/atomic_file.hpp"
 #include "arcverify/results/git_revision.hpp"
 
 namespace arcverify {
@@ -55,7 +56,79 @@ Json overrides_json(const OptionOverrides& overrides) {
   return all;
 }
 
+using Kind = Json::value_t;
+bool is_kind(const Json& j, Kind kind) {
+  if (kind == Kind::number_integer) return j.is_number_integer();
+  if (kind == Kind::number_float) return j.is_number();
+  return j.type() == kind;
+}
+
+const char* kind_name(Kind kind) {
+  switch (kind) {
+    case Kind::object:
+      return "an object";
+    case Kind::array:
+      return "an array";
+    case Kind::string:
+      return "a string";
+    case Kind::boolean:
+      return "true or false";
+    case Kind::number_integer:
+      return "an integer";
+    default:
+      return "a number";
+  }
+}
+
+void require_key(const Json& j, const std::string& path, const std::string& key, Kind kind,
+                 const std::string& where = "") {
+  const auto it = j.find(key);
+  if (it == j.end() || !is_kind(*it, kind)) {
+    throw InvalidInput(fmt::format("{}: key '{}{}' {}: must be {}", path, where, key,
+                                   it == j.end() ? "missing" : "of another type", kind_name(kind)));
+  }
+}
+
+void check_manifest_shape(const Json& m, const std::string& path) {
+  if (!m.is_object()) throw InvalidInput(path + ": must be a JSON object (a sweep's manifest)");
+  require_key(m, path, "grid", Kind::object);
+  for (const char* key : {"source", "hash", "text"}) {
+    require_key(m["grid"], path, key, Kind::string, "grid.");
+  }
+  require_key(m, path, "methods", Kind::array);
+  for (const auto& method : m["methods"]) {
+    if (!method.is_string()) throw InvalidInput(path + ": key 'methods' must hold strings");
+  }
+  require_key(m, path, "shard", Kind::object);
+  require_key(m["shard"], path, "k", Kind::number_integer, "shard.");
+  require_key(m["shard"], path, "n", Kind::number_integer, "shard.");
+  const long long k = m["shard"]["k"], n = m["shard"]["n"];
+  if (!(n >= 1 && n <= limits::shards_max && k >= 1 && k <= n)) {
+    throw InvalidInput(fmt::format("{}: shard {}/{}: must be K/N with 1 <= K <= N <= {}", path, k,
+                                   n, limits::shards_max));
+  }
+  require_key(m, path, "versions", Kind::object);
+  for (const char* key : {"start", "host"}) require_key(m, path, key, Kind::string);
+  require_key(m, path, "jobs", Kind::number_integer);
+  if (m.contains("overrides")) {
+    require_key(m, path, "overrides", Kind::object);
+    for (const auto& [method, options] : m["overrides"].items()) {
+      require_key(m["overrides"], path, method, Kind::object, "overrides.");
+    }
+  }
+  if (m.contains("resumed")) require_key(m, path, "resumed", Kind::array);
+  if (!m.contains("end") || !(m["end"].is_null() || m["end"].is_string())) {
+    throw InvalidInput(path + ": key 'end' missing or of another type: must be null or a string");
+  }
+}
+
 }  // namespace
+
+Json read_manifest(const std::string& path) {
+  Json m = read_json_file(path);
+  check_manifest_shape(m, path);
+  return m;
+}
 
 Json tool_versions() {
   Json v{{"arcverify", ARCVERIFY_VERSION_STRING}, {"git_revision", git_revision()}};

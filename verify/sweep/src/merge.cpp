@@ -1,4 +1,5 @@
 #include "arcverify/sweep/merge.hpp"
+#include "arcverify/results/output_directory.hpp"
 
 #include <fmt/format.h>
 
@@ -127,11 +128,11 @@ Json merged_manifest(const std::vector<std::string>& dirs, const std::vector<Jso
 MergeSummary merge_sweeps(const std::vector<std::string>& dirs, const std::string& out_dir) {
   if (dirs.empty()) throw InvalidInput("merge needs at least one sweep directory");
   std::vector<Json> manifests;
-  for (const auto& d : dirs) manifests.push_back(read_json_file(d + "/manifest.json"));
+  for (const auto& d : dirs) manifests.push_back(read_manifest(d + "/manifest.json"));
   const auto shard_dirs = check_shards(dirs, manifests);
   const auto lines = collect_lines(dirs, expected_results(manifests[0], dirs[0]));
 
-  std::filesystem::create_directories(out_dir);
+  make_output_directory(out_dir);
   std::string text;
   for (const auto& l : lines) text += l + '\n';
   write_text_atomically(out_dir + "/results.jsonl", text);

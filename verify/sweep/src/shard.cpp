@@ -11,8 +11,9 @@ Shard parse_shard(const std::string& text) {
   char slash = 0;
   std::istringstream in(text);
   if (!(in >> s.k >> slash >> s.n) || slash != '/' || !in.eof() || s.n < 1 || s.k < 1 ||
-      s.k > s.n) {
-    throw InvalidInput("--shard must be K/N with 1 <= K <= N, got '" + text + "'");
+      s.k > s.n || s.n > limits::shards_max) {
+    throw InvalidInput("--shard must be K/N with 1 <= K <= N <= " +
+                       std::to_string(limits::shards_max) + ", got '" + text + "'");
   }
   return s;
 }

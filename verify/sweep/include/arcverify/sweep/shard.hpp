@@ -5,11 +5,15 @@
 
 namespace arcverify {
 
+namespace limits {
+inline constexpr int shards_max = 1000000;  // slices of one grid (a job array's size)
+}  // namespace limits
+
 struct Shard {
   int k = 1;  // this slice, 1-based
   int n = 1;  // slices in all
 };
-// Parses "K/N"; throws InvalidInput naming the text.
+// Parses "K/N" (1 <= K <= N <= limits::shards_max); throws InvalidInput naming the text.
 Shard parse_shard(const std::string& text);
 // Case i (0-based, in expansion order) belongs to slice (i mod N) + 1.
 bool in_shard(std::size_t case_index, const Shard& shard);

@@ -10,9 +10,13 @@
 
 namespace arcverify {
 
+namespace limits {
+inline constexpr int jobs_max = 256;  // worker processes of one sweep
+}  // namespace limits
+
 struct SweepOptions {
   std::string out_dir;
-  int jobs = 1;  // worker processes
+  int jobs = 1;  // worker processes, 1..limits::jobs_max
   Shard shard;
   bool resume = false;
   bool progress = true;  // progress on stderr (a bar on a terminal, plain lines otherwise)

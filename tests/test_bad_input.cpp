@@ -1,0 +1,226 @@
+// Bad input everywhere (issue 9, item 7): the command line, grid files, results, manifests and
+// registries. Each entry of the table is one input tried; each must exit 2 before anything runs,
+// with one line on stderr that names the value and what is allowed, nothing on stdout, and
+// nothing written. The README's table of bad inputs is this table.
+#define BOOST_TEST_MODULE bad_input
+#include <fmt/format.h>
+
+#include <boost/test/unit_test.hpp>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "test_support.hpp"
+
+using arcverify::test::run_arcverify;
+using arcverify::test::slurp;
+using arcverify::test::TempDir;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string write_file(const std::string& path, const std::string& text) {
+  fs::create_directories(fs::path(path).parent_path());
+  std::ofstream(path) << text;
+  return path;
+}
+
+const char* const one_case = "[grid]\nn = [3]\ntf = [1.0]\nphi = [1.0]\nc = [1.0]\n";
+
+std::string with_axis(const std::string& axis) {
+  return "[grid]\n" + axis + "\n";
+}
+
+// Every file under `dir` with its size: "nothing written" is this, unchanged.
+std::set<std::string> listing(const std::string& dir) {
+  std::set<std::string> out;
+  if (!fs::exists(dir)) return out;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    out.insert(e.path().string() +
+               (e.is_regular_file() ? ":" + std::to_string(e.file_size()) : ""));
+  }
+  return out;
+}
+
+struct Bad {
+  const char* name;
+  std::string args;  // after `arcverify`; D is the test's directory
+  const char* says;  // stderr must contain this
+};
+
+std::string in_dir(std::string args, const std::string& dir) {
+  for (std::size_t at; (at = args.find("D/")) != std::string::npos;) args.replace(at, 1, dir);
+  return args;
+}
+
+// A complete sweep of one case (closed_form, certified) in t/name.
+std::string good_sweep(const TempDir& t, const std::string& name) {
+  const std::string dir = t.path + "/" + name;
+  const auto grid = write_file(t.path + "/one.toml", one_case);
+  const auto r = run_arcverify("sweep -q --grid " + grid + " --out " + dir +
+                               " --methods closed_form,certified");
+  BOOST_TEST_REQUIRE(r.exit_code == 0, r.err);
+  return dir;
+}
+
+// The same, with its manifest replaced by `manifest`.
+std::string sweep_with_manifest(const TempDir& t, const std::string& name,
+                                const std::string& manifest) {
+  const std::string dir = good_sweep(t, name);
+  write_file(dir + "/manifest.json", manifest);
+  return dir;
+}
+
+void check_refused(const Bad& bad, const std::string& dir) {
+  const auto before = listing(dir);
+  const auto r = run_arcverify(in_dir(bad.args, dir));
+  BOOST_TEST_CONTEXT(bad.name << ": arcverify " << in_dir(bad.args, dir) << "\n" << r.err) {
+    BOOST_TEST(r.exit_code == 2);
+    BOOST_TEST(r.err.find(bad.says) != std::string::npos);
+    BOOST_TEST(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    BOOST_TEST(r.out.empty());
+    BOOST_TEST((listing(dir) == before), "something was written");
+  }
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(command_line_values_are_refused_naming_them) {
+  TempDir t;
+  write_file(t.path + "/a_file", "not a directory");
+  const std::string g = write_file(t.path + "/one.toml", one_case);
+  const std::string sweep = "sweep -q --grid " + g + " --out D/out ";
+  const Bad cases[] = {
+      {"degree", "solve --n 2 --tf 1 --phi 1 --c 1", "n must be an integer"},
+      {"degree fraction", "solve --n 3.5 --tf 1 --phi 1 --c 1", "n must be an integer"},
+      {"negative tf", "solve --n 3 --tf -1 --phi 1 --c 1", "tf"},
+      {"nan phi", "solve --n 3 --tf 1 --phi nan --c 1", "phi"},
+      {"unknown method", "solve --n 3 --tf 1 --phi 1 --c 1 --method nope", "unknown method 'nope'"},
+      {"jobs 0", sweep + "--jobs 0", "--jobs must be in [1, 256], got 0"},
+      {"jobs past the bound", sweep + "--jobs 100000", "--jobs must be in [1, 256], got 100000"},
+      {"shard 0/3", sweep + "--shard 0/3", "--shard must be K/N"},
+      {"shard 3/2", sweep + "--shard 3/2", "--shard must be K/N"},
+      {"shard too many", sweep + "--shard 1/2000000", "N <= 1000000"},
+      {"option form", sweep + "-o ipopt", "option must be method.key=value"},
+      {"option method", sweep + "-o nope.tol=1", "unknown method 'nope'"},
+      {"option key", sweep + "-o ipopt.toll=1", "has no option 'toll'"},
+      {"option type", sweep + "-o ipopt.max_iter=abc", "must be an integer"},
+      {"nlopt algorithm", sweep + "-o nlopt_slsqp.algorithm=FOO",
+       "algorithm must be one of LD_SLSQP, got 'FOO'"},
+      {"algorithm for another form", sweep + "-o nlopt_slsqp.algorithm=LD_MMA", "got 'LD_MMA'"},
+      {"algorithm without its options", sweep + "-o nlopt_slsqp.algorithm=LN_COBYLA",
+       "got 'LN_COBYLA'"},
+      {"ipopt tol", sweep + "-o ipopt.tol=-1", "tol must be in"},
+      {"ipopt mu_strategy", sweep + "-o ipopt.mu_strategy=fast",
+       "mu_strategy must be one of monotone, adaptive, got 'fast'"},
+      {"ipopt max_iter past int", sweep + "-o ipopt.max_iter=99999999999", "max_iter must be in"},
+      {"exchange nodes", sweep + "-o nlopt_cobyla.nodes=1", "nodes must be in [2, 100000]"},
+      {"certified samples", sweep + "-o certified.samples=0", "certified.samples must be in"},
+      {"certified rounds past int", sweep + "-o certified.max_rounds=4294967297",
+       "certified.max_rounds must be in"},
+      {"out is a file", "sweep -q --grid " + g + " --out " + t.path + "/a_file",
+       "exists and is not a directory"},
+      {"out under a file", "sweep -q --grid " + g + " --out " + t.path + "/a_file/x",
+       "cannot be made"},
+      {"no grid file", "sweep -q --grid D/missing.toml --out D/out", "missing.toml"},
+      {"report out is a file", "report " + good_sweep(t, "r") + " --out " + t.path + "/a_file",
+       "exists and is not a directory"},
+  };
+  for (const auto& bad : cases) check_refused(bad, t.path);
+}
+
+BOOST_AUTO_TEST_CASE(grid_files_past_their_bounds_are_refused) {
+  TempDir t;
+  const auto grid = [&](const char* name, const std::string& text) {
+    return "sweep -q --out D/out --grid " + write_file(t.path + "/" + name + ".toml", text);
+  };
+  const Bad cases[] = {
+      {"linspace count 1e10",
+       grid("linspace", with_axis("n = [3]\ntf = { linspace = [1, 2, 10000000000] }\nphi = "
+                                  "[1.0]\nc = [1.0]")),
+       "count in [1, 1000000], got count 10000000000"},
+      {"linspace count 0",
+       grid("linspace0", with_axis("n = [3]\ntf = { linspace = [1, 2, 0] }\nphi = [1.0]\nc = "
+                                   "[1.0]")),
+       "count in [1, 1000000]"},
+      {"range too long",
+       grid("range", with_axis("n = { range = [3, 2000000] }\ntf = [1.0]\nphi = [1.0]\nc = [1.0]")),
+       "1999998 values; at most 1000000"},
+      {"grid too large",
+       grid("large", with_axis("n = { range = [3, 1002] }\ntf = { linspace = [1, 2, 200] }\n"
+                               "phi = { logspace = [1, 10, 100] }\nc = [1.0]")),
+       "expands to 20000000 cases; at most 10000000"},
+      {"logspace from 0",
+       grid("logspace", with_axis("n = [3]\ntf = { logspace = [0, 2, 3] }\nphi = [1.0]\nc = "
+                                  "[1.0]")),
+       "start and stop must be > 0"},
+      {"option value in a grid",
+       grid("option", std::string(one_case) + "[options.nlopt_slsqp]\nalgorithm = \"FOO\"\n"),
+       "options.nlopt_slsqp.algorithm"},
+      {"timeout", grid("timeout", std::string(one_case) + "[run]\ncase_timeout_s = -1\n"),
+       "run.case_timeout_s"},
+  };
+  for (const auto& bad : cases) check_refused(bad, t.path);
+}
+
+BOOST_AUTO_TEST_CASE(manifests_of_the_wrong_shape_are_refused_by_every_reader) {
+  TempDir t;
+  const std::string grid = write_file(t.path + "/one.toml", one_case);
+  struct Manifest {
+    const char* name;
+    const char* text;
+    const char* says;
+  };
+  const Manifest manifests[] = {
+      {"empty object", "{}", "key 'grid' missing: must be an object"},
+      {"not json", "{\"grid\": ", "not valid JSON"},
+      {"an array", "[1, 2]", "must be a JSON object"},
+      {"no shard",
+       R"({"grid": {"source": "s", "hash": "h", "text": "t"}, "methods": ["closed_form"]})",
+       "key 'shard' missing"},
+      {"shard of another type",
+       R"({"grid": {"source": "s", "hash": "h", "text": "t"}, "methods": [], "shard": {"k": "1", "n": 1}})",
+       "key 'shard.k' of another type: must be an integer"},
+      {"shard k > n",
+       R"({"grid": {"source": "s", "hash": "h", "text": "t"}, "methods": [], "shard": {"k": 5, "n": 2}})",
+       "shard 5/2: must be K/N"},
+  };
+  int index = 0;
+  for (const auto& m : manifests) {
+    const std::string name = fmt::format("m{}", index++);
+    const std::string dir = sweep_with_manifest(t, name, m.text);
+    const Bad readers[] = {
+        {"report", "report " + dir, m.says},
+        {"resume", "sweep -q --grid " + grid + " --out " + dir + " --resume", m.says},
+        {"merge", "merge " + dir + " --out D/merged", m.says},
+    };
+    for (const auto& bad : readers) {
+      BOOST_TEST_CONTEXT(m.name) {
+        check_refused(bad, t.path);
+      }
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(registries_and_results_of_the_wrong_shape_are_refused) {
+  TempDir t;
+  const std::string dir = good_sweep(t, "ok");
+  const auto registry = [&](const char* name, const char* text) {
+    return "report " + dir + " --out D/rep --registry " +
+           write_file(t.path + "/" + name + ".toml", text);
+  };
+  const std::string not_results = t.path + "/not-results";
+  fs::create_directories(not_results);
+  fs::copy_file(dir + "/manifest.json", not_results + "/manifest.json");
+  write_file(not_results + "/results.jsonl", "{\"case_id\": 1}\n{\"case_id\": 2}\n");
+  const Bad cases[] = {
+      {"registry syntax", registry("syntax", "[[finding]\nid = 1\n"), "syntax.toml:1"},
+      {"registry key", registry("key", "[[finding]]\nid = \"x\"\nreason = \"r\"\ncolour = 1\n"),
+       "colour"},
+      {"registry file", "report " + dir + " --out D/rep --registry D/none.toml", "none.toml"},
+      {"results not of the contract", "report " + not_results + " --out D/rep",
+       "results.jsonl:1: not a result line"},
+      {"no manifest", "report " + t.path + "/nowhere --out D/rep", "manifest.json"},
+  };
+  for (const auto& bad : cases) check_refused(bad, t.path);
+}
