@@ -26,6 +26,12 @@ target_link_libraries(arcverify_with_faults PRIVATE arcverify::cli arcverify_war
 add_dependencies(test_sweep arcverify_with_faults)
 target_compile_definitions(test_sweep PRIVATE
                            ARCVERIFY_WITH_FAULTS_EXE="$<TARGET_FILE:arcverify_with_faults>")
+arcverify_test(test_bad_input arcverify::solver fmt::fmt)
+add_dependencies(test_bad_input arcverify)
+arcverify_test(test_failure_paths arcverify::verify)
+add_dependencies(test_failure_paths arcverify arcverify_with_faults)
+target_compile_definitions(test_failure_paths PRIVATE
+                           ARCVERIFY_WITH_FAULTS_EXE="$<TARGET_FILE:arcverify_with_faults>")
 arcverify_test(test_reports arcverify::verify)
 add_dependencies(test_reports arcverify)
 
@@ -73,4 +79,21 @@ if(ARCVERIFY_CLANG_TIDY AND ARCVERIFY_RUN_CLANG_TIDY)
 else()
   message(WARNING "clang-tidy or run-clang-tidy not found: the clang_tidy tests are not defined "
                   "(scripts/setup-debian.sh installs them)")
+endif()
+
+# The soak: built always (so it keeps compiling), run only where asked for, outside CI:
+#   cmake -B build -DARCVERIFY_SOAK=ON && ctest --test-dir build -L soak --output-on-failure
+# ARCVERIFY_SOAK_CASES and ARCVERIFY_SOAK_OPTIMIZER_CASES set the counts (1,000,000 and 100,000).
+add_executable(arcverify_soak soak.cpp)
+target_link_libraries(arcverify_soak PRIVATE arcverify::verify arcverify::reports CLI11::CLI11
+                                             arcverify_warnings)
+option(ARCVERIFY_SOAK "define the soak test (label soak; about an hour on 2 cores)" OFF)
+set(ARCVERIFY_SOAK_CASES 1000000 CACHE STRING "soak: cases for closed_form and certified")
+set(ARCVERIFY_SOAK_OPTIMIZER_CASES 100000 CACHE STRING "soak: cases for every optimizer")
+if(ARCVERIFY_SOAK)
+  add_test(NAME soak
+           COMMAND sh -c "rm -rf \"$1\" && exec \"$0\" --cases ${ARCVERIFY_SOAK_CASES} \
+--optimizer-cases ${ARCVERIFY_SOAK_OPTIMIZER_CASES} --seed 1 --jobs 2 --out \"$1\""
+                   $<TARGET_FILE:arcverify_soak> ${CMAKE_CURRENT_BINARY_DIR}/soak)
+  set_tests_properties(soak PROPERTIES LABELS soak TIMEOUT 14400 RUN_SERIAL TRUE)
 endif()

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "arcverify/results/atomic_file.hpp"
+#include "arcverify/results/output_directory.hpp"
 #include "arcverify/sweep/manifest.hpp"
 #include "directory_lock.hpp"
 #include "done_set.hpp"
@@ -29,7 +30,9 @@ void on_interrupt(int) {
 }
 
 // SIGINT and SIGTERM stop the sweep between results; SIGPIPE is ignored (a worker's pipe may
-// close under a write). The previous dispositions come back however the sweep ends.
+// close under a write), and so is SIGXFSZ (past a file size limit a write then fails with EFBIG,
+// and the sweep stops naming the file, as on a full disk). The previous dispositions come back
+// however the sweep ends.
 class SignalScope {
  public:
   SignalScope() {
@@ -41,11 +44,13 @@ class SignalScope {
     struct sigaction ignore {};
     ignore.sa_handler = SIG_IGN;
     sigaction(SIGPIPE, &ignore, &old_pipe_);
+    sigaction(SIGXFSZ, &ignore, &old_xfsz_);
   }
   ~SignalScope() {
     sigaction(SIGINT, &old_int_, nullptr);
     sigaction(SIGTERM, &old_term_, nullptr);
     sigaction(SIGPIPE, &old_pipe_, nullptr);
+    sigaction(SIGXFSZ, &old_xfsz_, nullptr);
   }
   SignalScope(const SignalScope&) = delete;
   SignalScope& operator=(const SignalScope&) = delete;
@@ -54,6 +59,7 @@ class SignalScope {
   struct sigaction old_int_ {};
   struct sigaction old_term_ {};
   struct sigaction old_pipe_ {};
+  struct sigaction old_xfsz_ {};
 };
 
 // results.jsonl, appended one whole line at a time and flushed, so that a kill loses only what
@@ -61,7 +67,7 @@ class SignalScope {
 class ResultsFile {
  public:
   explicit ResultsFile(const std::string& path) : path_(path) {
-    file_ = std::fopen(path.c_str(), "ab");
+    file_ = std::fopen(path.c_str(), "abe");  // e: O_CLOEXEC, never inherited by a program
     if (!file_) throw std::runtime_error("cannot open " + path + ": " + std::strerror(errno));
   }
   ~ResultsFile() {
@@ -102,7 +108,7 @@ Json open_run(const Grid& grid, const SweepOptions& options, detail::DoneSet& do
     if (!fs::exists(manifest_path)) {
       throw InvalidInput(options.out_dir + ": results.jsonl without manifest.json; cannot resume");
     }
-    manifest = read_json_file(manifest_path);
+    manifest = read_manifest(manifest_path);
     check_resumable(manifest, grid, options);
     done = detail::load_done(results_path);
     manifest["resumed"].push_back(utc_now());
@@ -143,11 +149,13 @@ void announce(const Grid& grid, const SweepOptions& options, std::size_t to_run,
 }  // namespace
 
 SweepSummary run_sweep(const Grid& grid, const SweepOptions& options) {
-  if (options.jobs < 1 || options.jobs > 256) {
-    throw InvalidInput("--jobs must be in [1, 256], got " + std::to_string(options.jobs));
+  if (options.jobs < 1 || options.jobs > limits::jobs_max) {
+    throw InvalidInput("--jobs must be in [1, " + std::to_string(limits::jobs_max) + "], got " +
+                       std::to_string(options.jobs));
   }
   const auto start = std::chrono::steady_clock::now();
-  fs::create_directories(options.out_dir);
+  const SignalScope signals;
+  make_output_directory(options.out_dir);
   const detail::DirectoryLock lock(options.out_dir);
   const std::string manifest_path = options.out_dir + "/manifest.json";
   detail::DoneSet done;
@@ -161,7 +169,6 @@ SweepSummary run_sweep(const Grid& grid, const SweepOptions& options) {
   Progress progress(static_cast<long long>(tasks.size()), options.progress);
   if (options.progress) announce(grid, options, tasks.size(), summary, jobs);
   {
-    SignalScope signals;
     detail::WorkerPool pool(grid, tasks, jobs, [&](const std::string& line, bool ok) {
       results.append(line);
       ++summary.written;

@@ -66,7 +66,12 @@ bool write_all(int fd, const std::string& data) {
 
 WorkerPool::WorkerPool(const Grid& grid, const std::vector<Task>& tasks, int jobs, Record record)
     : grid_(grid), tasks_(tasks), record_(std::move(record)) {
-  for (int i = 0; i < jobs && !tasks.empty(); ++i) workers_.push_back(spawn());
+  try {
+    for (int i = 0; i < jobs && !tasks.empty(); ++i) workers_.push_back(spawn());
+  } catch (...) {
+    shutdown(true);  // no destructor runs for a constructor that throws: reap what started
+    throw;
+  }
 }
 
 WorkerPool::~WorkerPool() {

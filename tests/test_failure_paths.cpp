@@ -1,0 +1,358 @@
+// The sweep's failure paths (issue 9, items 1-4): a write that fails (a file size limit, as a
+// full disk), an exception no method may throw, signals at the parent and at a worker, file
+// descriptors a started program would inherit, and what a failed start leaves behind. In
+// process where the test must see the sweep's own state (signal dispositions, descriptors,
+// children), through the command line where it must see exit codes and files.
+#define BOOST_TEST_MODULE failure_paths
+#include <dirent.h>
+#include <fcntl.h>
+#include <pthread.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <boost/test/unit_test.hpp>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <thread>
+
+#include "arcverify/sweep/grid.hpp"
+#include "arcverify/sweep/sweep.hpp"
+#include "test_support.hpp"
+
+using arcverify::test::run_program;
+using arcverify::test::slurp;
+using arcverify::test::TempDir;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string write_file(const std::string& dir, const std::string& name, const std::string& text) {
+  const std::string path = dir + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+// Every line of results.jsonl, wall_time_s aside; `torn` counts a last line that is not JSON.
+std::multiset<std::string> result_set(const std::string& dir, int* torn = nullptr) {
+  std::multiset<std::string> out;
+  std::ifstream in(dir + "/results.jsonl");
+  std::string line;
+  while (std::getline(in, line)) {
+    try {
+      auto j = nlohmann::json::parse(line);
+      j.erase("wall_time_s");
+      out.insert(j.dump());
+    } catch (const nlohmann::json::exception&) {
+      BOOST_TEST_REQUIRE(in.peek() == EOF, "a line that is not JSON before the last: " << line);
+      if (torn) ++*torn;
+    }
+  }
+  return out;
+}
+
+// 10 n x 3 kappa x 2 tf = 60 cases x 2 fast methods: about 80 KB of results.
+const char* const fast_grid = R"(
+[grid]
+n = { range = [3, 12] }
+kappa = [0.5, 30.0, 3000.0]
+tf = [1.0, 2.0]
+c = [1.0]
+[run]
+methods = ["closed_form", "certified"]
+)";
+
+int open_descriptors() {
+  int count = 0;
+  DIR* d = opendir("/proc/self/fd");
+  while (const dirent* e = readdir(d)) count += e->d_name[0] != '.';
+  closedir(d);
+  return count - 1;  // the directory stream itself
+}
+
+bool has_children() {
+  return waitpid(-1, nullptr, WNOHANG) != -1 || errno != ECHILD;
+}
+
+void handler(int) {}
+
+// Handlers of the test's own for the signals the sweep takes over, to see that they come back.
+struct Dispositions {
+  static constexpr int signals[] = {SIGINT, SIGTERM, SIGPIPE, SIGXFSZ};
+  Dispositions() {
+    struct sigaction a {};
+    a.sa_handler = handler;
+    for (int s : signals) sigaction(s, &a, nullptr);
+  }
+  static bool all_ours() {
+    for (int s : signals) {
+      struct sigaction now {};
+      sigaction(s, nullptr, &now);
+      if (now.sa_handler != handler) return false;
+    }
+    return true;
+  }
+  ~Dispositions() {
+    for (int s : signals) signal(s, SIG_DFL);
+  }
+};
+
+arcverify::SweepOptions quiet_sweep(const std::string& out, int jobs) {
+  arcverify::SweepOptions o;
+  o.out_dir = out;
+  o.jobs = jobs;
+  o.progress = false;
+  return o;
+}
+
+}  // namespace
+
+// Item 1. On the landed main (before issue 9) the writes were unchecked: past the limit the sweep
+// computed on and dropped every result. Now: exit 3 naming results.jsonl at the first failed
+// write, every line before it intact, and --resume completes the run to the same results.
+BOOST_AUTO_TEST_CASE(a_write_past_the_file_size_limit_stops_with_exit_3_and_resume_completes) {
+  TempDir t;
+  const auto grid = write_file(t.path, "g.toml", fast_grid);
+  const auto whole = run_program(
+      ARCVERIFY_EXE, "sweep -q --grid " + grid + " --out " + t.path + "/whole --jobs 2");
+  BOOST_TEST_REQUIRE(whole.exit_code == 0, whole.err);
+  const auto expected = result_set(t.path + "/whole");
+  BOOST_TEST_REQUIRE(expected.size() == 120u);
+
+  // 32 KiB: the manifest (a few KB) fits, results.jsonl (about 80 KB) does not.
+  const std::string out = t.path + "/limited";
+  const auto limited = run_program("/bin/sh", "-c 'ulimit -f 32 && exec \"$0\" \"$@\"' " +
+                                                  std::string(ARCVERIFY_EXE) + " sweep -q --grid " +
+                                                  grid + " --out " + out + " --jobs 2");
+  BOOST_TEST(limited.exit_code == 3, limited.err);
+  BOOST_TEST(limited.err.find("cannot write " + out + "/results.jsonl: File too large") !=
+                 std::string::npos,
+             limited.err);
+  int torn = 0;
+  const auto partial = result_set(out, &torn);
+  BOOST_TEST(partial.size() > 10u);
+  BOOST_TEST(partial.size() < expected.size());
+  BOOST_TEST(!fs::exists(out + "/manifest.json.tmp"));
+
+  const auto resumed =
+      run_program(ARCVERIFY_EXE, "sweep -q --grid " + grid + " --out " + out + " --resume");
+  BOOST_TEST_REQUIRE(resumed.exit_code == 0, resumed.err);
+  BOOST_TEST((result_set(out) == expected));
+}
+
+// Items 1, 3 and 4 in process: a results write that fails once the pool runs. The sweep throws;
+// the test's own signal handlers are back, no child is left and no descriptor is open.
+BOOST_AUTO_TEST_CASE(a_failed_write_leaves_no_worker_no_descriptor_and_the_old_handlers) {
+  TempDir t;
+  const arcverify::Grid grid = arcverify::parse_grid(fast_grid, "fast grid");
+  const Dispositions ours;
+  const int descriptors = open_descriptors();
+  rlimit old{};
+  getrlimit(RLIMIT_FSIZE, &old);
+  const rlimit small{20000, old.rlim_max};
+  setrlimit(RLIMIT_FSIZE, &small);
+  std::string what;
+  try {
+    arcverify::run_sweep(grid, quiet_sweep(t.path + "/w", 2));
+  } catch (const std::runtime_error& e) {
+    what = e.what();
+  }
+  setrlimit(RLIMIT_FSIZE, &old);
+  BOOST_TEST(what.find("results.jsonl: File too large") != std::string::npos, what);
+  BOOST_TEST(Dispositions::all_ours());
+  BOOST_TEST(!has_children());
+  BOOST_TEST(open_descriptors() == descriptors);
+}
+
+// Item 3: bad input found after the handlers are installed (a directory that holds a sweep,
+// without --resume) restores them too.
+BOOST_AUTO_TEST_CASE(a_refused_sweep_restores_the_handlers) {
+  TempDir t;
+  const arcverify::Grid grid = arcverify::parse_grid(fast_grid, "fast grid");
+  const Dispositions ours;
+  arcverify::run_sweep(grid, quiet_sweep(t.path + "/r", 2));
+  BOOST_TEST(Dispositions::all_ours());
+  BOOST_CHECK_THROW(arcverify::run_sweep(grid, quiet_sweep(t.path + "/r", 2)),
+                    arcverify::InvalidInput);
+  BOOST_TEST(Dispositions::all_ours());
+  BOOST_TEST(!has_children());
+}
+
+// Item 4: a second worker whose pipe cannot be made (descriptor limit) stops the start; the first
+// worker is reaped and every descriptor closed.
+BOOST_AUTO_TEST_CASE(a_failed_worker_start_leaks_nothing) {
+  TempDir t;
+  const arcverify::Grid grid = arcverify::parse_grid(fast_grid, "fast grid");
+  const int descriptors = open_descriptors();
+  rlimit old{};
+  getrlimit(RLIMIT_NOFILE, &old);
+  // Room for the lock, the results file and one worker's two pipes, not for a second worker.
+  const rlimit tight{static_cast<rlim_t>(descriptors + 7), old.rlim_max};
+  setrlimit(RLIMIT_NOFILE, &tight);
+  std::string what;
+  try {
+    arcverify::run_sweep(grid, quiet_sweep(t.path + "/p", 4));
+  } catch (const std::runtime_error& e) {
+    what = e.what();
+  }
+  setrlimit(RLIMIT_NOFILE, &old);
+  BOOST_TEST(what.find("Too many open files") != std::string::npos, what);
+  BOOST_TEST(!has_children());
+  BOOST_TEST(open_descriptors() == descriptors);
+}
+
+// Item 3: signals with handlers of the parent's own (here SIGUSR1, without SA_RESTART) make
+// poll() and read() return EINTR all through the sweep; not one result may be taken for a
+// dead worker's.
+BOOST_AUTO_TEST_CASE(eintr_in_the_parent_loses_no_result) {
+  TempDir t;
+  const arcverify::Grid grid = arcverify::parse_grid(fast_grid, "fast grid");
+  struct sigaction a {};
+  a.sa_handler = handler;  // no SA_RESTART: every blocking call it interrupts says EINTR
+  sigaction(SIGUSR1, &a, nullptr);
+  std::atomic<bool> done{false};
+  const pthread_t main_thread = pthread_self();
+  std::thread pester([&] {
+    while (!done) {
+      pthread_kill(main_thread, SIGUSR1);
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+  });
+  const auto summary = arcverify::run_sweep(grid, quiet_sweep(t.path + "/e", 2));
+  done = true;
+  pester.join();
+  signal(SIGUSR1, SIG_DFL);
+  BOOST_TEST(summary.written == 120);
+  BOOST_TEST(summary.not_ok == 0);
+  for (const auto& line : result_set(t.path + "/e")) {
+    BOOST_TEST(nlohmann::json::parse(line)["status"] == "ok", line);
+  }
+}
+
+// Item 2: an exception that is not a std::exception passes run_method and reaches the worker's
+// loop. On the landed main it unwound into the parent's code in the child; now the worker exits
+// (code 3), its task is recorded as crashed and the sweep goes on.
+BOOST_AUTO_TEST_CASE(an_exception_in_a_worker_costs_only_its_task) {
+  TempDir t;
+  const auto grid = write_file(t.path, "g.toml", R"(
+[grid]
+n = [3, 4, 5]
+kappa = [10.0, 20.0]
+tf = [1.0]
+c = [1.0]
+[run]
+methods = ["closed_form", "fault_throw"]
+)");
+  const auto r = run_program(ARCVERIFY_WITH_FAULTS_EXE,
+                             "sweep -q --grid " + grid + " --out " + t.path + "/x --jobs 1");
+  BOOST_TEST_REQUIRE(r.exit_code == 0, r.err);
+  int crashed = 0, ok = 0;
+  for (const auto& line : result_set(t.path + "/x")) {
+    const auto j = nlohmann::json::parse(line);
+    if (j["method"] == "fault_throw" && j["case"]["n"] == 4) {
+      BOOST_TEST(j["status"] == "crashed", line);
+      BOOST_TEST(j["message"] == "worker exited with code 3", line);
+      ++crashed;
+    } else {
+      BOOST_TEST(j["status"] == "ok", line);
+      ++ok;
+    }
+  }
+  BOOST_TEST(crashed == 2);
+  BOOST_TEST(ok == 10);
+}
+
+// Item 3: a worker has the default SIGTERM (not the parent's handler, which would only set a flag
+// in the worker and leave it running): SIGTERM at a worker ends that worker, its task is
+// recorded as crashed, and the sweep completes.
+BOOST_AUTO_TEST_CASE(sigterm_at_a_worker_ends_only_that_task) {
+  TempDir t;
+  const auto grid = write_file(t.path, "g.toml", R"(
+[grid]
+n = [3, 4, 5, 6]
+kappa = [10.0]
+tf = [1.0]
+c = [1.0]
+[run]
+methods = ["fault_hang"]
+case_timeout_s = 60.0
+)");
+  const std::string pids = t.path + "/pids";
+  fs::create_directory(pids);
+  std::thread signaller([&] {
+    for (int i = 0; i < 3000; ++i) {
+      for (const auto& e : fs::directory_iterator(pids)) {
+        if (e.path().extension() == ".tmp") continue;
+        kill(std::stoi(e.path().filename().string()), SIGTERM);
+        return;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  });
+  const auto r = run_program("/usr/bin/env", "ARCVERIFY_FAULT_PID_DIR=" + pids + " " +
+                                                 ARCVERIFY_WITH_FAULTS_EXE + " sweep -q --grid " +
+                                                 grid + " --out " + t.path + "/s --jobs 2");
+  signaller.join();
+  BOOST_TEST_REQUIRE(r.exit_code == 0, r.err);
+  int crashed = 0;
+  for (const auto& line : result_set(t.path + "/s")) {
+    const auto j = nlohmann::json::parse(line);
+    if (j["case"]["n"] == 5) {
+      BOOST_TEST(j["status"] == "crashed", line);
+      BOOST_TEST(j["message"].get<std::string>().find("signal 15") != std::string::npos, line);
+      ++crashed;
+    } else {
+      BOOST_TEST(j["status"] == "ok", line);
+    }
+  }
+  BOOST_TEST(crashed == 1);
+}
+
+// `sh -c COMMAND` with nothing open past stdio (the harness may pass descriptors of its own to
+// the test); stdout and stderr to files in `dir`. Returns the exit code.
+int run_with_only_stdio(const std::string& command, const std::string& dir) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int out = open((dir + "/stdout").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int err = open((dir + "/stderr").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(out, 1);
+    dup2(err, 2);
+    close_range(3, ~0U, 0);
+    execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Item 4: a program a method starts (a candidate, later) would inherit no descriptor of the
+// sweep's: not results.jsonl, not the lock, not a worker's pipes. On the landed main it would
+// have inherited results.jsonl and every pipe.
+BOOST_AUTO_TEST_CASE(a_program_started_by_a_worker_inherits_only_stdio) {
+  TempDir t;
+  const auto grid = write_file(t.path, "g.toml", R"(
+[grid]
+n = [3, 4, 5, 6]
+kappa = [10.0]
+tf = [1.0]
+c = [1.0]
+[run]
+methods = ["fault_fds"]
+)");
+  const int code =
+      run_with_only_stdio(std::string(ARCVERIFY_WITH_FAULTS_EXE) + " sweep -q --grid " + grid +
+                              " --out " + t.path + "/d --jobs 2",
+                          t.path);
+  BOOST_TEST_REQUIRE(code == 0, slurp(t.path + "/stderr"));
+  const auto lines = result_set(t.path + "/d");
+  BOOST_TEST(lines.size() == 4u);
+  for (const auto& line : lines) {
+    BOOST_TEST(nlohmann::json::parse(line)["message"] == "none", line);
+  }
+}
