@@ -232,6 +232,8 @@ BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(errata)
 
+// No temporary list: the reference would dangle (ASan found one).
+const ErratumCheck& find(std::vector<ErratumCheck>&& list, const std::string& id) = delete;
 const ErratumCheck& find(const std::vector<ErratumCheck>& list, const std::string& id) {
   const auto it = std::find_if(list.begin(), list.end(), [&](const auto& e) { return e.id == id; });
   BOOST_REQUIRE(it != list.end());
@@ -249,13 +251,15 @@ BOOST_AUTO_TEST_CASE(each_erratum_detected_where_it_bites) {
   BOOST_TEST(find(at_paper, "strict-inequality").bites);
 
   // Phi = 4, c = 1, n = 4, t_f = 5: printed end bound sqrt(4)/(3*5), corrected 4/(3*5).
-  const auto& power = find(check_errata({4, 5, 4, 1}), "end-condition-power");
+  const auto at_phi_4 = check_errata({4, 5, 4, 1});  // held: find returns into it
+  const auto& power = find(at_phi_4, "end-condition-power");
   BOOST_TEST(power.bites);
   BOOST_TEST(rel_diff(power.printed, 2.0 / 15) <= exact_fraction);
   BOOST_TEST(rel_diff(power.corrected, 4.0 / 15) <= exact_fraction);
 
   // c = 2: the printed example gives theta(t_f), half of s(t_f).
-  const auto& missing_c = find(check_errata({5, 5, 2, 2}), "examples-missing-c");
+  const auto at_c_2 = check_errata({5, 5, 2, 2});
+  const auto& missing_c = find(at_c_2, "examples-missing-c");
   BOOST_TEST(missing_c.bites);
   BOOST_TEST(rel_diff(missing_c.printed * 2, missing_c.corrected) <= exact_fraction);
 
