@@ -9,6 +9,24 @@ option(ARCVERIFY_BUILD_TESTS "Build the Boost.Test suites" ON)
 option(ARCVERIFY_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(ARCVERIFY_WERROR "Treat compiler warnings as errors" OFF)
 
+# Sanitized builds (tests/sanitized.cmake builds one beside the main tree and runs the fast
+# tests in it): AddressSanitizer and UndefinedBehaviorSanitizer on every target, any report fatal.
+option(ARCVERIFY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# libFuzzer targets (tests/fuzz): clang only, with ASan and UBSan; the rest of the tree is
+# instrumented for coverage.
+option(ARCVERIFY_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+if(ARCVERIFY_SANITIZE OR ARCVERIFY_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g1)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(ARCVERIFY_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ARCVERIFY_FUZZ needs clang: configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -56,4 +74,7 @@ if(ARCVERIFY_BUILD_TESTS)
 endif()
 if(ARCVERIFY_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(ARCVERIFY_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

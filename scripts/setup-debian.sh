@@ -23,6 +23,10 @@ packages=(
   libgnuplot-iostream-dev libboost-iostreams-dev libboost-filesystem-dev gnuplot-nox
   # report tests: XML well-formedness of report.html
   libxml2-utils
+  # sanitized build (ARCVERIFY_SANITIZE) and fuzz targets (libFuzzer, clang's runtime)
+  clang libfuzzer-14-dev libclang-rt-14-dev
+  # the single-node Slurm cluster the job-array test starts itself
+  slurm-wlm munge
 )
 
 missing=()

@@ -10,6 +10,7 @@ function(arcverify_test name)
                                              ARCVERIFY_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME ${name} COMMAND ${name} --color_output=no --log_level=message)
+  set_tests_properties(${name} PROPERTIES LABELS fast)
 endfunction()
 
 arcverify_test(test_solver arcverify::solver)
@@ -97,3 +98,31 @@ if(ARCVERIFY_SOAK)
                    $<TARGET_FILE:arcverify_soak> ${CMAKE_CURRENT_BINARY_DIR}/soak)
   set_tests_properties(soak PROPERTIES LABELS soak TIMEOUT 14400 RUN_SERIAL TRUE)
 endif()
+
+# The fast tests under ASan + UBSan, in a second tree built by the test itself (about 5 minutes
+# on 2 cores); the sanitized tree defines this test too, but runs only the fast label.
+add_test(NAME sanitized
+         COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DBIN=${CMAKE_BINARY_DIR}/sanitized
+                 -DCTEST=${CMAKE_CTEST_COMMAND} -P ${CMAKE_CURRENT_SOURCE_DIR}/sanitized.cmake)
+set_tests_properties(sanitized PROPERTIES LABELS sanitize TIMEOUT 2400 PROCESSORS 2)
+
+# The fuzz smoke: every libFuzzer target for ARCVERIFY_FUZZ_SECONDS from its seed corpus, in a
+# clang tree built by the test itself. Where clang or libFuzzer is missing it is not defined.
+set(ARCVERIFY_FUZZ_SECONDS 30 CACHE STRING "fuzz smoke: seconds per target")
+find_program(ARCVERIFY_CLANGXX clang++)
+if(ARCVERIFY_CLANGXX)
+  add_test(NAME fuzz_smoke
+           COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DBIN=${CMAKE_BINARY_DIR}/fuzz
+                   -DSECONDS=${ARCVERIFY_FUZZ_SECONDS} -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/smoke.cmake)
+  set_tests_properties(fuzz_smoke PROPERTIES LABELS fuzz TIMEOUT 1800 PROCESSORS 2)
+else()
+  message(WARNING "clang++ not found: the fuzz_smoke test is not defined "
+                  "(scripts/setup-debian.sh installs clang and libfuzzer-14-dev)")
+endif()
+
+# The README's job-array recipe (scripts/slurm-array.sbatch) on a single-node Slurm cluster the
+# test starts and stops itself; skipped (77) where it cannot run: not root, no Slurm.
+add_test(NAME slurm_array
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_array.sh $<TARGET_FILE:arcverify>
+                 ${CMAKE_SOURCE_DIR})
+set_tests_properties(slurm_array PROPERTIES LABELS slurm TIMEOUT 600 SKIP_RETURN_CODE 77)

@@ -1,0 +1,35 @@
+# The fast tests again in a tree built with ARCVERIFY_SANITIZE (ASan + UBSan), configured and
+# built here beside the main tree. It fails on a failing test and on any sanitizer report: the
+# reports go to files (log_path), so one from a worker or a child process is seen too.
+#   cmake -DSRC=<source> -DBIN=<tree> -DCTEST=<ctest> -P sanitized.cmake
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "sanitized: failed (${rc}): ${ARGN}")
+  endif()
+endfunction()
+
+run(${CMAKE_COMMAND} -S ${SRC} -B ${BIN} -DARCVERIFY_SANITIZE=ON -DARCVERIFY_BUILD_BENCHMARKS=OFF
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1)
+run(${CMAKE_COMMAND} --build ${BIN} -j2)
+
+set(logs ${BIN}/sanitizer-logs)
+file(REMOVE_RECURSE ${logs})
+file(MAKE_DIRECTORY ${logs})
+set(ENV{ASAN_OPTIONS} "log_path=${logs}/asan:detect_leaks=1:halt_on_error=1")
+set(ENV{UBSAN_OPTIONS} "log_path=${logs}/ubsan:print_stacktrace=1:halt_on_error=1")
+execute_process(COMMAND ${CTEST} --test-dir ${BIN} -L fast -j2 --output-on-failure
+                RESULT_VARIABLE tests)
+file(GLOB reports ${logs}/*)
+foreach(report ${reports})
+  file(READ ${report} text)
+  message("${report}:\n${text}")
+endforeach()
+list(LENGTH reports count)
+if(count GREATER 0)
+  message(FATAL_ERROR "sanitized: ${count} sanitizer report(s), above")
+endif()
+if(NOT tests EQUAL 0)
+  message(FATAL_ERROR "sanitized: the fast tests failed under ASan + UBSan")
+endif()
+message("sanitized: the fast tests pass under ASan + UBSan with no report")
