@@ -10,4 +10,5 @@ arcverify_library(solver SOURCES
   src/paper_printed.cpp
   src/certified.cpp
   src/errata.cpp
+  src/physical_limit.cpp
   PUBLIC Boost::headers)

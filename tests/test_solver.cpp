@@ -2,6 +2,8 @@
 // certified reference, and dense sampling of |a(t)|.
 #define BOOST_TEST_MODULE solver
 #include <algorithm>
+#include <boost/math/quadrature/gauss_kronrod.hpp>
+#include <boost/math/tools/roots.hpp>
 #include <boost/test/unit_test.hpp>
 #include <cmath>
 #include <random>
@@ -12,6 +14,7 @@
 #include "arcverify/solver/derived.hpp"
 #include "arcverify/solver/errata.hpp"
 #include "arcverify/solver/paper_printed.hpp"
+#include "arcverify/solver/physical_limit.hpp"
 #include "arcverify/solver/tolerances.hpp"
 #include "test_support.hpp"
 
@@ -271,6 +274,63 @@ BOOST_AUTO_TEST_CASE(each_erratum_detected_where_it_bites) {
   BOOST_TEST(printed.s_max < 0.0);
   BOOST_TEST(printed.lambda2 < 0.0);
   BOOST_TEST(rel_diff(-printed.lambda2, corrected.lambda2) > 1e-3);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(physical_limit)
+
+// A few ulps of the value: the closed form against values computed another way.
+constexpr double limit_ulps = 4 * std::numeric_limits<double>::epsilon();
+// The quadrature-and-root check below is good to about this.
+constexpr double limit_vs_quadrature = 1e-12;
+
+// Independent of the Jacobi functions: the peak speed w_p solves
+// integral_0^w_p dw / sqrt(kappa^2 - w^4) = 1/2 (half the time accelerating), and each half
+// covers (1/2) asin(w_p^2 / kappa). With w = sqrt(kappa) sin(phi) the integrand is the smooth
+// 1 / (sqrt(kappa) sqrt(1 + sin^2 phi)); solved for phi_p in [0, pi/2].
+double limit_by_quadrature(double kappa) {
+  const auto excess = [kappa](double phi_p) {
+    return boost::math::quadrature::gauss_kronrod<double, 61>::integrate(
+               [](double phi) { return 1.0 / std::sqrt(1.0 + std::sin(phi) * std::sin(phi)); }, 0.0,
+               phi_p, 15, 1e-15) -
+           std::sqrt(kappa) / 2;
+  };
+  std::uintmax_t iterations = 200;
+  const auto [lo, hi] = boost::math::tools::toms748_solve(
+      excess, 0.0, std::acos(-1.0) / 2, boost::math::tools::eps_tolerance<double>(52), iterations);
+  // asin(sin^2) as atan2(sin^2, cos sqrt(1 + sin^2)): asin loses digits next to the switch.
+  const double phi_p = (lo + hi) / 2, sin_p = std::sin(phi_p);
+  return std::atan2(sin_p * sin_p, std::cos(phi_p) * std::sqrt(1 + sin_p * sin_p));
+}
+
+BOOST_AUTO_TEST_CASE(closed_form_values_of_design_7) {
+  // kappa = 25, the paper's example: sqrt(25) + pi/2 - varpi (varpi to 21 digits, DESIGN §7).
+  BOOST_TEST(rel_diff(physical_limit_normalized(25.0), 3.9487387725027768) <= limit_ulps);
+  // kappa = 4 < varpi^2: DESIGN's 40-digit quadrature, 0.96823880251716297...
+  BOOST_TEST(rel_diff(physical_limit_normalized(4.0), 0.96823880251716297) <= limit_ulps);
+}
+
+BOOST_AUTO_TEST_CASE(below_the_switch_it_agrees_with_quadrature) {
+  const double switch_kappa = lemniscate_constant * lemniscate_constant;
+  for (double kappa : {1e-3, 0.5, 2.0, 6.0, switch_kappa * (1 - 1e-6)}) {
+    BOOST_TEST_CONTEXT("kappa " << kappa) {
+      BOOST_TEST(rel_diff(physical_limit_normalized(kappa), limit_by_quadrature(kappa)) <=
+                 limit_vs_quadrature);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(continuous_at_the_switch_and_kappa_over_4_for_small_kappa) {
+  const double switch_kappa = lemniscate_constant * lemniscate_constant;
+  const double below = physical_limit_normalized(std::nextafter(switch_kappa, 0.0));
+  const double above = physical_limit_normalized(switch_kappa);
+  // Both sides are pi/2 there; the well-conditioned form keeps the branch below to ulps.
+  BOOST_TEST(rel_diff(above, std::acos(-1.0) / 2) <= limit_ulps);
+  BOOST_TEST(rel_diff(below, above) <= limit_ulps);
+  // Small kappa: w stays small, w' ~ kappa, a triangle of height kappa/2: s/c -> kappa/4, with a
+  // relative correction of order kappa^2.
+  BOOST_TEST(rel_diff(physical_limit_normalized(1e-6), 0.25e-6) <= 1e-11);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
