@@ -7,7 +7,9 @@
 #include <boost/test/unit_test.hpp>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <regex>
 
 #include "test_support.hpp"
 
@@ -53,6 +55,26 @@ std::size_t count(const std::string& text, const std::string& what) {
   return n;
 }
 
+// An attribute of <testsuites>, and the sums of the same attributes over the <testsuite>s.
+long long attribute(const std::string& tag, const std::string& name) {
+  const std::regex pattern(" " + name + "=\"([0-9]+)\"");
+  std::smatch m;
+  return std::regex_search(tag, m, pattern) ? std::stoll(m[1]) : 0;
+}
+long long junit_top_level(const std::string& junit, const std::string& name) {
+  const auto start = junit.find("<testsuites");
+  return attribute(junit.substr(start, junit.find('>', start) - start), name);
+}
+std::map<std::string, long long> junit_suite_sums(const std::string& junit) {
+  std::map<std::string, long long> sums{{"tests", 0}, {"failures", 0}, {"skipped", 0}};
+  for (auto at = junit.find("<testsuite "); at != std::string::npos;
+       at = junit.find("<testsuite ", at + 1)) {
+    const std::string tag = junit.substr(at, junit.find('>', at) - at);
+    for (auto& [name, sum] : sums) sum += attribute(tag, name);
+  }
+  return sums;
+}
+
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(clean_run_exits_0_errata_known_html_well_formed_with_every_plot) {
@@ -92,7 +114,7 @@ BOOST_AUTO_TEST_CASE(planted_error_is_flagged_exit_1_and_in_the_baseline_diff) {
   TempDir t;
   const auto dir = sweep(t, "clean", grid_text);
   BOOST_TEST_REQUIRE(run_arcverify("report " + dir).exit_code == 0);
-  // One nlopt_slsqp result's s_max made 1e-4 too large.
+  // One nlopt_slsqp result's s_max and lambda1 made 1e-4 too large: two new flags, one row.
   const std::string bad = t.path + "/bad";
   fs::create_directories(bad);
   fs::copy_file(dir + "/manifest.json", bad + "/manifest.json");
@@ -103,6 +125,7 @@ BOOST_AUTO_TEST_CASE(planted_error_is_flagged_exit_1_and_in_the_baseline_diff) {
     json j = json::parse(line);
     if (planted_case.empty() && j["method"] == "nlopt_slsqp") {
       j["s_max"] = j["s_max"].get<double>() * (1.0 + 1e-4);
+      j["lambda1"] = j["lambda1"].get<double>() * (1.0 + 1e-4);
       planted_case = j["case_id"];
     }
     out << j.dump() << "\n";
@@ -111,20 +134,27 @@ BOOST_AUTO_TEST_CASE(planted_error_is_flagged_exit_1_and_in_the_baseline_diff) {
   const auto r = run_arcverify("report " + bad + " --baseline " + dir);
   BOOST_TEST(r.exit_code == 1, r.out << r.err);
   const json summary = json::parse(slurp(bad + "/summary.json"));
-  BOOST_TEST(summary["new_flags"].get<int>() == 1);
+  BOOST_TEST(summary["new_flags"].get<int>() == 2);
   bool found = false;
   for (const auto& f : summary["flags"]) {
-    if (!f["known"].get<bool>()) {
+    if (!f["known"].get<bool>() && f["kind"] == "s_max_error") {
       found = f["case_id"] == planted_case && f["method"] == "nlopt_slsqp" &&
-              f["kind"] == "s_max_error" && std::abs(f["size"].get<double>() - 1e-4) < 1e-6;
+              std::abs(f["size"].get<double>() - 1e-4) < 1e-6;
     }
   }
   BOOST_TEST(found, "the planted s_max error is not the new flag");
-  BOOST_TEST(summary["baseline"]["appeared"].get<int>() == 1);
+  BOOST_TEST(summary["baseline"]["appeared"].get<int>() == 2);
   BOOST_TEST(summary["baseline"]["vanished"].get<int>() == 0);
+  // JUnit counts test cases (results), not flags: the row with two new flags is one failure, and
+  // the top level's counts are the sums of the suites'.
   const std::string junit = slurp(bad + "/junit.xml");
   BOOST_TEST(count(junit, "<failure") == 1u);
   BOOST_TEST(junit.find("<skipped") != std::string::npos);  // the known errata
+  const auto sums = junit_suite_sums(junit);
+  BOOST_TEST(junit_top_level(junit, "failures") == 1);
+  BOOST_TEST(junit_top_level(junit, "failures") == sums.at("failures"));
+  BOOST_TEST(junit_top_level(junit, "skipped") == sums.at("skipped"));
+  BOOST_TEST(junit_top_level(junit, "tests") == sums.at("tests"));
 }
 
 BOOST_AUTO_TEST_CASE(without_gnuplot_the_report_is_written_without_plots) {

@@ -51,12 +51,13 @@ void test_case(std::ostream& cases, const ResultRow& row, const std::vector<cons
 
 }  // namespace
 
+// Counts test cases, one per result: a result with new flags is one failure, with only known
+// flags one skip; the top level's counts are the sums of the suites'.
 std::string junit_xml(const Comparison& cmp) {
   std::map<std::string, std::vector<const Flag*>> by_row;
   for (const auto& f : cmp.flags) by_row[f.case_id + '\x1f' + f.method].push_back(&f);
-  std::ostringstream junit;
-  junit << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"arcverify\" tests=\""
-        << cmp.rows.size() << "\" failures=\"" << cmp.new_flags << "\">\n";
+  std::ostringstream suites;
+  SuiteCounts all;
   for (const auto& m : cmp.method_order) {
     SuiteCounts counts;
     std::ostringstream cases;
@@ -65,12 +66,17 @@ std::string junit_xml(const Comparison& cmp) {
       const auto it = by_row.find(row.case_id + '\x1f' + m);
       test_case(cases, row, it == by_row.end() ? nullptr : &it->second, counts);
     }
-    junit << "  <testsuite name=\"arcverify." << escape_xml(m) << "\" tests=\"" << counts.tests
-          << "\" failures=\"" << counts.failures << "\" skipped=\"" << counts.skipped << "\">\n"
-          << cases.str() << "  </testsuite>\n";
+    suites << "  <testsuite name=\"arcverify." << escape_xml(m) << "\" tests=\"" << counts.tests
+           << "\" failures=\"" << counts.failures << "\" skipped=\"" << counts.skipped << "\">\n"
+           << cases.str() << "  </testsuite>\n";
+    all.tests += counts.tests;
+    all.failures += counts.failures;
+    all.skipped += counts.skipped;
   }
-  junit << "</testsuites>\n";
-  return junit.str();
+  return fmt::format(
+      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"arcverify\" tests=\"{}\" "
+      "failures=\"{}\" skipped=\"{}\">\n{}</testsuites>\n",
+      all.tests, all.failures, all.skipped, suites.str());
 }
 
 }  // namespace arcverify::reports

@@ -1,0 +1,220 @@
+// The comparison's checks pinned at their tolerances (issue 12, items 1 and 2): for every method
+// of the catalogue that has a tolerance, and every check with a tolerance of its own, an error
+// planted at 2x the tolerance is flagged and one at 0.5x is not. The table is the catalogue and
+// the tolerance headers themselves, so a new method or tolerance gets its test. Then the
+// registry's semantics: each match key narrows, an entry that matches nothing is stale.
+#define BOOST_TEST_MODULE compare
+#include <boost/test/unit_test.hpp>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "arcverify/compare/check_tolerances.hpp"
+#include "arcverify/compare/comparison.hpp"
+#include "arcverify/methods/catalogue.hpp"
+#include "arcverify/results/case_id.hpp"
+
+using namespace arcverify;
+
+namespace {
+
+// The paper's example at n = 4 (kappa = 25) and two cases of equal (n, kappa).
+const Problem example{4, 5.0, 1.0, 1.0};
+const Problem same_kappa[] = {{4, 5.0, 1.0, 1.0}, {4, 2.5, 4.0, 1.0}, {4, 1.0, 25.0, 1.0}};
+
+MethodResult reference_of(const Problem& p) {
+  static std::map<std::string, MethodResult> cache;
+  auto [it, fresh] = cache.try_emplace(case_id(p));
+  if (fresh) it->second = run_method(*find_method(reference_method()), p, {});
+  BOOST_TEST_REQUIRE(it->second.status == Status::ok);
+  return it->second;
+}
+
+// `method`'s row for p: the reference's numbers exactly (no check can fire on it).
+ResultRow exact_row(const Problem& p, const std::string& method) {
+  MethodResult r = reference_of(p);
+  r.method = method;
+  r.lambda2_interval.reset();
+  return {case_id(p), p, r};
+}
+
+std::vector<Flag> flags_of(std::vector<ResultRow> rows, const ToleranceOverrides& overrides = {}) {
+  return compare(std::move(rows), overrides, {}).flags;
+}
+
+bool flagged(const std::vector<Flag>& flags, const std::string& method, const std::string& kind) {
+  for (const auto& f : flags) {
+    if (f.method == method && f.kind == kind) return true;
+  }
+  return false;
+}
+
+struct Planted {
+  const char* kind;
+  // Plants an error of `size` (in the unit the check compares) into the row.
+  void (*plant)(MethodResult& r, const Problem& p, double size);
+  double (*tolerance)(const MethodTolerance& t);
+};
+
+const Planted per_method_checks[] = {
+    {"s_max_error", [](MethodResult& r, const Problem&, double e) { r.s_max *= 1 + e; },
+     [](const MethodTolerance& t) { return t.s_max_rel; }},
+    {"lambda1_error", [](MethodResult& r, const Problem&, double e) { r.lambda1 *= 1 + e; },
+     [](const MethodTolerance& t) { return t.s_max_rel; }},
+    {"lambda2_error", [](MethodResult& r, const Problem&, double e) { r.lambda2 *= 1 + e; },
+     [](const MethodTolerance& t) { return t.s_max_rel; }},
+    {"infeasible", [](MethodResult& r, const Problem&, double e) { r.max_accel_ratio = 1 + e; },
+     [](const MethodTolerance& t) { return t.feasibility; }},
+    {"end_velocity",
+     [](MethodResult& r, const Problem& p, double e) { r.end_velocity = e * r.s_max / p.tf; },
+     [](const MethodTolerance&) { return check_tol::end_velocity_rel; }},
+};
+
+// Every method compared against the reference with a tolerance of its own.
+std::vector<std::string> checked_methods() {
+  std::vector<std::string> out;
+  for (const auto& m : all_methods()) {
+    if (m.tolerance && m.role != MethodRole::reference) out.push_back(m.name);
+  }
+  return out;
+}
+
+// The planted check fires at 2x and is quiet at 0.5x of `tolerance` on `method`'s row.
+void check_boundary(const std::string& method, const Planted& check, double tolerance,
+                    const ToleranceOverrides& overrides = {}) {
+  for (const double factor : {2.0, 0.5}) {
+    ResultRow row = exact_row(example, method);
+    check.plant(row.result, example, factor * tolerance);
+    const auto flags = flags_of({exact_row(example, reference_method()), row}, overrides);
+    BOOST_TEST_CONTEXT(method << " " << check.kind << " at " << factor << " x " << tolerance) {
+      BOOST_TEST(flagged(flags, method, check.kind) == (factor > 1));
+    }
+  }
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(every_method_tolerance_fires_at_2x_and_not_at_half) {
+  BOOST_TEST_REQUIRE(checked_methods().size() >= 7u);  // closed_form and the six optimizers
+  for (const auto& method : checked_methods()) {
+    const MethodTolerance t = effective_tolerance(method, {});
+    BOOST_TEST_REQUIRE(t.s_max_rel > 0);
+    BOOST_TEST_REQUIRE(t.feasibility > 0);
+    for (const auto& check : per_method_checks) {
+      check_boundary(method, check, check.tolerance(t));
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(a_grid_tolerance_override_moves_the_boundary) {
+  const ToleranceOverrides overrides{{"ipopt", {3e-5, 7e-6}}};
+  check_boundary("ipopt", per_method_checks[0], 3e-5, overrides);
+  check_boundary("ipopt", per_method_checks[3], 7e-6, overrides);
+}
+
+BOOST_AUTO_TEST_CASE(consistency_fires_at_2x_its_tolerance_and_not_at_half) {
+  // Three cases of equal (n, kappa), one off by `factor` x the tolerance: the median is the
+  // other two, so the spread is the planted error itself.
+  std::vector<std::string> methods = checked_methods();
+  methods.push_back(reference_method());
+  for (const auto& method : methods) {
+    const auto role = role_of(method);
+    const bool exact = role == MethodRole::subject || role == MethodRole::reference;
+    const double tolerance =
+        exact ? check_tol::consistency_exact
+              : check_tol::consistency_optimizer_factor * effective_tolerance(method, {}).s_max_rel;
+    for (const double factor : {2.0, 0.5}) {
+      std::vector<ResultRow> rows;
+      for (const auto& p : same_kappa) rows.push_back(exact_row(p, method));
+      rows.back().result.lambda2 *= 1 + factor * tolerance;
+      if (method != reference_method()) {
+        for (const auto& p : same_kappa) rows.push_back(exact_row(p, reference_method()));
+      }
+      BOOST_TEST_CONTEXT(method << " consistency at " << factor << " x " << tolerance) {
+        BOOST_TEST(flagged(flags_of(rows), method, "consistency") == (factor > 1));
+      }
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(status_reference_and_active_bound_fire_exactly_when_they_should) {
+  const std::string ref = reference_method();
+  ResultRow failed = exact_row(example, "ipopt");
+  failed.result.status = Status::failed;
+  BOOST_TEST(flagged(flags_of({exact_row(example, ref), failed}), "ipopt", "status"));
+  BOOST_TEST(!flagged(flags_of({exact_row(example, ref), exact_row(example, "ipopt")}), "ipopt",
+                      "status"));
+
+  ResultRow broken_reference = exact_row(example, ref);
+  broken_reference.result.status = Status::failed;
+  BOOST_TEST(flagged(flags_of({broken_reference}), ref, "reference"));
+  BOOST_TEST(!flagged(flags_of({exact_row(example, ref)}), ref, "reference"));
+
+  // The subject naming another binding constraint than the reference is flagged; "both" never.
+  const ActiveBound bound = reference_of(example).active_bound;
+  BOOST_TEST_REQUIRE(
+      (bound == ActiveBound::velocity_peak || bound == ActiveBound::end_deceleration));
+  ResultRow other = exact_row(example, "closed_form");
+  other.result.active_bound = bound == ActiveBound::velocity_peak ? ActiveBound::end_deceleration
+                                                                  : ActiveBound::velocity_peak;
+  BOOST_TEST(flagged(flags_of({exact_row(example, ref), other}), "closed_form", "active_bound"));
+  other.result.active_bound = ActiveBound::both;
+  BOOST_TEST(!flagged(flags_of({exact_row(example, ref), other}), "closed_form", "active_bound"));
+  BOOST_TEST(!flagged(flags_of({exact_row(example, ref), exact_row(example, "closed_form")}),
+                      "closed_form", "active_bound"));
+}
+
+namespace {
+
+Flag flag(const std::string& method, const std::string& kind, const std::string& detail) {
+  Flag f;
+  f.method = method;
+  f.kind = kind;
+  f.detail = detail;
+  return f;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(each_registry_key_narrows_the_match) {
+  KnownFinding k;
+  k.id = "ipopt-iterations";
+  k.reason = "test";
+  k.method = "ipopt";
+  k.kind = "status";
+  k.detail_contains = "Maximum_Iterations";
+  const Flag hit = flag("ipopt", "status", "failed: Maximum_Iterations_Exceeded");
+  BOOST_TEST(matches(k, hit));
+  BOOST_TEST(!matches(k, flag("nlopt_slsqp", "status", hit.detail)));       // method narrows
+  BOOST_TEST(!matches(k, flag("ipopt", "s_max_error", hit.detail)));        // kind narrows
+  BOOST_TEST(!matches(k, flag("ipopt", "status", "failed: Restoration")));  // detail_contains
+  KnownFinding exact = k;
+  exact.detail_contains.clear();
+  exact.detail = "failed: Maximum_Iterations_Exceeded";
+  BOOST_TEST(matches(exact, hit));
+  BOOST_TEST(!matches(exact, flag("ipopt", "status", hit.detail + " (again)")));  // detail exact
+  KnownFinding any_method = k;
+  any_method.method.clear();  // an empty key matches anything
+  BOOST_TEST(matches(any_method, flag("nlopt_slsqp", "status", hit.detail)));
+}
+
+BOOST_AUTO_TEST_CASE(the_first_matching_entry_counts_and_an_unmatched_one_is_stale) {
+  KnownFinding first, second, stale;
+  first.id = "first";
+  first.kind = "status";
+  first.method = "ipopt";
+  second.id = "second";
+  second.kind = "status";
+  stale.id = "stale";
+  stale.kind = "erratum";
+  std::vector<KnownFinding> registry{first, second, stale};
+  std::vector<Flag> flags{flag("ipopt", "status", "a"), flag("nlopt_mma", "status", "b"),
+                          flag("ipopt", "s_max_error", "")};
+  BOOST_TEST(mark_known(flags, registry) == 2);
+  BOOST_TEST(flags[0].known_id == "first");
+  BOOST_TEST(flags[1].known_id == "second");
+  BOOST_TEST(!flags[2].known());
+  BOOST_TEST(registry[0].matched == 1);
+  BOOST_TEST(registry[1].matched == 1);
+  BOOST_TEST(registry[2].matched == 0);  // stale: the report lists it
+}
