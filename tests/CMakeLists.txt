@@ -127,3 +127,12 @@ add_test(NAME slurm_array
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_array.sh $<TARGET_FILE:arcverify>
                  ${CMAKE_SOURCE_DIR})
 set_tests_properties(slurm_array PROPERTIES LABELS slurm TIMEOUT 600 SKIP_RETURN_CODE 77)
+
+# The mutation harness (label mutation, outside CI: about 1.5 minutes a mutant on 2 cores):
+#   cmake -B build -DARCVERIFY_MUTATE=ON && ctest --test-dir build -L mutation --output-on-failure
+option(ARCVERIFY_MUTATE "define the mutation test (label mutation)" OFF)
+if(ARCVERIFY_MUTATE)
+  add_test(NAME mutation COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/mutate --scratch
+                                 ${CMAKE_CURRENT_BINARY_DIR}/mutate)
+  set_tests_properties(mutation PROPERTIES LABELS mutation TIMEOUT 14400 RUN_SERIAL TRUE)
+endif()

@@ -44,12 +44,17 @@ std::set<std::string> listing(const std::string& dir) {
 
 struct Bad {
   const char* name;
-  std::string args;  // after `arcverify`; D is the test's directory
+  std::string args;  // after `arcverify`; {dir} is the test's directory
   const char* says;  // stderr must contain this
 };
 
+// `{dir}` in args is the test's directory; the search resumes after each replacement (the
+// directory's random name may itself contain anything).
 std::string in_dir(std::string args, const std::string& dir) {
-  for (std::size_t at; (at = args.find("D/")) != std::string::npos;) args.replace(at, 1, dir);
+  const std::string mark = "{dir}";
+  for (std::size_t at = 0; (at = args.find(mark, at)) != std::string::npos; at += dir.size()) {
+    args.replace(at, mark.size(), dir);
+  }
   return args;
 }
 
@@ -89,7 +94,7 @@ BOOST_AUTO_TEST_CASE(command_line_values_are_refused_naming_them) {
   TempDir t;
   write_file(t.path + "/a_file", "not a directory");
   const std::string g = write_file(t.path + "/one.toml", one_case);
-  const std::string sweep = "sweep -q --grid " + g + " --out D/out ";
+  const std::string sweep = "sweep -q --grid " + g + " --out {dir}/out ";
   const Bad cases[] = {
       {"degree", "solve --n 2 --tf 1 --phi 1 --c 1", "n must be an integer"},
       {"degree fraction", "solve --n 3.5 --tf 1 --phi 1 --c 1", "n must be an integer"},
@@ -122,7 +127,7 @@ BOOST_AUTO_TEST_CASE(command_line_values_are_refused_naming_them) {
        "exists and is not a directory"},
       {"out under a file", "sweep -q --grid " + g + " --out " + t.path + "/a_file/x",
        "cannot be made"},
-      {"no grid file", "sweep -q --grid D/missing.toml --out D/out", "missing.toml"},
+      {"no grid file", "sweep -q --grid {dir}/missing.toml --out {dir}/out", "missing.toml"},
       {"report out is a file", "report " + good_sweep(t, "r") + " --out " + t.path + "/a_file",
        "exists and is not a directory"},
   };
@@ -132,7 +137,7 @@ BOOST_AUTO_TEST_CASE(command_line_values_are_refused_naming_them) {
 BOOST_AUTO_TEST_CASE(grid_files_past_their_bounds_are_refused) {
   TempDir t;
   const auto grid = [&](const char* name, const std::string& text) {
-    return "sweep -q --out D/out --grid " + write_file(t.path + "/" + name + ".toml", text);
+    return "sweep -q --out {dir}/out --grid " + write_file(t.path + "/" + name + ".toml", text);
   };
   const Bad cases[] = {
       {"linspace count 1e10",
@@ -192,7 +197,7 @@ BOOST_AUTO_TEST_CASE(manifests_of_the_wrong_shape_are_refused_by_every_reader) {
     const Bad readers[] = {
         {"report", "report " + dir, m.says},
         {"resume", "sweep -q --grid " + grid + " --out " + dir + " --resume", m.says},
-        {"merge", "merge " + dir + " --out D/merged", m.says},
+        {"merge", "merge " + dir + " --out {dir}/merged", m.says},
     };
     for (const auto& bad : readers) {
       BOOST_TEST_CONTEXT(m.name) {
@@ -206,7 +211,7 @@ BOOST_AUTO_TEST_CASE(registries_and_results_of_the_wrong_shape_are_refused) {
   TempDir t;
   const std::string dir = good_sweep(t, "ok");
   const auto registry = [&](const char* name, const char* text) {
-    return "report " + dir + " --out D/rep --registry " +
+    return "report " + dir + " --out {dir}/rep --registry " +
            write_file(t.path + "/" + name + ".toml", text);
   };
   const std::string not_results = t.path + "/not-results";
@@ -217,10 +222,11 @@ BOOST_AUTO_TEST_CASE(registries_and_results_of_the_wrong_shape_are_refused) {
       {"registry syntax", registry("syntax", "[[finding]\nid = 1\n"), "syntax.toml:1"},
       {"registry key", registry("key", "[[finding]]\nid = \"x\"\nreason = \"r\"\ncolour = 1\n"),
        "colour"},
-      {"registry file", "report " + dir + " --out D/rep --registry D/none.toml", "none.toml"},
-      {"results not of the contract", "report " + not_results + " --out D/rep",
+      {"registry file", "report " + dir + " --out {dir}/rep --registry {dir}/none.toml",
+       "none.toml"},
+      {"results not of the contract", "report " + not_results + " --out {dir}/rep",
        "results.jsonl:1: not a result line"},
-      {"no manifest", "report " + t.path + "/nowhere --out D/rep", "manifest.json"},
+      {"no manifest", "report " + t.path + "/nowhere --out {dir}/rep", "manifest.json"},
   };
   for (const auto& bad : cases) check_refused(bad, t.path);
 }
