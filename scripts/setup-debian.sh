@@ -13,6 +13,8 @@ packages=(
   libboost-dev libboost-system-dev
   # optimizers
   coinor-libipopt-dev libnlopt-cxx-dev
+  # ball arithmetic: the certified reference's interval proved (verify/proof)
+  libflint-arb-dev
   # ipopt.pc links -llapack -lblas, which coinor-libipopt-dev does not pull in
   liblapack-dev libblas-dev
   # command line, grid files, JSON, formatting

@@ -28,6 +28,7 @@ add_dependencies(test_sweep arcverify_with_faults)
 target_compile_definitions(test_sweep PRIVATE
                            ARCVERIFY_WITH_FAULTS_EXE="$<TARGET_FILE:arcverify_with_faults>")
 arcverify_test(test_compare arcverify::verify)
+arcverify_test(test_proof arcverify::proof)
 arcverify_test(test_bad_input arcverify::solver fmt::fmt)
 add_dependencies(test_bad_input arcverify)
 arcverify_test(test_failure_paths arcverify::verify)

@@ -6,6 +6,7 @@
 #define BOOST_TEST_MODULE compare
 #include <boost/test/unit_test.hpp>
 #include <cmath>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -137,13 +138,23 @@ BOOST_AUTO_TEST_CASE(consistency_fires_at_2x_its_tolerance_and_not_at_half) {
   }
 }
 
-BOOST_AUTO_TEST_CASE(status_reference_and_active_bound_fire_exactly_when_they_should) {
+BOOST_AUTO_TEST_CASE(status_reference_unproved_and_active_bound_fire_exactly_when_they_should) {
   const std::string ref = reference_method();
   ResultRow failed = exact_row(example, "ipopt");
   failed.result.status = Status::failed;
   BOOST_TEST(flagged(flags_of({exact_row(example, ref), failed}), "ipopt", "status"));
   BOOST_TEST(!flagged(flags_of({exact_row(example, ref), exact_row(example, "ipopt")}), "ipopt",
                       "status"));
+
+  // A reference whose interval the ball-arithmetic proof could not establish is flagged.
+  ResultRow unproved = exact_row(example, ref);
+  unproved.result.proved = false;
+  unproved.result.message = "...; interval not proved: lower end: infeasible at tau = 0.5";
+  const auto unproved_flags = flags_of({unproved});
+  BOOST_TEST(flagged(unproved_flags, ref, "unproved"));
+  BOOST_TEST(unproved_flags.front().detail == "lower end: infeasible at tau = 0.5");
+  unproved.result.proved = true;
+  BOOST_TEST(!flagged(flags_of({unproved}), ref, "unproved"));
 
   ResultRow broken_reference = exact_row(example, ref);
   broken_reference.result.status = Status::failed;
@@ -217,4 +228,25 @@ BOOST_AUTO_TEST_CASE(the_first_matching_entry_counts_and_an_unmatched_one_is_sta
   BOOST_TEST(registry[0].matched == 1);
   BOOST_TEST(registry[1].matched == 1);
   BOOST_TEST(registry[2].matched == 0);  // stale: the report lists it
+}
+
+// The boundary tests above follow the headers; this pins the headers to the values the README
+// documents, so that a tolerance changes only on purpose (the test, the README and the header
+// together).
+BOOST_AUTO_TEST_CASE(the_tolerances_are_the_documented_ones) {
+  const std::map<std::string, MethodTolerance> documented{
+      {"closed_form", {1e-12, 1e-12}}, {"ipopt", {1e-8, 1e-9}},      {"nlopt_slsqp", {1e-8, 1e-9}},
+      {"nlopt_cobyla", {1e-7, 1e-8}},  {"nlopt_mma", {1e-7, 1e-7}},  {"nlopt_auglag", {1e-7, 1e-8}},
+      {"nlopt_isres", {1e-2, 1e-6}},   {"certified", {1e-12, 1e-12}}};
+  for (const auto& m : all_methods()) {
+    if (!m.tolerance) continue;
+    BOOST_TEST_CONTEXT(m.name) {
+      BOOST_TEST_REQUIRE(documented.count(m.name) == 1u);
+      BOOST_TEST(m.tolerance->s_max_rel == documented.at(m.name).s_max_rel);
+      BOOST_TEST(m.tolerance->feasibility == documented.at(m.name).feasibility);
+    }
+  }
+  BOOST_TEST(check_tol::end_velocity_rel == 1e-9);
+  BOOST_TEST(check_tol::consistency_exact == 1e-12);
+  BOOST_TEST(check_tol::consistency_optimizer_factor == 2.0);
 }

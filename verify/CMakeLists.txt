@@ -1,5 +1,6 @@
 # verify/: one folder per concern, each its own target (DESIGN §5). Includes flow one way:
-# solver <- {results, methods} <- {sweep, compare} <- reports <- cli.
+# solver <- proof <- {results, methods} <- {sweep, compare} <- reports <- cli.
+add_subdirectory(proof)
 add_subdirectory(results)
 add_subdirectory(methods)
 add_subdirectory(sweep)

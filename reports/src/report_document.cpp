@@ -64,6 +64,14 @@ void summary_section(Document& doc, const Comparison& cmp) {
          std::to_string(s.new_flags), std::to_string(s.known_flags)});
   }
   doc.table(table);
+  const auto& ref = cmp.methods.find(reference_method());
+  if (ref != cmp.methods.end()) {
+    doc.paragraph(fmt::format(
+        "Intervals of {} proved in ball arithmetic (Arb): {} of {} ok results; any other rests "
+        "on the rounding model of the certified maximum and is flagged `unproved` with the "
+        "reason.",
+        reference_method(), ref->second.proved, ref->second.ok));
+  }
 }
 
 void flags_sections(Document& doc, const ReportInputs& in) {

@@ -22,6 +22,7 @@ Json method_figures(const MethodSummary& s) {
           {"total_time_s", s.total_time_s},
           {"new_flags", s.new_flags},
           {"known_flags", s.known_flags},
+          {"proved", s.proved},
           {"tolerance_s_max", num(s.tolerance_s_max)},
           {"tolerance_feasibility", num(s.tolerance_feasibility)}};
 }

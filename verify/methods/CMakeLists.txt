@@ -11,4 +11,4 @@ arcverify_library(methods SOURCES
   src/nlopt_adapter.cpp
   src/library_versions.cpp
   PUBLIC arcverify::solver
-  PRIVATE PkgConfig::IPOPT NLopt::nlopt fmt::fmt)
+  PRIVATE PkgConfig::IPOPT NLopt::nlopt fmt::fmt arcverify::proof)

@@ -12,5 +12,5 @@ arcverify_library(sweep SOURCES
   src/sweep.cpp
   src/merge.cpp
   PUBLIC arcverify::methods arcverify::results
-  PRIVATE fmt::fmt tomlplusplus::tomlplusplus)
+  PRIVATE fmt::fmt tomlplusplus::tomlplusplus arcverify::proof)
 target_compile_definitions(arcverify_sweep PRIVATE ARCVERIFY_VERSION_STRING="${PROJECT_VERSION}")

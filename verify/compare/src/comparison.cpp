@@ -108,6 +108,12 @@ void check_row(Comparison& out, std::size_t i, const MethodResult* ref,
     add_flag(out, i, "reference", std::string(to_string(r.status)) + ": " + r.message, NAN, NAN);
     return;
   }
+  // The reference's interval rests on the rounding model only where its proof failed.
+  if (role == MethodRole::reference && r.proved && !*r.proved) {
+    const auto why = r.message.find("interval not proved: ");
+    add_flag(out, i, "unproved", why == std::string::npos ? r.message : r.message.substr(why + 21),
+             NAN, NAN);
+  }
   if (ref) {
     e.s_max_rel = rel(r.s_max, ref->s_max);
     e.lambda1_rel = rel(r.lambda1, ref->lambda1);
@@ -171,6 +177,7 @@ void summarize(Comparison& out, const ToleranceOverrides& overrides) {
     s.total_time_s += r.wall_time_s;
     if (r.status != Status::ok) continue;
     ++s.ok;
+    if (r.proved && *r.proved) ++s.proved;
     if (std::isfinite(out.errors[i].s_max_rel)) {
       errors[r.method].push_back(out.errors[i].s_max_rel);
       s.worst_error = std::max(s.worst_error, out.errors[i].s_max_rel);

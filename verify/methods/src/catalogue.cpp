@@ -6,7 +6,10 @@
 #include <exception>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "adapters.hpp"
+#include "arcverify/proof/interval_proof.hpp"
 #include "arcverify/solver/certified.hpp"
 #include "arcverify/solver/closed_form.hpp"
 #include "arcverify/solver/paper_printed.hpp"
@@ -20,6 +23,19 @@ CertifiedOptions certified_options_from(const Options& o) {
     return static_cast<int>(std::clamp<long long>(option_int(o, key), INT_MIN, INT_MAX));
   };
   return {option_double(o, "lower_step"), as_int("max_rounds"), as_int("samples")};
+}
+
+// The reference's interval proved in ball arithmetic (issue 12): said in the result, with the
+// reason where the proof fails (the interval then rests on the rounding model).
+void attach_proof(const Problem& p, MethodResult& r) {
+  if (r.status != Status::ok || !r.lambda2_interval) return;
+  const IntervalProof proof = prove_interval(p, r.lambda2_interval->first,
+                                             r.lambda2_interval->second, r.max_accel_at / p.tf);
+  r.proved = proof.proved();
+  r.evaluations += proof.boxes;
+  r.message += proof.proved() ? fmt::format("; interval proved in ball arithmetic ({} tau pieces)",
+                                            proof.boxes)
+                              : "; interval not proved: " + proof.failure;
 }
 
 std::vector<MethodSpec> closed_methods() {
@@ -39,16 +55,23 @@ std::vector<MethodSpec> closed_methods() {
                      [](const Problem& p, const Options&) { return paper_printed(p); },
                      {}});
   const auto certified_defaults = default_certified_options();
-  methods.push_back(
-      {"certified",
-       "certified optimum of the two-term problem, as an interval",
-       MethodRole::reference,
-       tol::method::certified,
-       {{"lower_step", certified_defaults.lower_step},
-        {"max_rounds", static_cast<long long>(certified_defaults.max_rounds)},
-        {"samples", static_cast<long long>(certified_defaults.samples)}},
-       [](const Problem& p, const Options& o) { return certified(p, certified_options_from(o)); },
-       [](const Options& o) { validate_options(certified_options_from(o)); }});
+  methods.push_back({"certified",
+                     "certified optimum of the two-term problem, as an interval",
+                     MethodRole::reference,
+                     tol::method::certified,
+                     {{"lower_step", certified_defaults.lower_step},
+                      {"max_rounds", static_cast<long long>(certified_defaults.max_rounds)},
+                      {"samples", static_cast<long long>(certified_defaults.samples)},
+                      {"prove", 1LL}},
+                     [](const Problem& p, const Options& o) {
+                       MethodResult r = certified(p, certified_options_from(o));
+                       if (option_int(o, "prove") != 0) attach_proof(p, r);
+                       return r;
+                     },
+                     [](const Options& o) {
+                       validate_options(certified_options_from(o));
+                       require_between(o, "prove", 0, 1);
+                     }});
   return methods;
 }
 

@@ -52,6 +52,7 @@ Json result_to_json(const MethodResult& r) {
   if (r.lambda2_interval) {
     j["lambda2_interval"] = {number(r.lambda2_interval->first), number(r.lambda2_interval->second)};
   }
+  if (r.proved) j["proved"] = *r.proved;
   if (r.example_s_max) j["example_s_max"] = number(*r.example_s_max);
   if (r.exchange_rounds) j["exchange_rounds"] = *r.exchange_rounds;
   if (r.node_count) j["nodes"] = *r.node_count;
@@ -101,6 +102,7 @@ MethodResult result_from_json(const Json& j) {
     r.lambda2_interval = std::make_pair(number_or_nan(j["lambda2_interval"][0]),
                                         number_or_nan(j["lambda2_interval"][1]));
   }
+  if (j.contains("proved")) r.proved = j["proved"].get<bool>();
   if (j.contains("example_s_max")) r.example_s_max = number_or_nan(j["example_s_max"]);
   if (j.contains("exchange_rounds")) r.exchange_rounds = j["exchange_rounds"].get<long long>();
   if (j.contains("nodes")) r.node_count = j["nodes"].get<long long>();

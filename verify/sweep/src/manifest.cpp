@@ -9,6 +9,7 @@
 
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/methods/library_versions.hpp"
+#include "arcverify/proof/interval_proof.hpp"
 #include "arcverify/results/atomic_file.hpp"
 #include "arcverify/results/git_revision.hpp"
 
@@ -133,6 +134,7 @@ Json read_manifest(const std::string& path) {
 Json tool_versions() {
   Json v{{"arcverify", ARCVERIFY_VERSION_STRING}, {"git_revision", git_revision()}};
   for (const auto& [library, version] : optimizer_library_versions()) v[library] = version;
+  v["arb"] = arb_version_string();
   v["eigen"] = "not linked (no part of arcverify needs it)";
   v["boost"] = fmt::format("{}.{}.{}", BOOST_VERSION / 100000, BOOST_VERSION / 100 % 1000,
                            BOOST_VERSION % 100);

@@ -19,7 +19,7 @@ struct Flag {
   Problem problem;
   std::string method;
   std::string kind;    // status, s_max_error, lambda1_error, lambda2_error, infeasible,
-                       // end_velocity, active_bound, consistency, reference, erratum
+                       // end_velocity, active_bound, consistency, reference, unproved, erratum
   std::string detail;  // erratum id, status text, ...
   double size = 0.0;   // the measured value the tolerance applies to
   double tolerance = 0.0;
@@ -51,6 +51,7 @@ struct MethodSummary {
   long long known_flags = 0;
   double tolerance_s_max = 0.0;
   double tolerance_feasibility = 0.0;
+  long long proved = 0;  // the reference: results whose interval is proved in ball arithmetic
 };
 
 struct Comparison {

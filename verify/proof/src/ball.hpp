@@ -1,0 +1,38 @@
+#pragma once
+// Internal to proof/: an Arb ball with a C++ lifetime, and the few operations the proofs use.
+#include <arb.h>
+
+namespace arcverify::detail {
+
+inline constexpr slong ball_precision = 128;  // bits; the inputs are doubles (53)
+
+class Ball {
+ public:
+  Ball() { arb_init(v_); }
+  explicit Ball(double d) : Ball() { arb_set_d(v_, d); }
+  ~Ball() { arb_clear(v_); }
+  Ball(const Ball& other) : Ball() { arb_set(v_, other.v_); }
+  Ball& operator=(const Ball& other) {
+    arb_set(v_, other.v_);
+    return *this;
+  }
+  arb_ptr get() { return v_; }
+  arb_srcptr get() const { return v_; }
+
+ private:
+  arb_t v_;
+};
+
+Ball operator+(const Ball& a, const Ball& b);
+Ball operator-(const Ball& a, const Ball& b);
+Ball operator*(const Ball& a, const Ball& b);
+Ball operator*(const Ball& a, long k);
+Ball operator/(const Ball& a, long k);
+Ball power(const Ball& base, unsigned long exponent);
+// The ball holding every point of [lo, hi].
+Ball interval(double lo, double hi);
+// Certainly a <= b (every point of a below every point of b), certainly a >= b.
+bool certainly_le(const Ball& a, const Ball& b);
+bool certainly_ge(const Ball& a, const Ball& b);
+
+}  // namespace arcverify::detail
