@@ -1,5 +1,5 @@
 # Google Benchmark programs (not tests): median time per call of each method on fixed cases.
 find_package(benchmark REQUIRED)
 add_executable(bench_methods bench_methods.cpp)
-target_link_libraries(bench_methods PRIVATE arcverify::verify benchmark::benchmark
+target_link_libraries(bench_methods PRIVATE arcverify::verify arcverify::proof benchmark::benchmark
                                             arcverify_warnings)

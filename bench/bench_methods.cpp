@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "arcverify/methods/catalogue.hpp"
+#include "arcverify/proof/interval_proof.hpp"
 #include "arcverify/solver/certified.hpp"
 #include "arcverify/solver/certified_max.hpp"
 #include "arcverify/solver/closed_form.hpp"
@@ -84,9 +85,26 @@ void BM_closed_form_formula(benchmark::State& state) {
   }
 }
 
+// The ball-arithmetic proof of the certified interval alone (the certified method runs it after
+// the reference; option certified.prove=0 leaves it out).
+void BM_prove_interval(benchmark::State& state) {
+  const auto& list = cases();
+  std::vector<arcverify::MethodResult> refs;
+  for (const auto& p : list) refs.push_back(arcverify::certified(p));
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ % list.size();
+    const auto& r = refs[k];
+    auto proof = arcverify::prove_interval(list[k], r.lambda2_interval->first,
+                                           r.lambda2_interval->second, r.max_accel_at / list[k].tf);
+    benchmark::DoNotOptimize(proof);
+  }
+}
+
 }  // namespace
 
 BENCHMARK(BM_closed_form_formula);
+BENCHMARK(BM_prove_interval);
 BENCHMARK(BM_certified_max);
 BENCHMARK_CAPTURE(BM_method, closed_form, "closed_form");
 BENCHMARK_CAPTURE(BM_method, paper_printed, "paper_printed");

@@ -4,7 +4,7 @@
 
 namespace arcverify::detail {
 
-inline constexpr slong ball_precision = 128;  // bits; the inputs are doubles (53)
+inline constexpr slong ball_precision = 64;  // bits: the margins proved are about 2^-43
 
 class Ball {
  public:
