@@ -2,16 +2,11 @@
 # built here beside the main tree. It fails on a failing test and on any sanitizer report: the
 # reports go to files (log_path), so one from a worker or a child process is seen too.
 #   cmake -DSRC=<source> -DBIN=<tree> -DCTEST=<ctest> -P sanitized.cmake
-function(run)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "sanitized: failed (${rc}): ${ARGN}")
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/run_step.cmake)
 
-run(${CMAKE_COMMAND} -S ${SRC} -B ${BIN} -DARCVERIFY_SANITIZE=ON -DARCVERIFY_BUILD_BENCHMARKS=OFF
+run_step(sanitized ${CMAKE_COMMAND} -S ${SRC} -B ${BIN} -DARCVERIFY_SANITIZE=ON -DARCVERIFY_BUILD_BENCHMARKS=OFF
     -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1)
-run(${CMAKE_COMMAND} --build ${BIN} -j2)
+run_step(sanitized ${CMAKE_COMMAND} --build ${BIN} -j2)
 
 set(logs ${BIN}/sanitizer-logs)
 file(REMOVE_RECURSE ${logs})

@@ -25,36 +25,14 @@
 #include "arcverify/sweep/sweep.hpp"
 #include "test_support.hpp"
 
+using arcverify::test::result_set;
 using arcverify::test::run_program;
 using arcverify::test::slurp;
 using arcverify::test::TempDir;
+using arcverify::test::write_file;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string write_file(const std::string& dir, const std::string& name, const std::string& text) {
-  const std::string path = dir + "/" + name;
-  std::ofstream(path) << text;
-  return path;
-}
-
-// Every line of results.jsonl, wall_time_s aside; `torn` counts a last line that is not JSON.
-std::multiset<std::string> result_set(const std::string& dir, int* torn = nullptr) {
-  std::multiset<std::string> out;
-  std::ifstream in(dir + "/results.jsonl");
-  std::string line;
-  while (std::getline(in, line)) {
-    try {
-      auto j = nlohmann::json::parse(line);
-      j.erase("wall_time_s");
-      out.insert(j.dump());
-    } catch (const nlohmann::json::exception&) {
-      BOOST_TEST_REQUIRE(in.peek() == EOF, "a line that is not JSON before the last: " << line);
-      if (torn) ++*torn;
-    }
-  }
-  return out;
-}
 
 // 10 n x 3 kappa x 2 tf = 60 cases x 2 fast methods: about 80 KB of results.
 const char* const fast_grid = R"(
@@ -66,6 +44,14 @@ c = [1.0]
 [run]
 methods = ["closed_form", "certified"]
 )";
+
+// n = 3..6 at kappa = 10 with one method (a fault method of arcverify_with_faults).
+std::string four_case_grid(const TempDir& t, const std::string& method, double timeout_s = 60) {
+  return write_file(t.path, "g.toml",
+                    "[grid]\nn = [3, 4, 5, 6]\nkappa = [10.0]\ntf = [1.0]\nc = [1.0]\n[run]\n"
+                    "methods = [\"" +
+                        method + "\"]\ncase_timeout_s = " + std::to_string(timeout_s) + "\n");
+}
 
 int open_descriptors() {
   int count = 0;
@@ -272,16 +258,7 @@ methods = ["closed_form", "fault_throw"]
 // recorded as crashed, and the sweep completes.
 BOOST_AUTO_TEST_CASE(sigterm_at_a_worker_ends_only_that_task) {
   TempDir t;
-  const auto grid = write_file(t.path, "g.toml", R"(
-[grid]
-n = [3, 4, 5, 6]
-kappa = [10.0]
-tf = [1.0]
-c = [1.0]
-[run]
-methods = ["fault_hang"]
-case_timeout_s = 60.0
-)");
+  const auto grid = four_case_grid(t, "fault_hang");
   const std::string pids = t.path + "/pids";
   fs::create_directory(pids);
   std::thread signaller([&] {
@@ -336,15 +313,7 @@ int run_with_only_stdio(const std::string& command, const std::string& dir) {
 // have inherited results.jsonl and every pipe.
 BOOST_AUTO_TEST_CASE(a_program_started_by_a_worker_inherits_only_stdio) {
   TempDir t;
-  const auto grid = write_file(t.path, "g.toml", R"(
-[grid]
-n = [3, 4, 5, 6]
-kappa = [10.0]
-tf = [1.0]
-c = [1.0]
-[run]
-methods = ["fault_fds"]
-)");
+  const auto grid = four_case_grid(t, "fault_fds");
   const int code =
       run_with_only_stdio(std::string(ARCVERIFY_WITH_FAULTS_EXE) + " sweep -q --grid " + grid +
                               " --out " + t.path + "/d --jobs 2",

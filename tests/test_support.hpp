@@ -9,7 +9,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <random>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -87,6 +89,33 @@ inline Run run_program(const std::string& exe, const std::string& args) {
   if (out_fd >= 0) close(out_fd);
   if (err_fd >= 0) close(err_fd);
   return r;
+}
+
+// Writes `text` to DIR/NAME; returns the path.
+inline std::string write_file(const std::string& dir, const std::string& name,
+                              const std::string& text) {
+  const std::string path = dir + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+// DIR/results.jsonl as a set of lines without wall_time_s (the only field that may differ).
+// A last line that is not JSON (torn) is counted in `torn`; one before the last fails the test.
+inline std::multiset<std::string> result_set(const std::string& dir, int* torn = nullptr) {
+  std::multiset<std::string> out;
+  std::ifstream in(dir + "/results.jsonl");
+  std::string line;
+  while (std::getline(in, line)) {
+    try {
+      auto j = nlohmann::json::parse(line);
+      j.erase("wall_time_s");
+      out.insert(j.dump());
+    } catch (const nlohmann::json::exception&) {
+      BOOST_TEST_REQUIRE(in.peek() == EOF, "a line that is not JSON before the last: " << line);
+      if (torn) ++*torn;
+    }
+  }
+  return out;
 }
 
 // Runs `arcverify ARGS`.

@@ -17,31 +17,14 @@
 
 #include "test_support.hpp"
 
+using arcverify::test::result_set;
 using arcverify::test::run_arcverify;
 using arcverify::test::slurp;
 using arcverify::test::TempDir;
+using arcverify::test::write_file;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string write_file(const std::string& dir, const std::string& name, const std::string& text) {
-  const std::string path = dir + "/" + name;
-  std::ofstream(path) << text;
-  return path;
-}
-
-// results.jsonl as a set of lines without wall_time_s (the only field that may differ).
-std::multiset<std::string> result_set(const std::string& dir) {
-  std::multiset<std::string> out;
-  std::ifstream in(dir + "/results.jsonl");
-  std::string line;
-  while (std::getline(in, line)) {
-    auto j = nlohmann::json::parse(line);
-    j.erase("wall_time_s");
-    out.insert(j.dump());
-  }
-  return out;
-}
 
 // 3 n x (2 kappa + 1 switch) x 2 tf = 18 cases.
 const char* const small_grid = R"(

@@ -3,25 +3,20 @@
 # the tree, the seeds stay as they are). A crash, a sanitizer report, an uncaught exception, a
 # leak or a timeout fails it, and the input that did is kept as BIN/crash-NAME-*.
 #   cmake -DSRC=<source> -DBIN=<tree> -DSECONDS=30 -P smoke.cmake
-function(run)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "fuzz: failed (${rc}): ${ARGN}")
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/../run_step.cmake)
 
 find_program(CLANGXX clang++ REQUIRED)
-run(${CMAKE_COMMAND} -S ${SRC} -B ${BIN} -DCMAKE_CXX_COMPILER=${CLANGXX} -DARCVERIFY_FUZZ=ON
+run_step(fuzz ${CMAKE_COMMAND} -S ${SRC} -B ${BIN} -DCMAKE_CXX_COMPILER=${CLANGXX} -DARCVERIFY_FUZZ=ON
     -DARCVERIFY_BUILD_TESTS=OFF -DARCVERIFY_BUILD_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1)
-run(${CMAKE_COMMAND} --build ${BIN} -j2 --target fuzz_targets)
+run_step(fuzz ${CMAKE_COMMAND} --build ${BIN} -j2 --target fuzz_targets)
 
 foreach(name grid results manifest registry)
   set(scratch ${BIN}/corpus-${name})
   file(REMOVE_RECURSE ${scratch})
   file(MAKE_DIRECTORY ${scratch})
   message("fuzz: fuzz_${name} for ${SECONDS} s")
-  run(${BIN}/tests/fuzz/fuzz_${name} ${scratch} ${SRC}/tests/fuzz/corpus/${name}
+  run_step(fuzz ${BIN}/tests/fuzz/fuzz_${name} ${scratch} ${SRC}/tests/fuzz/corpus/${name}
       -max_total_time=${SECONDS} -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
       -artifact_prefix=${BIN}/crash-${name}-)
 endforeach()
