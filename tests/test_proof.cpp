@@ -62,3 +62,18 @@ BOOST_AUTO_TEST_CASE(an_interval_moved_past_the_optimum_is_not_proved) {
     }
   }
 }
+
+// A sampled upper bound just above the optimum (99,999 samples put one 5e-6 from the binding
+// tau = 1/2 of n = 3 in the velocity regime): the first lower trial is then infeasible by about
+// 1e-11, and only the certified maximum's error bound keeps it from being accepted. The interval
+// must still be proved.
+BOOST_AUTO_TEST_CASE(a_trial_just_past_the_optimum_is_not_accepted) {
+  const Problem p{3, 1.0, 5000.0, 1.0};
+  CertifiedOptions options = default_certified_options();
+  options.samples = 99999;
+  const MethodResult r = certified(p, options);
+  BOOST_TEST_REQUIRE(r.status == Status::ok);
+  BOOST_TEST(r.iterations >= 2);  // the first trial was cut
+  const IntervalProof proof = prove(p, r, 1.0, 1.0);
+  BOOST_TEST(proof.proved(), proof.failure);
+}
