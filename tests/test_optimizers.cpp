@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "arcverify/methods/catalogue.hpp"
+#include "arcverify/methods/exchange.hpp"
 #include "arcverify/solver/certified.hpp"
 #include "arcverify/solver/closed_form.hpp"
 #include "test_support.hpp"
@@ -123,6 +124,34 @@ BOOST_AUTO_TEST_CASE(failure_paths_give_a_status_never_an_exception) {
       } else {
         BOOST_TEST(r.status != Status::ok);
       }
+    }
+  }
+}
+
+// A solver that stops abnormally (roundoff) leaves a point the exchange judges by the certified
+// check alone: feasible and active is ok; feasible but far from the constraint is not an
+// optimum, whatever the solver wrote.
+BOOST_AUTO_TEST_CASE(a_judged_point_is_ok_only_when_feasible_and_active) {
+  const Problem p{4, 5.0, 1.0, 1.0};
+  const MethodResult ref = certified(p);
+  for (const double share : {1.0, 0.5}) {
+    const InnerSolve stalls_at = [&](const Formulation& f, const std::array<double, 2>&) {
+      InnerOutcome out;
+      out.status = Status::failed;
+      out.message = "test: roundoff";
+      out.point_usable = true;
+      out.judge_point = true;
+      // The optimum's lower end (certified feasible), or half of it (feasible, inactive).
+      const double theta2 = ref.lambda2_interval->first * std::pow(p.tf, p.n - 1) * share;
+      const auto scaled = at_rest_at_end(p.n, theta2);
+      const double one[2] = {1.0, 1.0};
+      const double unit = f.to_scaled(one).theta1;  // the formulation's scale U
+      out.y = {scaled.theta1 / unit, scaled.theta2 / unit};
+      return out;
+    };
+    const MethodResult r = solve_with_exchange(p, ExchangeOptions{}, stalls_at);
+    BOOST_TEST_CONTEXT("share " << share << ": " << r.message) {
+      BOOST_TEST((r.status == (share == 1.0 ? Status::ok : Status::failed)));
     }
   }
 }

@@ -112,6 +112,15 @@ methods = ["closed_form", "ipopt"]
   BOOST_TEST(incomplete.out.find("INCOMPLETE: " + missing) != std::string::npos, incomplete.out);
   const auto csv = slurp(t.path + "/incomplete-report/results.csv");
   BOOST_TEST(static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')) == expected + 1);
+  // Whatever the registry says of the missing results: a registry that knows every status flag
+  // still leaves the run INCOMPLETE, exit 1.
+  const auto lenient = write_file(t.path, "lenient.toml",
+                                  "[[finding]]\nid = \"any-status\"\nkind = \"status\"\n"
+                                  "reason = \"test: every status flag is known\"\n");
+  const auto known =
+      run_arcverify("report " + out + " --out " + t.path + "/lenient-report --registry " + lenient);
+  BOOST_TEST(known.exit_code == 1, known.out + known.err);
+  BOOST_TEST(known.out.find("INCOMPLETE: " + missing) != std::string::npos, known.out);
 
   const auto resumed = run_arcverify("sweep -q --grid " + grid + " --out " + out + " --resume");
   BOOST_TEST_REQUIRE(resumed.exit_code == 0, resumed.err);
