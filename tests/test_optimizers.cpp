@@ -129,19 +129,20 @@ BOOST_AUTO_TEST_CASE(failure_paths_give_a_status_never_an_exception) {
 }
 
 // A solver that stops abnormally (roundoff) leaves a point the exchange judges by the certified
-// check alone: feasible and active is ok; feasible but far from the constraint is not an
-// optimum, whatever the solver wrote.
+// check alone: feasible and active is ok; inactive, or infeasible, is a failed solve (not an
+// infeasible result: the solver never claimed the point), with the judgement in the message.
 BOOST_AUTO_TEST_CASE(a_judged_point_is_ok_only_when_feasible_and_active) {
   const Problem p{4, 5.0, 1.0, 1.0};
   const MethodResult ref = certified(p);
-  for (const double share : {1.0, 0.5}) {
+  for (const double share : {1.0, 0.5, 1.001}) {
     const InnerSolve stalls_at = [&](const Formulation& f, const std::array<double, 2>&) {
       InnerOutcome out;
       out.status = Status::failed;
       out.message = "test: roundoff";
       out.point_usable = true;
       out.judge_point = true;
-      // The optimum's lower end (certified feasible), or half of it (feasible, inactive).
+      // The optimum's lower end (certified feasible), half of it (feasible, inactive), or just
+      // past it (infeasible).
       const double theta2 = ref.lambda2_interval->first * std::pow(p.tf, p.n - 1) * share;
       const auto scaled = at_rest_at_end(p.n, theta2);
       const double one[2] = {1.0, 1.0};
@@ -152,6 +153,8 @@ BOOST_AUTO_TEST_CASE(a_judged_point_is_ok_only_when_feasible_and_active) {
     const MethodResult r = solve_with_exchange(p, ExchangeOptions{}, stalls_at);
     BOOST_TEST_CONTEXT("share " << share << ": " << r.message) {
       BOOST_TEST((r.status == (share == 1.0 ? Status::ok : Status::failed)));
+      BOOST_TEST(r.message.find(share == 1.0 ? "judged feasible and active"
+                                             : "judged not optimal") != std::string::npos);
     }
   }
 }
