@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string_view>
 #include <unordered_map>
 
 #include "arcverify/compare/check_tolerances.hpp"
@@ -109,10 +110,13 @@ void check_row(Comparison& out, std::size_t i, const MethodResult* ref,
     return;
   }
   // The reference's interval rests on the rounding model only where its proof failed.
+  // The detail is the proof's reason: the message after the catalogue's "interval not proved: ".
   if (role == MethodRole::reference && r.proved && !*r.proved) {
-    const auto why = r.message.find("interval not proved: ");
-    add_flag(out, i, "unproved", why == std::string::npos ? r.message : r.message.substr(why + 21),
-             NAN, NAN);
+    constexpr std::string_view marker = "interval not proved: ";
+    const auto why = r.message.find(marker);
+    add_flag(out, i, "unproved",
+             why == std::string::npos ? r.message : r.message.substr(why + marker.size()), NAN,
+             NAN);
   }
   if (ref) {
     e.s_max_rel = rel(r.s_max, ref->s_max);
