@@ -52,7 +52,7 @@ double sampled_violation(const ResultRow& row) {
   return worst - 1.0;
 }
 
-Grid random_grid(long long count, unsigned seed, std::vector<std::string> methods) {
+Grid random_grid(long long count, unsigned seed, const std::vector<std::string>& methods) {
   std::mt19937_64 rng(seed);
   Grid grid;
   grid.source = fmt::format("soak: {} random cases, seed {}", count, seed);
@@ -64,7 +64,7 @@ Grid random_grid(long long count, unsigned seed, std::vector<std::string> method
     if (ids.insert(c.id()).second) grid.cases.push_back(c);
   }
   grid.case_timeout_s = 60.0;
-  set_methods(grid, std::move(methods));
+  set_methods(grid, methods);
   return grid;
 }
 

@@ -139,7 +139,7 @@ BOOST_AUTO_TEST_CASE(consistency_fires_at_2x_its_tolerance_and_not_at_half) {
 }
 
 BOOST_AUTO_TEST_CASE(status_reference_unproved_and_active_bound_fire_exactly_when_they_should) {
-  const std::string ref = reference_method();
+  const std::string& ref = reference_method();
   ResultRow failed = exact_row(example, "ipopt");
   failed.result.status = Status::failed;
   BOOST_TEST(flagged(flags_of({exact_row(example, ref), failed}), "ipopt", "status"));
