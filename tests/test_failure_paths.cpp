@@ -96,6 +96,24 @@ arcverify::SweepOptions quiet_sweep(const std::string& out, int jobs) {
   return o;
 }
 
+// Runs a sweep of `grid` with the soft limit of `resource` lowered to `soft` (restored after);
+// returns what the sweep threw, empty when it did not fail.
+std::string sweep_failure_under_limit(const arcverify::Grid& grid, const std::string& out, int jobs,
+                                      int resource, rlim_t soft) {
+  rlimit old{};
+  getrlimit(resource, &old);
+  const rlimit lowered{soft, old.rlim_max};
+  setrlimit(resource, &lowered);
+  std::string what;
+  try {
+    arcverify::run_sweep(grid, quiet_sweep(out, jobs));
+  } catch (const std::runtime_error& e) {
+    what = e.what();
+  }
+  setrlimit(resource, &old);
+  return what;
+}
+
 }  // namespace
 
 // Item 1. On the landed main (before issue 9) the writes were unchecked: past the limit the sweep
@@ -138,17 +156,7 @@ BOOST_AUTO_TEST_CASE(a_failed_write_leaves_no_worker_no_descriptor_and_the_old_h
   const arcverify::Grid grid = arcverify::parse_grid(fast_grid, "fast grid");
   const Dispositions ours;
   const int descriptors = open_descriptors();
-  rlimit old{};
-  getrlimit(RLIMIT_FSIZE, &old);
-  const rlimit small{20000, old.rlim_max};
-  setrlimit(RLIMIT_FSIZE, &small);
-  std::string what;
-  try {
-    arcverify::run_sweep(grid, quiet_sweep(t.path + "/w", 2));
-  } catch (const std::runtime_error& e) {
-    what = e.what();
-  }
-  setrlimit(RLIMIT_FSIZE, &old);
+  const std::string what = sweep_failure_under_limit(grid, t.path + "/w", 2, RLIMIT_FSIZE, 20000);
   BOOST_TEST(what.find("results.jsonl: File too large") != std::string::npos, what);
   BOOST_TEST(Dispositions::all_ours());
   BOOST_TEST(!has_children());
@@ -175,18 +183,9 @@ BOOST_AUTO_TEST_CASE(a_failed_worker_start_leaks_nothing) {
   TempDir t;
   const arcverify::Grid grid = arcverify::parse_grid(fast_grid, "fast grid");
   const int descriptors = open_descriptors();
-  rlimit old{};
-  getrlimit(RLIMIT_NOFILE, &old);
   // Room for the lock, the results file and one worker's two pipes, not for a second worker.
-  const rlimit tight{static_cast<rlim_t>(descriptors + 7), old.rlim_max};
-  setrlimit(RLIMIT_NOFILE, &tight);
-  std::string what;
-  try {
-    arcverify::run_sweep(grid, quiet_sweep(t.path + "/p", 4));
-  } catch (const std::runtime_error& e) {
-    what = e.what();
-  }
-  setrlimit(RLIMIT_NOFILE, &old);
+  const std::string what = sweep_failure_under_limit(grid, t.path + "/p", 4, RLIMIT_NOFILE,
+                                                     static_cast<rlim_t>(descriptors + 7));
   BOOST_TEST(what.find("Too many open files") != std::string::npos, what);
   BOOST_TEST(!has_children());
   BOOST_TEST(open_descriptors() == descriptors);
