@@ -218,6 +218,15 @@ BOOST_AUTO_TEST_CASE(registries_and_results_of_the_wrong_shape_are_refused) {
   fs::create_directories(not_results);
   fs::copy_file(dir + "/manifest.json", not_results + "/manifest.json");
   write_file(not_results + "/results.jsonl", "{\"case_id\": 1}\n{\"case_id\": 2}\n");
+  // Found by fuzz_results: a one-element interval was read past its end.
+  const std::string short_interval = t.path + "/short-interval";
+  fs::create_directories(short_interval);
+  fs::copy_file(dir + "/manifest.json", short_interval + "/manifest.json");
+  std::string line = slurp(dir + "/results.jsonl");
+  line = line.substr(0, line.find('\n'));
+  const std::string interval_line = R"(,"lambda2_interval":[0.5]})";
+  write_file(short_interval + "/results.jsonl",
+             line.substr(0, line.size() - 1) + interval_line + "\n");
   const Bad cases[] = {
       {"registry syntax", registry("syntax", "[[finding]\nid = 1\n"), "syntax.toml:1"},
       {"registry key", registry("key", "[[finding]]\nid = \"x\"\nreason = \"r\"\ncolour = 1\n"),
@@ -227,6 +236,9 @@ BOOST_AUTO_TEST_CASE(registries_and_results_of_the_wrong_shape_are_refused) {
       {"results not of the contract", "report " + not_results + " --out {dir}/rep",
        "results.jsonl:1: not a result line"},
       {"no manifest", "report " + t.path + "/nowhere --out {dir}/rep", "manifest.json"},
+      {"a one-element interval", "report " + short_interval + " --out {dir}/rep",
+       "results.jsonl:1: not a result line: lambda2_interval: must be an array [lo, hi], got "
+       "[0.5]"},
   };
   for (const auto& bad : cases) check_refused(bad, t.path);
 }

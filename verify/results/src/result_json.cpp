@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <utility>
 
 namespace arcverify {
 namespace {
@@ -12,6 +14,13 @@ Json number(double v) {
 
 double number_or_nan(const Json& j) {
   return j.is_number() ? j.get<double>() : std::numeric_limits<double>::quiet_NaN();
+}
+
+std::pair<double, double> interval_from_json(const Json& j) {
+  if (!j.is_array() || j.size() != 2) {
+    throw std::invalid_argument("lambda2_interval: must be an array [lo, hi], got " + j.dump());
+  }
+  return {number_or_nan(j.at(0)), number_or_nan(j.at(1))};
 }
 
 }  // namespace
@@ -99,13 +108,12 @@ MethodResult result_from_json(const Json& j) {
     }
   }
   if (j.contains("lambda2_interval")) {
-    r.lambda2_interval = std::make_pair(number_or_nan(j["lambda2_interval"][0]),
-                                        number_or_nan(j["lambda2_interval"][1]));
+    r.lambda2_interval = interval_from_json(j.at("lambda2_interval"));
   }
-  if (j.contains("proved")) r.proved = j["proved"].get<bool>();
-  if (j.contains("example_s_max")) r.example_s_max = number_or_nan(j["example_s_max"]);
-  if (j.contains("exchange_rounds")) r.exchange_rounds = j["exchange_rounds"].get<long long>();
-  if (j.contains("nodes")) r.node_count = j["nodes"].get<long long>();
+  if (j.contains("proved")) r.proved = j.at("proved").get<bool>();
+  if (j.contains("example_s_max")) r.example_s_max = number_or_nan(j.at("example_s_max"));
+  if (j.contains("exchange_rounds")) r.exchange_rounds = j.at("exchange_rounds").get<long long>();
+  if (j.contains("nodes")) r.node_count = j.at("nodes").get<long long>();
   return r;
 }
 
