@@ -11,6 +11,8 @@ packages=(
   clang-tidy python3
   # solver core
   libboost-dev libboost-system-dev
+  # general polynomial family (solver/general_poly): coefficient vectors, small dense algebra
+  libeigen3-dev
   # optimizers
   coinor-libipopt-dev libnlopt-cxx-dev
   # ball arithmetic: the certified reference's interval proved (verify/proof)

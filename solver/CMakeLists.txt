@@ -1,5 +1,6 @@
 # The mathematics: problem, normalized form, trajectory, closed and printed forms, certified
-# maximum and certified reference. Boost headers only; no optimizer, no file, no report.
+# maximum and certified reference; the general polynomial family and the physical limit
+# (DESIGN §7). Boost and Eigen headers only; no optimizer, no file, no report.
 arcverify_library(solver SOURCES
   src/problem.cpp
   src/result.cpp
@@ -11,4 +12,6 @@ arcverify_library(solver SOURCES
   src/certified.cpp
   src/errata.cpp
   src/physical_limit.cpp
-  PUBLIC Boost::headers)
+  src/general_poly.cpp
+  src/general_max.cpp
+  PUBLIC Boost::headers Eigen3::Eigen)

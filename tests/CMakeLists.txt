@@ -14,6 +14,7 @@ function(arcverify_test name)
 endfunction()
 
 arcverify_test(test_solver arcverify::solver)
+arcverify_test(test_general_poly arcverify::solver)
 arcverify_test(test_cli arcverify::verify)
 add_dependencies(test_cli arcverify)
 arcverify_test(test_optimizers arcverify::verify)
