@@ -75,7 +75,10 @@ const Planted per_method_checks[] = {
 std::vector<std::string> checked_methods() {
   std::vector<std::string> out;
   for (const auto& m : all_methods()) {
-    if (m.tolerance && m.role != MethodRole::reference) out.push_back(m.name);
+    // The bound methods answer other problems: the bound checks' own tests below.
+    if (m.tolerance && m.role != MethodRole::reference && m.role != MethodRole::bound) {
+      out.push_back(m.name);
+    }
   }
   return out;
 }
@@ -235,9 +238,12 @@ BOOST_AUTO_TEST_CASE(the_first_matching_entry_counts_and_an_unmatched_one_is_sta
 // together).
 BOOST_AUTO_TEST_CASE(the_tolerances_are_the_documented_ones) {
   const std::map<std::string, MethodTolerance> documented{
-      {"closed_form", {1e-12, 1e-12}}, {"ipopt", {1e-8, 1e-9}},      {"nlopt_slsqp", {1e-8, 1e-9}},
-      {"nlopt_cobyla", {1e-7, 1e-8}},  {"nlopt_mma", {1e-7, 1e-7}},  {"nlopt_auglag", {1e-7, 1e-8}},
-      {"nlopt_isres", {1e-2, 1e-6}},   {"certified", {1e-12, 1e-12}}};
+      {"closed_form", {1e-12, 1e-12}}, {"ipopt", {1e-8, 1e-9}},
+      {"nlopt_slsqp", {1e-8, 1e-9}},   {"nlopt_cobyla", {1e-7, 1e-8}},
+      {"nlopt_mma", {1e-7, 1e-7}},     {"nlopt_auglag", {1e-7, 1e-8}},
+      {"nlopt_isres", {1e-2, 1e-6}},   {"certified", {1e-12, 1e-12}},
+      {"general_poly", {1e-6, 1e-9}},  {"general_poly_slsqp", {1e-6, 1e-9}},
+      {"physical_limit", {1e-12, 0.0}}};
   for (const auto& m : all_methods()) {
     if (!m.tolerance) continue;
     BOOST_TEST_CONTEXT(m.name) {
@@ -249,4 +255,68 @@ BOOST_AUTO_TEST_CASE(the_tolerances_are_the_documented_ones) {
   BOOST_TEST(check_tol::end_velocity_rel == 1e-9);
   BOOST_TEST(check_tol::consistency_exact == 1e-12);
   BOOST_TEST(check_tol::consistency_optimizer_factor == 2.0);
+  BOOST_TEST(check_tol::bound_rounding == 1e-12);
+}
+
+// The bound checks (DESIGN §7) at their boundaries, on the paper's example at n = 4: the
+// two-term optimum (the reference), the limit and two general brackets, planted.
+namespace {
+
+ResultRow bound_row(const std::string& method, double lower, double upper) {
+  MethodResult r = reference_of(example);
+  r.method = method;
+  r.lambda2_interval.reset();
+  r.lambda1 = r.lambda2 = NAN;
+  r.max_accel_ratio = 1.0;
+  r.end_velocity = 0.0;
+  r.s_max = lower;
+  r.s_bracket = std::make_pair(lower, upper);
+  return {case_id(example), example, r};
+}
+
+std::vector<ResultRow> bound_rows(double general_lower, double general_upper) {
+  const double limit = run_method(*find_method("physical_limit"), example, {}).s_max;
+  return {exact_row(example, reference_method()), bound_row("physical_limit", limit, limit),
+          bound_row("general_poly", general_lower, general_upper)};
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(a_general_result_above_the_limit_is_caught_at_its_tolerance) {
+  const double limit = run_method(*find_method("physical_limit"), example, {}).s_max;
+  BOOST_TEST(std::abs(limit - 3.9487387725027768) <= 4 * 3.9487387725027768 * 2.3e-16);
+  for (const double factor : {2.0, 0.5}) {
+    const double lower = limit * (1 + factor * check_tol::bound_rounding);
+    BOOST_TEST_CONTEXT("lower end at limit x (1 + " << factor << " x bound_rounding)") {
+      BOOST_TEST(flagged(flags_of(bound_rows(lower, 2 * limit)), "general_poly", "above_limit") ==
+                 (factor > 1));
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(a_general_result_below_the_two_term_optimum_is_caught_at_its_tolerance) {
+  const double two = reference_of(example).s_max;  // 2.0833 m
+  const double tolerance = effective_tolerance("general_poly", {}).s_max_rel;
+  for (const double factor : {2.0, 0.5}) {
+    BOOST_TEST_CONTEXT("lower end at two-term x (1 - " << factor << " x tolerance)") {
+      const auto flags = flags_of(bound_rows(two * (1 - factor * tolerance), 3.0));
+      BOOST_TEST(flagged(flags, "general_poly", "below_two_term") == (factor > 1));
+    }
+    BOOST_TEST_CONTEXT("upper end at two-term x (1 - " << factor << " x bound_rounding)") {
+      const double upper = two * (1 - factor * check_tol::bound_rounding);
+      const auto flags = flags_of(bound_rows(upper * (1 - 1e-15), upper));
+      BOOST_TEST(flagged(flags, "general_poly", "below_two_term") == (factor > 1));
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(two_general_brackets_apart_are_caught_at_their_tolerance) {
+  for (const double factor : {2.0, 0.5}) {
+    auto rows = bound_rows(3.0, 3.1);
+    const double lower = 3.1 * (1 + factor * check_tol::bound_rounding) + 0.0;
+    rows.push_back(bound_row("general_poly_slsqp", lower, 3.2));
+    BOOST_TEST_CONTEXT("gap " << factor << " x bound_rounding") {
+      BOOST_TEST(flagged(flags_of(rows), "general_poly_slsqp", "brackets_apart") == (factor > 1));
+    }
+  }
 }

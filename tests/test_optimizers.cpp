@@ -198,3 +198,32 @@ BOOST_AUTO_TEST_CASE(ipopt_from_two_threads_is_serialized_and_correct) {
     }
   }
 }
+
+// DESIGN §7's measured values at the paper's example (kappa = 25, c = 1, s/c): the best
+// polynomial of degree 3..7, by both general solvers, each a bracket around the value; the
+// physical limit above them all; the two-term optimum n = 5 below.
+BOOST_AUTO_TEST_CASE(general_polynomials_at_the_papers_example_match_design_section_7) {
+  const Problem example{5, 5.0, 1.0, 1.0};
+  constexpr double measured_to = 1e-6;  // DESIGN: "measured to about 1e-7"
+  const std::map<int, double> design{{3, 10.0 / 3}, {4, 10.0 / 3}, {5, 3.5}, {6, 3.5}, {7, 3.8309}};
+  const double limit = run_method(*find_method("physical_limit"), example, {}).s_max;
+  BOOST_TEST(rel_diff(limit, 3.9487387725027768) <= 1e-15);
+  for (const auto& [degree, value] : design) {
+    for (const char* method : {"general_poly", "general_poly_slsqp"}) {
+      OptionOverrides o;
+      add_override(o, std::string(method) + ".degree=" + std::to_string(degree));
+      const MethodResult r = run_method(*find_method(method), example, o);
+      BOOST_TEST_CONTEXT(method << " degree " << degree) {
+        BOOST_TEST_REQUIRE(r.status == Status::ok, r.message);
+        BOOST_TEST(r.s_bracket->first <= r.s_bracket->second);
+        // 3.8309 is given to 5 digits.
+        BOOST_TEST(std::abs(r.s_max - value) <= (degree == 7 ? 5e-5 : measured_to * value));
+        BOOST_TEST(r.s_bracket->second >= value * (1 - measured_to));
+        BOOST_TEST(r.s_max < limit);
+        BOOST_TEST(r.max_accel_ratio <= 1.0);
+      }
+    }
+  }
+  const MethodResult two_term = run_method(*find_method(reference_method()), example, {});
+  BOOST_TEST(rel_diff(two_term.s_max, 1.25) <= 1e-12);
+}

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 
+#include "arcverify/methods/catalogue.hpp"
 #include "test_support.hpp"
 
 using arcverify::test::run_arcverify;
@@ -107,7 +108,7 @@ BOOST_AUTO_TEST_CASE(clean_run_exits_0_errata_known_html_well_formed_with_every_
   }
   BOOST_TEST(std::system(("xmllint --noout " + dir + "/junit.xml").c_str()) == 0);
   const std::string csv = slurp(dir + "/results.csv");
-  BOOST_TEST(count(csv, "\n") == 1u + 36u * 9u);
+  BOOST_TEST(count(csv, "\n") == 1u + 36u * arcverify::all_methods().size());
 }
 
 BOOST_AUTO_TEST_CASE(planted_error_is_flagged_exit_1_and_in_the_baseline_diff) {

@@ -171,7 +171,8 @@ std::optional<Plot> error_maps(Plotter& plotter, const Comparison& comparison) {
   int n_min = 1000, n_max = 0;
   for (std::size_t i = 0; i < comparison.rows.size(); ++i) {
     const auto& r = comparison.rows[i].result;
-    if (has_role(r.method, MethodRole::reference) || has_role(r.method, MethodRole::printed)) {
+    if (has_role(r.method, MethodRole::reference) || has_role(r.method, MethodRole::printed) ||
+        has_role(r.method, MethodRole::bound)) {
       continue;
     }
     if (!data.count(r.method)) methods.push_back(r.method);

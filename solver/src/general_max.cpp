@@ -23,10 +23,53 @@ double max_abs(const Eigen::VectorXd& v) {
   return v.cwiseAbs().maxCoeff();
 }
 
+struct Range {
+  double lo, hi;
+};
+
+Range range_of(const Eigen::VectorXd& v, double error) {
+  return {v.minCoeff() - error, v.maxCoeff() + error};
+}
+
+Range times(Range x, Range y) {
+  const double a = x.lo * y.lo, b = x.lo * y.hi, c = x.hi * y.lo, d = x.hi * y.hi;
+  return {std::min({a, b, c, d}), std::max({a, b, c, d})};
+}
+
+double magnitude(Range x) {
+  return std::max(std::abs(x.lo), std::abs(x.hi));
+}
+
+// de Casteljau's value at 1/2 of a Bernstein form.
+double value_at_half(const Eigen::VectorXd& v) {
+  Eigen::VectorXd w = v;
+  for (Eigen::Index level = 1; level < w.size(); ++level) {
+    for (Eigen::Index i = 0; i + level < w.size(); ++i) w(i) = 0.5 * (w(i) + w(i + 1));
+  }
+  return w(0);
+}
+
+// Two enclosures of h on the piece, the smaller taken: the direct one, (max |P|)^2 + (max |Q|)^4,
+// loose by O(w) near a maximum; and the mean-value one, h(mid) + max |h'| w / 2 with
+// h' = 2 P (P' + 2 Q^3) enclosed in interval arithmetic, loose by O(w (w + distance to the
+// maximum)), so that only O(1) pieces per level stay open.
 double piece_bound(const Piece& piece) {
-  const double q = max_abs(piece.q) + piece.error;
-  const double p = max_abs(piece.p) + piece.p_error;
-  return (p * p + q * q * q * q) * (1.0 + 8 * unit);
+  const Range q = range_of(piece.q, piece.error), p = range_of(piece.p, piece.p_error);
+  const double qm = magnitude(q), pm = magnitude(p);
+  const double direct = (pm * pm + qm * qm * qm * qm) * (1.0 + 8 * unit);
+  if (piece.p.size() < 2) return direct;
+  const Eigen::Index d = piece.p.size() - 1;
+  const Eigen::VectorXd dp =
+      static_cast<double>(d) * (piece.p.tail(d) - piece.p.head(d)) / (piece.b - piece.a);
+  const Range dp_range = range_of(dp, 2.0 * d * piece.p_error / (piece.b - piece.a));
+  const Range q3 = times(times(q, q), q);
+  const Range inner{dp_range.lo + 2 * q3.lo, dp_range.hi + 2 * q3.hi};
+  const double slope = 2.0 * magnitude(times(p, inner)) * (1.0 + 16 * unit);
+  const double qh = std::abs(value_at_half(piece.q)) + piece.error;
+  const double ph = std::abs(value_at_half(piece.p)) + piece.p_error;
+  const double mean_value =
+      (ph * ph + qh * qh * qh * qh) * (1.0 + 8 * unit) + slope * 0.5 * (piece.b - piece.a);
+  return std::min(direct, mean_value);
 }
 
 // de Casteljau at 1/2: left and right halves, in place. Each level is a convex combination,

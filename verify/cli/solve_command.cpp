@@ -3,6 +3,7 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <variant>
 
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/results/result_json.hpp"
@@ -26,6 +27,36 @@ std::string show(double v) {
   return std::isfinite(v) ? fmt::format("{:.10g}", v) : "-";
 }
 
+// The best-possible methods solve wider problems than the paper's (DESIGN §7): which one each
+// s_max answers, with the bracket where there is one.
+void print_what_each_answers(const Problem& problem, const std::vector<MethodResult>& results) {
+  bool any = false;
+  for (const auto& r : results) any = any || has_role(r.method, MethodRole::bound);
+  if (!any) return;
+  fmt::print("what each s_max is the best of:\n");
+  for (const auto& r : results) {
+    const auto role = role_of(r.method);
+    std::string what;
+    if (role == MethodRole::bound && r.s_bracket && r.s_bracket->first == r.s_bracket->second) {
+      what = "any trajectory at all (the physical limit, closed form)";
+    } else if (role == MethodRole::bound) {
+      long long degree = problem.n;
+      for (const auto& [key, value] : r.options) {
+        if (key == "degree" && std::get<long long>(value) != 0) degree = std::get<long long>(value);
+      }
+      what = fmt::format("any polynomial of degree {} at rest at both ends", degree);
+      if (r.s_bracket) {
+        what += fmt::format(": in [{:.12g}, {:.12g}] m", r.s_bracket->first, r.s_bracket->second);
+      }
+    } else if (role == MethodRole::printed) {
+      continue;
+    } else {
+      what = fmt::format("the two-term family of the paper, n = {}", problem.n);
+    }
+    fmt::print("  {:<18} {}\n", r.method, what);
+  }
+}
+
 void print_table(const Problem& problem, const std::vector<MethodResult>& results) {
   fmt::print("case: n = {}, tf = {} s, phi = {} m/s^2, c = {} m, kappa = phi tf^2/c = {}\n",
              problem.n, show(problem.tf), show(problem.phi), show(problem.c), show(kappa(problem)));
@@ -33,7 +64,7 @@ void print_table(const Problem& problem, const std::vector<MethodResult>& result
   for (const auto& r : results) {
     if (has_role(r.method, MethodRole::reference) && r.status == Status::ok) reference = r.s_max;
   }
-  fmt::print("{:<14} {:<10} {:>17} {:>17} {:>17} {:>10} {:>17} {:>9} {:>10} {:<16} {:>6} {:>9}\n",
+  fmt::print("{:<18} {:<10} {:>17} {:>17} {:>17} {:>10} {:>17} {:>9} {:>10} {:<16} {:>6} {:>9}\n",
              "method", "status", "lambda1", "lambda2", "s_max [m]", "rel.diff", "max|a|/phi",
              "at [s]", "v(tf)[m/s]", "active bound", "iters", "time[ms]");
   for (const auto& r : results) {
@@ -42,7 +73,7 @@ void print_table(const Problem& problem, const std::vector<MethodResult>& result
             ? fmt::format("{:.2e}", (r.s_max - reference) / std::abs(reference))
             : "-";
     fmt::print(
-        "{:<14} {:<10} {:>17.10e} {:>17.10e} {:>17.14g} {:>10} {:>17.14g} {:>9.4g} "
+        "{:<18} {:<10} {:>17.10e} {:>17.10e} {:>17.14g} {:>10} {:>17.14g} {:>9.4g} "
         "{:>10.2e} {:<16} {:>6} {:>9.4f}\n",
         r.method, to_string(r.status), r.lambda1, r.lambda2, r.s_max, diff, r.max_accel_ratio,
         r.max_accel_at, r.end_velocity,
@@ -50,6 +81,7 @@ void print_table(const Problem& problem, const std::vector<MethodResult>& result
         r.wall_time_s * 1e3);
   }
   fmt::print("rel.diff: (s_max - s_max of certified) / s_max of certified\n");
+  print_what_each_answers(problem, results);
   for (const auto& r : results) {
     if (r.status != Status::ok) fmt::print("{}: {}\n", r.method, r.message);
   }

@@ -2,6 +2,7 @@
 # and the selftest that plants faults in results to prove the checks catch them.
 arcverify_library(compare SOURCES
   src/comparison.cpp
+  src/bound_checks.cpp
   src/known_findings.cpp
   src/selftest.cpp
   PUBLIC arcverify::methods arcverify::results

@@ -7,7 +7,13 @@ arcverify_library(methods SOURCES
   src/exchange_options.cpp
   src/formulation.cpp
   src/exchange.cpp
+  src/ipopt_session.cpp
   src/ipopt_adapter.cpp
+  src/general_formulation.cpp
+  src/general_exchange.cpp
+  src/general_ipopt.cpp
+  src/general_slsqp.cpp
+  src/best_possible_methods.cpp
   src/nlopt_adapter.cpp
   src/library_versions.cpp
   PUBLIC arcverify::solver

@@ -11,6 +11,7 @@
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/solver/errata.hpp"
 #include "arcverify/solver/tolerances.hpp"
+#include "bound_checks.hpp"
 
 namespace arcverify {
 namespace {
@@ -132,6 +133,14 @@ void check_row(Comparison& out, std::size_t i, const MethodResult* ref,
     add_flag(out, i, "status", std::string(to_string(r.status)) + ": " + r.message, NAN, NAN);
     return;
   }
+  // Another problem than the reference's: the bound checks judge it (bound_checks.hpp); its own
+  // point must still be feasible.
+  if (role == MethodRole::bound) {
+    e.s_max_rel = e.lambda1_rel = e.lambda2_rel = e.end_velocity_rel = NAN;
+    const double feasibility = effective_tolerance(r.method, overrides).feasibility;
+    if (!(e.violation <= feasibility)) add_flag(out, i, "infeasible", "", e.violation, feasibility);
+    return;
+  }
   // Without a reference for this case, the reference's own flag says so.
   if (ref) check_against_reference(out, i, *ref, effective_tolerance(r.method, overrides));
 }
@@ -141,7 +150,10 @@ void check_consistency(Comparison& out, const ToleranceOverrides& overrides) {
   std::map<std::pair<std::string, std::string>, std::vector<std::size_t>> groups;
   for (std::size_t i = 0; i < out.rows.size(); ++i) {
     const auto& r = out.rows[i];
-    if (r.result.status != Status::ok || has_role(r.result.method, MethodRole::printed)) continue;
+    if (r.result.status != Status::ok || has_role(r.result.method, MethodRole::printed) ||
+        has_role(r.result.method, MethodRole::bound)) {
+      continue;
+    }
     groups[{r.result.method, normalized_key(r.problem)}].push_back(i);
   }
   for (const auto& [key, members] : groups) {
@@ -232,6 +244,9 @@ Comparison compare(std::vector<ResultRow> rows, const ToleranceOverrides& overri
     check_row(out, i, ref, overrides);
   }
   check_consistency(out, overrides);
+  for (const auto& b : detail::check_bounds(out, overrides)) {
+    add_flag(out, b.row, b.kind, b.detail, b.size, b.tolerance);
+  }
   out.known_flags = mark_known(out.flags, out.registry);
   out.new_flags = static_cast<long long>(out.flags.size()) - out.known_flags;
   summarize(out, overrides);

@@ -10,6 +10,11 @@ namespace arcverify::detail {
 
 MethodSpec ipopt_method();
 std::vector<MethodSpec> nlopt_methods();
+// The best-possible methods (DESIGN §7): the general polynomial by Ipopt and by SLSQP.
+MethodSpec general_poly_method();
+MethodSpec general_poly_slsqp_method();
+// physical_limit and the two above, in report order.
+std::vector<MethodSpec> best_possible_methods();
 
 std::string ipopt_version();
 std::string nlopt_version();

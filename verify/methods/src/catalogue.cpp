@@ -80,6 +80,7 @@ std::vector<MethodSpec>& catalogue() {
     std::vector<MethodSpec> all = closed_methods();
     all.push_back(detail::ipopt_method());
     for (auto& spec : detail::nlopt_methods()) all.push_back(std::move(spec));
+    for (auto& spec : detail::best_possible_methods()) all.push_back(std::move(spec));
     return all;
   }();
   return methods;
@@ -97,6 +98,8 @@ std::string_view to_string(MethodRole role) {
       return "printed";
     case MethodRole::optimizer:
       return "optimizer";
+    case MethodRole::bound:
+      return "bound";
   }
   return "optimizer";
 }

@@ -1,31 +1,22 @@
 // Ipopt adapter: the shared formulation as a TNLP with the exact Hessian. It only translates.
 #include <IpoptConfig.h>
-#include <malloc.h>
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 
 #include <cfloat>
 #include <cmath>
-#include <mutex>
 #include <string>
 
 #include "adapters.hpp"
 #include "arcverify/methods/exchange.hpp"
+#include "ipopt_session.hpp"
 
 namespace arcverify::detail {
 namespace {
 
 using Ipopt::Index;
 using Ipopt::Number;
-
-// Ipopt 3.11 with Debian's sequential MUMPS is not thread-safe: two solves at once in one
-// process crash inside dmumps or return a wrong answer (DESIGN §3). Every solve in this process
-// holds this lock; parallelism comes from worker processes.
-std::mutex& ipopt_lock() {
-  static std::mutex lock;
-  return lock;
-}
 
 class ArcTnlp final : public Ipopt::TNLP {
  public:
@@ -141,97 +132,17 @@ class ArcTnlp final : public Ipopt::TNLP {
   bool finalized_ = false;
 };
 
-const char* status_text(Ipopt::ApplicationReturnStatus s) {
-  switch (s) {
-    case Ipopt::Solve_Succeeded:
-      return "Solve_Succeeded";
-    case Ipopt::Solved_To_Acceptable_Level:
-      return "Solved_To_Acceptable_Level";
-    case Ipopt::Infeasible_Problem_Detected:
-      return "Infeasible_Problem_Detected";
-    case Ipopt::Search_Direction_Becomes_Too_Small:
-      return "Search_Direction_Becomes_Too_Small";
-    case Ipopt::Diverging_Iterates:
-      return "Diverging_Iterates";
-    case Ipopt::User_Requested_Stop:
-      return "User_Requested_Stop";
-    case Ipopt::Feasible_Point_Found:
-      return "Feasible_Point_Found";
-    case Ipopt::Maximum_Iterations_Exceeded:
-      return "Maximum_Iterations_Exceeded";
-    case Ipopt::Restoration_Failed:
-      return "Restoration_Failed";
-    case Ipopt::Error_In_Step_Computation:
-      return "Error_In_Step_Computation";
-    case Ipopt::Maximum_CpuTime_Exceeded:
-      return "Maximum_CpuTime_Exceeded";
-    case Ipopt::Not_Enough_Degrees_Of_Freedom:
-      return "Not_Enough_Degrees_Of_Freedom";
-    case Ipopt::Invalid_Problem_Definition:
-      return "Invalid_Problem_Definition";
-    case Ipopt::Invalid_Option:
-      return "Invalid_Option";
-    case Ipopt::Invalid_Number_Detected:
-      return "Invalid_Number_Detected";
-    case Ipopt::Unrecoverable_Exception:
-      return "Unrecoverable_Exception";
-    case Ipopt::NonIpopt_Exception_Thrown:
-      return "NonIpopt_Exception_Thrown";
-    case Ipopt::Insufficient_Memory:
-      return "Insufficient_Memory";
-    case Ipopt::Internal_Error:
-      return "Internal_Error";
-  }
-  return "unknown Ipopt status";
-}
-
-Status to_status(Ipopt::ApplicationReturnStatus s) {
-  switch (s) {
-    case Ipopt::Solve_Succeeded:
-      return Status::ok;
-    case Ipopt::Infeasible_Problem_Detected:
-      return Status::infeasible;
-    case Ipopt::Maximum_CpuTime_Exceeded:
-      return Status::timeout;
-    default:
-      return Status::failed;  // including Solved_To_Acceptable_Level: not converged
-  }
-}
-
-// Solved_To_Acceptable_Level and a few failures still leave a point worth judging.
-bool point_usable(Ipopt::ApplicationReturnStatus s) {
-  return s == Ipopt::Solve_Succeeded || s == Ipopt::Solved_To_Acceptable_Level ||
-         s == Ipopt::Maximum_Iterations_Exceeded || s == Ipopt::Maximum_CpuTime_Exceeded ||
-         s == Ipopt::Search_Direction_Becomes_Too_Small || s == Ipopt::Feasible_Point_Found ||
-         s == Ipopt::Restoration_Failed;
-}
-
 InnerOutcome solve_once(const Options& o, const Formulation& formulation,
                         const std::array<double, 2>& start) {
   InnerOutcome out;
   std::lock_guard<std::mutex> serialized(ipopt_lock());
   try {
-    // One application per process, reused: creating one (its option registry and MUMPS
-    // set-up) costs more than a whole solve of this two-variable problem.
-    static Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
-    static bool initialized = false;
-    if (!initialized) {
-      // MUMPS allocates and frees its workspace on every factorization; above glibc's default
-      // mmap threshold each one is a fresh mapping and page faults. Keeping such blocks on the
-      // heap made a solve ~2x faster here (bench/bench_methods). Process-wide, set once.
-      mallopt(M_MMAP_THRESHOLD, 256 << 20);
-      mallopt(M_TRIM_THRESHOLD, 512 << 20);
-      app = IpoptApplicationFactory();
-      app->Options()->SetIntegerValue("print_level", 0);
-      app->Options()->SetStringValue("sb", "yes");
-      // "" so that no ./ipopt.opt is read.
-      const auto init = app->Initialize("");
-      if (init != Ipopt::Solve_Succeeded) {
-        out.status = Status::failed;
-        out.message = std::string("Ipopt Initialize: ") + status_text(init);
-        return out;
-      }
-      initialized = true;
+    std::string error;
+    const auto app = ipopt_application(error);
+    if (!Ipopt::IsValid(app)) {
+      out.status = Status::failed;
+      out.message = error;
+      return out;
     }
     auto& opts = *app->Options();
     // Silence first: no banner (sb), no iteration log (print_level 0).

@@ -16,9 +16,9 @@ double number_or_nan(const Json& j) {
   return j.is_number() ? j.get<double>() : std::numeric_limits<double>::quiet_NaN();
 }
 
-std::pair<double, double> interval_from_json(const Json& j) {
+std::pair<double, double> interval_from_json(const Json& j, const char* key) {
   if (!j.is_array() || j.size() != 2) {
-    throw std::invalid_argument("lambda2_interval: must be an array [lo, hi], got " + j.dump());
+    throw std::invalid_argument(std::string(key) + ": must be an array [lo, hi], got " + j.dump());
   }
   return {number_or_nan(j.at(0)), number_or_nan(j.at(1))};
 }
@@ -61,6 +61,7 @@ Json result_to_json(const MethodResult& r) {
   if (r.lambda2_interval) {
     j["lambda2_interval"] = {number(r.lambda2_interval->first), number(r.lambda2_interval->second)};
   }
+  if (r.s_bracket) j["s_bracket"] = {number(r.s_bracket->first), number(r.s_bracket->second)};
   if (r.proved) j["proved"] = *r.proved;
   if (r.example_s_max) j["example_s_max"] = number(*r.example_s_max);
   if (r.exchange_rounds) j["exchange_rounds"] = *r.exchange_rounds;
@@ -108,7 +109,10 @@ MethodResult result_from_json(const Json& j) {
     }
   }
   if (j.contains("lambda2_interval")) {
-    r.lambda2_interval = interval_from_json(j.at("lambda2_interval"));
+    r.lambda2_interval = interval_from_json(j.at("lambda2_interval"), "lambda2_interval");
+  }
+  if (j.contains("s_bracket")) {
+    r.s_bracket = interval_from_json(j.at("s_bracket"), "s_bracket");
   }
   if (j.contains("proved")) r.proved = j.at("proved").get<bool>();
   if (j.contains("example_s_max")) r.example_s_max = number_or_nan(j.at("example_s_max"));

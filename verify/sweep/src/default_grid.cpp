@@ -5,7 +5,8 @@ namespace arcverify {
 
 // n 3..12; kappa over both regimes (1e-2..1e6) and closely around each n's switch; three t_f
 // and three c, so every (n, kappa) appears 9 times (the equal-kappa consistency check).
-// 10 x (15 + 9) x 3 x 3 = 2160 cases.
+// 10 x (15 + 9) x 3 x 3 = 2160 cases. Every method but general_poly (Ipopt on the general
+// polynomial, ~0.1-1 s a case: grids/best_possible.toml runs it).
 const std::string& default_grid_text() {
   static const std::string text = R"(# arcverify built-in default grid
 [grid]
@@ -16,7 +17,8 @@ tf = [0.5, 2.0, 8.0]
 c = [0.5, 1.0, 4.0]
 
 [run]
-methods = "all"
+methods = ["closed_form", "paper_printed", "certified", "ipopt", "nlopt_slsqp", "nlopt_cobyla",
+           "nlopt_mma", "nlopt_auglag", "nlopt_isres", "physical_limit", "general_poly_slsqp"]
 case_timeout_s = 60.0
 )";
   return text;

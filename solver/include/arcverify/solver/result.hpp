@@ -67,6 +67,8 @@ struct MethodResult {
   std::optional<double> example_s_max;       // paper_printed only: printed example's s(t_f) [m]
   std::optional<long long> exchange_rounds;  // optimizers: solves of the exchange method
   std::optional<long long> node_count;       // optimizers: final number of tau nodes
+  // The best-possible methods: [certified lower, upper] of the distance of their problem [m].
+  std::optional<std::pair<double, double>> s_bracket;
 };
 
 // Marks every number of a result as absent (NaN, null in JSON): for a method that produced no

@@ -11,5 +11,8 @@ inline constexpr double consistency_exact = 1e-12;
 // The same spread for an optimizer, as a multiple of its s_max tolerance: two results each
 // within the tolerance of the reference may differ by twice it.
 inline constexpr double consistency_optimizer_factor = 2.0;
+// The best-possible checks (DESIGN §7) between certified ends: a certified lower end may pass a
+// certified upper end only by rounding.
+inline constexpr double bound_rounding = 1e-12;
 
 }  // namespace arcverify::check_tol

@@ -26,6 +26,10 @@ inline constexpr MethodTolerance nlopt_mma{1e-7, 1e-7};
 inline constexpr MethodTolerance nlopt_auglag{1e-7, 1e-8};
 // Global and stochastic on a fixed budget of evaluations: a percent, not digits.
 inline constexpr MethodTolerance nlopt_isres{1e-2, 1e-6};
+// The best-possible methods solve other problems: s_max_rel is the relative width their bracket
+// (or, for the limit, its agreement with the closed form) may reach; the bound checks use it.
+inline constexpr MethodTolerance general_poly{1e-6, 1e-9};
+inline constexpr MethodTolerance physical_limit{1e-12, 0.0};
 }  // namespace tol::method
 
 // A grid's [tolerances.METHOD]; 0 keeps the method's own value.

@@ -1,0 +1,26 @@
+#pragma once
+// Internal: the checks of the best-possible methods (DESIGN §7), which solve wider problems
+// than the reference and so are judged against each other, per case:
+//   below_two_term   general polynomial of degree m >= n: its upper end below the two-term
+//                    optimum (the family contains it), or its lower end below it by more
+//                    than the method's tolerance (the solver missed the optimum);
+//   above_limit      a certified feasible distance (general lower end, or the two-term
+//                    optimum) above the physical limit;
+//   brackets_apart   two general solvers of the same degree whose brackets do not overlap.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "arcverify/compare/comparison.hpp"
+
+namespace arcverify::detail {
+
+struct BoundBreach {
+  std::size_t row;
+  std::string kind, detail;
+  double size, tolerance;
+};
+
+std::vector<BoundBreach> check_bounds(const Comparison& c, const ToleranceOverrides& overrides);
+
+}  // namespace arcverify::detail

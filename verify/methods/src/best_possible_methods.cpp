@@ -1,0 +1,58 @@
+// The methods that answer the reader's next question (DESIGN §7): how far the two-term family
+// is from the best polynomial of its degree and from the physical limit of any trajectory.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+
+#include "adapters.hpp"
+#include "arcverify/solver/physical_limit.hpp"
+
+namespace arcverify::detail {
+namespace {
+
+MethodResult physical_limit(const Problem& p) {
+  MethodResult r;
+  try {
+    validate(p);
+  } catch (const InvalidInput& e) {
+    r.status = Status::invalid;
+    r.message = e.what();
+    clear_numbers(r);
+    return r;
+  }
+  const double k = kappa(p);
+  const double s = physical_limit_normalized(k);
+  r.status = Status::ok;
+  r.lambda1 = r.lambda2 = std::numeric_limits<double>::quiet_NaN();
+  r.s_max = s * p.c;
+  r.s_bracket = std::make_pair(r.s_max, r.s_max);
+  r.max_accel_ratio = 1.0;  // on the friction circle while accelerating and braking
+  r.max_accel_at = 0.0;
+  r.end_velocity = 0.0;
+  r.message = k >= lemniscate_constant * lemniscate_constant
+                  ? fmt::format("cruises: sqrt(kappa) + pi/2 - varpi = {:.15g}", s)
+                  : fmt::format(
+                        "no cruise (kappa < varpi^2): asin(sd(sqrt(kappa/2))^2 / 2) "
+                        "= {:.15g}",
+                        s);
+  return r;
+}
+
+}  // namespace
+
+std::vector<MethodSpec> best_possible_methods() {
+  std::vector<MethodSpec> methods;
+  methods.push_back({"physical_limit",
+                     "the physical limit of any trajectory, in closed form (DESIGN §7)",
+                     MethodRole::bound,
+                     tol::method::physical_limit,
+                     {},
+                     [](const Problem& p, const Options&) { return physical_limit(p); },
+                     {}});
+  methods.push_back(general_poly_method());
+  methods.push_back(general_poly_slsqp_method());
+  return methods;
+}
+
+}  // namespace arcverify::detail

@@ -1,0 +1,153 @@
+#include "general_exchange.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "arcverify/solver/general_max.hpp"
+
+namespace arcverify::detail {
+
+Options general_option_list(const GeneralOptions& d) {
+  return {{"degree", static_cast<long long>(d.degree)},
+          {"nodes", static_cast<long long>(d.nodes)},
+          {"max_rounds", static_cast<long long>(d.max_rounds)},
+          {"feasibility_tol", d.feasibility_tol},
+          {"bracket_tol", d.bracket_tol}};
+}
+
+GeneralOptions general_options_from(const Options& o) {
+  auto as_int = [&](const char* key) {
+    return static_cast<int>(std::clamp<long long>(option_int(o, key), INT_MIN, INT_MAX));
+  };
+  return {as_int("degree"), as_int("nodes"), as_int("max_rounds"),
+          option_double(o, "feasibility_tol"), option_double(o, "bracket_tol")};
+}
+
+void check_general_options(const Options& o) {
+  if (option_int(o, "degree") != 0) {
+    require_between(o, "degree", limits::general_degree_min, limits::general_degree_max);
+  }
+  require_between(o, "nodes", 0, 100000);
+  require_between(o, "max_rounds", 1, 100000);
+  require_between(o, "feasibility_tol", 0.0, 1e-2);
+  require_between(o, "bracket_tol", 0.0, 1.0);
+}
+
+namespace {
+
+// Besides the certified worst point, every local maximum of h above the limit on a uniform
+// sample becomes a node: one re-solve then fixes several violations, not one.
+void add_sampled_violations(GeneralFormulation& f, const Eigen::VectorXd& y, double limit) {
+  constexpr int samples = 2048;
+  const Eigen::VectorXd c = f.coefficients(y);
+  std::vector<double> ratio(samples + 1);
+  for (int i = 0; i <= samples; ++i) {
+    const double tau = static_cast<double>(i) / samples;
+    const double p = f.basis().p_at(c, tau), q = f.basis().q_at(c, tau);
+    ratio[i] = std::sqrt(p * p + q * q * q * q) / f.kappa();
+  }
+  for (int i = 1; i < samples; ++i) {
+    const double tau = static_cast<double>(i) / samples;
+    if (ratio[i] > limit && ratio[i] >= ratio[i - 1] && ratio[i] >= ratio[i + 1] &&
+        !f.has_node(tau)) {
+      f.add_node(tau);
+    }
+  }
+}
+
+MethodResult invalid(const std::string& why) {
+  MethodResult r;
+  r.status = Status::invalid;
+  r.message = why;
+  clear_numbers(r);
+  return r;
+}
+
+}  // namespace
+
+MethodResult solve_general(const Problem& problem, const GeneralOptions& options,
+                           const GeneralSolve& solve) {
+  try {
+    validate(problem);
+  } catch (const InvalidInput& e) {
+    return invalid(e.what());
+  }
+  const int degree = options.degree == 0 ? problem.n : options.degree;
+  if (degree > limits::general_degree_max) {
+    return invalid(
+        fmt::format("degree {} (the case's n): the general family takes 3..{}; give "
+                    "the option degree",
+                    degree, limits::general_degree_max));
+  }
+  const double kappa = arcverify::kappa(problem);
+  // The certified maximum to a tenth of the feasibility tolerance (in h): tighter costs pieces
+  // where h is nearly flat (high degree approaching the cruise), and buys nothing.
+  const double max_tolerance = options.feasibility_tol / 10;
+  GeneralFormulation f(degree, kappa, options.nodes > 0 ? options.nodes : 4 * (degree - 2) + 9);
+  Eigen::VectorXd start = f.start();
+  GeneralInner last;
+  GeneralMax worst;
+  MethodResult r;
+  long long rounds = 0, pieces_total = 0;
+  std::string note;
+  bool have_point = false;
+  while (rounds < options.max_rounds) {
+    ++rounds;
+    last = solve(f, start);
+    r.iterations += last.iterations;
+    r.evaluations += last.evaluations;
+    if (!last.point_usable) break;
+    have_point = true;
+    worst = certified_general_max(f.basis(), f.coefficients(last.y), kappa, max_tolerance);
+    pieces_total += worst.pieces;
+    if (worst.upper_ratio <= 1.0 + options.feasibility_tol) break;
+    if (f.has_node(worst.tau)) {
+      note = "; worst point already a node";
+      break;
+    }
+    f.add_node(worst.tau);
+    add_sampled_violations(f, last.y, 1.0 + options.feasibility_tol);
+    start = last.y;
+  }
+  r.exchange_rounds = rounds;
+  r.node_count = f.node_count();
+  if (!have_point) {
+    r.status = last.status == Status::ok ? Status::failed : last.status;
+    r.message = last.message;
+    clear_numbers(r);
+    return r;
+  }
+  // Lower: the point scaled into certified feasibility. Upper: the dual.
+  const double s = feasibility_scale(worst);
+  const Eigen::VectorXd y = s * last.y;
+  const GeneralMax scaled =
+      certified_general_max(f.basis(), f.coefficients(y), kappa, max_tolerance);
+  const Eigen::VectorXd mu =
+      last.mu.size() == f.node_count() ? last.mu : f.estimate_multipliers(last.y);
+  const double lower = f.distance(y), upper = f.dual_upper_bound(last.y, mu);
+  r.lambda1 = r.lambda2 = std::numeric_limits<double>::quiet_NaN();
+  r.s_max = lower * problem.c;
+  r.s_bracket = std::make_pair(lower * problem.c, upper * problem.c);
+  r.max_accel_ratio = scaled.upper_ratio;
+  r.max_accel_at = scaled.tau * problem.tf;
+  r.end_velocity = 0.0;  // Q(1) = 0 by construction
+  const double width = (upper - lower) / lower;
+  r.message = fmt::format(
+      "degree {}: s in [{:.12g}, {:.12g}] m (width {:.2e}, scale {:.3e}, pieces {} last {}); {}{}",
+      degree, lower * problem.c, upper * problem.c, width, 1.0 - s, pieces_total, scaled.pieces,
+      last.message, note);
+  r.status = last.status;
+  if (r.status == Status::ok && !(width <= options.bracket_tol)) {
+    r.status = Status::failed;
+    r.message +=
+        fmt::format("; bracket width {:.3e} > bracket_tol {:.1e}", width, options.bracket_tol);
+  }
+  return r;
+}
+
+}  // namespace arcverify::detail

@@ -1,0 +1,52 @@
+#pragma once
+// Internal: the exchange method on the general polynomial problem (DESIGN §7), and its two-sided
+// certificate. Solve on the node set; find the worst point of [0, 1] by the certified maximum;
+// add it and re-solve from the last point. At the end the point scaled into certified
+// feasibility is the lower end of the bracket, the Lagrangian dual with the solver's (or
+// estimated) multipliers the upper end.
+#include <Eigen/Dense>
+#include <functional>
+#include <string>
+
+#include "arcverify/methods/method_options.hpp"
+#include "arcverify/solver/problem.hpp"
+#include "arcverify/solver/result.hpp"
+#include "general_formulation.hpp"
+
+namespace arcverify::detail {
+
+struct GeneralInner {
+  Status status = Status::failed;
+  std::string message;
+  Eigen::VectorXd y;
+  Eigen::VectorXd mu;  // multipliers of the node constraints; empty if the solver has none
+  bool point_usable = false;
+  long long iterations = 0;
+  long long evaluations = 0;
+};
+
+using GeneralSolve =
+    std::function<GeneralInner(const GeneralFormulation&, const Eigen::VectorXd& start)>;
+
+struct GeneralOptions {
+  int degree = 0;  // 0: the case's n
+  int nodes = 0;   // initial uniform nodes; 0: 4 (m - 2) + 9
+  int max_rounds = 60;
+  // Certified max |a| / Phi - 1 that ends the exchange; the scaling into feasibility then costs
+  // the lower end at most this (relative).
+  double feasibility_tol = 1e-8;
+  // (upper - lower) / lower of an ok result. The dual end loosens at large kappa: measured up to
+  // 3.8e-4 (Ipopt, n = 10, kappa = 1e6, grids/best_possible.toml); 1e-6 at kappa = 25.
+  double bracket_tol = 1e-3;
+};
+
+// The options every general-polynomial method takes, with defaults, and reading them back.
+Options general_option_list(const GeneralOptions& defaults);
+GeneralOptions general_options_from(const Options& o);
+void check_general_options(const Options& o);
+
+// Fills everything but method, options and wall time. s_max is the bracket's lower end.
+MethodResult solve_general(const Problem& problem, const GeneralOptions& options,
+                           const GeneralSolve& solve);
+
+}  // namespace arcverify::detail

@@ -1,0 +1,194 @@
+// Ipopt on the general polynomial problem: dense exact derivatives (m - 2 <= 22 variables).
+// It only translates; the exchange and the bracket are general_exchange's.
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+
+#include <cmath>
+
+#include "adapters.hpp"
+#include "general_exchange.hpp"
+#include "ipopt_session.hpp"
+
+namespace arcverify::detail {
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+
+class GeneralTnlp final : public Ipopt::TNLP {
+ public:
+  GeneralTnlp(const GeneralFormulation& f, const Eigen::VectorXd& start)
+      : f_(f), start_(start), solution_(start) {}
+
+  const Eigen::VectorXd& solution() const { return solution_; }
+  const Eigen::VectorXd& multipliers() const { return multipliers_; }
+  bool finalized() const { return finalized_; }
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
+                    IndexStyleEnum& index_style) override {
+    n = f_.size();
+    m = f_.node_count();
+    nnz_jac_g = n * m;
+    nnz_h_lag = n * (n + 1) / 2;
+    index_style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l,
+                       Number* g_u) override {
+    for (Index i = 0; i < n; ++i) x_l[i] = -1e19, x_u[i] = 1e19;
+    for (Index j = 0; j < m; ++j) g_l[j] = -1e19, g_u[j] = 0.0;
+    return true;
+  }
+
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number*, Number*, Index,
+                          bool init_lambda, Number*) override {
+    if (!init_x || init_z || init_lambda) return false;
+    for (Index i = 0; i < n; ++i) x[i] = start_(i);
+    return true;
+  }
+
+  bool eval_f(Index n, const Number* x, bool, Number& value) override {
+    value = f_.objective(view(x, n));
+    return true;
+  }
+
+  bool eval_grad_f(Index n, const Number*, bool, Number* grad) override {
+    Eigen::Map<Eigen::VectorXd>(grad, n) = f_.objective_gradient();
+    return true;
+  }
+
+  bool eval_g(Index n, const Number* x, bool, Index m, Number* g) override {
+    const Eigen::VectorXd y = view(x, n);
+    for (Index j = 0; j < m; ++j) g[j] = f_.constraint(j, y);
+    return true;
+  }
+
+  bool eval_jac_g(Index n, const Number* x, bool, Index m, Index, Index* rows, Index* cols,
+                  Number* values) override {
+    if (!values) {
+      for (Index j = 0, k = 0; j < m; ++j) {
+        for (Index i = 0; i < n; ++i, ++k) rows[k] = j, cols[k] = i;
+      }
+      return true;
+    }
+    const Eigen::VectorXd y = view(x, n);
+    for (Index j = 0; j < m; ++j) {
+      Eigen::Map<Eigen::VectorXd>(values + static_cast<std::size_t>(j) * n, n) =
+          f_.constraint_gradient(j, y);
+    }
+    return true;
+  }
+
+  bool eval_h(Index n, const Number* x, bool, Number, Index m, const Number* lambda, bool, Index,
+              Index* rows, Index* cols, Number* values) override {
+    if (!values) {
+      for (Index i = 0, k = 0; i < n; ++i) {
+        for (Index l = 0; l <= i; ++l, ++k) rows[k] = i, cols[k] = l;
+      }
+      return true;
+    }
+    const Eigen::VectorXd y = view(x, n);
+    Eigen::MatrixXd h = Eigen::MatrixXd::Zero(n, n);  // the objective is linear
+    for (Index j = 0; j < m; ++j) f_.add_constraint_hessian(j, y, lambda[j], h);
+    for (Index i = 0, k = 0; i < n; ++i) {
+      for (Index l = 0; l <= i; ++l, ++k) values[k] = h(i, l);
+    }
+    return true;
+  }
+
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*,
+                         const Number*, Index m, const Number*, const Number* lambda, Number,
+                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    if (!x) return;
+    const Eigen::VectorXd y = view(x, n);
+    if (!y.allFinite()) return;
+    solution_ = y;
+    if (lambda) multipliers_ = Eigen::Map<const Eigen::VectorXd>(lambda, m);
+    finalized_ = true;
+  }
+
+ private:
+  static Eigen::VectorXd view(const Number* x, Index n) {
+    return Eigen::Map<const Eigen::VectorXd>(x, n);
+  }
+
+  const GeneralFormulation& f_;
+  Eigen::VectorXd start_, solution_, multipliers_;
+  bool finalized_ = false;
+};
+
+GeneralInner solve_once(const Options& o, const GeneralFormulation& f,
+                        const Eigen::VectorXd& start) {
+  GeneralInner out;
+  std::lock_guard<std::mutex> serialized(ipopt_lock());
+  try {
+    std::string error;
+    const auto app = ipopt_application(error);
+    if (!Ipopt::IsValid(app)) {
+      out.message = error;
+      return out;
+    }
+    auto& opts = *app->Options();
+    opts.SetIntegerValue("print_level", 0);
+    opts.SetStringValue("sb", "yes");
+    opts.SetStringValue("hessian_approximation", "exact");
+    opts.SetNumericValue("tol", option_double(o, "tol"));
+    opts.SetNumericValue("constr_viol_tol", option_double(o, "tol"));
+    opts.SetNumericValue("acceptable_tol", 1e-8);
+    opts.SetNumericValue("bound_relax_factor", 0.0);
+    opts.SetIntegerValue("max_iter", static_cast<int>(option_int(o, "max_iter")));
+    opts.SetNumericValue("max_cpu_time", option_double(o, "max_time_s"));
+    // Warm: each exchange round starts at the last optimum, where a small barrier suffices.
+    opts.SetStringValue("mu_strategy", "monotone");
+    opts.SetNumericValue("mu_init", option_double(o, "mu_init"));
+    opts.SetStringValue("nlp_scaling_method", "none");
+    opts.SetIntegerValue("mumps_mem_percent", 1000);
+    Ipopt::SmartPtr<GeneralTnlp> tnlp = new GeneralTnlp(f, start);
+    const auto status = app->OptimizeTNLP(tnlp);
+    out.status = to_status(status);
+    out.message = std::string("Ipopt: ") + status_text(status);
+    out.y = tnlp->solution();
+    out.mu = tnlp->multipliers();
+    out.point_usable = tnlp->finalized() && point_usable(status);
+    if (auto stats = app->Statistics(); Ipopt::IsValid(stats)) {
+      out.iterations = stats->IterationCount();
+      Index fe = 0, gf = 0, g = 0, jg = 0, h = 0;
+      stats->NumberOfEvaluations(fe, gf, g, jg, h);
+      out.evaluations = fe;
+    }
+  } catch (const std::exception& e) {
+    out.status = Status::failed;
+    out.message = std::string("Ipopt threw: ") + e.what();
+  }
+  return out;
+}
+
+}  // namespace
+
+MethodSpec general_poly_method() {
+  Options defaults = general_option_list({});
+  const Options own{{"tol", 1e-11}, {"max_iter", 500LL}, {"max_time_s", 10.0}, {"mu_init", 1e-4}};
+  defaults.insert(defaults.end(), own.begin(), own.end());
+  return {"general_poly",
+          "best polynomial of degree m (default n) at rest at both ends: Ipopt, exchange, "
+          "bracket [scaled feasible, dual]",
+          MethodRole::bound,
+          tol::method::general_poly,
+          defaults,
+          [](const Problem& p, const Options& o) {
+            return solve_general(p, general_options_from(o),
+                                 [&](const GeneralFormulation& f, const Eigen::VectorXd& start) {
+                                   return solve_once(o, f, start);
+                                 });
+          },
+          [](const Options& o) {
+            check_general_options(o);
+            require_between(o, "tol", 1e-300, 1.0);
+            require_int_at_least(o, "max_iter", 0);
+            require_between(o, "max_time_s", 1e-300, 1e20);
+            require_between(o, "mu_init", 1e-300, 1e20);
+          }};
+}
+
+}  // namespace arcverify::detail

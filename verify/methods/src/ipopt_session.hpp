@@ -1,0 +1,23 @@
+#pragma once
+// Internal: what every Ipopt solve in this process shares: the lock (Ipopt 3.11 with Debian's
+// sequential MUMPS is not thread-safe), the one application and the status mapping.
+#include <IpIpoptApplication.hpp>
+#include <mutex>
+#include <string>
+
+#include "arcverify/solver/result.hpp"
+
+namespace arcverify::detail {
+
+// Held by every solve for its whole duration.
+std::mutex& ipopt_lock();
+// The process's application, created and initialized on first use (call with the lock held);
+// null with `error` set where Ipopt cannot start.
+Ipopt::SmartPtr<Ipopt::IpoptApplication> ipopt_application(std::string& error);
+
+const char* status_text(Ipopt::ApplicationReturnStatus s);
+Status to_status(Ipopt::ApplicationReturnStatus s);
+// Solved_To_Acceptable_Level and a few failures still leave a point worth judging.
+bool point_usable(Ipopt::ApplicationReturnStatus s);
+
+}  // namespace arcverify::detail
