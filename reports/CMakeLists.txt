@@ -4,6 +4,7 @@ find_package(Boost 1.74 REQUIRED COMPONENTS iostreams filesystem system)
 arcverify_library(reports SOURCES
   src/report.cpp
   src/report_document.cpp
+  src/best_possible_section.cpp
   src/summary_json.cpp
   src/baseline.cpp
   src/results_csv.cpp

@@ -204,3 +204,28 @@ BOOST_AUTO_TEST_CASE(bad_input_to_report_exits_2) {
   BOOST_TEST(r.exit_code == 2);
   BOOST_TEST(r.err.find("/nonexistent/dir") != std::string::npos, r.err);
 }
+
+// DESIGN §7 at the paper's example (kappa = 25, c = 1): the section's row for n = 5 holds the
+// two-term optimum 1.25, the best quintic 3.5 and the limit 3.94874 (its closed form).
+BOOST_AUTO_TEST_CASE(the_best_possible_section_reports_the_papers_example) {
+  TempDir t;
+  const auto dir = sweep(t, "best", R"([grid]
+n = [3, 5]
+kappa = [25.0]
+tf = [5.0]
+c = [1.0]
+[run]
+methods = ["certified", "physical_limit", "general_poly_slsqp"]
+)");
+  const auto r = run_arcverify("report " + dir);
+  BOOST_TEST_REQUIRE(r.exit_code == 0, r.out << r.err);
+  const std::string md = slurp(dir + "/report.md");
+  BOOST_TEST(md.find("## How far from the best possible") != std::string::npos);
+  BOOST_TEST(md.find("| 5 | 1 | 31.7 % - 31.7 % | 88.6 % - 88.6 % | 25 | 1.25 | 3.5 | 3.94874 |") !=
+                 std::string::npos,
+             md.substr(md.find("## How far")));
+  BOOST_TEST(md.find("| 3 | 1 | 84.4 % - 84.4 % | 84.4 % - 84.4 % | 25 | 3.33333 | 3.33333 | "
+                     "3.94874 |") != std::string::npos);
+  BOOST_TEST(md.find("Best n inside the two-term family, over the 1 kappa values: 3.") !=
+             std::string::npos);
+}

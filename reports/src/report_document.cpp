@@ -8,6 +8,7 @@
 #include "arcverify/compare/check_tolerances.hpp"
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/solver/errata.hpp"
+#include "best_possible_section.hpp"
 #include "text_format.hpp"
 
 namespace arcverify::reports {
@@ -244,6 +245,7 @@ Document report_document(const ReportInputs& in) {
   summary_section(doc, in.comparison);
   flags_sections(doc, in);
   errata_section(doc, in.comparison);
+  best_possible_section(doc, in.comparison);
   plots_section(doc, in);
   baseline_section(doc, in.baseline, in.baseline_dir);
   tolerances_section(doc, in.overrides);

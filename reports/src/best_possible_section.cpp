@@ -1,0 +1,111 @@
+#include "best_possible_section.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <variant>
+
+#include "arcverify/methods/catalogue.hpp"
+
+namespace arcverify::reports {
+namespace {
+
+// s/c of each family at one (n, kappa).
+struct Point {
+  double two_term = NAN, general = NAN, limit = NAN;
+};
+
+bool is_limit(const MethodResult& r) {
+  return r.s_bracket && r.s_bracket->first == r.s_bracket->second;
+}
+
+bool general_of_degree_n(const ResultRow& row) {
+  for (const auto& [key, value] : row.result.options) {
+    if (key == "degree") {
+      return std::holds_alternative<long long>(value) &&
+             (std::get<long long>(value) == 0 || std::get<long long>(value) == row.problem.n);
+    }
+  }
+  return false;
+}
+
+std::map<int, std::map<double, Point>> collect(const Comparison& cmp) {
+  std::map<int, std::map<double, Point>> by_n;  // n -> kappa -> point
+  for (const auto& row : cmp.rows) {
+    const auto& r = row.result;
+    if (r.status != Status::ok || !std::isfinite(r.s_max)) continue;
+    Point& p = by_n[row.problem.n][kappa(row.problem)];
+    const double s = r.s_max / row.problem.c;
+    const auto role = role_of(r.method);
+    if (role == MethodRole::reference) p.two_term = s;
+    if (role == MethodRole::bound && is_limit(r)) p.limit = s;
+    if (role == MethodRole::bound && !is_limit(r) && general_of_degree_n(row)) {
+      p.general = std::isnan(p.general) ? s : std::max(p.general, s);
+    }
+  }
+  return by_n;
+}
+
+std::string share_range(const std::map<double, Point>& points, double Point::*family) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (const auto& [k, p] : points) {
+    const double share = p.*family / p.limit;
+    if (!std::isfinite(share)) continue;
+    lo = std::min(lo, share), hi = std::max(hi, share);
+  }
+  return std::isfinite(lo) ? fmt::format("{:.1f} % - {:.1f} %", 100 * lo, 100 * hi) : "-";
+}
+
+std::string value(double v) {
+  return std::isfinite(v) ? fmt::format("{:.6g}", v) : "-";
+}
+
+}  // namespace
+
+void best_possible_section(Document& doc, const Comparison& cmp) {
+  const auto by_n = collect(cmp);
+  bool any_limit = false;
+  for (const auto& [n, points] : by_n) {
+    for (const auto& [k, p] : points) any_limit = any_limit || std::isfinite(p.limit);
+  }
+  if (!any_limit) return;
+  doc.heading("How far from the best possible");
+  doc.paragraph(
+      "The two-term optimum of the paper (certified), the best polynomial of the same degree "
+      "(general_poly, general_poly_slsqp: the larger certified lower end) and the physical "
+      "limit of any trajectory (closed form), as shares of the limit (DESIGN §7). At the "
+      "kappa nearest the paper's example (kappa = 25) the values are s/c.");
+  Table t{{"n", "kappa values", "two-term / limit", "degree-n polynomial / limit", "kappa near 25",
+           "two-term s/c", "polynomial s/c", "limit s/c"},
+          {}};
+  for (const auto& [n, points] : by_n) {
+    const auto near = std::min_element(points.begin(), points.end(), [](auto& a, auto& b) {
+      return std::abs(std::log(a.first / 25)) < std::abs(std::log(b.first / 25));
+    });
+    t.rows.push_back({std::to_string(n), std::to_string(points.size()),
+                      share_range(points, &Point::two_term), share_range(points, &Point::general),
+                      value(near->first), value(near->second.two_term), value(near->second.general),
+                      value(near->second.limit)});
+  }
+  doc.table(t);
+  // The best n inside the two-term family, per kappa present for several n.
+  std::map<double, std::pair<int, double>> best;  // kappa -> (n, s/c)
+  for (const auto& [n, points] : by_n) {
+    for (const auto& [k, p] : points) {
+      if (!std::isfinite(p.two_term)) continue;
+      auto [it, fresh] = best.try_emplace(k, n, p.two_term);
+      if (!fresh && p.two_term > it->second.second) it->second = {n, p.two_term};
+    }
+  }
+  std::set<int> best_n;
+  for (const auto& [k, b] : best) best_n.insert(b.first);
+  std::string list;
+  for (int n : best_n) list += (list.empty() ? "" : ", ") + std::to_string(n);
+  doc.paragraph(fmt::format("Best n inside the two-term family, over the {} kappa values: {}.",
+                            best.size(), list.empty() ? "-" : list));
+}
+
+}  // namespace arcverify::reports
