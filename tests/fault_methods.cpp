@@ -34,7 +34,8 @@ MethodSpec faulty(const char* name, const char* description, const char* key, lo
             if (p.n == option_int(o, key)) fault(o);
             return closed_form(p);
           },
-          {}};
+          {},
+          std::nullopt};
 }
 
 // The worker's descriptors past stdio that a program it started would inherit (no FD_CLOEXEC),
@@ -85,6 +86,7 @@ int main(int argc, char** argv) {
                 r.message = inheritable_descriptors();
                 return r;
               },
-              {}});
+              {},
+              std::nullopt});
   return cli::run_cli(argc, argv);
 }

@@ -238,12 +238,12 @@ BOOST_AUTO_TEST_CASE(the_first_matching_entry_counts_and_an_unmatched_one_is_sta
 // together).
 BOOST_AUTO_TEST_CASE(the_tolerances_are_the_documented_ones) {
   const std::map<std::string, MethodTolerance> documented{
-      {"closed_form", {1e-12, 1e-12}}, {"ipopt", {1e-8, 1e-9}},
-      {"nlopt_slsqp", {1e-8, 1e-9}},   {"nlopt_cobyla", {1e-7, 1e-8}},
-      {"nlopt_mma", {1e-7, 1e-7}},     {"nlopt_auglag", {1e-7, 1e-8}},
-      {"nlopt_isres", {1e-2, 1e-6}},   {"certified", {1e-12, 1e-12}},
-      {"general_poly", {1e-6, 1e-9}},  {"general_poly_slsqp", {1e-6, 1e-9}},
-      {"physical_limit", {1e-12, 0.0}}};
+      {"closed_form", {1e-12, 1e-12}},  {"ipopt", {1e-8, 1e-9}},
+      {"nlopt_slsqp", {1e-8, 1e-9}},    {"nlopt_cobyla", {1e-7, 1e-8}},
+      {"nlopt_mma", {1e-7, 1e-7}},      {"nlopt_auglag", {1e-7, 1e-8}},
+      {"nlopt_isres", {1e-2, 1e-6}},    {"certified", {1e-12, 1e-12}},
+      {"general_poly", {1e-6, 1e-9}},   {"general_poly_slsqp", {1e-6, 1e-9}},
+      {"physical_limit", {1e-12, 0.0}}, {"limit_transcription", {1e-12, 0.0}}};
   for (const auto& m : all_methods()) {
     if (!m.tolerance) continue;
     BOOST_TEST_CONTEXT(m.name) {
@@ -256,6 +256,7 @@ BOOST_AUTO_TEST_CASE(the_tolerances_are_the_documented_ones) {
   BOOST_TEST(check_tol::consistency_exact == 1e-12);
   BOOST_TEST(check_tol::consistency_optimizer_factor == 2.0);
   BOOST_TEST(check_tol::bound_rounding == 1e-12);
+  BOOST_TEST(check_tol::transcription_gap_factor == 2.0);
 }
 
 // The bound checks (DESIGN §7) at their boundaries, on the paper's example at n = 4: the
@@ -317,6 +318,30 @@ BOOST_AUTO_TEST_CASE(two_general_brackets_apart_are_caught_at_their_tolerance) {
     rows.push_back(bound_row("general_poly_slsqp", lower, 3.2));
     BOOST_TEST_CONTEXT("gap " << factor << " x bound_rounding") {
       BOOST_TEST(flagged(flags_of(rows), "general_poly_slsqp", "brackets_apart") == (factor > 1));
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(a_transcription_above_the_limit_or_too_far_below_is_caught_at_its_tolerance) {
+  const double limit = run_method(*find_method("physical_limit"), example, {}).s_max;
+  auto transcription = [&](double s) {
+    ResultRow row = bound_row("limit_transcription", s, s);
+    row.result.s_bracket.reset();
+    row.result.options = {{"intervals", 200LL}};
+    return row;
+  };
+  const double allowed = check_tol::transcription_gap_factor / 200;
+  for (const double factor : {2.0, 0.5}) {
+    auto above = bound_rows(3.0, 3.1);
+    above.push_back(transcription(limit * (1 + factor * check_tol::bound_rounding)));
+    BOOST_TEST_CONTEXT("above the limit by " << factor << " x bound_rounding") {
+      BOOST_TEST(flagged(flags_of(above), "limit_transcription", "above_limit") == (factor > 1));
+    }
+    auto below = bound_rows(3.0, 3.1);
+    below.push_back(transcription(limit * (1 - factor * allowed)));
+    BOOST_TEST_CONTEXT("below the limit by " << factor << " x the gap allowed at N = 200") {
+      BOOST_TEST(flagged(flags_of(below), "limit_transcription", "transcription_gap") ==
+                 (factor > 1));
     }
   }
 }

@@ -227,3 +227,26 @@ BOOST_AUTO_TEST_CASE(general_polynomials_at_the_papers_example_match_design_sect
   const MethodResult two_term = run_method(*find_method(reference_method()), example, {});
   BOOST_TEST(rel_diff(two_term.s_max, 1.25) <= 1e-12);
 }
+
+// The transcription approaches the closed form from below as N grows (DESIGN §7), within the
+// gap the check allows; at kappa = 25 and kappa = 0.5 (no cruise).
+BOOST_AUTO_TEST_CASE(the_transcription_approaches_the_limit_from_below) {
+  for (const Problem p : {Problem{3, 5.0, 1.0, 1.0}, Problem{3, 1.0, 0.5, 1.0}}) {
+    const double limit = run_method(*find_method("physical_limit"), p, {}).s_max;
+    double previous_gap = 1.0;
+    for (const long long n : {25LL, 100LL}) {
+      OptionOverrides o;
+      add_override(o, "limit_transcription.intervals=" + std::to_string(n));
+      const MethodResult r = run_method(*find_method("limit_transcription"), p, o);
+      BOOST_TEST_CONTEXT("kappa " << kappa(p) << ", N = " << n) {
+        BOOST_TEST_REQUIRE(r.status == Status::ok, r.message);
+        BOOST_TEST(r.max_accel_ratio <= 1.0);
+        const double gap = (limit - r.s_max) / limit;
+        BOOST_TEST(gap >= 0.0);
+        BOOST_TEST(gap < previous_gap);
+        BOOST_TEST(gap <= 2.0 / static_cast<double>(n));
+        previous_gap = gap;
+      }
+    }
+  }
+}

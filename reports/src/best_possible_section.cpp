@@ -6,8 +6,8 @@
 #include <cmath>
 #include <map>
 #include <set>
-#include <variant>
 
+#include "arcverify/methods/best_possible.hpp"
 #include "arcverify/methods/catalogue.hpp"
 
 namespace arcverify::reports {
@@ -18,18 +18,9 @@ struct Point {
   double two_term = NAN, general = NAN, limit = NAN;
 };
 
-bool is_limit(const MethodResult& r) {
-  return r.s_bracket && r.s_bracket->first == r.s_bracket->second;
-}
-
 bool general_of_degree_n(const ResultRow& row) {
-  for (const auto& [key, value] : row.result.options) {
-    if (key == "degree") {
-      return std::holds_alternative<long long>(value) &&
-             (std::get<long long>(value) == 0 || std::get<long long>(value) == row.problem.n);
-    }
-  }
-  return false;
+  return bound_kind_of(row.result.method) == BoundKind::polynomial &&
+         polynomial_degree(row.result, row.problem) == row.problem.n;
 }
 
 std::map<int, std::map<double, Point>> collect(const Comparison& cmp) {
@@ -41,8 +32,8 @@ std::map<int, std::map<double, Point>> collect(const Comparison& cmp) {
     const double s = r.s_max / row.problem.c;
     const auto role = role_of(r.method);
     if (role == MethodRole::reference) p.two_term = s;
-    if (role == MethodRole::bound && is_limit(r)) p.limit = s;
-    if (role == MethodRole::bound && !is_limit(r) && general_of_degree_n(row)) {
+    if (bound_kind_of(r.method) == BoundKind::limit) p.limit = s;
+    if (general_of_degree_n(row)) {
       p.general = std::isnan(p.general) ? s : std::max(p.general, s);
     }
   }

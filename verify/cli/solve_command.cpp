@@ -3,7 +3,6 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
-#include <variant>
 
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/results/result_json.hpp"
@@ -36,15 +35,15 @@ void print_what_each_answers(const Problem& problem, const std::vector<MethodRes
   fmt::print("what each s_max is the best of:\n");
   for (const auto& r : results) {
     const auto role = role_of(r.method);
+    const auto kind = bound_kind_of(r.method);
     std::string what;
-    if (role == MethodRole::bound && r.s_bracket && r.s_bracket->first == r.s_bracket->second) {
+    if (kind == BoundKind::limit) {
       what = "any trajectory at all (the physical limit, closed form)";
-    } else if (role == MethodRole::bound) {
-      long long degree = problem.n;
-      for (const auto& [key, value] : r.options) {
-        if (key == "degree" && std::get<long long>(value) != 0) degree = std::get<long long>(value);
-      }
-      what = fmt::format("any polynomial of degree {} at rest at both ends", degree);
+    } else if (kind == BoundKind::transcription) {
+      what = "any trajectory at all, discretized: a certified lower bound of the limit";
+    } else if (kind == BoundKind::polynomial) {
+      what = fmt::format("any polynomial of degree {} at rest at both ends",
+                         polynomial_degree(r, problem));
       if (r.s_bracket) {
         what += fmt::format(": in [{:.12g}, {:.12g}] m", r.s_bracket->first, r.s_bracket->second);
       }

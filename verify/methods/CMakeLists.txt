@@ -14,6 +14,7 @@ arcverify_library(methods SOURCES
   src/general_ipopt.cpp
   src/general_slsqp.cpp
   src/best_possible_methods.cpp
+  src/limit_transcription.cpp
   src/nlopt_adapter.cpp
   src/library_versions.cpp
   PUBLIC arcverify::solver

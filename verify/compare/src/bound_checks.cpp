@@ -7,6 +7,7 @@
 #include <variant>
 
 #include "arcverify/compare/check_tolerances.hpp"
+#include "arcverify/methods/best_possible.hpp"
 #include "arcverify/methods/catalogue.hpp"
 
 namespace arcverify::detail {
@@ -15,21 +16,47 @@ namespace {
 struct CaseRows {
   const ResultRow* two_term = nullptr;  // the reference
   const ResultRow* limit = nullptr;
-  std::vector<std::size_t> general;  // rows with a bracket that is not a point
+  std::vector<std::size_t> general;         // polynomial brackets
+  std::vector<std::size_t> transcriptions;  // certified lower bounds of the limit
 };
 
 long long degree_of(const ResultRow& row) {
-  for (const auto& [key, value] : row.result.options) {
-    if (key == "degree" && std::holds_alternative<long long>(value) &&
-        std::get<long long>(value) != 0) {
-      return std::get<long long>(value);
-    }
-  }
-  return row.problem.n;
+  return polynomial_degree(row.result, row.problem);
 }
 
 bool usable(const ResultRow* row) {
   return row && row->result.status == Status::ok && std::isfinite(row->result.s_max);
+}
+
+long long intervals_of(const MethodResult& r) {
+  for (const auto& [key, value] : r.options) {
+    if (key == "intervals" && std::holds_alternative<long long>(value)) {
+      return std::get<long long>(value);
+    }
+  }
+  return 0;
+}
+
+// A transcription is a trajectory: at or below the limit, and within its discretization gap.
+void check_transcription(const Comparison& c, std::size_t i, const ResultRow& limit_row,
+                         std::vector<BoundBreach>& out) {
+  const double lower = c.rows[i].result.s_max, limit = limit_row.result.s_max;
+  if (!std::isfinite(lower)) return;
+  if (!(lower <= limit * (1 + check_tol::bound_rounding))) {
+    out.push_back({i, "above_limit", fmt::format("{:.12g} m > limit {:.12g} m", lower, limit),
+                   (lower - limit) / limit, check_tol::bound_rounding});
+    return;
+  }
+  const long long intervals = intervals_of(c.rows[i].result);
+  if (intervals <= 0) return;
+  const double gap = (limit - lower) / limit;
+  const double allowed = check_tol::transcription_gap_factor / static_cast<double>(intervals);
+  if (!(gap <= allowed)) {
+    out.push_back({i, "transcription_gap",
+                   fmt::format("{:.12g} m below the limit {:.12g} m with {} intervals", lower,
+                               limit, intervals),
+                   gap, allowed});
+  }
 }
 
 }  // namespace
@@ -41,14 +68,11 @@ std::vector<BoundBreach> check_bounds(const Comparison& c, const ToleranceOverri
     const auto role = role_of(row.result.method);
     auto& slot = cases[row.case_id];
     if (role == MethodRole::reference) slot.two_term = &row;
-    if (role != MethodRole::bound || row.result.status != Status::ok || !row.result.s_bracket) {
-      continue;
-    }
-    if (row.result.s_bracket->first == row.result.s_bracket->second) {
-      slot.limit = &row;
-    } else {
-      slot.general.push_back(i);
-    }
+    if (role != MethodRole::bound || row.result.status != Status::ok) continue;
+    const auto kind = bound_kind_of(row.result.method);
+    if (kind == BoundKind::limit) slot.limit = &row;
+    if (kind == BoundKind::polynomial && row.result.s_bracket) slot.general.push_back(i);
+    if (kind == BoundKind::transcription) slot.transcriptions.push_back(i);
   }
   std::vector<BoundBreach> out;
   for (const auto& [id, rows] : cases) {
@@ -86,6 +110,9 @@ std::vector<BoundBreach> check_bounds(const Comparison& c, const ToleranceOverri
                          gap / lower, check_tol::bound_rounding});
         }
       }
+    }
+    if (usable(rows.limit)) {
+      for (std::size_t i : rows.transcriptions) check_transcription(c, i, *rows.limit, out);
     }
     if (usable(rows.two_term) && usable(rows.limit) &&
         !(rows.two_term->result.s_max <=

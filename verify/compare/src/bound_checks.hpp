@@ -6,7 +6,9 @@
 //                    than the method's tolerance (the solver missed the optimum);
 //   above_limit      a certified feasible distance (general lower end, or the two-term
 //                    optimum) above the physical limit;
-//   brackets_apart   two general solvers of the same degree whose brackets do not overlap.
+//   brackets_apart   two general solvers of the same degree whose brackets do not overlap;
+//   transcription_gap  a transcription of N intervals further below the limit than
+//                    check_tol::transcription_gap_factor / N (relative).
 #include <cstddef>
 #include <string>
 #include <vector>

@@ -26,13 +26,15 @@ std::vector<Problem> selftest_cases() {
   return cases;
 }
 
-// Every method that is not an optimizer, and the catalogue's first three optimizers (Ipopt and
-// two NLopt methods): enough to show each check, fast enough for a selftest.
+// Every method compared with the reference that is not an optimizer, and the catalogue's first
+// three optimizers (Ipopt and two NLopt methods): enough to show each check, fast enough for a
+// selftest. The bound methods' checks have their own boundary tests (test_compare).
 const std::vector<std::string>& selftest_methods() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> out;
     int optimizers = 0;
     for (const auto& m : all_methods()) {
+      if (m.role == MethodRole::bound) continue;
       if (m.role != MethodRole::optimizer || ++optimizers <= 3) out.push_back(m.name);
     }
     return out;

@@ -13,6 +13,7 @@ std::vector<MethodSpec> nlopt_methods();
 // The best-possible methods (DESIGN §7): the general polynomial by Ipopt and by SLSQP.
 MethodSpec general_poly_method();
 MethodSpec general_poly_slsqp_method();
+MethodSpec limit_transcription_method();
 // physical_limit and the two above, in report order.
 std::vector<MethodSpec> best_possible_methods();
 

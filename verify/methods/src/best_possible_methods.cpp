@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <variant>
 
 #include "adapters.hpp"
 #include "arcverify/solver/physical_limit.hpp"
@@ -49,10 +50,31 @@ std::vector<MethodSpec> best_possible_methods() {
                      tol::method::physical_limit,
                      {},
                      [](const Problem& p, const Options&) { return physical_limit(p); },
-                     {}});
+                     {},
+                     BoundKind::limit});
   methods.push_back(general_poly_method());
   methods.push_back(general_poly_slsqp_method());
+  methods.push_back(limit_transcription_method());
   return methods;
 }
 
 }  // namespace arcverify::detail
+
+namespace arcverify {
+
+std::optional<BoundKind> bound_kind_of(std::string_view method) {
+  const MethodSpec* spec = find_method(method);
+  return spec ? spec->bound : std::nullopt;
+}
+
+long long polynomial_degree(const MethodResult& r, const Problem& p) {
+  for (const auto& [key, value] : r.options) {
+    if (key == "degree" && std::holds_alternative<long long>(value) &&
+        std::get<long long>(value) != 0) {
+      return std::get<long long>(value);
+    }
+  }
+  return p.n;
+}
+
+}  // namespace arcverify

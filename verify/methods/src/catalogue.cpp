@@ -46,14 +46,16 @@ std::vector<MethodSpec> closed_methods() {
                      tol::method::closed_form,
                      {},
                      [](const Problem& p, const Options&) { return closed_form(p); },
-                     {}});
+                     {},
+                     std::nullopt});
   methods.push_back({"paper_printed",
                      "eqs. (8a)-(10) exactly as printed",
                      MethodRole::printed,
                      std::nullopt,
                      {},
                      [](const Problem& p, const Options&) { return paper_printed(p); },
-                     {}});
+                     {},
+                     std::nullopt});
   const auto certified_defaults = default_certified_options();
   methods.push_back({"certified",
                      "certified optimum of the two-term problem, as an interval",
@@ -71,7 +73,8 @@ std::vector<MethodSpec> closed_methods() {
                      [](const Options& o) {
                        validate_options(certified_options_from(o));
                        require_between(o, "prove", 0, 1);
-                     }});
+                     },
+                     std::nullopt});
   return methods;
 }
 

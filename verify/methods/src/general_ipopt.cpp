@@ -188,7 +188,8 @@ MethodSpec general_poly_method() {
             require_int_at_least(o, "max_iter", 0);
             require_between(o, "max_time_s", 1e-300, 1e20);
             require_between(o, "mu_init", 1e-300, 1e20);
-          }};
+          },
+          BoundKind::polynomial};
 }
 
 }  // namespace arcverify::detail

@@ -98,7 +98,8 @@ MethodSpec general_poly_slsqp_method() {
             require_between(o, "constraint_tol", 0.0, 1.0);
             require_between(o, "maxeval", 1, 1e9);
             require_between(o, "max_time_s", 1e-300, 1e20);
-          }};
+          },
+          BoundKind::polynomial};
 }
 
 }  // namespace arcverify::detail

@@ -234,7 +234,8 @@ MethodSpec ipopt_method() {
                 p, exchange_options_from(o),
                 [&](const Formulation& f, const auto& start) { return solve_once(o, f, start); });
           },
-          check_ipopt_options};
+          check_ipopt_options,
+          std::nullopt};
 }
 
 }  // namespace arcverify::detail

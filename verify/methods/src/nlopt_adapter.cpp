@@ -308,7 +308,8 @@ MethodSpec make_method(const AlgorithmSpec& spec, MethodTolerance tolerance,
                                          return solve_once(spec, o, f, start);
                                        });
           },
-          options_check(spec.form)};
+          options_check(spec.form),
+          std::nullopt};
 }
 
 // The shared exchange defaults with a method's own feasibility and activity tests: each stops

@@ -14,5 +14,8 @@ inline constexpr double consistency_optimizer_factor = 2.0;
 // The best-possible checks (DESIGN §7) between certified ends: a certified lower end may pass a
 // certified upper end only by rounding.
 inline constexpr double bound_rounding = 1e-12;
+// limit_transcription with N intervals may fall short of the limit by this / N (relative): the
+// gap measured is O(1/N), at most 0.95 / N (N = 50, kappa = 1e6; README, best possible).
+inline constexpr double transcription_gap_factor = 2.0;
 
 }  // namespace arcverify::check_tol

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "arcverify/methods/best_possible.hpp"
 #include "arcverify/methods/method_options.hpp"
 #include "arcverify/methods/method_tolerances.hpp"
 #include "arcverify/solver/problem.hpp"
@@ -35,6 +36,8 @@ struct MethodSpec {
   // Refuses an option set the method cannot run with (InvalidInput naming the option and what
   // is allowed), before anything runs; empty: every value of the default's type is allowed.
   std::function<void(const Options&)> check;
+  // Role bound only: what it answers (best_possible.hpp).
+  std::optional<BoundKind> bound;
 };
 
 // In report order: closed forms, reference, optimizers, then methods added at start-up.

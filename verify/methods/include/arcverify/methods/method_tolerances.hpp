@@ -30,6 +30,8 @@ inline constexpr MethodTolerance nlopt_isres{1e-2, 1e-6};
 // (or, for the limit, its agreement with the closed form) may reach; the bound checks use it.
 inline constexpr MethodTolerance general_poly{1e-6, 1e-9};
 inline constexpr MethodTolerance physical_limit{1e-12, 0.0};
+// Its s_max_rel is unused: the transcription's own gap bound is check_tol::transcription_gap.
+inline constexpr MethodTolerance limit_transcription{1e-12, 0.0};
 }  // namespace tol::method
 
 // A grid's [tolerances.METHOD]; 0 keeps the method's own value.
