@@ -191,6 +191,11 @@ BOOST_AUTO_TEST_CASE(paper_reproduces_the_example_and_fig2) {
   const auto r = run_arcverify("paper --out " + t.path + "/paper");
   BOOST_TEST(r.exit_code == 0, r.out << r.err);
   BOOST_TEST(r.out.find("REPRODUCED") == 0u, r.out);
+  // DESIGN §7: 10/3 against sqrt(25) + pi/2 - varpi = 3.94874 (84.4 %); degrees 3, 4, 5.
+  BOOST_TEST(r.out.find("BEST POSSIBLE: the example's best, 3.3333 m (n = 3), is 84.4 % of the "
+                        "physical limit 3.9487 m (any trajectory); the best polynomials of "
+                        "degree 3, 4, 5 reach 3.3333, 3.3333, 3.5 m") != std::string::npos,
+             r.out);
   const std::string html = slurp(t.path + "/paper/paper.html");
   BOOST_TEST(count(html, "<svg") == 1u);
   for (const char* erratum :

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "arcverify/methods/catalogue.hpp"
 #include "arcverify/reports/report.hpp"
 #include "arcverify/results/atomic_file.hpp"
 #include "arcverify/results/output_directory.hpp"
@@ -20,6 +21,26 @@ namespace {
 
 std::string num(double v) {
   return std::isfinite(v) ? fmt::format("{:.15g}", v) : "-";
+}
+
+// The reader's next question (DESIGN §7) at the example: how far its best, n = 3, is from the
+// best polynomial of each degree and from the physical limit of any trajectory.
+std::string best_possible_line() {
+  const Problem example{3, 5.0, 1.0, 1.0};
+  const MethodResult limit = run_method(*find_method("physical_limit"), example, {});
+  const MethodResult two_term = run_method(*find_method(reference_method()), example, {});
+  std::string polynomials;
+  for (int degree : {3, 4, 5}) {
+    OptionOverrides o;
+    add_override(o, "general_poly_slsqp.degree=" + std::to_string(degree));
+    const MethodResult r = run_method(*find_method("general_poly_slsqp"), example, o);
+    polynomials += fmt::format("{}{}", polynomials.empty() ? "" : ", ",
+                               r.status == Status::ok ? fmt::format("{:.5g}", r.s_max) : "-");
+  }
+  return fmt::format(
+      "BEST POSSIBLE: the example's best, {:.5g} m (n = 3), is {:.1f} % of the physical limit "
+      "{:.5g} m (any trajectory); the best polynomials of degree 3, 4, 5 reach {} m",
+      two_term.s_max, 100 * two_term.s_max / limit.s_max, limit.s_max, polynomials);
 }
 
 }  // namespace
@@ -83,6 +104,8 @@ PaperOutcome write_paper(const std::string& out_dir) {
                 sci(worst), sci(tol::closed_form_vs_certified),
                 feasible ? "" : "; the closed form is infeasible");
   doc.paragraph("**" + outcome.verdict + "**");
+  outcome.best_possible = best_possible_line();
+  doc.paragraph(outcome.best_possible);
   doc.heading("The example (paper §3: t_f = 5 s, Phi = 1 m/s^2, c = 1 m)");
   doc.table(t);
   doc.heading("The errata of the printed formula");

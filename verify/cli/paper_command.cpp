@@ -17,7 +17,7 @@ void add_paper_command(CLI::App& app, std::function<int()>& run) {
     run = [out] {
       const auto p = reports::write_paper(*out);
       if (!p.plots_written) std::cerr << "arcverify: " << p.plot_problem << "; Fig. 2 not drawn\n";
-      std::cout << p.verdict << "\n";
+      std::cout << p.verdict << "\n" << p.best_possible << "\n";
       for (const auto& f : p.files) std::cout << "  " << f << "\n";
       return p.reproduced ? exit_code::ok : exit_code::new_flags;
     };

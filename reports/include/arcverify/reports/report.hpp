@@ -33,6 +33,7 @@ std::string default_registry_path();
 struct PaperOutcome {
   bool reproduced = false;
   std::string verdict;
+  std::string best_possible;  // one line: the example against the physical limit (DESIGN §7)
   bool plots_written = false;
   std::string plot_problem;
   std::vector<std::string> files;
