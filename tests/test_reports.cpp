@@ -11,7 +11,6 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 
-#include "arcverify/methods/catalogue.hpp"
 #include "test_support.hpp"
 
 using arcverify::test::run_arcverify;
@@ -22,7 +21,9 @@ using nlohmann::json;
 
 namespace {
 
-// Both regimes, every method; away from the switch so the known switch weaknesses stay out.
+// Both regimes, the default grid's methods (all but the slow general_poly and
+// limit_transcription, which test_optimizers covers); away from the switch so the known switch
+// weaknesses stay out.
 const char* const grid_text = R"(
 [grid]
 n = [3, 4, 6]
@@ -30,8 +31,10 @@ kappa = [0.3, 20.0, 3000.0]
 tf = [1.0, 4.0]
 c = [0.5, 2.0]
 [run]
-methods = "all"
+methods = ["closed_form", "paper_printed", "certified", "ipopt", "nlopt_slsqp", "nlopt_cobyla",
+           "nlopt_mma", "nlopt_auglag", "nlopt_isres", "physical_limit", "general_poly_slsqp"]
 )";
+constexpr std::size_t grid_methods = 11;
 
 std::string sweep(const TempDir& t, const std::string& name, const std::string& text) {
   std::ofstream(t.path + "/" + name + ".toml") << text;
@@ -99,7 +102,7 @@ BOOST_AUTO_TEST_CASE(clean_run_exits_0_errata_known_html_well_formed_with_every_
   for (const char* id : {"id=\"fig2\"", "id=\"regime\"", "id=\"errors\"", "id=\"time\""}) {
     BOOST_TEST(html.find(id) != std::string::npos, id);
   }
-  BOOST_TEST(count(html, "<svg") == 4u);
+  BOOST_TEST(count(html, "<svg") == 5u);  // figure 2, regime, errors, time, best possible
   BOOST_TEST(html.find("http://") == html.find("http://www.w3.org"), "external reference");
   const std::string md = slurp(dir + "/report.md");
   for (const char* method : {"closed_form", "paper_printed", "certified", "ipopt", "nlopt_slsqp",
@@ -108,7 +111,7 @@ BOOST_AUTO_TEST_CASE(clean_run_exits_0_errata_known_html_well_formed_with_every_
   }
   BOOST_TEST(std::system(("xmllint --noout " + dir + "/junit.xml").c_str()) == 0);
   const std::string csv = slurp(dir + "/results.csv");
-  BOOST_TEST(count(csv, "\n") == 1u + 36u * arcverify::all_methods().size());
+  BOOST_TEST(count(csv, "\n") == 1u + 36u * grid_methods);
 }
 
 BOOST_AUTO_TEST_CASE(planted_error_is_flagged_exit_1_and_in_the_baseline_diff) {
@@ -233,4 +236,7 @@ methods = ["certified", "physical_limit", "general_poly_slsqp"]
                      "3.94874 |") != std::string::npos);
   BOOST_TEST(md.find("Best n inside the two-term family, over the 1 kappa values: 3.") !=
              std::string::npos);
+  const std::string html = slurp(dir + "/report.html");
+  BOOST_TEST(html.find("<figure id=\"best-possible\">\n<svg") != std::string::npos);
+  BOOST_TEST(r.err.find("plots") == std::string::npos, r.err);  // a grid without optimizers
 }

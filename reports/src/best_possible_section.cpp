@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <sstream>
 
 #include "arcverify/methods/best_possible.hpp"
 #include "arcverify/methods/catalogue.hpp"
@@ -56,13 +57,50 @@ std::string value(double v) {
 
 }  // namespace
 
-void best_possible_section(Document& doc, const Comparison& cmp) {
-  const auto by_n = collect(cmp);
-  bool any_limit = false;
-  for (const auto& [n, points] : by_n) {
-    for (const auto& [k, p] : points) any_limit = any_limit || std::isfinite(p.limit);
+bool has_best_possible(const Comparison& cmp) {
+  for (const auto& row : cmp.rows) {
+    if (row.result.status == Status::ok && bound_kind_of(row.result.method) == BoundKind::limit) {
+      return true;
+    }
   }
-  if (!any_limit) return;
+  return false;
+}
+
+std::optional<Plot> best_possible_plot(Plotter& plotter, const Comparison& cmp) {
+  if (!has_best_possible(cmp)) return std::nullopt;
+  const auto by_n = collect(cmp);
+  std::ostringstream script, data;
+  script << "set logscale x\nset format x '10^{%L}'\nset grid\nset xlabel 'kappa = phi t_f^2 / c'\n"
+            "set ylabel 's / s_{limit}'\nset yrange [0:1.05]\nset key outside right\nplot ";
+  bool first = true;
+  for (const auto& [n, points] : by_n) {
+    for (const auto family : {&Point::two_term, &Point::general}) {
+      std::ostringstream line;
+      for (const auto& [k, p] : points) {
+        const double share = p.*family / p.limit;
+        if (std::isfinite(share)) line << k << ' ' << share << '\n';
+      }
+      if (line.str().empty()) continue;
+      const bool two = family == &Point::two_term;
+      script << (first ? "" : ", ") << "'-' w lp pt 7 ps 0.5 " << (two ? "dt 1" : "dt 2") << " lc "
+             << n << " t '" << (two ? "two-term" : "degree-n polynomial") << " n = " << n << "'";
+      data << line.str() << "e\n";
+      first = false;
+    }
+  }
+  script << "\n" << data.str();
+  auto svg = plotter.render(script.str(), 900, 450);
+  if (!svg) return std::nullopt;
+  return Plot{"best-possible", "How far from the best possible",
+              "The two-term optimum (solid) and the best polynomial of the same degree (dashed) "
+              "as shares of the physical limit of any trajectory, against kappa, one colour "
+              "per n.",
+              *svg};
+}
+
+void best_possible_section(Document& doc, const Comparison& cmp) {
+  if (!has_best_possible(cmp)) return;
+  const auto by_n = collect(cmp);
   doc.heading("How far from the best possible");
   doc.paragraph(
       "The two-term optimum of the paper (certified), the best polynomial of the same degree "

@@ -14,6 +14,7 @@
 #include "arcverify/sweep/manifest.hpp"
 #include "arcverify/sweep/shard.hpp"
 #include "baseline.hpp"
+#include "best_possible_section.hpp"
 #include "junit.hpp"
 #include "plots.hpp"
 #include "report_document.hpp"
@@ -77,11 +78,14 @@ std::vector<Plot> draw_plots(const Comparison& cmp, ReportOutcome& outcome) {
     for (auto make : {+[](Plotter&p, const Comparison&) { return figure2(p); },
                       +[](Plotter&p, const Comparison&c) { return regime_map(p, c); },
                       +[](Plotter&p, const Comparison&c) { return error_maps(p, c); },
-                      +[](Plotter&p, const Comparison&c) { return time_per_method(p, c); }}) {
+                      +[](Plotter&p, const Comparison&c) { return time_per_method(p, c); },
+                      +[](Plotter&p, const Comparison&c) { return best_possible_plot(p, c); }}) {
       if (auto plot = make(plotter, cmp)) plots.push_back(std::move(*plot));
     }
   }
-  outcome.plots_written = plotter.available() && plots.size() == 4;
+  // A plot with nothing to draw (no optimizer rows, no limit) is skipped, not a failure; a
+  // failed render leaves its reason in problem().
+  outcome.plots_written = plotter.available() && plotter.problem().empty();
   if (!outcome.plots_written) {
     outcome.plot_problem =
         plotter.problem().empty() ? "some plots could not be drawn" : plotter.problem();
