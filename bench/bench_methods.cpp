@@ -13,6 +13,7 @@
 #include "arcverify/solver/certified.hpp"
 #include "arcverify/solver/certified_max.hpp"
 #include "arcverify/solver/closed_form.hpp"
+#include "arcverify/solver/physical_limit.hpp"
 
 namespace {
 
@@ -103,7 +104,45 @@ void BM_prove_interval(benchmark::State& state) {
 
 }  // namespace
 
+// The best-possible methods (DESIGN §7, issue 11's targets): the physical limit's closed form
+// over both branches; the general polynomial at the paper's example by degree; the
+// transcription with N intervals at the example and deep in the cruise regime.
+void BM_physical_limit_formula(benchmark::State& state) {
+  const double kappas[] = {0.01, 0.5, 4.0, 6.875, 25.0, 1e4};
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(arcverify::physical_limit_normalized(kappas[i++ % 6]));
+  }
+}
+
+void BM_bound_method(benchmark::State& state, const char* name, const char* option) {
+  const auto* spec = arcverify::find_method(name);
+  arcverify::OptionOverrides overrides;
+  arcverify::add_override(overrides,
+                          std::string(name) + "." + option + "=" + std::to_string(state.range(0)));
+  const Problem example{5, 5, 1, 1}, cruise{5, 10, 1e2, 1};  // kappa = 25, 1e4
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto r = arcverify::run_method(*spec, i++ % 2 ? cruise : example, overrides);
+    if (r.status != arcverify::Status::ok) state.SkipWithError(r.message.c_str());
+  }
+}
+
 BENCHMARK(BM_closed_form_formula);
+BENCHMARK(BM_physical_limit_formula);
+BENCHMARK_CAPTURE(BM_bound_method, general_poly, "general_poly", "degree")
+    ->Arg(5)
+    ->Arg(7)
+    ->Arg(10)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_bound_method, general_poly_slsqp, "general_poly_slsqp", "degree")
+    ->Arg(5)
+    ->Arg(7)
+    ->Arg(10)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_bound_method, limit_transcription, "limit_transcription", "intervals")
+    ->Arg(200)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_prove_interval);
 BENCHMARK(BM_certified_max);
 BENCHMARK_CAPTURE(BM_method, closed_form, "closed_form");
