@@ -7,6 +7,7 @@
 #include <boost/test/unit_test.hpp>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "arcverify/compare/comparison.hpp"
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/results/case_id.hpp"
+#include "arcverify/solver/closed_form.hpp"
 
 using namespace arcverify;
 
@@ -180,12 +182,33 @@ BOOST_AUTO_TEST_CASE(status_reference_unproved_and_active_bound_fire_exactly_whe
 
 namespace {
 
-Flag flag(const std::string& method, const std::string& kind, const std::string& detail) {
+Flag flag(const std::string& method, const std::string& kind, const std::string& detail,
+          const Problem& problem = example) {
   Flag f;
   f.method = method;
   f.kind = kind;
   f.detail = detail;
+  f.problem = problem;
   return f;
+}
+
+// `count` status flags of ipopt against an entry with the given bound; how many stay known.
+long long known_of(long long count, std::optional<long long> max_count,
+                   std::optional<double> max_share, long long results) {
+  KnownFinding k;
+  k.id = "bounded";
+  k.kind = "status";
+  k.max_count = max_count;
+  k.max_share = max_share;
+  std::vector<KnownFinding> registry{k};
+  std::vector<Flag> flags(static_cast<std::size_t>(count), flag("ipopt", "status", "x"));
+  const long long known = mark_known(flags, registry, {{"ipopt", results}});
+  BOOST_TEST(registry[0].matched == known);
+  BOOST_TEST(registry[0].exceeded == count - known);
+  for (std::size_t i = 0; i < flags.size(); ++i) {
+    BOOST_TEST(flags[i].over_bound == (static_cast<long long>(i) < known ? "" : "bounded"));
+  }
+  return known;
 }
 
 }  // namespace
@@ -224,7 +247,7 @@ BOOST_AUTO_TEST_CASE(the_first_matching_entry_counts_and_an_unmatched_one_is_sta
   std::vector<KnownFinding> registry{first, second, stale};
   std::vector<Flag> flags{flag("ipopt", "status", "a"), flag("nlopt_mma", "status", "b"),
                           flag("ipopt", "s_max_error", "")};
-  BOOST_TEST(mark_known(flags, registry) == 2);
+  BOOST_TEST(mark_known(flags, registry, {}) == 2);
   BOOST_TEST(flags[0].known_id == "first");
   BOOST_TEST(flags[1].known_id == "second");
   BOOST_TEST(!flags[2].known());
@@ -344,4 +367,45 @@ BOOST_AUTO_TEST_CASE(a_transcription_above_the_limit_or_too_far_below_is_caught_
                  (factor > 1));
     }
   }
+}
+
+// Bounded known findings (issue 14, item 3), each at its boundary: at the bound every flag is
+// known; one past it, that one is new.
+BOOST_AUTO_TEST_CASE(a_known_finding_past_its_max_count_makes_the_excess_new) {
+  BOOST_TEST(known_of(5, 5, std::nullopt, 100) == 5);
+  BOOST_TEST(known_of(6, 5, std::nullopt, 100) == 5);
+  BOOST_TEST(known_of(0, 0, std::nullopt, 100) == 0);
+  BOOST_TEST(known_of(1, 0, std::nullopt, 100) == 0);
+  BOOST_TEST(known_of(7, std::nullopt, std::nullopt, 100) == 7);  // unbounded
+}
+
+BOOST_AUTO_TEST_CASE(a_known_finding_past_its_max_share_makes_the_excess_new) {
+  BOOST_TEST(known_of(35, std::nullopt, 0.35, 100) == 35);  // 35 % of 100 results
+  BOOST_TEST(known_of(36, std::nullopt, 0.35, 100) == 35);
+  // max_count is a floor for small grids: 35 % of 10 is 3, the floor 5 allows 5.
+  BOOST_TEST(known_of(5, 5, 0.35, 10) == 5);
+  BOOST_TEST(known_of(6, 5, 0.35, 10) == 5);
+  BOOST_TEST(known_of(40, 5, 0.35, 100) == 35);
+}
+
+BOOST_AUTO_TEST_CASE(a_flag_outside_a_findings_where_is_not_matched_by_it) {
+  KnownFinding k;
+  k.id = "near-switch-n4";
+  k.kind = "status";
+  k.where.n = std::make_pair(4.0, 5.0);
+  k.where.near_switch = 1e-3;
+  const double ks = switch_kappa(4);
+  // kappa = phi tf^2 / c with tf = 1, c = 1.
+  auto at = [](int n, double kappa) { return Problem{n, 1.0, kappa, 1.0}; };
+  std::vector<Flag> flags{flag("ipopt", "status", "", at(4, ks * (1 + 0.5e-3))),
+                          flag("ipopt", "status", "", at(4, ks * (1 + 2e-3))),
+                          flag("ipopt", "status", "", at(3, switch_kappa(3))),
+                          flag("ipopt", "status", "", at(5, switch_kappa(5) * (1 - 0.9e-3)))};
+  std::vector<KnownFinding> registry{k};
+  BOOST_TEST(mark_known(flags, registry, {}) == 2);
+  BOOST_TEST(flags[0].known());
+  BOOST_TEST(!flags[1].known());  // 2e-3 from the switch: past near_switch
+  BOOST_TEST(!flags[2].known());  // n = 3: outside [4, 5]
+  BOOST_TEST(flags[3].known());
+  BOOST_TEST(flags[1].over_bound.empty());  // not matched at all, so not over a bound
 }

@@ -240,3 +240,32 @@ methods = ["certified", "physical_limit", "general_poly_slsqp"]
   BOOST_TEST(html.find("<figure id=\"best-possible\">\n<svg") != std::string::npos);
   BOOST_TEST(r.err.find("plots") == std::string::npos, r.err);  // a grid without optimizers
 }
+
+// Issue 14, item 3: a known finding past its bound fails the run and the report says so. The
+// shipped registry with the strict-inequality erratum (36 of 36 cases here) bounded at 35 and
+// at 36: one past it fails, at it passes.
+BOOST_AUTO_TEST_CASE(a_known_finding_past_its_bound_fails_the_run) {
+  TempDir t;
+  const auto dir = sweep(t, "bounded", grid_text);
+  const std::string shipped = slurp(ARCVERIFY_SOURCE_DIR "/reports/known_findings.toml");
+  const std::string entry = "detail = \"strict-inequality\"\n";
+  BOOST_TEST_REQUIRE(shipped.find(entry) != std::string::npos);
+  for (const int bound : {36, 35}) {
+    std::string text = shipped;
+    text.replace(text.find(entry), entry.size(),
+                 entry + "max_count = " + std::to_string(bound) + "\n");
+    const std::string registry =
+        arcverify::test::write_file(t.path, "registry-" + std::to_string(bound) + ".toml", text);
+    const std::string out = t.path + "/rep-" + std::to_string(bound);
+    const auto r = run_arcverify("report " + dir + " --out " + out + " --registry " + registry);
+    BOOST_TEST_CONTEXT("max_count = " << bound) {
+      BOOST_TEST(r.exit_code == (bound == 36 ? 0 : 1), r.out << r.err);
+      const std::string md = slurp(out + "/report.md");
+      const bool said =
+          md.find(
+              "**Known finding erratum-strict-inequality exceeded its bound: "
+              "36 > 35** (at most 35); the 1 flags past it are new.") != std::string::npos;
+      BOOST_TEST(said == (bound == 35));
+    }
+  }
+}

@@ -43,6 +43,21 @@ std::string best_possible_line() {
       two_term.s_max, 100 * two_term.s_max / limit.s_max, limit.s_max, polynomials);
 }
 
+// Each erratum where it bites: the paper's own example hides two of them (phi/c = 1, c = 1);
+// `shown` counts those that bite off the example.
+Table errata_table(int& shown) {
+  Table errata{{"erratum", "equations", "case", "quantity", "printed", "corrected", "bites"}, {}};
+  for (const Problem& p : {Problem{4, 5, 1, 1}, Problem{4, 5, 4, 2}}) {
+    for (const auto& e : check_errata(p)) {
+      errata.rows.push_back({e.id, e.equations,
+                             fmt::format("n={} tf={} phi={} c={}", p.n, p.tf, p.phi, p.c),
+                             e.quantity, num(e.printed), num(e.corrected), e.bites ? "yes" : "no"});
+      shown += e.bites && p.phi == 4;
+    }
+  }
+  return errata;
+}
+
 }  // namespace
 
 PaperOutcome write_paper(const std::string& out_dir) {
@@ -80,17 +95,8 @@ PaperOutcome write_paper(const std::string& out_dir) {
   }
   outcome.reproduced = worst <= tol::closed_form_vs_certified && feasible;
 
-  // Each erratum where it bites: the paper's own example hides two of them (phi/c = 1, c = 1).
-  Table errata{{"erratum", "equations", "case", "quantity", "printed", "corrected", "bites"}, {}};
   int shown = 0;
-  for (const Problem& p : {Problem{4, 5, 1, 1}, Problem{4, 5, 4, 2}}) {
-    for (const auto& e : check_errata(p)) {
-      errata.rows.push_back({e.id, e.equations,
-                             fmt::format("n={} tf={} phi={} c={}", p.n, p.tf, p.phi, p.c),
-                             e.quantity, num(e.printed), num(e.corrected), e.bites ? "yes" : "no"});
-      shown += e.bites && p.phi == 4;
-    }
-  }
+  const Table errata = errata_table(shown);
   outcome.verdict =
       outcome.reproduced
           ? fmt::format(

@@ -80,6 +80,13 @@ void flags_sections(Document& doc, const ReportInputs& in) {
   std::vector<const Flag*> new_flags, known_flags;
   for (const auto& f : cmp.flags) (f.known() ? known_flags : new_flags).push_back(&f);
   doc.heading("New flags");
+  for (const auto& k : cmp.registry) {
+    if (k.exceeded == 0) continue;
+    doc.paragraph(
+        fmt::format("**Known finding {} exceeded its bound: {} > {}** ({}); the {} "
+                    "flags past it are new.",
+                    k.id, k.matched + k.exceeded, k.allowed, bound_text(k), k.exceeded));
+  }
   if (new_flags.empty()) {
     doc.paragraph("None.");
   } else {
@@ -98,12 +105,14 @@ void flags_sections(Document& doc, const ReportInputs& in) {
   for (const Flag* f : known_flags) {
     if (!example.count(f->known_id)) example[f->known_id] = f->case_id + " (" + f->method + ")";
   }
-  Table known{{"finding", "flags matched", "for example", "reason"}, {}};
+  Table known{
+      {"finding", "flags matched", "bound", "past the bound (new)", "for example", "reason"}, {}};
   std::string stale;
   for (const auto& k : cmp.registry) {
-    known.rows.push_back(
-        {k.id, std::to_string(k.matched), example.count(k.id) ? example[k.id] : "-", k.reason});
-    if (k.matched == 0) stale += (stale.empty() ? "" : ", ") + k.id;
+    known.rows.push_back({k.id, std::to_string(k.matched), bound_text(k),
+                          std::to_string(k.exceeded), example.count(k.id) ? example[k.id] : "-",
+                          k.reason});
+    if (k.matched + k.exceeded == 0) stale += (stale.empty() ? "" : ", ") + k.id;
   }
   doc.table(known);
   doc.paragraph(stale.empty()

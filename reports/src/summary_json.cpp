@@ -51,7 +51,8 @@ Json flag_json(const Flag& f) {
               {"size", num(f.size)},
               {"tolerance", num(f.tolerance)},
               {"known", f.known()},
-              {"finding", f.known_id}};
+              {"finding", f.known_id},
+              {"over_bound", f.over_bound}};
 }
 
 Json summary_json(const Comparison& cmp, const Json& manifest, const std::string& verdict,
@@ -69,8 +70,13 @@ Json summary_json(const Comparison& cmp, const Json& manifest, const std::string
   summary["flags"] = flags;
   Json registry = Json::array();
   for (const auto& k : cmp.registry) {
-    registry.push_back(
-        {{"id", k.id}, {"reason", k.reason}, {"matched", k.matched}, {"stale", k.matched == 0}});
+    registry.push_back({{"id", k.id},
+                        {"reason", k.reason},
+                        {"matched", k.matched},
+                        {"bound", bound_text(k)},
+                        {"allowed", k.allowed},
+                        {"exceeded", k.exceeded},
+                        {"stale", k.matched + k.exceeded == 0}});
   }
   summary["registry"] = registry;
   summary["tolerances"] = tolerances_json(overrides);

@@ -36,7 +36,7 @@ void add_flag(Comparison& out, std::size_t row, const std::string& kind, const s
               double size, double tolerance) {
   const auto& r = out.rows[row];
   out.flags.push_back(
-      {r.case_id, r.problem, r.result.method, kind, detail, size, tolerance, "", ""});
+      {r.case_id, r.problem, r.result.method, kind, detail, size, tolerance, "", "", ""});
   ++out.errors[row].flags;
 }
 
@@ -247,7 +247,9 @@ Comparison compare(std::vector<ResultRow> rows, const ToleranceOverrides& overri
   for (const auto& b : detail::check_bounds(out, overrides)) {
     add_flag(out, b.row, b.kind, b.detail, b.size, b.tolerance);
   }
-  out.known_flags = mark_known(out.flags, out.registry);
+  std::map<std::string, long long> results;
+  for (const auto& row : out.rows) ++results[row.result.method];
+  out.known_flags = mark_known(out.flags, out.registry, results);
   out.new_flags = static_cast<long long>(out.flags.size()) - out.known_flags;
   summarize(out, overrides);
   count_row_flags(out);

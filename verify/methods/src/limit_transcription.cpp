@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <vector>
 
@@ -133,7 +134,7 @@ class TranscriptionTnlp final : public Ipopt::TNLP {
       for (Index k = 0; k + 1 < n; ++k) rows[n + k] = k + 1, cols[n + k] = k;
       return true;
     }
-    std::fill(values, values + 2 * n - 1, 0.0);
+    std::fill(values, values + (2 * static_cast<std::ptrdiff_t>(n) - 1), 0.0);
     const int intervals = t_.intervals();
     for (Index c = 0; c < m; ++c) {
       const int i = c / 2, e = c % 2;

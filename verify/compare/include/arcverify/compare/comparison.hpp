@@ -25,6 +25,7 @@ struct Flag {
   double tolerance = 0.0;
   std::string known_id;  // the registry entry that expects it; empty: a new flag
   std::string known_reason;
+  std::string over_bound;  // a finding matched it, but past that finding's bound: new
   bool known() const { return !known_id.empty(); }
 };
 
