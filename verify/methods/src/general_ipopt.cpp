@@ -1,6 +1,5 @@
 // Ipopt on the general polynomial problem: dense exact derivatives (m - 2 <= 22 variables).
 // It only translates; the exchange and the bracket are general_exchange's.
-#include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 
 #include <cmath>
@@ -151,12 +150,9 @@ GeneralInner solve_once(const Options& o, const GeneralFormulation& f,
     out.y = tnlp->solution();
     out.mu = tnlp->multipliers();
     out.point_usable = tnlp->finalized() && point_usable(status);
-    if (auto stats = app->Statistics(); Ipopt::IsValid(stats)) {
-      out.iterations = stats->IterationCount();
-      Index fe = 0, gf = 0, g = 0, jg = 0, h = 0;
-      stats->NumberOfEvaluations(fe, gf, g, jg, h);
-      out.evaluations = fe;
-    }
+    const IpoptCounts counts = last_solve_counts(*app);
+    out.iterations = counts.iterations;
+    out.evaluations = counts.evaluations;
   } catch (const std::exception& e) {
     out.status = Status::failed;
     out.message = std::string("Ipopt threw: ") + e.what();

@@ -1,7 +1,6 @@
 // Ipopt adapter: the shared formulation as a TNLP with the exact Hessian. It only translates.
 #include <IpoptConfig.h>
 #include <IpIpoptApplication.hpp>
-#include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 
 #include <cfloat>
@@ -165,12 +164,9 @@ InnerOutcome solve_once(const Options& o, const Formulation& formulation,
     out.message = std::string("Ipopt: ") + status_text(status);
     out.y = tnlp->solution();
     out.point_usable = tnlp->finalized() && point_usable(status);
-    if (auto stats = app->Statistics(); Ipopt::IsValid(stats)) {
-      out.iterations = stats->IterationCount();
-      Index f = 0, gf = 0, g = 0, jg = 0, h = 0;
-      stats->NumberOfEvaluations(f, gf, g, jg, h);
-      out.evaluations = f;
-    }
+    const IpoptCounts counts = last_solve_counts(*app);
+    out.iterations = counts.iterations;
+    out.evaluations = counts.evaluations;
   } catch (const std::exception& e) {
     out.status = Status::failed;
     out.message = std::string("Ipopt threw: ") + e.what();

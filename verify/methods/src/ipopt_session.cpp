@@ -1,6 +1,7 @@
 #include "ipopt_session.hpp"
 
 #include <malloc.h>
+#include <IpSolveStatistics.hpp>
 
 namespace arcverify::detail {
 
@@ -97,6 +98,17 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> ipopt_application(std::string& error) {
   }
   app = created;
   return app;
+}
+
+IpoptCounts last_solve_counts(Ipopt::IpoptApplication& app) {
+  IpoptCounts counts;
+  if (auto stats = app.Statistics(); Ipopt::IsValid(stats)) {
+    counts.iterations = stats->IterationCount();
+    Ipopt::Index f = 0, gf = 0, g = 0, jg = 0, h = 0;
+    stats->NumberOfEvaluations(f, gf, g, jg, h);
+    counts.evaluations = f;
+  }
+  return counts;
 }
 
 }  // namespace arcverify::detail

@@ -20,4 +20,11 @@ Status to_status(Ipopt::ApplicationReturnStatus s);
 // Solved_To_Acceptable_Level and a few failures still leave a point worth judging.
 bool point_usable(Ipopt::ApplicationReturnStatus s);
 
+// The last solve's iteration and objective-evaluation counts, where Ipopt kept them.
+struct IpoptCounts {
+  long long iterations = 0;
+  long long evaluations = 0;
+};
+IpoptCounts last_solve_counts(Ipopt::IpoptApplication& app);
+
 }  // namespace arcverify::detail

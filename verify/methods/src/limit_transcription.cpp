@@ -4,7 +4,6 @@
 // on all of it. Every feasible point is a trajectory; scaled into feasibility exactly checked,
 // its distance is a certified lower bound of the limit, which must approach it from below as N
 // grows. Ipopt with sparse exact derivatives (two per constraint, a tridiagonal Hessian).
-#include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 
 #include <fmt/format.h>
@@ -223,9 +222,9 @@ MethodResult transcribe(const Problem& problem, const Options& o) {
   opts.SetStringValue("nlp_scaling_method", "none");
   Ipopt::SmartPtr<TranscriptionTnlp> tnlp = new TranscriptionTnlp(t);
   const auto status = app->OptimizeTNLP(tnlp);
-  if (auto stats = app->Statistics(); Ipopt::IsValid(stats)) {
-    r.iterations = stats->IterationCount();
-  }
+  const IpoptCounts counts = last_solve_counts(*app);
+  r.iterations = counts.iterations;
+  r.evaluations = counts.evaluations;
   const std::vector<double>& y = tnlp->solution();
   if (y.size() != static_cast<std::size_t>(t.variables()) || !point_usable(status)) {
     r.status = to_status(status) == Status::ok ? Status::failed : to_status(status);
