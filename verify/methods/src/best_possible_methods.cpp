@@ -7,21 +7,19 @@
 #include <variant>
 
 #include "adapters.hpp"
+#include "arcverify/solver/derived.hpp"
 #include "arcverify/solver/physical_limit.hpp"
 
 namespace arcverify::detail {
 namespace {
 
 MethodResult physical_limit(const Problem& p) {
-  MethodResult r;
   try {
     validate(p);
   } catch (const InvalidInput& e) {
-    r.status = Status::invalid;
-    r.message = e.what();
-    clear_numbers(r);
-    return r;
+    return invalid_result("", e);  // run_method names the method
   }
+  MethodResult r;
   const double k = kappa(p);
   const double s = physical_limit_normalized(k);
   r.status = Status::ok;

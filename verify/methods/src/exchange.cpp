@@ -12,15 +12,12 @@ namespace arcverify {
 
 MethodResult solve_with_exchange(const Problem& problem, const ExchangeOptions& options,
                                  const InnerSolve& solve) {
-  MethodResult r;
   try {
     validate(problem);
   } catch (const InvalidInput& e) {
-    r.status = Status::invalid;
-    r.message = e.what();
-    clear_numbers(r);
-    return r;
+    return invalid_result("", e);  // run_method names the method
   }
+  MethodResult r;
   Formulation formulation(problem, options.nodes, options.scale_samples);
   std::array<double, 2> start = formulation.start(options.start);
   // Optionally, a first exchange step at the start point: its worst tau (the velocity peak,

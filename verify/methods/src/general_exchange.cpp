@@ -8,6 +8,7 @@
 #include <limits>
 #include <vector>
 
+#include "arcverify/solver/derived.hpp"
 #include "arcverify/solver/general_max.hpp"
 
 namespace arcverify::detail {
@@ -60,14 +61,6 @@ void add_sampled_violations(GeneralFormulation& f, const Eigen::VectorXd& y, dou
   }
 }
 
-MethodResult invalid(const std::string& why) {
-  MethodResult r;
-  r.status = Status::invalid;
-  r.message = why;
-  clear_numbers(r);
-  return r;
-}
-
 }  // namespace
 
 MethodResult solve_general(const Problem& problem, const GeneralOptions& options,
@@ -75,14 +68,14 @@ MethodResult solve_general(const Problem& problem, const GeneralOptions& options
   try {
     validate(problem);
   } catch (const InvalidInput& e) {
-    return invalid(e.what());
+    return invalid_result("", e);  // run_method names the method
   }
   const int degree = options.degree == 0 ? problem.n : options.degree;
   if (degree > limits::general_degree_max) {
-    return invalid(
-        fmt::format("degree {} (the case's n): the general family takes 3..{}; give "
-                    "the option degree",
-                    degree, limits::general_degree_max));
+    return invalid_result(
+        "", InvalidInput(fmt::format("degree {} (the case's n): the general family takes 3..{}; "
+                                     "give the option degree",
+                                     degree, limits::general_degree_max)));
   }
   const double kappa = arcverify::kappa(problem);
   // The certified maximum to a tenth of the feasibility tolerance (in h): tighter costs pieces

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "adapters.hpp"
+#include "arcverify/solver/derived.hpp"
 #include "ipopt_session.hpp"
 
 namespace arcverify::detail {
@@ -189,15 +190,12 @@ double max_ratio(const Transcription& t, const std::vector<double>& y) {
 }
 
 MethodResult transcribe(const Problem& problem, const Options& o) {
-  MethodResult r;
   try {
     validate(problem);
   } catch (const InvalidInput& e) {
-    r.status = Status::invalid;
-    r.message = e.what();
-    clear_numbers(r);
-    return r;
+    return invalid_result("", e);  // run_method names the method
   }
+  MethodResult r;
   const int intervals = static_cast<int>(option_int(o, "intervals"));
   const Transcription t(kappa(problem), intervals);
   std::lock_guard<std::mutex> serialized(ipopt_lock());
