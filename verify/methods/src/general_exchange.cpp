@@ -82,7 +82,7 @@ MethodResult solve_general(const Problem& problem, const GeneralOptions& options
   // where h is nearly flat (high degree approaching the cruise), and buys nothing.
   const double max_tolerance = options.feasibility_tol / 10;
   GeneralFormulation f(degree, kappa, options.nodes > 0 ? options.nodes : 4 * (degree - 2) + 9);
-  Eigen::VectorXd start = f.start();
+  Eigen::VectorXd start = f.start(), start_mu;
   GeneralInner last;
   GeneralMax worst;
   MethodResult r;
@@ -91,7 +91,7 @@ MethodResult solve_general(const Problem& problem, const GeneralOptions& options
   bool have_point = false;
   while (rounds < options.max_rounds) {
     ++rounds;
-    last = solve(f, start);
+    last = solve(f, start, start_mu);
     r.iterations += last.iterations;
     r.evaluations += last.evaluations;
     if (!last.point_usable) break;
@@ -106,6 +106,8 @@ MethodResult solve_general(const Problem& problem, const GeneralOptions& options
     f.add_node(worst.tau);
     add_sampled_violations(f, last.y, 1.0 + options.feasibility_tol);
     start = last.y;
+    start_mu = Eigen::VectorXd::Zero(f.node_count());
+    if (last.mu.size() <= start_mu.size()) start_mu.head(last.mu.size()) = last.mu;
   }
   r.exchange_rounds = rounds;
   r.node_count = f.node_count();

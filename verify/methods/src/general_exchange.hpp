@@ -25,8 +25,10 @@ struct GeneralInner {
   long long evaluations = 0;
 };
 
-using GeneralSolve =
-    std::function<GeneralInner(const GeneralFormulation&, const Eigen::VectorXd& start)>;
+// start_mu: the last round's node multipliers, zeros for the nodes added since; empty on the
+// first round. A solver that can warm-start its duals uses it.
+using GeneralSolve = std::function<GeneralInner(
+    const GeneralFormulation&, const Eigen::VectorXd& start, const Eigen::VectorXd& start_mu)>;
 
 struct GeneralOptions {
   int degree = 0;  // 0: the case's n

@@ -16,8 +16,9 @@ using Ipopt::Number;
 
 class GeneralTnlp final : public Ipopt::TNLP {
  public:
-  GeneralTnlp(const GeneralFormulation& f, const Eigen::VectorXd& start)
-      : f_(f), start_(start), solution_(start) {}
+  GeneralTnlp(const GeneralFormulation& f, const Eigen::VectorXd& start,
+              const Eigen::VectorXd& start_mu)
+      : f_(f), start_(start), start_mu_(start_mu), solution_(start) {}
 
   const Eigen::VectorXd& solution() const { return solution_; }
   const Eigen::VectorXd& multipliers() const { return multipliers_; }
@@ -40,10 +41,17 @@ class GeneralTnlp final : public Ipopt::TNLP {
     return true;
   }
 
-  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number*, Number*, Index,
-                          bool init_lambda, Number*) override {
-    if (!init_x || init_z || init_lambda) return false;
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* z_l, Number* z_u,
+                          Index m, bool init_lambda, Number* lambda) override {
+    if (!init_x) return false;
     for (Index i = 0; i < n; ++i) x[i] = start_(i);
+    if (init_z) {
+      for (Index i = 0; i < n; ++i) z_l[i] = z_u[i] = 0.0;  // the variables have no bounds
+    }
+    if (init_lambda) {
+      if (start_mu_.size() != m) return false;
+      for (Index j = 0; j < m; ++j) lambda[j] = start_mu_(j);
+    }
     return true;
   }
 
@@ -113,12 +121,12 @@ class GeneralTnlp final : public Ipopt::TNLP {
   }
 
   const GeneralFormulation& f_;
-  Eigen::VectorXd start_, solution_, multipliers_;
+  Eigen::VectorXd start_, start_mu_, solution_, multipliers_;
   bool finalized_ = false;
 };
 
-GeneralInner solve_once(const Options& o, const GeneralFormulation& f,
-                        const Eigen::VectorXd& start) {
+GeneralInner solve_once(const Options& o, const GeneralFormulation& f, const Eigen::VectorXd& start,
+                        const Eigen::VectorXd& start_mu) {
   GeneralInner out;
   std::lock_guard<std::mutex> serialized(ipopt_lock());
   try {
@@ -143,7 +151,17 @@ GeneralInner solve_once(const Options& o, const GeneralFormulation& f,
     opts.SetNumericValue("mu_init", option_double(o, "mu_init"));
     opts.SetStringValue("nlp_scaling_method", "none");
     opts.SetIntegerValue("mumps_mem_percent", 1000);
-    Ipopt::SmartPtr<GeneralTnlp> tnlp = new GeneralTnlp(f, start);
+    // From the second round: the last optimum and its multipliers, pushed off the bounds only
+    // a little (warm_start_*), with a small barrier.
+    const bool warm = start_mu.size() == f.node_count() && option_int(o, "warm_start") != 0;
+    opts.SetStringValue("warm_start_init_point", warm ? "yes" : "no");
+    if (warm) {
+      opts.SetNumericValue("mu_init", option_double(o, "warm_mu_init"));
+      opts.SetNumericValue("warm_start_bound_push", 1e-9);
+      opts.SetNumericValue("warm_start_slack_bound_push", 1e-9);
+      opts.SetNumericValue("warm_start_mult_bound_push", 1e-9);
+    }
+    Ipopt::SmartPtr<GeneralTnlp> tnlp = new GeneralTnlp(f, start, start_mu);
     const auto status = app->OptimizeTNLP(tnlp);
     out.status = to_status(status);
     out.message = std::string("Ipopt: ") + status_text(status);
@@ -164,7 +182,8 @@ GeneralInner solve_once(const Options& o, const GeneralFormulation& f,
 
 MethodSpec general_poly_method() {
   Options defaults = general_option_list({});
-  const Options own{{"tol", 1e-11}, {"max_iter", 500LL}, {"max_time_s", 10.0}, {"mu_init", 1e-4}};
+  const Options own{{"tol", 1e-11},    {"max_iter", 500LL}, {"max_time_s", 10.0},
+                    {"mu_init", 1e-4}, {"warm_start", 1LL}, {"warm_mu_init", 1e-9}};
   defaults.insert(defaults.end(), own.begin(), own.end());
   return {"general_poly",
           "best polynomial of degree m (default n) at rest at both ends: Ipopt, exchange, "
@@ -173,10 +192,10 @@ MethodSpec general_poly_method() {
           tol::method::general_poly,
           defaults,
           [](const Problem& p, const Options& o) {
-            return solve_general(p, general_options_from(o),
-                                 [&](const GeneralFormulation& f, const Eigen::VectorXd& start) {
-                                   return solve_once(o, f, start);
-                                 });
+            return solve_general(
+                p, general_options_from(o),
+                [&](const GeneralFormulation& f, const Eigen::VectorXd& start,
+                    const Eigen::VectorXd& start_mu) { return solve_once(o, f, start, start_mu); });
           },
           [](const Options& o) {
             check_general_options(o);
@@ -184,6 +203,8 @@ MethodSpec general_poly_method() {
             require_int_at_least(o, "max_iter", 0);
             require_between(o, "max_time_s", 1e-300, 1e20);
             require_between(o, "mu_init", 1e-300, 1e20);
+            require_between(o, "warm_start", 0, 1);
+            require_between(o, "warm_mu_init", 1e-300, 1e20);
           },
           BoundKind::polynomial};
 }

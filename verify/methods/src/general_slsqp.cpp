@@ -88,9 +88,8 @@ MethodSpec general_poly_slsqp_method() {
           defaults,
           [](const Problem& p, const Options& o) {
             return solve_general(p, general_options_from(o),
-                                 [&](const GeneralFormulation& f, const Eigen::VectorXd& start) {
-                                   return solve_once(o, f, start);
-                                 });
+                                 [&](const GeneralFormulation& f, const Eigen::VectorXd& start,
+                                     const Eigen::VectorXd&) { return solve_once(o, f, start); });
           },
           [](const Options& o) {
             check_general_options(o);

@@ -210,6 +210,7 @@ MethodResult transcribe(const Problem& problem, const Options& o) {
   opts.SetIntegerValue("print_level", 0);
   opts.SetStringValue("sb", "yes");
   opts.SetStringValue("hessian_approximation", "exact");
+  opts.SetStringValue("warm_start_init_point", "no");  // the application is shared
   opts.SetNumericValue("tol", option_double(o, "tol"));
   opts.SetNumericValue("constr_viol_tol", option_double(o, "tol"));
   opts.SetNumericValue("bound_relax_factor", 0.0);
