@@ -229,11 +229,12 @@ methods = ["certified", "physical_limit", "general_poly_slsqp"]
   BOOST_TEST_REQUIRE(r.exit_code == 0, r.out << r.err);
   const std::string md = slurp(dir + "/report.md");
   BOOST_TEST(md.find("## How far from the best possible") != std::string::npos);
-  BOOST_TEST(md.find("| 5 | 1 | 31.7 % - 31.7 % | 88.6 % - 88.6 % | 25 | 1.25 | 3.5 | 3.94874 |") !=
-                 std::string::npos,
-             md.substr(md.find("## How far")));
+  BOOST_TEST(
+      md.find("| 5 | 1 | 31.7 % - 31.7 % | 88.6 % - 88.6 % | 25 | 1.25 | 3.5 | 3.94874 | - |") !=
+          std::string::npos,
+      md.substr(md.find("## How far")));
   BOOST_TEST(md.find("| 3 | 1 | 84.4 % - 84.4 % | 84.4 % - 84.4 % | 25 | 3.33333 | 3.33333 | "
-                     "3.94874 |") != std::string::npos);
+                     "3.94874 | - |") != std::string::npos);
   BOOST_TEST(md.find("Best n inside the two-term family, over the 1 kappa values: 3.") !=
              std::string::npos);
   const std::string html = slurp(dir + "/report.html");

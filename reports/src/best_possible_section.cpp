@@ -16,7 +16,7 @@ namespace {
 
 // s/c of each family at one (n, kappa).
 struct Point {
-  double two_term = NAN, general = NAN, limit = NAN;
+  double two_term = NAN, general = NAN, limit = NAN, transcription = NAN;
 };
 
 bool general_of_degree_n(const ResultRow& row) {
@@ -34,6 +34,7 @@ std::map<int, std::map<double, Point>> collect(const Comparison& cmp) {
     const auto role = role_of(r.method);
     if (role == MethodRole::reference) p.two_term = s;
     if (bound_kind_of(r.method) == BoundKind::limit) p.limit = s;
+    if (bound_kind_of(r.method) == BoundKind::transcription) p.transcription = s;
     if (general_of_degree_n(row)) {
       p.general = std::isnan(p.general) ? s : std::max(p.general, s);
     }
@@ -105,10 +106,11 @@ void best_possible_section(Document& doc, const Comparison& cmp) {
   doc.paragraph(
       "The two-term optimum of the paper (certified), the best polynomial of the same degree "
       "(general_poly, general_poly_slsqp: the larger certified lower end) and the physical "
-      "limit of any trajectory (closed form), as shares of the limit (DESIGN §7). At the "
+      "limit of any trajectory (closed form), as shares of the limit (DESIGN §7); the "
+      "transcription's share shows how close a direct discretization comes from below. At the "
       "kappa nearest the paper's example (kappa = 25) the values are s/c.");
   Table t{{"n", "kappa values", "two-term / limit", "degree-n polynomial / limit", "kappa near 25",
-           "two-term s/c", "polynomial s/c", "limit s/c"},
+           "two-term s/c", "polynomial s/c", "limit s/c", "transcription / limit"},
           {}};
   for (const auto& [n, points] : by_n) {
     const auto near = std::min_element(points.begin(), points.end(), [](auto& a, auto& b) {
@@ -117,7 +119,7 @@ void best_possible_section(Document& doc, const Comparison& cmp) {
     t.rows.push_back({std::to_string(n), std::to_string(points.size()),
                       share_range(points, &Point::two_term), share_range(points, &Point::general),
                       value(near->first), value(near->second.two_term), value(near->second.general),
-                      value(near->second.limit)});
+                      value(near->second.limit), share_range(points, &Point::transcription)});
   }
   doc.table(t);
   // The best n inside the two-term family, per kappa present for several n.
