@@ -6,6 +6,7 @@
 #include <climits>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "arcverify/solver/derived.hpp"
@@ -58,6 +59,37 @@ void add_sampled_violations(GeneralFormulation& f, const Eigen::VectorXd& y, dou
         !f.has_node(tau)) {
       f.add_node(tau);
     }
+  }
+}
+
+// The bracket of the last point: below, the point scaled into certified feasibility; above,
+// the dual with the solver's multipliers (or estimated ones). Fills every number of r, its
+// message and status.
+void finish_bracket(const Problem& problem, const GeneralFormulation& f, const GeneralInner& last,
+                    const GeneralMax& worst, double max_tolerance, double bracket_tol,
+                    const std::string& exchange_note, MethodResult& r) {
+  const double kappa = f.kappa();
+  const double s = feasibility_scale(worst);
+  const Eigen::VectorXd y = s * last.y;
+  const GeneralMax scaled =
+      certified_general_max(f.basis(), f.coefficients(y), kappa, max_tolerance);
+  const Eigen::VectorXd mu =
+      last.mu.size() == f.node_count() ? last.mu : f.estimate_multipliers(last.y);
+  const double lower = f.distance(y), upper = f.dual_upper_bound(last.y, mu);
+  r.lambda1 = r.lambda2 = std::numeric_limits<double>::quiet_NaN();
+  r.s_max = lower * problem.c;
+  r.s_bracket = std::make_pair(lower * problem.c, upper * problem.c);
+  r.max_accel_ratio = scaled.upper_ratio;
+  r.max_accel_at = scaled.tau * problem.tf;
+  r.end_velocity = 0.0;  // Q(1) = 0 by construction
+  const double width = (upper - lower) / lower;
+  r.message = fmt::format("degree {}: s in [{:.12g}, {:.12g}] m (width {:.2e}, scale {:.3e}); {}{}",
+                          f.basis().degree(), lower * problem.c, upper * problem.c, width, 1.0 - s,
+                          last.message, exchange_note);
+  r.status = last.status;
+  if (r.status == Status::ok && !(width <= bracket_tol)) {
+    r.status = Status::failed;
+    r.message += fmt::format("; bracket width {:.3e} > bracket_tol {:.1e}", width, bracket_tol);
   }
 }
 
@@ -117,31 +149,8 @@ MethodResult solve_general(const Problem& problem, const GeneralOptions& options
     clear_numbers(r);
     return r;
   }
-  // Lower: the point scaled into certified feasibility. Upper: the dual.
-  const double s = feasibility_scale(worst);
-  const Eigen::VectorXd y = s * last.y;
-  const GeneralMax scaled =
-      certified_general_max(f.basis(), f.coefficients(y), kappa, max_tolerance);
-  const Eigen::VectorXd mu =
-      last.mu.size() == f.node_count() ? last.mu : f.estimate_multipliers(last.y);
-  const double lower = f.distance(y), upper = f.dual_upper_bound(last.y, mu);
-  r.lambda1 = r.lambda2 = std::numeric_limits<double>::quiet_NaN();
-  r.s_max = lower * problem.c;
-  r.s_bracket = std::make_pair(lower * problem.c, upper * problem.c);
-  r.max_accel_ratio = scaled.upper_ratio;
-  r.max_accel_at = scaled.tau * problem.tf;
-  r.end_velocity = 0.0;  // Q(1) = 0 by construction
-  const double width = (upper - lower) / lower;
-  r.message = fmt::format(
-      "degree {}: s in [{:.12g}, {:.12g}] m (width {:.2e}, scale {:.3e}, pieces {} last {}); {}{}",
-      degree, lower * problem.c, upper * problem.c, width, 1.0 - s, pieces_total, scaled.pieces,
-      last.message, note);
-  r.status = last.status;
-  if (r.status == Status::ok && !(width <= options.bracket_tol)) {
-    r.status = Status::failed;
-    r.message +=
-        fmt::format("; bracket width {:.3e} > bracket_tol {:.1e}", width, options.bracket_tol);
-  }
+  note += fmt::format("; certified-max pieces {} in all", pieces_total);
+  finish_bracket(problem, f, last, worst, max_tolerance, options.bracket_tol, note, r);
   return r;
 }
 

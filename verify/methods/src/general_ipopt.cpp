@@ -136,10 +136,7 @@ GeneralInner solve_once(const Options& o, const GeneralFormulation& f, const Eig
       out.message = error;
       return out;
     }
-    auto& opts = *app->Options();
-    opts.SetIntegerValue("print_level", 0);
-    opts.SetStringValue("sb", "yes");
-    opts.SetStringValue("hessian_approximation", "exact");
+    auto& opts = baseline_options(*app);
     opts.SetNumericValue("tol", option_double(o, "tol"));
     opts.SetNumericValue("constr_viol_tol", option_double(o, "tol"));
     opts.SetNumericValue("acceptable_tol", 1e-8);

@@ -143,12 +143,7 @@ InnerOutcome solve_once(const Options& o, const Formulation& formulation,
       out.message = error;
       return out;
     }
-    auto& opts = *app->Options();
-    // Silence first: no banner (sb), no iteration log (print_level 0).
-    opts.SetIntegerValue("print_level", 0);
-    opts.SetStringValue("sb", "yes");
-    opts.SetStringValue("hessian_approximation", "exact");
-    opts.SetStringValue("warm_start_init_point", "no");  // the application is shared
+    auto& opts = baseline_options(*app);
     opts.SetNumericValue("tol", option_double(o, "tol"));
     opts.SetNumericValue("constr_viol_tol", option_double(o, "constr_viol_tol"));
     opts.SetNumericValue("acceptable_tol", option_double(o, "acceptable_tol"));

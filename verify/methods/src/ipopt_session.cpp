@@ -100,6 +100,15 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> ipopt_application(std::string& error) {
   return app;
 }
 
+Ipopt::OptionsList& baseline_options(Ipopt::IpoptApplication& app) {
+  Ipopt::OptionsList& opts = *app.Options();
+  opts.SetIntegerValue("print_level", 0);
+  opts.SetStringValue("sb", "yes");
+  opts.SetStringValue("hessian_approximation", "exact");
+  opts.SetStringValue("warm_start_init_point", "no");
+  return opts;
+}
+
 IpoptCounts last_solve_counts(Ipopt::IpoptApplication& app) {
   IpoptCounts counts;
   if (auto stats = app.Statistics(); Ipopt::IsValid(stats)) {

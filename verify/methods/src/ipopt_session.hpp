@@ -15,6 +15,11 @@ std::mutex& ipopt_lock();
 // null with `error` set where Ipopt cannot start.
 Ipopt::SmartPtr<Ipopt::IpoptApplication> ipopt_application(std::string& error);
 
+// The options every solve starts from, set before its own: silent (print_level 0, no banner),
+// the exact Hessian, and no warm start. The application is shared per process, so a method
+// that did not set an option would otherwise inherit the last method's value.
+Ipopt::OptionsList& baseline_options(Ipopt::IpoptApplication& app);
+
 const char* status_text(Ipopt::ApplicationReturnStatus s);
 Status to_status(Ipopt::ApplicationReturnStatus s);
 // Solved_To_Acceptable_Level and a few failures still leave a point worth judging.

@@ -206,11 +206,7 @@ MethodResult transcribe(const Problem& problem, const Options& o) {
     clear_numbers(r);
     return r;
   }
-  auto& opts = *app->Options();
-  opts.SetIntegerValue("print_level", 0);
-  opts.SetStringValue("sb", "yes");
-  opts.SetStringValue("hessian_approximation", "exact");
-  opts.SetStringValue("warm_start_init_point", "no");  // the application is shared
+  auto& opts = baseline_options(*app);
   opts.SetNumericValue("tol", option_double(o, "tol"));
   opts.SetNumericValue("constr_viol_tol", option_double(o, "tol"));
   opts.SetNumericValue("bound_relax_factor", 0.0);
