@@ -92,8 +92,8 @@ std::string to_markdown(const Document& d) {
         out << "```\n" << b.text << "\n```\n\n";
         break;
       case Block::Kind::plot:
-        out << "*Plot: " << b.plot.title << "* — inline in report.html (#" << b.plot.id << "). "
-            << b.plot.caption << "\n\n";
+        out << "*Plot: " << b.plot.title << "* — inline in " << d.html_name << " (#" << b.plot.id
+            << "). " << b.plot.caption << "\n\n";
         break;
       case Block::Kind::table:
         out << '|';

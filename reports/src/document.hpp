@@ -22,6 +22,7 @@ struct Block {
 
 struct Document {
   std::string title;
+  std::string html_name = "report.html";  // where the Markdown says the plots are
   std::vector<Block> blocks;
 
   void heading(const std::string& text, int level = 2) {

@@ -73,6 +73,7 @@ PaperOutcome write_paper(const std::string& out_dir) {
   PaperOutcome outcome;
   Document doc;
   doc.title = "arcverify: the paper's example and Fig. 2, reproduced";
+  doc.html_name = "paper.html";
   Table t{{"n", "paper lambda2", "closed_form lambda2", "certified lambda2", "paper s_max [m]",
            "closed_form s_max", "certified s_max", "worst rel. difference", "max |a|/phi",
            "active bound"},

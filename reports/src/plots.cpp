@@ -47,13 +47,20 @@ struct TempDir {
   }
 };
 
-std::string quote(const std::string& s) {
+}  // namespace
+
+std::string gnuplot_quote(const std::string& s) {
   std::string out = "'";
-  for (char ch : s) out += ch == '\'' ? std::string("''") : std::string(1, ch);
+  for (char ch : s) {
+    if (ch == '\'') {
+      out += "''";
+    } else {
+      // A newline would end the command inside the string; control characters go with it.
+      out += static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f ? ' ' : ch;
+    }
+  }
   return out + "'";
 }
-
-}  // namespace
 
 Plotter::Plotter() {
   const char* env = std::getenv("ARCVERIFY_GNUPLOT");
@@ -78,7 +85,7 @@ std::optional<std::string> Plotter::render(const std::string& script, int width,
     Gnuplot gp(command_ + " 2>" + err_path);
     gp << "set terminal svg size " << width << "," << height
        << " dynamic enhanced font 'Helvetica,12' background rgb 'white'\n";
-    gp << "set output " << quote(svg_path) << "\n";
+    gp << "set output " << gnuplot_quote(svg_path) << "\n";
     gp << script << "\n";
     gp << "set output\n";
   }  // pclose: waits for gnuplot to finish
@@ -150,7 +157,8 @@ std::optional<Plot> regime_map(Plotter& plotter, const Comparison& comparison) {
          << "set xrange [" << n_min - 0.5 << ":" << n_max + 0.5 << "]\nplot ";
   bool first = true;
   for (const auto& [bound, data] : by_bound) {
-    script << (first ? "" : ", ") << "'-' w p pt 7 ps 0.7 t '" << bound << "' noenhanced";
+    script << (first ? "" : ", ") << "'-' w p pt 7 ps 0.7 t " << gnuplot_quote(bound)
+           << " noenhanced";
     first = false;
   }
   script << ", '-' w l lw 2 lc 'black' t 'switch (closed form)'\n";
@@ -201,10 +209,12 @@ std::optional<Plot> error_maps(Plotter& plotter, const Comparison& comparison) {
             "set palette defined (-17 '#2c7bb6', -12 '#abd9e9', -8 '#ffffbf', -4 '#fdae61', 0 "
             "'#d7191c')\n";
   for (const auto& m : methods) {
-    script << "set title '" << m << "' noenhanced\n";
+    script << "set title " << gnuplot_quote(m) << " noenhanced\n";
     const std::string d = data[m].str();
     if (d.empty()) {
-      script << "plot 1/0 notitle\n";
+      // An empty panel that gnuplot does not call an error (1/0 is "all points undefined").
+      script << "set label 99 'no result judged' at graph 0.5, graph 0.5 center\n"
+                "plot [][1:10] 5 lc rgb 'white' notitle\nunset label 99\n";
     } else {
       script << "plot '-' u 1:2:3 w p pt 5 ps 0.6 palette notitle\n" << d << "e\n";
     }

@@ -17,6 +17,11 @@ struct Plot {
   std::string svg;  // <svg ...>...</svg>
 };
 
+// A gnuplot string literal for any text: single quotes (no escapes are interpreted inside, so
+// no backquote or system() can run), a quote doubled, control characters made spaces. Use it
+// for every title or label that comes from data; add `noenhanced` where markup must not apply.
+std::string gnuplot_quote(const std::string& text);
+
 class Plotter {
  public:
   // The gnuplot command: ARCVERIFY_GNUPLOT if set, else "gnuplot" found on PATH.

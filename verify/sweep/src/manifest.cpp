@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <toml++/toml.h>
+#include <Eigen/Core>
 #include <boost/version.hpp>
 #include <ctime>
 
@@ -135,7 +136,8 @@ Json tool_versions() {
   Json v{{"arcverify", ARCVERIFY_VERSION_STRING}, {"git_revision", git_revision()}};
   for (const auto& [library, version] : optimizer_library_versions()) v[library] = version;
   v["arb"] = arb_version_string();
-  v["eigen"] = "not linked (no part of arcverify needs it)";
+  v["eigen"] =
+      fmt::format("{}.{}.{}", EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION);
   v["boost"] = fmt::format("{}.{}.{}", BOOST_VERSION / 100000, BOOST_VERSION / 100 % 1000,
                            BOOST_VERSION % 100);
   v["tomlplusplus"] = fmt::format("{}.{}.{}", TOML_LIB_MAJOR, TOML_LIB_MINOR, TOML_LIB_PATCH);
