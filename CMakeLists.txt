@@ -62,6 +62,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(fmt 9 REQUIRED)
 find_package(tomlplusplus 3 REQUIRED)
+find_package(SQLite3 3.31 REQUIRED)
 
 add_subdirectory(solver)
 add_subdirectory(verify)

@@ -1,5 +1,6 @@
 # Documents from comparisons: the report (Markdown and HTML from one document model, with
-# gnuplot SVG plots), summary.json, results.csv, junit.xml, the baseline diff, the paper.
+# gnuplot SVG plots), summary.json, results.csv, junit.xml, the baseline diff, the paper, and
+# the trend over the history store.
 find_package(Boost 1.74 REQUIRED COMPONENTS iostreams filesystem system)
 arcverify_library(reports SOURCES
   src/report.cpp
@@ -12,6 +13,8 @@ arcverify_library(reports SOURCES
   src/paper.cpp
   src/document.cpp
   src/plots.cpp
+  src/trend_plot.cpp
+  src/trend_report.cpp
   PUBLIC arcverify::verify
   PRIVATE fmt::fmt Boost::iostreams Boost::filesystem Boost::system)
 target_compile_definitions(arcverify_reports PRIVATE

@@ -21,6 +21,8 @@ packages=(
   liblapack-dev libblas-dev
   # command line, grid files, JSON, formatting
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev
+  # the history store of nightly runs (verify/history)
+  libsqlite3-dev
   # tests and benchmarks
   libboost-test-dev libbenchmark-dev parallel
   # plots

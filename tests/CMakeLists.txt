@@ -38,6 +38,9 @@ target_compile_definitions(test_failure_paths PRIVATE
                            ARCVERIFY_WITH_FAULTS_EXE="$<TARGET_FILE:arcverify_with_faults>")
 arcverify_test(test_reports arcverify::verify)
 add_dependencies(test_reports arcverify)
+arcverify_test(test_history arcverify::reports SQLite::SQLite3)
+add_dependencies(test_history arcverify)
+
 
 # The README's main job on the built-in default grid (2,160 cases x 9 methods, ~1 minute on
 # 2 cores): a clean run must exit 0 with every method and every erratum in the report.

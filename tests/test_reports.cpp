@@ -13,6 +13,7 @@
 
 #include "test_support.hpp"
 
+using arcverify::test::occurrences;
 using arcverify::test::run_arcverify;
 using arcverify::test::slurp;
 using arcverify::test::TempDir;
@@ -50,12 +51,6 @@ long plot_scratch_dirs() {
   for (const auto& e : fs::directory_iterator(fs::temp_directory_path())) {
     n += e.path().filename().string().rfind("arcverify-plot-", 0) == 0;
   }
-  return n;
-}
-
-std::size_t count(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
   return n;
 }
 
@@ -102,7 +97,7 @@ BOOST_AUTO_TEST_CASE(clean_run_exits_0_errata_known_html_well_formed_with_every_
   for (const char* id : {"id=\"fig2\"", "id=\"regime\"", "id=\"errors\"", "id=\"time\""}) {
     BOOST_TEST(html.find(id) != std::string::npos, id);
   }
-  BOOST_TEST(count(html, "<svg") == 5u);  // figure 2, regime, errors, time, best possible
+  BOOST_TEST(occurrences(html, "<svg") == 5u);  // figure 2, regime, errors, time, best possible
   BOOST_TEST(html.find("http://") == html.find("http://www.w3.org"), "external reference");
   const std::string md = slurp(dir + "/report.md");
   for (const char* method : {"closed_form", "paper_printed", "certified", "ipopt", "nlopt_slsqp",
@@ -111,7 +106,7 @@ BOOST_AUTO_TEST_CASE(clean_run_exits_0_errata_known_html_well_formed_with_every_
   }
   BOOST_TEST(std::system(("xmllint --noout " + dir + "/junit.xml").c_str()) == 0);
   const std::string csv = slurp(dir + "/results.csv");
-  BOOST_TEST(count(csv, "\n") == 1u + 36u * grid_methods);
+  BOOST_TEST(occurrences(csv, "\n") == 1u + 36u * grid_methods);
 }
 
 BOOST_AUTO_TEST_CASE(planted_error_is_flagged_exit_1_and_in_the_baseline_diff) {
@@ -149,10 +144,21 @@ BOOST_AUTO_TEST_CASE(planted_error_is_flagged_exit_1_and_in_the_baseline_diff) {
   BOOST_TEST(found, "the planted s_max error is not the new flag");
   BOOST_TEST(summary["baseline"]["appeared"].get<int>() == 2);
   BOOST_TEST(summary["baseline"]["vanished"].get<int>() == 0);
+  // The same baseline from the history store: the same diff.
+  const std::string db = t.path + "/history.sqlite";
+  const auto added = run_arcverify("history add " + dir + " --db " + db);
+  BOOST_TEST_REQUIRE(added.exit_code == 0, added.err);
+  const auto from_store = run_arcverify("report " + bad + " --out " + t.path + "/bad-vs-store" +
+                                        " --baseline-db " + db + " --baseline-run latest");
+  BOOST_TEST(from_store.exit_code == 1, from_store.err);
+  const json stored = json::parse(slurp(t.path + "/bad-vs-store/summary.json"));
+  BOOST_TEST(stored["baseline"]["source"] == db + " run 1");
+  BOOST_TEST(stored["baseline"]["appeared_flags"] == summary["baseline"]["appeared_flags"]);
+  BOOST_TEST(stored["baseline"]["methods"] == summary["baseline"]["methods"]);
   // JUnit counts test cases (results), not flags: the row with two new flags is one failure, and
   // the top level's counts are the sums of the suites'.
   const std::string junit = slurp(bad + "/junit.xml");
-  BOOST_TEST(count(junit, "<failure") == 1u);
+  BOOST_TEST(occurrences(junit, "<failure") == 1u);
   BOOST_TEST(junit.find("<skipped") != std::string::npos);  // the known errata
   const auto sums = junit_suite_sums(junit);
   BOOST_TEST(junit_top_level(junit, "failures") == 1);
@@ -174,7 +180,7 @@ BOOST_AUTO_TEST_CASE(without_gnuplot_the_report_is_written_without_plots) {
   BOOST_TEST(none.err.find("gnuplot not found") != std::string::npos, none.err);
   const std::string html = slurp(t.path + "/noplots/report.html");
   BOOST_TEST(html.find("Plots not written") != std::string::npos);
-  BOOST_TEST(count(html, "<svg") == 0u);
+  BOOST_TEST(occurrences(html, "<svg") == 0u);
   BOOST_TEST(std::system(("xmllint --noout " + t.path + "/noplots/report.html").c_str()) == 0);
   BOOST_TEST(plot_scratch_dirs() == before, "plot scratch directories left behind");
   std::size_t files = std::distance(fs::directory_iterator(t.path + "/noplots"), {});
@@ -184,7 +190,7 @@ BOOST_AUTO_TEST_CASE(without_gnuplot_the_report_is_written_without_plots) {
 BOOST_AUTO_TEST_CASE(selftest_catches_every_planted_fault) {
   const auto r = run_arcverify("selftest");
   BOOST_TEST(r.exit_code == 0, r.out << r.err);
-  BOOST_TEST(count(r.out, " caught ") == 4u, r.out);
+  BOOST_TEST(occurrences(r.out, " caught ") == 4u, r.out);
   BOOST_TEST(r.out.find("MISSED") == std::string::npos, r.out);
   BOOST_TEST(r.out.find("0 new flags") != std::string::npos, r.out);
 }
@@ -200,7 +206,7 @@ BOOST_AUTO_TEST_CASE(paper_reproduces_the_example_and_fig2) {
                         "degree 3, 4, 5 reach 3.3333, 3.3333, 3.5 m") != std::string::npos,
              r.out);
   const std::string html = slurp(t.path + "/paper/paper.html");
-  BOOST_TEST(count(html, "<svg") == 1u);
+  BOOST_TEST(occurrences(html, "<svg") == 1u);
   for (const char* erratum :
        {"end-condition-power", "second-term-sign", "examples-missing-c", "strict-inequality"}) {
     BOOST_TEST(html.find(erratum) != std::string::npos, erratum);

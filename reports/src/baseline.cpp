@@ -2,7 +2,9 @@
 
 #include <set>
 
+#include "arcverify/history/history_store.hpp"
 #include "arcverify/results/atomic_file.hpp"
+#include "arcverify/solver/problem.hpp"
 #include "regression_thresholds.hpp"
 
 namespace arcverify::reports {
@@ -38,12 +40,50 @@ Json method_change(const Json& now, const Json& before) {
           {"accuracy_regression", less_accurate}};
 }
 
+long long run_id(const std::string& text) {
+  std::size_t used = 0;
+  long long id = 0;
+  try {
+    id = std::stoll(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || id <= 0)
+    throw InvalidInput("--baseline-run " + text +
+                       ": must be a run id (a positive integer) or "
+                       "latest");
+  return id;
+}
+
 }  // namespace
 
-BaselineDiff diff_baseline(const std::string& dir, const Json& summary) {
+Baseline load_baseline(const ReportOptions& o) {
+  if (!o.baseline_dir.empty() && !o.baseline_db.empty())
+    throw InvalidInput("--baseline and --baseline-db: give one baseline, not both");
+  if (o.baseline_db.empty() != o.baseline_run.empty())
+    throw InvalidInput("--baseline-db and --baseline-run go together (the store and its run)");
+  Baseline b;
+  if (!o.baseline_dir.empty()) {
+    b.summary = read_json_file(o.baseline_dir + "/summary.json");
+    b.source = o.baseline_dir;
+  } else if (!o.baseline_db.empty()) {
+    history::HistoryStore store(o.baseline_db);
+    const long long id = o.baseline_run == "latest" ? store.latest_id() : run_id(o.baseline_run);
+    b.summary = store.summary(id);
+    b.source = o.baseline_db + " run " + std::to_string(id);
+  } else {
+    return b;
+  }
+  if (!b.summary.is_object() || !b.summary.contains("flags") || !b.summary.contains("methods"))
+    throw InvalidInput("baseline " + b.source + ": not an arcverify summary (no flags, methods)");
+  b.present = true;
+  return b;
+}
+
+BaselineDiff diff_baseline(const Baseline& baseline, const Json& summary) {
   BaselineDiff d;
-  if (dir.empty()) return d;
-  const Json base = read_json_file(dir + "/summary.json");
+  if (!baseline.present) return d;
+  const Json& base = baseline.summary;
   d.present = true;
   std::set<std::string> before, now;
   for (const auto& f : base.at("flags")) before.insert(flag_key(f));

@@ -99,8 +99,13 @@ std::string default_registry_path() {
   return ARCVERIFY_REGISTRY;
 }
 
+void check_baseline(const ReportOptions& options) {
+  load_baseline(options);
+}
+
 ReportOutcome write_report(const ReportOptions& options) {
   const std::string out_dir = options.out_dir.empty() ? options.results_dir : options.out_dir;
+  const Baseline base = load_baseline(options);
   const Json manifest = read_manifest(options.results_dir + "/manifest.json");
   const ToleranceOverrides overrides = grid_tolerances(manifest);
   const std::string registry_path =
@@ -119,19 +124,20 @@ ReportOutcome write_report(const ReportOptions& options) {
   outcome.verdict = verdict_line(cmp, outcome.missing);
 
   Json summary = summary_json(cmp, manifest, outcome.verdict, overrides);
-  const BaselineDiff baseline = diff_baseline(options.baseline_dir, summary);
+  const BaselineDiff baseline = diff_baseline(base, summary);
   if (baseline.present) {
-    summary["baseline"] = {
-        {"dir", options.baseline_dir},          {"appeared", baseline.appeared.size()},
-        {"vanished", baseline.vanished.size()}, {"appeared_flags", baseline.appeared},
-        {"vanished_flags", baseline.vanished},  {"methods", baseline.methods}};
+    summary["baseline"] = {{"source", base.source},
+                           {"appeared", baseline.appeared.size()},
+                           {"vanished", baseline.vanished.size()},
+                           {"appeared_flags", baseline.appeared},
+                           {"vanished_flags", baseline.vanished},
+                           {"methods", baseline.methods}};
   }
   const std::vector<Plot> plots = draw_plots(cmp, outcome);
   summary["plots"] = {{"written", plots.size()}, {"problem", outcome.plot_problem}};
 
-  const Document doc =
-      report_document({cmp, manifest, outcome.verdict, registry_path, plots, outcome.plot_problem,
-                       baseline, options.baseline_dir, overrides});
+  const Document doc = report_document({cmp, manifest, outcome.verdict, registry_path, plots,
+                                        outcome.plot_problem, baseline, base.source, overrides});
   write_text_atomically(out_dir + "/report.md", to_markdown(doc));
   write_text_atomically(out_dir + "/report.html", to_html(doc));
   write_json_atomically(out_dir + "/summary.json", summary);

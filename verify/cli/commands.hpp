@@ -29,6 +29,7 @@ void add_report_command(CLI::App& app, std::function<int()>& run);
 void add_run_command(CLI::App& app, std::function<int()>& run);
 void add_paper_command(CLI::App& app, std::function<int()>& run);
 void add_selftest_command(CLI::App& app, std::function<int()>& run);
+void add_history_command(CLI::App& app, std::function<int()>& run);
 
 // Shared by sweep and run (sweep_settings.cpp).
 int default_jobs();
@@ -42,5 +43,11 @@ std::string recorded_arguments(const std::string& methods, const std::vector<std
 
 // Shared by report and run (report_command.cpp): prints the verdict and the files.
 int report_and_exit(const reports::ReportOptions& options);
+// --baseline-db FILE --baseline-run ID|latest on report and run.
+void add_baseline_db_options(CLI::App* cmd, reports::ReportOptions& options);
+
+// Shared by history add and run --history (history_command.cpp): appends RUN_DIR's
+// summary.json to the store DB and says under which id.
+int add_to_history(const std::string& db, const std::string& run_dir);
 
 }  // namespace arcverify::cli

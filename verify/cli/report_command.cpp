@@ -19,6 +19,12 @@ int report_and_exit(const reports::ReportOptions& options) {
   return r.new_flags == 0 && r.missing == 0 ? exit_code::ok : exit_code::new_flags;
 }
 
+void add_baseline_db_options(CLI::App* cmd, reports::ReportOptions& o) {
+  cmd->add_option("--baseline-db", o.baseline_db,
+                  "a history store, to diff against one of its runs");
+  cmd->add_option("--baseline-run", o.baseline_run, "with --baseline-db: the run's id, or latest");
+}
+
 void add_report_command(CLI::App& app, std::function<int()>& run) {
   auto o = std::make_shared<reports::ReportOptions>();
   CLI::App* cmd =
@@ -29,6 +35,7 @@ void add_report_command(CLI::App& app, std::function<int()>& run) {
       ->required();
   cmd->add_option("--out", o->out_dir, "where the documents go (default: the sweep directory)");
   cmd->add_option("--baseline", o->baseline_dir, "a previous report's directory, to diff against");
+  add_baseline_db_options(cmd, *o);
   cmd->add_option("--registry", o->registry_path,
                   "known findings (default: " + reports::default_registry_path() + ")");
   cmd->callback([o, &run] { run = [o] { return report_and_exit(*o); }; });

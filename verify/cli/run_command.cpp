@@ -1,20 +1,29 @@
 #include <memory>
 #include <optional>
 
+#include "arcverify/history/history_store.hpp"
 #include "commands.hpp"
 
 namespace arcverify::cli {
 namespace {
 
 struct RunArgs {
-  std::string grid, out = "arcverify-run", baseline, methods, registry;
-  std::optional<int> jobs;  // unset: the number of cores
+  std::string grid, out = "arcverify-run", methods, registry, history;
+  reports::ReportOptions report;  // the baseline options
+  std::optional<int> jobs;        // unset: the number of cores
   bool resume = false, quiet = false;
   std::vector<std::string> options;
 };
 
 int run_main_job(const RunArgs& a) {
   const Grid grid = grid_from(a.grid, a.methods, a.options);
+  // Refused before any work: a store that cannot be opened, a baseline that cannot be read.
+  if (!a.history.empty())
+    history::HistoryStore check(a.history, history::HistoryStore::Open::create);
+  reports::ReportOptions r = a.report;
+  r.results_dir = a.out;
+  r.registry_path = a.registry;
+  reports::check_baseline(r);
   SweepOptions s;
   s.out_dir = a.out;
   s.jobs = jobs_from(a.jobs);
@@ -23,11 +32,9 @@ int run_main_job(const RunArgs& a) {
   s.command = "arcverify run" + (a.grid.empty() ? "" : " --grid " + a.grid) + " --out " + a.out +
               recorded_arguments(a.methods, a.options);
   sweep_with_summary(grid, s);
-  reports::ReportOptions r;
-  r.results_dir = a.out;
-  r.baseline_dir = a.baseline;
-  r.registry_path = a.registry;
-  return report_and_exit(r);
+  const int verdict = report_and_exit(r);
+  if (!a.history.empty()) add_to_history(a.history, a.out);
+  return verdict;
 }
 
 }  // namespace
@@ -40,7 +47,11 @@ void add_run_command(CLI::App& app, std::function<int()>& run) {
       "new flag, 1: new flags");
   cmd->add_option("--grid", a->grid, "grid file (TOML); default: the built-in default grid");
   cmd->add_option("--out", a->out, "output directory (default: arcverify-run)");
-  cmd->add_option("--baseline", a->baseline, "a previous run's directory, to diff against");
+  cmd->add_option("--baseline", a->report.baseline_dir,
+                  "a previous run's directory, to diff against");
+  add_baseline_db_options(cmd, a->report);
+  cmd->add_option("--history", a->history,
+                  "a history store (SQLite) to append this run to, after its report");
   cmd->add_option("--jobs,-j", a->jobs, "worker processes (default: the number of cores)");
   cmd->add_flag("--resume", a->resume, "complete an interrupted run in --out");
   cmd->add_flag("--quiet,-q", a->quiet, "no progress on stderr");

@@ -10,6 +10,8 @@ struct ReportOptions {
   std::string results_dir;    // holds results.jsonl and manifest.json
   std::string out_dir;        // where the documents go (default: results_dir)
   std::string baseline_dir;   // optional: a previous report (its summary.json)
+  std::string baseline_db;    // optional, instead: a history store...
+  std::string baseline_run;   // ...and the id of its run to compare with, or "latest"
   std::string registry_path;  // known findings (default: default_registry_path())
 };
 
@@ -29,6 +31,10 @@ struct ReportOutcome {
 ReportOutcome write_report(const ReportOptions& options);
 
 std::string default_registry_path();
+
+// Reads the baseline the options name (if any) and drops it: throws InvalidInput as
+// write_report would, so that `run` can refuse a bad baseline before it sweeps.
+void check_baseline(const ReportOptions& options);
 
 struct PaperOutcome {
   bool reproduced = false;

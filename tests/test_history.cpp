@@ -1,0 +1,516 @@
+// The history of runs (DESIGN §9): the store round-trips a run, refuses what is not one,
+// migrates an old schema, survives a killed add and two writers at once; the step detection
+// fires just past its smallest step and not inside it, and never on one noisy night; the trend
+// marks steps and library changes; the CLI refuses bad input and keeps gnuplot's stream clean.
+#define BOOST_TEST_MODULE history
+#include <signal.h>
+#include <sqlite3.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <thread>
+
+#include "arcverify/history/history_store.hpp"
+#include "arcverify/history/schema.hpp"
+#include "arcverify/history/step_detection.hpp"
+#include "arcverify/history/trend.hpp"
+#include "test_support.hpp"
+
+using namespace arcverify;
+using namespace arcverify::history;
+using namespace arcverify::test;
+using json = nlohmann::json;
+namespace fs = std::filesystem;
+
+namespace {
+
+json figures(long long results, long long ok, double worst_error, double time_s) {
+  return {{"results", results},
+          {"ok", ok},
+          {"worst_error", worst_error},
+          {"median_error", worst_error / 10},
+          {"worst_violation", -1e-13},
+          {"median_time_s", time_s},
+          {"total_time_s", time_s * static_cast<double>(results)},
+          {"new_flags", 0},
+          {"known_flags", 0},
+          {"tolerance_s_max", 1e-8},
+          {"tolerance_feasibility", 1e-9}};
+}
+
+struct Night {
+  std::string start = "2026-12-01T02:30:00Z";
+  double slsqp_time_s = 1e-3;
+  long long slsqp_ok = 40;
+  std::string ipopt = "3.11.9";
+};
+
+// A summary.json as `report` writes it, with the figures of the night: 40 cases, two methods
+// (the manifest lists nlopt_slsqp first), two known flags and two new, one of them past the
+// bound of the known finding that matched it.
+json summary_of(const Night& night) {
+  json flag = {{"case_id", "n4"},
+               {"method", "nlopt_slsqp"},
+               {"kind", "s_max_error"},
+               {"finding", "slsqp-roundoff-at-switch"},
+               {"over_bound", ""}};
+  json new_flag = flag;
+  new_flag["kind"] = "end_velocity";
+  new_flag["finding"] = "";
+  json over_bound = flag;  // the finding matched it, but past its bound: new
+  over_bound["finding"] = "";
+  over_bound["over_bound"] = "slsqp-roundoff-at-switch";
+  json manifest = {
+      {"versions",
+       {{"arcverify", "0.1.0"}, {"git_revision", "abc1234def56"}, {"ipopt", night.ipopt}}},
+      {"grid", {{"hash", "g1"}, {"source", "g.toml"}, {"cases", 40}}},
+      {"host", "h"},
+      {"start", night.start},
+      {"end", night.start},
+      {"complete", true},
+      {"command", "arcverify run"},
+      {"methods", {"nlopt_slsqp", "closed_form"}}};
+  return {{"verdict", "FAIL: 2 new flags (2 known)"},
+          {"new_flags", 2},
+          {"known_flags", 2},
+          {"results", 80},
+          {"methods",
+           {{"closed_form", figures(40, 40, 1e-16, 5e-6)},
+            {"nlopt_slsqp", figures(40, night.slsqp_ok, 1e-12, night.slsqp_time_s)}}},
+          {"flags", {flag, flag, new_flag, over_bound}},
+          {"registry",
+           {{{"id", "slsqp-roundoff-at-switch"}, {"matched", 2}, {"allowed", 5}, {"exceeded", 0}}}},
+          {"manifest", manifest}};
+}
+
+std::string night_start(int day) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "2026-12-%02dT02:30:00Z", day);
+  return buf;
+}
+
+Night night(int day) {
+  Night n;
+  n.start = night_start(day);
+  return n;
+}
+
+long long run_count(HistoryStore& store) {
+  return static_cast<long long>(store.runs().size());
+}
+
+// PRAGMA integrity_check through a connection of the test's own.
+std::string integrity(const std::string& path) {
+  sqlite3* db = nullptr;
+  sqlite3_open(path.c_str(), &db);
+  sqlite3_stmt* s = nullptr;
+  sqlite3_prepare_v2(db, "PRAGMA integrity_check", -1, &s, nullptr);
+  std::string out = sqlite3_step(s) == SQLITE_ROW
+                        ? reinterpret_cast<const char*>(sqlite3_column_text(s, 0))
+                        : "no answer";
+  sqlite3_finalize(s);
+  sqlite3_close(db);
+  return out;
+}
+
+void raw_exec(const std::string& path, const std::string& sql) {
+  sqlite3* db = nullptr;
+  sqlite3_open(path.c_str(), &db);
+  char* error = nullptr;
+  const int rc = sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &error);
+  const std::string message = error ? error : "";
+  sqlite3_free(error);
+  sqlite3_close(db);
+  BOOST_TEST_REQUIRE(rc == SQLITE_OK, sql.substr(0, 60) << ": " << message);
+}
+
+int wait_exit(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+// y with Gaussian noise of `sigma` around `level`, seeded.
+std::vector<double> noisy(std::size_t count, double level, double sigma, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0.0, sigma);
+  std::vector<double> y;
+  for (std::size_t i = 0; i < count; ++i) y.push_back(level + noise(rng));
+  return y;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(store)
+
+BOOST_AUTO_TEST_CASE(a_run_round_trips_and_is_added_once) {
+  TempDir t;
+  const std::string db = t.path + "/h.sqlite";
+  HistoryStore store(db, HistoryStore::Open::create);
+  const json summary = summary_of(night(1));
+  const auto added = store.add_run(summary, t.path + "/run1");
+  BOOST_TEST(!added.already_present);
+  const RunDetail d = store.detail(added.id);
+  BOOST_TEST(d.run.grid_hash == "g1");
+  BOOST_TEST(d.run.revision == "abc1234def56");
+  BOOST_TEST(d.run.started == night_start(1));
+  BOOST_TEST(d.run.cases == 40);
+  BOOST_TEST(d.run.new_flags == 2);
+  BOOST_TEST(!d.run.passed());
+  BOOST_TEST(d.run.versions.at("ipopt") == "3.11.9");
+  BOOST_TEST(d.run.run_dir == t.path + "/run1");
+  // The manifest's order, not the JSON object's alphabetical one.
+  BOOST_TEST_REQUIRE(d.methods.size() == 2u);
+  BOOST_TEST(d.methods[0].method == "nlopt_slsqp");
+  BOOST_TEST(*d.methods[0].worst_error == 1e-12);
+  BOOST_TEST(*d.methods[0].median_time_s == 1e-3);
+  BOOST_TEST(*d.methods[1].worst_violation == -1e-13);
+  // Flags by kind and finding: one new end_velocity, two known s_max_error and one over the
+  // finding's bound.
+  BOOST_TEST_REQUIRE(d.flags.size() == 3u);
+  BOOST_TEST(d.flags[0].kind == "end_velocity");
+  BOOST_TEST(d.flags[0].finding == "");
+  BOOST_TEST(d.flags[0].count == 1);
+  BOOST_TEST(d.flags[1].finding == "slsqp-roundoff-at-switch");
+  BOOST_TEST(!d.flags[1].over_bound);
+  BOOST_TEST(d.flags[1].count == 2);
+  BOOST_TEST(d.flags[2].finding == "slsqp-roundoff-at-switch");
+  BOOST_TEST(d.flags[2].over_bound);
+  BOOST_TEST(d.flags[2].count == 1);
+  BOOST_TEST_REQUIRE(d.findings.size() == 1u);
+  BOOST_TEST(d.findings[0].allowed == 5);
+  BOOST_TEST(store.summary(added.id) == summary);
+  // The same directory and start time again: the stored run, not a second one.
+  const auto again = store.add_run(summary, t.path + "/run1");
+  BOOST_TEST(again.already_present);
+  BOOST_TEST(again.id == added.id);
+  BOOST_TEST(run_count(store) == 1);
+}
+
+BOOST_AUTO_TEST_CASE(a_summary_without_a_field_is_refused_naming_it_and_nothing_is_stored) {
+  TempDir t;
+  HistoryStore store(t.path + "/h.sqlite", HistoryStore::Open::create);
+  json summary = summary_of(night(1));
+  summary["manifest"]["grid"].erase("hash");
+  try {
+    store.add_run(summary, t.path);
+    BOOST_FAIL("a summary without manifest.grid.hash was stored");
+  } catch (const InvalidInput& e) {
+    BOOST_TEST(std::string(e.what()) == "summary.json: manifest.grid has no \"hash\"");
+  }
+  summary = summary_of(night(1));
+  summary["methods"]["closed_form"]["ok"] = "forty";
+  BOOST_CHECK_THROW(store.add_run(summary, t.path), InvalidInput);
+  BOOST_TEST(run_count(store) == 0);  // the run row of the second try was rolled back
+}
+
+BOOST_AUTO_TEST_CASE(a_schema_1_store_is_migrated_and_keeps_its_runs) {
+  TempDir t;
+  const std::string db = t.path + "/h.sqlite";
+  migrate_store(db, 1);
+  BOOST_TEST(store_schema_version(db) == 1);
+  // A run as a schema-1 arcverify stored it: no summary column yet.
+  raw_exec(db,
+           "INSERT INTO runs VALUES(1, '2026-11-30T03:00:00Z', '/old', '2026-11-30T02:30:00Z', "
+           "'2026-11-30T02:31:00Z', 'h', 'old0000', '0.1.0', 'g1', 'g.toml', 'arcverify run', 40, "
+           "80, 1, 'PASS: no new flags', 0, 0, '{}');"
+           "INSERT INTO method_figures VALUES(1, 0, 'nlopt_slsqp', 40, 40, 1e-12, 1e-13, 0, 1e-3, "
+           "0.04, 0, 0, 1e-8, 1e-9);");
+  HistoryStore store(db);
+  BOOST_TEST(store_schema_version(db) == latest_schema);
+  BOOST_TEST(run_count(store) == 1);
+  BOOST_TEST(*store.detail(1).methods.at(0).median_time_s == 1e-3);
+  try {
+    store.summary(1);
+    BOOST_FAIL("a schema-1 run gave a summary");
+  } catch (const InvalidInput& e) {
+    BOOST_TEST(std::string(e.what()).find("schema 1") != std::string::npos, e.what());
+  }
+  store.add_run(summary_of(night(1)), t.path + "/new");
+  BOOST_TEST(run_count(store) == 2);
+}
+
+BOOST_AUTO_TEST_CASE(what_is_not_a_store_of_this_schema_is_refused) {
+  TempDir t;
+  const std::string newer = t.path + "/newer.sqlite";
+  raw_exec(newer, "PRAGMA user_version = 99");
+  try {
+    HistoryStore s(newer);
+    BOOST_FAIL("a schema-99 store was opened");
+  } catch (const InvalidInput& e) {
+    BOOST_TEST(std::string(e.what()).find("history store of schema 99; this arcverify knows "
+                                          "schemas up to 2") != std::string::npos,
+               e.what());
+  }
+  const std::string text = t.path + "/notes.txt";
+  std::ofstream(text) << "not a database, but long enough to have a header of sorts......\n";
+  BOOST_CHECK_THROW(HistoryStore s(text), InvalidInput);
+  const std::string foreign = t.path + "/foreign.sqlite";
+  raw_exec(foreign, "CREATE TABLE customers(name TEXT)");
+  BOOST_CHECK_THROW(HistoryStore s(foreign), InvalidInput);
+  BOOST_CHECK_THROW(HistoryStore s(t.path + "/absent.sqlite"), InvalidInput);
+  BOOST_TEST(!fs::exists(t.path + "/absent.sqlite"));  // reading never creates one
+  BOOST_CHECK_THROW(HistoryStore s(t.path, HistoryStore::Open::create), InvalidInput);
+}
+
+BOOST_AUTO_TEST_CASE(a_killed_add_leaves_the_store_as_it_was) {
+  TempDir t;
+  const std::string db = t.path + "/h.sqlite";
+  {
+    HistoryStore store(db, HistoryStore::Open::create);
+    store.add_run(summary_of(night(1)), t.path + "/run1");
+  }
+  // The child dies by SIGKILL inside its transaction, after the run's first row is written.
+  const pid_t pid = fork();
+  if (pid == 0) {
+    try {
+      HistoryStore store(db);
+      store.add_run(summary_of(night(2)), t.path + "/run2", [] { raise(SIGKILL); });
+    } catch (...) {
+    }
+    _exit(0);
+  }
+  BOOST_TEST_REQUIRE(wait_exit(pid) == 128 + SIGKILL);
+  BOOST_TEST(integrity(db) == "ok");
+  HistoryStore store(db);
+  BOOST_TEST(run_count(store) == 1);
+  // The next add lands whole: no lock or half row was left behind.
+  const auto added = store.add_run(summary_of(night(2)), t.path + "/run2");
+  BOOST_TEST(!added.already_present);
+  BOOST_TEST(store.detail(added.id).methods.size() == 2u);
+  BOOST_TEST(run_count(store) == 2);
+}
+
+BOOST_AUTO_TEST_CASE(two_writers_at_once_both_land) {
+  TempDir t;
+  const std::string db = t.path + "/h.sqlite";
+  { HistoryStore create(db, HistoryStore::Open::create); }
+  constexpr int per_writer = 15;
+  std::vector<pid_t> writers;
+  for (int w = 0; w < 2; ++w) {
+    const pid_t pid = fork();
+    if (pid == 0) {
+      try {
+        HistoryStore store(db);
+        for (int i = 0; i < per_writer; ++i) {
+          store.add_run(summary_of(night(1 + i)),
+                        t.path + "/writer" + std::to_string(w) + "/run" + std::to_string(i));
+        }
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "writer %d: %s\n", w, e.what());
+        _exit(1);
+      }
+      _exit(0);
+    }
+    writers.push_back(pid);
+  }
+  for (const pid_t pid : writers) BOOST_TEST(wait_exit(pid) == 0);
+  HistoryStore store(db);
+  BOOST_TEST(run_count(store) == 2 * per_writer);
+  BOOST_TEST(integrity(db) == "ok");
+}
+
+// Another process holds the write lock for 0.7 s; `arcverify history add` started meanwhile
+// must wait (the busy timeout) and land, not fail with "database is locked". (SQLite
+// connections must not cross fork(): each process here opens its own after forking.)
+BOOST_AUTO_TEST_CASE(a_writer_waits_for_a_held_lock_instead_of_failing) {
+  TempDir t;
+  const std::string db = t.path + "/h.sqlite";
+  { HistoryStore create(db, HistoryStore::Open::create); }
+  fs::create_directories(t.path + "/run1");
+  std::ofstream(t.path + "/run1/summary.json") << summary_of(night(1)).dump();
+  const std::string locked = t.path + "/locked";
+  const pid_t holder = fork();
+  if (holder == 0) {
+    sqlite3* h = nullptr;
+    sqlite3_open(db.c_str(), &h);
+    if (sqlite3_exec(h, "BEGIN IMMEDIATE", nullptr, nullptr, nullptr) != SQLITE_OK) _exit(1);
+    std::ofstream(locked) << "held";
+    std::this_thread::sleep_for(std::chrono::milliseconds(700));
+    sqlite3_exec(h, "COMMIT", nullptr, nullptr, nullptr);
+    sqlite3_close(h);
+    _exit(0);
+  }
+  while (!fs::exists(locked)) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  const auto start = std::chrono::steady_clock::now();
+  const auto r = run_arcverify("history add " + t.path + "/run1 --db " + db);
+  const double waited =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  BOOST_TEST(r.exit_code == 0, r.out << r.err);
+  BOOST_TEST(r.out.find("as run 1") != std::string::npos, r.out);
+  BOOST_TEST(waited >= 0.5, "landed after " << waited << " s: it did not wait for the lock");
+  BOOST_TEST(wait_exit(holder) == 0);
+  HistoryStore store(db);
+  BOOST_TEST(run_count(store) == 1);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(steps)
+
+// On a noiseless series of 5 points the penalty is min_step: the latest night alone starts a
+// step when it moves by more than min_step and not when it moves by less.
+BOOST_AUTO_TEST_CASE(the_latest_night_starts_a_step_just_past_min_step_not_inside) {
+  const StepRules rules{1.0};
+  const auto past = fit_segments({0, 0, 0, 0, 1.001}, rules);
+  BOOST_TEST_REQUIRE(past.size() == 2u);
+  BOOST_TEST(past[1].first == 4u);
+  BOOST_TEST(past[1].level == 1.001);
+  BOOST_TEST(fit_segments({0, 0, 0, 0, 0.999}, rules).size() == 1u);
+  // Two nights at +0.6: each alone is inside min_step, together they would pay the penalty,
+  // but the step is still smaller than min_step: merged.
+  BOOST_TEST(fit_segments({0, 0, 0, 0.6, 0.6}, rules).size() == 1u);
+}
+
+BOOST_AUTO_TEST_CASE(one_noisy_night_in_the_middle_is_never_a_step) {
+  const StepRules rules{1.0};
+  BOOST_TEST(fit_segments({0, 0, 0, 50, 0, 0, 0}, rules).size() == 1u);
+  BOOST_TEST(fit_segments({0, 0, 50, 0, 0, 50, 0, 0}, rules).size() == 1u);
+  // Two nights at the new level in the middle are a step there, and one back.
+  const auto two = fit_segments({0, 0, 0, 50, 50, 0, 0}, rules);
+  BOOST_TEST_REQUIRE(two.size() == 3u);
+  BOOST_TEST(two[1].first == 3u);
+  BOOST_TEST(two[1].last == 4u);
+}
+
+BOOST_AUTO_TEST_CASE(a_persisting_step_is_found_where_it_starts_among_noise) {
+  std::vector<double> y = noisy(20, 0.0, 0.1, 1);
+  const auto after = noisy(10, 2.0, 0.1, 2);
+  y.insert(y.end(), after.begin(), after.end());
+  const auto s = fit_segments(y, {0.5});
+  BOOST_TEST_REQUIRE(s.size() == 2u);
+  BOOST_TEST(s[1].first == 20u);
+  BOOST_TEST(std::abs(s[0].level - 0.0) < 0.1);  // the median of 20 draws of N(0, 0.1)
+  BOOST_TEST(std::abs(s[1].level - 2.0) < 0.1);
+}
+
+BOOST_AUTO_TEST_CASE(noise_raises_the_penalty_above_min_step) {
+  // sigma 0.5: the estimate is within 15 % of it over 400 points...
+  const double sigma = noise_estimate(noisy(400, 0.0, 0.5, 3));
+  BOOST_TEST(std::abs(sigma - 0.5) < 0.075, "estimate " << sigma);
+  // ...and a latest night 1.2 above a series that noisy is no step (the penalty is about 4
+  // sigma = 2), while the same jump on a quiet series is (past min_step 1).
+  std::vector<double> loud = noisy(100, 0.0, 0.5, 4), quiet(100, 0.0);
+  loud.push_back(1.2);
+  quiet.push_back(1.2);
+  BOOST_TEST(fit_segments(loud, {1.0}).size() == 1u);
+  BOOST_TEST(fit_segments(quiet, {1.0}).size() == 2u);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(trend)
+
+// Five nights: nlopt_slsqp loses 2 of 40 cases from night 3 on (a 5-point ok-rate step, a
+// regression, not started by the latest run); Ipopt's library changes at night 4; night 5
+// makes nlopt_slsqp 3x slower (a tentative regression step the latest run starts).
+BOOST_AUTO_TEST_CASE(steps_regressions_and_library_changes_are_marked) {
+  TempDir t;
+  HistoryStore store(t.path + "/h.sqlite", HistoryStore::Open::create);
+  for (int day = 1; day <= 5; ++day) {
+    Night n = night(day);
+    if (day >= 3) n.slsqp_ok = 38;
+    if (day >= 4) n.ipopt = "3.14.4";
+    if (day == 5) n.slsqp_time_s = 3e-3;
+    store.add_run(summary_of(n), t.path + "/run" + std::to_string(day));
+  }
+  const Trend trend = build_trend(store, "", 0);
+  BOOST_TEST(trend.runs.size() == 5u);
+  BOOST_TEST(trend.grid_hash == "g1");
+  BOOST_TEST_REQUIRE(trend.version_changes.size() == 1u);
+  BOOST_TEST(trend.version_changes[0].run == 3u);
+  BOOST_TEST(trend.version_changes[0].before == "3.11.9");
+  BOOST_TEST(trend.version_changes[0].after == "3.14.4");
+  std::size_t steps = 0;
+  for (const auto& s : trend.series) {
+    steps += s.steps.size();
+    if (s.method == "nlopt_slsqp" && s.figure == Figure::ok_rate) {
+      BOOST_TEST_REQUIRE(s.steps.size() == 1u);
+      BOOST_TEST(s.steps[0].run == 2u);
+      BOOST_TEST(s.steps[0].before == 1.0);
+      BOOST_TEST(s.steps[0].after == 0.95);
+      BOOST_TEST(s.steps[0].regression);
+      BOOST_TEST(!s.steps[0].tentative);
+    }
+    if (s.method == "nlopt_slsqp" && s.figure == Figure::median_time) {
+      BOOST_TEST_REQUIRE(s.steps.size() == 1u);
+      BOOST_TEST(s.steps[0].run == 4u);
+      BOOST_TEST(s.steps[0].tentative);
+      BOOST_TEST(std::abs(s.steps[0].after - 3e-3) < 1e-15);
+    }
+  }
+  BOOST_TEST(steps == 2u);
+  BOOST_TEST(trend.latest_regressions == std::vector<std::string>{"nlopt_slsqp median_time_s"});
+  // --last 3: nights 3 to 5; the ok-rate step is outside, the slowdown is not. --last 2: one
+  // night at the old level is no level, so no step yet.
+  const Trend last = build_trend(store, "g1", 3);
+  BOOST_TEST(last.runs.size() == 3u);
+  BOOST_TEST(last.latest_regressions == trend.latest_regressions);
+  BOOST_TEST(build_trend(store, "g1", 2).latest_regressions.empty());
+  BOOST_CHECK_THROW(build_trend(store, "nope", 0), InvalidInput);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(command_line)
+
+BOOST_AUTO_TEST_CASE(history_commands_refuse_bad_input_with_exit_2_and_write_nothing) {
+  TempDir t;
+  const std::string db = t.path + "/h.sqlite";
+  struct Case {
+    std::string args, message;
+  };
+  const std::vector<Case> cases = {
+      {"history add " + t.path + "/none --db " + db, "none/summary.json"},
+      {"history list --db " + db, "no history store there"},
+      {"history report --db " + db + " --out " + t.path + "/trend", "no history store there"},
+      {"history show 1 --db " + t.path, "a directory, not a history store file"},
+      {"run --history " + t.path + "/no/such/dir/h.sqlite --out " + t.path + "/run",
+       "cannot open the history store"},
+      {"report " + t.path + " --baseline-db " + db, "--baseline-db and --baseline-run go together"},
+  };
+  for (const auto& c : cases) {
+    const auto r = run_arcverify(c.args);
+    BOOST_TEST(r.exit_code == 2, c.args << ": " << r.err);
+    BOOST_TEST(r.err.find(c.message) != std::string::npos, c.args << ": " << r.err);
+  }
+  BOOST_TEST(!fs::exists(db));
+  BOOST_TEST(!fs::exists(t.path + "/run"));
+  BOOST_TEST(!fs::exists(t.path + "/trend"));
+  // With a store: an unknown run, a bad --last, a bad --baseline-run.
+  HistoryStore(db, HistoryStore::Open::create).add_run(summary_of(night(1)), t.path + "/r");
+  for (const auto& c : std::vector<Case>{
+           {"history show 7 --db " + db, "run 7: no such run"},
+           {"history list --db " + db + " --last -1", "--last -1: must be a positive count"},
+           {"report " + t.path + " --baseline-db " + db + " --baseline-run abc",
+            "--baseline-run abc: must be a run id"}}) {
+    const auto r = run_arcverify(c.args);
+    BOOST_TEST(r.exit_code == 2, c.args << ": " << r.err);
+    BOOST_TEST(r.err.find(c.message) != std::string::npos, c.args << ": " << r.err);
+  }
+}
+
+// A library version (from a manifest: data, not code) that tries to break out of gnuplot's
+// string and run a command, and one with a newline, must stay text.
+BOOST_AUTO_TEST_CASE(what_a_manifest_says_never_reaches_gnuplot_as_a_command) {
+  TempDir t;
+  const std::string db = t.path + "/h.sqlite";
+  const std::string planted = t.path + "/planted";
+  HistoryStore store(db, HistoryStore::Open::create);
+  for (int day = 1; day <= 3; ++day) {
+    Night n = night(day);
+    if (day == 2) n.ipopt = "x' ; system('touch " + planted + "') ; '`touch " + planted + "`";
+    if (day == 3) n.ipopt = "3.14\nset output '" + planted + "'";
+    store.add_run(summary_of(n), t.path + "/run" + std::to_string(day));
+  }
+  const auto r = run_arcverify("history report --db " + db + " --out " + t.path + "/trend");
+  BOOST_TEST(r.exit_code == 0, r.out << r.err);
+  BOOST_TEST(!fs::exists(planted));
+  BOOST_TEST(r.err.find("without plots") == std::string::npos, r.err);
+  const std::string html = slurp(t.path + "/trend/trend.html");
+  BOOST_TEST(occurrences(html, "<svg") >= 4u);
+  // The text is shown as text, in the runs table and on the plots' axis.
+  BOOST_TEST(occurrences(html, "system('touch " + planted + "')") >= 2u);
+}
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -1,0 +1,9 @@
+# The history of runs (DESIGN §9): the SQLite store, step detection, the trend.
+arcverify_library(history SOURCES
+  src/sqlite.cpp
+  src/schema.cpp
+  src/history_store.cpp
+  src/step_detection.cpp
+  src/trend.cpp
+  PUBLIC arcverify::results
+  PRIVATE SQLite::SQLite3)

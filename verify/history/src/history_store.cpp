@@ -1,0 +1,285 @@
+#include "arcverify/history/history_store.hpp"
+
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <tuple>
+
+#include "arcverify/history/schema.hpp"
+#include "arcverify/solver/problem.hpp"
+#include "sqlite.hpp"
+
+namespace arcverify::history {
+namespace {
+
+// How long a writer waits for another's transaction before giving up: far longer than adding
+// one run takes (milliseconds), short enough that a wedged store is reported.
+constexpr int busy_timeout_ms = 60'000;
+
+const Json& at(const Json& j, const std::string& key, const std::string& where) {
+  if (!j.is_object() || !j.contains(key))
+    throw InvalidInput("summary.json: " + where + " has no \"" + key + "\"");
+  return j.at(key);
+}
+
+template <class T>
+T get(const Json& j, const std::string& key, const std::string& where) {
+  try {
+    return at(j, key, where).get<T>();
+  } catch (const Json::exception&) {
+    throw InvalidInput("summary.json: " + where + "." + key +
+                       " has the wrong type: " + j.at(key).dump().substr(0, 80));
+  }
+}
+
+std::optional<double> number(const Json& j, const std::string& key) {
+  if (!j.contains(key) || !j.at(key).is_number()) return std::nullopt;
+  return j.at(key).get<double>();
+}
+
+std::string utc_now() {
+  const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+long long insert_run(Database& db, const Json& summary, const std::string& run_dir) {
+  const Json& m = at(summary, "manifest", "the summary");
+  const Json& versions = at(m, "versions", "manifest");
+  const Json& grid = at(m, "grid", "manifest");
+  Statement s(db,
+              "INSERT INTO runs(added_at, run_dir, started, finished, host, revision, "
+              "arcverify_version, grid_hash, grid_source, command, cases, results, complete, "
+              "verdict, new_flags, known_flags, manifest, summary) "
+              "VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+  s.bind(1, utc_now())
+      .bind(2, run_dir)
+      .bind(3, get<std::string>(m, "start", "manifest"))
+      .bind(4, m.value("end", std::string()))
+      .bind(5, get<std::string>(m, "host", "manifest"))
+      .bind(6, get<std::string>(versions, "git_revision", "manifest.versions"))
+      .bind(7, get<std::string>(versions, "arcverify", "manifest.versions"))
+      .bind(8, get<std::string>(grid, "hash", "manifest.grid"))
+      .bind(9, grid.value("source", std::string()))
+      .bind(10, m.value("command", std::string()))
+      .bind(11, get<long long>(grid, "cases", "manifest.grid"))
+      .bind(12, get<long long>(summary, "results", "the summary"))
+      .bind(13, static_cast<long long>(m.value("complete", false)))
+      .bind(14, get<std::string>(summary, "verdict", "the summary"))
+      .bind(15, get<long long>(summary, "new_flags", "the summary"))
+      .bind(16, get<long long>(summary, "known_flags", "the summary"))
+      .bind(17, m.dump())
+      .bind(18, summary.dump());
+  s.run();
+  const long long id = sqlite3_last_insert_rowid(db.handle());
+  for (const auto& [library, version] : versions.items()) {
+    Statement v(db, "INSERT INTO run_versions VALUES(?,?,?)");
+    v.bind(1, id)
+        .bind(2, library)
+        .bind(3, version.is_string() ? version.get<std::string>() : version.dump());
+    v.run();
+  }
+  return id;
+}
+
+void insert_methods(Database& db, long long id, const Json& summary) {
+  const Json& methods = at(summary, "methods", "the summary");
+  // The manifest's order is the report's; a JSON object's is alphabetical.
+  std::vector<std::string> order;
+  for (const auto& m : summary["manifest"].value("methods", Json::array()))
+    if (m.is_string() && methods.contains(m.get<std::string>())) order.push_back(m);
+  for (const auto& [name, f] : methods.items())
+    if (std::find(order.begin(), order.end(), name) == order.end()) order.push_back(name);
+  long long position = 0;
+  for (const auto& name : order) {
+    const Json& f = methods.at(name);
+    const std::string where = "methods." + name;
+    Statement s(db, "INSERT INTO method_figures VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+    s.bind(1, id)
+        .bind(2, position++)
+        .bind(3, name)
+        .bind(4, get<long long>(f, "results", where))
+        .bind(5, get<long long>(f, "ok", where))
+        .bind(6, number(f, "worst_error"))
+        .bind(7, number(f, "median_error"))
+        .bind(8, number(f, "worst_violation"))
+        .bind(9, number(f, "median_time_s"))
+        .bind(10, number(f, "total_time_s"))
+        .bind(11, f.value("new_flags", 0LL))
+        .bind(12, f.value("known_flags", 0LL))
+        .bind(13, number(f, "tolerance_s_max"))
+        .bind(14, number(f, "tolerance_feasibility"));
+    s.run();
+  }
+}
+
+void insert_flags(Database& db, long long id, const Json& summary) {
+  std::map<std::tuple<std::string, std::string, std::string, bool>, long long> counts;
+  auto text = [](const Json& f, const char* key) {
+    return f.contains(key) && f[key].is_string() ? f[key].get<std::string>() : std::string();
+  };
+  for (const auto& f : at(summary, "flags", "the summary")) {
+    // A flag past its finding's bound is new, and names that finding in over_bound.
+    const std::string over = text(f, "over_bound");
+    const std::string finding = over.empty() ? text(f, "finding") : over;
+    ++counts[{get<std::string>(f, "method", "a flag"), get<std::string>(f, "kind", "a flag"),
+              finding, !over.empty()}];
+  }
+  for (const auto& [key, count] : counts) {
+    const auto& [method, kind, finding, over_bound] = key;
+    Statement s(db, "INSERT INTO flag_counts VALUES(?,?,?,?,?,?)");
+    s.bind(1, id).bind(2, method).bind(3, kind).bind(4, finding);
+    s.bind(5, static_cast<long long>(over_bound)).bind(6, count);
+    s.run();
+  }
+  for (const auto& k : summary.value("registry", Json::array())) {
+    Statement s(db, "INSERT INTO finding_counts VALUES(?,?,?,?,?)");
+    s.bind(1, id).bind(2, get<std::string>(k, "id", "a registry entry"));
+    s.bind(3, k.value("matched", 0LL)).bind(4, k.value("allowed", -1LL));
+    s.bind(5, k.value("exceeded", 0LL));
+    s.run();
+  }
+}
+
+constexpr const char* run_columns =
+    "id, added_at, run_dir, started, finished, host, revision, arcverify_version, grid_hash, "
+    "grid_source, command, cases, results, complete, verdict, new_flags, known_flags";
+
+RunRecord run_from(Statement& s) {
+  RunRecord r;
+  r.id = s.integer(0);
+  r.added_at = s.text(1);
+  r.run_dir = s.text(2);
+  r.started = s.text(3);
+  r.finished = s.text(4);
+  r.host = s.text(5);
+  r.revision = s.text(6);
+  r.arcverify_version = s.text(7);
+  r.grid_hash = s.text(8);
+  r.grid_source = s.text(9);
+  r.command = s.text(10);
+  r.cases = s.integer(11);
+  r.results = s.integer(12);
+  r.complete = s.integer(13) != 0;
+  r.verdict = s.text(14);
+  r.new_flags = s.integer(15);
+  r.known_flags = s.integer(16);
+  return r;
+}
+
+void read_versions(Database& db, RunRecord& r) {
+  Statement s(db, "SELECT library, version FROM run_versions WHERE run_id = ?");
+  s.bind(1, r.id);
+  while (s.step()) r.versions[s.text(0)] = s.text(1);
+}
+
+}  // namespace
+
+HistoryStore::HistoryStore(const std::string& path, Open mode) {
+  if (std::filesystem::is_directory(path))
+    throw InvalidInput(path + ": a directory, not a history store file");
+  if (mode == Open::existing && !std::filesystem::exists(path))
+    throw InvalidInput(path + ": no history store there (history add or run --history makes one)");
+  try {
+    db_ = std::make_unique<Database>(path);
+  } catch (const std::runtime_error& e) {
+    throw InvalidInput(std::string("cannot open the history store ") + e.what());
+  }
+  sqlite3_busy_timeout(db_->handle(), busy_timeout_ms);
+  migrate(*db_);
+  // WAL: readers never block the writer, and a killed writer's transaction is rolled back
+  // from the log on the next open. Persistent in the file once set.
+  Statement wal(*db_, "PRAGMA journal_mode = WAL");
+  wal.step();
+  db_->exec("PRAGMA foreign_keys = ON");
+}
+
+HistoryStore::~HistoryStore() = default;
+
+HistoryStore::Added HistoryStore::add_run(const Json& summary, const std::string& run_dir,
+                                          const std::function<void()>& inside_transaction) {
+  const std::string dir = std::filesystem::absolute(run_dir).lexically_normal().string();
+  const std::string started =
+      get<std::string>(at(summary, "manifest", "the summary"), "start", "manifest");
+  WriteTransaction t(*db_);
+  {
+    Statement s(*db_, "SELECT id FROM runs WHERE run_dir = ? AND started = ?");
+    s.bind(1, dir).bind(2, started);
+    if (s.step()) return {s.integer(0), true};
+  }
+  const long long id = insert_run(*db_, summary, dir);
+  if (inside_transaction) inside_transaction();
+  insert_methods(*db_, id, summary);
+  insert_flags(*db_, id, summary);
+  t.commit();
+  return {id, false};
+}
+
+std::vector<RunRecord> HistoryStore::runs(const std::string& grid_hash, int last) {
+  // Newest `last` first, then reversed: oldest first.
+  Statement s(*db_, std::string("SELECT ") + run_columns +
+                        " FROM runs WHERE (?1 = '' OR grid_hash = ?1) ORDER BY started DESC, id "
+                        "DESC LIMIT ?2");
+  s.bind(1, grid_hash).bind(2, last > 0 ? static_cast<long long>(last) : -1LL);
+  std::vector<RunRecord> out;
+  while (s.step()) out.push_back(run_from(s));
+  std::reverse(out.begin(), out.end());
+  for (auto& r : out) read_versions(*db_, r);
+  return out;
+}
+
+RunDetail HistoryStore::detail(long long id) {
+  RunDetail d;
+  {
+    Statement s(*db_, std::string("SELECT ") + run_columns + " FROM runs WHERE id = ?");
+    s.bind(1, id);
+    if (!s.step())
+      throw InvalidInput("run " + std::to_string(id) + ": no such run in " + db_->path());
+    d.run = run_from(s);
+  }
+  read_versions(*db_, d.run);
+  Statement m(*db_, "SELECT * FROM method_figures WHERE run_id = ? ORDER BY position");
+  m.bind(1, id);
+  while (m.step()) {
+    d.methods.push_back({m.text(2), m.integer(3), m.integer(4), m.real(5), m.real(6), m.real(7),
+                         m.real(8), m.real(9), m.integer(10), m.integer(11), m.real(12),
+                         m.real(13)});
+  }
+  Statement f(*db_,
+              "SELECT method, kind, finding, over_bound, count FROM flag_counts "
+              "WHERE run_id = ? ORDER BY method, kind, finding, over_bound");
+  f.bind(1, id);
+  while (f.step()) {
+    d.flags.push_back({f.text(0), f.text(1), f.text(2), f.integer(3) != 0, f.integer(4)});
+  }
+  Statement k(*db_,
+              "SELECT finding, matched, allowed, exceeded FROM finding_counts "
+              "WHERE run_id = ? ORDER BY finding");
+  k.bind(1, id);
+  while (k.step()) d.findings.push_back({k.text(0), k.integer(1), k.integer(2), k.integer(3)});
+  return d;
+}
+
+Json HistoryStore::summary(long long id) {
+  Statement s(*db_, "SELECT summary FROM runs WHERE id = ?");
+  s.bind(1, id);
+  if (!s.step())
+    throw InvalidInput("run " + std::to_string(id) + ": no such run in " + db_->path());
+  if (s.is_null(0)) {
+    throw InvalidInput("run " + std::to_string(id) +
+                       " was stored before the store kept summaries (schema 1): it cannot be a "
+                       "baseline");
+  }
+  return Json::parse(s.text(0));
+}
+
+long long HistoryStore::latest_id() {
+  Statement s(*db_, "SELECT id FROM runs ORDER BY started DESC, id DESC LIMIT 1");
+  if (!s.step()) throw InvalidInput(db_->path() + ": the history store has no runs");
+  return s.integer(0);
+}
+
+}  // namespace arcverify::history
