@@ -41,6 +41,14 @@ add_dependencies(test_reports arcverify)
 arcverify_test(test_history arcverify::reports SQLite::SQLite3)
 add_dependencies(test_history arcverify)
 
+# scripts/nightly.sh three times on one store, the third night with a planted regression: the
+# trend must mark it and the night must exit 1 (tests/nightly/three_nights.sh says what else).
+add_test(NAME nightly_three_nights
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/nightly/three_nights.sh
+                 ${CMAKE_SOURCE_DIR}/scripts/nightly.sh $<TARGET_FILE:arcverify_with_faults>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/nightly/grid.toml
+                 ${CMAKE_CURRENT_BINARY_DIR}/nightly_three_nights)
+set_tests_properties(nightly_three_nights PROPERTIES TIMEOUT 300 LABELS long)
 
 # The README's main job on the built-in default grid (2,160 cases x 9 methods, ~1 minute on
 # 2 cores): a clean run must exit 0 with every method and every erratum in the report.

@@ -88,5 +88,19 @@ int main(int argc, char** argv) {
               },
               {},
               std::nullopt});
+  // closed_form, ARCVERIFY_FAULT_SLOW_MS milliseconds slower per case (default 0): a planted
+  // speed regression that changes no result and no grid hash (the nightly test).
+  add_method({"fault_slow",
+              "test only: closed_form, slowed by ARCVERIFY_FAULT_SLOW_MS milliseconds a case",
+              MethodRole::subject,
+              tol::method::closed_form,
+              {},
+              [](const Problem& p, const Options&) {
+                if (const char* ms = std::getenv("ARCVERIFY_FAULT_SLOW_MS"))
+                  std::this_thread::sleep_for(std::chrono::milliseconds(std::atoi(ms)));
+                return closed_form(p);
+              },
+              {},
+              std::nullopt});
   return cli::run_cli(argc, argv);
 }

@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# CTest: scripts/nightly.sh three times against one store; the third night has a planted speed
+# regression (fault_slow 20 ms a case; no result, no flag and no grid hash changes). Nights 1
+# and 2 must exit 0 with no step; night 3 must exit 1, its run must still PASS, and the trend
+# must mark the step at run 3 for fault_slow's median time, in trend.md and in trend.html
+# (well-formed XHTML, one plot per figure, nothing fetched from the network).
+# Usage: three_nights.sh NIGHTLY_SH ARCVERIFY_WITH_FAULTS GRID WORKDIR
+set -uo pipefail
+nightly="$1" arcverify="$2" grid="$3" work="$4"
+rm -rf "$work" && mkdir -p "$work"
+fail() { echo "three_nights: FAIL: $*" >&2; exit 1; }
+
+night() {  # night N [env...]: runs nightly.sh, its log in $work/nightN.log; echoes its exit code
+  local n="$1"; shift
+  env "$@" ARCVERIFY="$arcverify" "$nightly" --grid "$grid" --root "$work/nightly" --jobs 1 \
+    >"$work/night$n.log" 2>&1
+  echo $?
+}
+
+for n in 1 2; do
+  rc=$(night "$n")
+  [ "$rc" = 0 ] || { cat "$work/night$n.log"; fail "night $n exit $rc, expected 0"; }
+  grep -q "No step" "$work/nightly/trend/trend.md" || fail "night $n: the trend marks a step"
+  sleep 1  # runs are ordered by start time, to the second
+done
+
+rc=$(night 3 ARCVERIFY_FAULT_SLOW_MS=20)
+cat "$work/night3.log"
+[ "$rc" = 1 ] || fail "night 3 exit $rc, expected 1 (the planted regression)"
+grep -q "nightly.sh: run exit 0" "$work/night3.log" || fail "night 3's run did not pass by itself"
+grep -q "TREND REGRESSION: the latest run (#3" "$work/night3.log" || fail "no trend regression line"
+md="$work/nightly/trend/trend.md"
+grep -q "| fault_slow | median_time_s | #3 " "$md" || fail "trend.md has no step at run 3 for fault_slow"
+steps=$(sed -n '/^## Steps/,/^## /p' "$md" | grep -c '^| [a-z]' || true)
+[ "$steps" = 2 ] || fail "trend.md lists $((steps - 1)) steps, expected exactly the planted one"
+html="$work/nightly/trend/trend.html"
+xmllint --noout "$html" || fail "trend.html is not well-formed"
+plots=$(grep -c '<svg' "$html")
+[ "$plots" -ge 4 ] || fail "trend.html has $plots plots, expected one per figure (4)"
+if grep -Eq '(src|href)="(https?:)?//' "$html"; then fail "trend.html fetches from the network"; fi
+runs=$("$arcverify" history list --db "$work/nightly/history.sqlite" | tail -n +2 | wc -l)
+[ "$runs" = 3 ] || fail "the store holds $runs runs, expected 3"
+grep -q "baseline" "$work/nightly/runs/"*/report.md || fail "no night was diffed against the last"
+echo "three_nights: PASS"
