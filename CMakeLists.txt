@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(arcverify VERSION 0.1.0 LANGUAGES CXX)
+project(arcverify VERSION 0.1.0 LANGUAGES C CXX)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -27,6 +27,7 @@ if(ARCVERIFY_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
+include(GNUInstallDirs)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -48,7 +49,9 @@ function(arcverify_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
   add_library(arcverify_${name} ${ARG_SOURCES})
   add_library(arcverify::${name} ALIAS arcverify_${name})
-  target_include_directories(arcverify_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_include_directories(arcverify_${name} PUBLIC
+                             $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(arcverify_${name} PUBLIC ${ARG_PUBLIC}
                                           PRIVATE arcverify_warnings ${ARG_PRIVATE})
 endfunction()
@@ -69,6 +72,8 @@ add_subdirectory(verify)
 add_subdirectory(reports)
 # The command line sits on top of everything (it lives in verify/cli, as the layout asks).
 add_subdirectory(verify/cli)
+# The example candidates of DESIGN §8 (the C one is built; the Python ones run as they are).
+add_subdirectory(examples/candidates)
 
 if(ARCVERIFY_BUILD_TESTS)
   enable_testing()

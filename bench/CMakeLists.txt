@@ -3,3 +3,6 @@ find_package(benchmark REQUIRED)
 add_executable(bench_methods bench_methods.cpp)
 target_link_libraries(bench_methods PRIVATE arcverify::verify arcverify::proof benchmark::benchmark
                                             arcverify_warnings)
+target_compile_definitions(bench_methods PRIVATE
+                           ARCVERIFY_C_CANDIDATE="$<TARGET_FILE:closed_form_c>")
+add_dependencies(bench_methods closed_form_c)

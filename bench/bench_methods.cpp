@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "arcverify/methods/candidate.hpp"
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/proof/interval_proof.hpp"
 #include "arcverify/solver/certified.hpp"
@@ -128,8 +129,26 @@ void BM_bound_method(benchmark::State& state, const char* name, const char* opti
   }
 }
 
+// External candidates (DESIGN §8, issue 10): one case through the C example candidate's process:
+// the request written, the response read and parsed, its coefficients judged (fill_derived, as
+// for closed_form). The process is started once, outside the timing.
+void BM_candidate_round_trip(benchmark::State& state) {
+  arcverify::CandidateSpec spec;
+  spec.name = "bench_c";
+  spec.command = {ARCVERIFY_C_CANDIDATE};
+  arcverify::add_candidate(spec);
+  const Problem cases[] = {{5, 5, 1, 1}, {4, 1, 0.5, 1}, {12, 2, 1e3, 0.5}};
+  arcverify::run_candidate(spec, cases[0]);  // start and hello
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto r = arcverify::run_candidate(spec, cases[i++ % 3]);
+    if (r.status != arcverify::Status::ok) state.SkipWithError(r.message.c_str());
+  }
+}
+
 BENCHMARK(BM_closed_form_formula);
 BENCHMARK(BM_physical_limit_formula);
+BENCHMARK(BM_candidate_round_trip);
 BENCHMARK_CAPTURE(BM_bound_method, general_poly, "general_poly", "degree")
     ->Arg(5)
     ->Arg(7)

@@ -7,6 +7,7 @@ arcverify_library(reports SOURCES
   src/report_document.cpp
   src/best_possible_section.cpp
   src/summary_json.cpp
+  src/candidate_verdicts.cpp
   src/baseline.cpp
   src/results_csv.cpp
   src/junit.cpp

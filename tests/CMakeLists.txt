@@ -38,6 +38,10 @@ target_compile_definitions(test_failure_paths PRIVATE
                            ARCVERIFY_WITH_FAULTS_EXE="$<TARGET_FILE:arcverify_with_faults>")
 arcverify_test(test_reports arcverify::verify)
 add_dependencies(test_reports arcverify)
+arcverify_test(test_candidates arcverify::verify)
+add_dependencies(test_candidates arcverify closed_form_c)
+target_compile_definitions(test_candidates PRIVATE
+                           ARCVERIFY_C_CANDIDATE="$<TARGET_FILE:closed_form_c>")
 arcverify_test(test_history arcverify::reports SQLite::SQLite3)
 add_dependencies(test_history arcverify)
 

@@ -250,3 +250,53 @@ BOOST_AUTO_TEST_CASE(the_transcription_approaches_the_limit_from_below) {
     }
   }
 }
+
+// nlopt:NAME (issue 10): every NLopt algorithm of this build that can take the problem solves
+// the paper's example (n = 3, 4, 5) to its family's tolerance against certified (the named
+// method of its kind: SLSQP, COBYLA, MMA, AUGLAG or ISRES), the AUGLAG family with its default
+// local optimizer.
+BOOST_AUTO_TEST_CASE(every_nlopt_algorithm_that_fits_solves_the_papers_example) {
+  const auto names = nlopt_algorithm_methods();
+  BOOST_TEST(names.size() >= 12u);
+  for (const auto& name : names) {
+    const MethodSpec* spec = find_method(name);
+    BOOST_TEST_REQUIRE(spec != nullptr, name);
+    BOOST_TEST((spec->role == MethodRole::optimizer), name);
+    for (int n : {3, 4, 5}) {
+      const Problem p{n, 5, 1, 1};
+      const auto reference = certified(p);
+      const auto r = run_method(*find_method(name), p, {});
+      BOOST_TEST_CONTEXT(name << " " << describe(p) << ": " << r.message) {
+        BOOST_TEST(r.status == Status::ok);
+        BOOST_TEST(rel_diff(r.s_max, reference.s_max) <= find_method(name)->tolerance->s_max_rel);
+        BOOST_TEST(r.max_accel_ratio - 1.0 <= find_method(name)->tolerance->feasibility);
+      }
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(an_nlopt_algorithm_that_cannot_take_the_constraint_is_refused_with_the_list) {
+  for (const char* name : {"nlopt:LN_BOBYQA", "nlopt:LD_LBFGS", "nlopt:GN_CRS2_LM"}) {
+    BOOST_TEST(find_method(name) == nullptr, name);
+    try {
+      parse_method_list(name);
+      BOOST_FAIL(name << " was accepted");
+    } catch (const InvalidInput& e) {
+      const std::string what = e.what();
+      BOOST_TEST(what.find("takes no nonlinear inequality constraint") != std::string::npos, what);
+      BOOST_TEST(what.find("those that can: GN_ORIG_DIRECT, GN_ORIG_DIRECT_L, LD_MMA") !=
+                     std::string::npos,
+                 what);
+    }
+  }
+  BOOST_CHECK_THROW(parse_method_list("nlopt:NO_SUCH"), InvalidInput);
+  // Inside AUGLAG it runs: the same algorithm as a local optimizer.
+  OptionOverrides o;
+  add_override(o, "nlopt:AUGLAG.local_algorithm=LN_BOBYQA");
+  const Problem p{5, 5, 1, 1};
+  const auto r = run_method(*find_method("nlopt:AUGLAG"), p, o);
+  BOOST_TEST(r.status == Status::ok, r.message);
+  BOOST_TEST(rel_diff(r.s_max, certified(p).s_max) <= tol::method::nlopt_auglag.s_max_rel);
+  BOOST_CHECK_THROW(add_override(o, "nlopt:AUGLAG.algorithm=LD_MMA"), InvalidInput);
+  BOOST_CHECK_THROW(add_override(o, "nlopt:AUGLAG_EQ.local_algorithm=LN_BOBYQA"), InvalidInput);
+}

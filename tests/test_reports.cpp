@@ -276,3 +276,53 @@ BOOST_AUTO_TEST_CASE(a_known_finding_past_its_bound_fails_the_run) {
     }
   }
 }
+
+// Named variants (issue 10): a method under a name of its own with other defaults is a row of its
+// own in the tables, the plots and JUnit, its results echo its options; a bad one is refused.
+BOOST_AUTO_TEST_CASE(a_named_variant_is_a_method_of_its_own_everywhere) {
+  TempDir t;
+  const std::string grid = R"(
+[grid]
+n = [3, 5]
+kappa = [0.5, 1e4]
+tf = [5.0]
+c = [1.0]
+[run]
+methods = ["certified", "ipopt"]
+[variants.ipopt_adaptive]
+method = "ipopt"
+options = { mu_strategy = "adaptive" }
+)";
+  std::ofstream(t.path + "/v.toml") << grid;
+  const auto r = run_arcverify("run -q --grid " + t.path + "/v.toml --out " + t.path + "/run");
+  BOOST_TEST(r.exit_code == 0, r.out << r.err);
+  std::ifstream in(t.path + "/run/results.jsonl");
+  int variant_results = 0;
+  for (std::string line; std::getline(in, line);) {
+    const json j = json::parse(line);
+    if (j["method"] != "ipopt_adaptive") continue;
+    ++variant_results;
+    BOOST_TEST(j["status"] == "ok");
+    BOOST_TEST(j["options"]["mu_strategy"] == "adaptive");
+  }
+  BOOST_TEST(variant_results == 4);
+  BOOST_TEST(slurp(t.path + "/run/report.md").find("| ipopt_adaptive |") != std::string::npos);
+  const std::string html = slurp(t.path + "/run/report.html");
+  const auto time_plot = html.find("id=\"time\"");
+  BOOST_TEST_REQUIRE(time_plot != std::string::npos);
+  BOOST_TEST(html.find("ipopt_adaptive", time_plot) != std::string::npos);  // in the time plot
+  BOOST_TEST(slurp(t.path + "/run/junit.xml").find("name=\"arcverify.ipopt_adaptive\"") !=
+             std::string::npos);
+  for (const auto& [body, message] : std::vector<std::pair<std::string, std::string>>{
+           {"method = \"nope\"\n", "method 'nope' is not a method of the catalogue"},
+           {"method = \"certified\"\n", "certified is the reference"},
+           {"method = \"ipopt\"\noptions = { mu_strategy = \"sideways\" }\n", "mu_strategy"},
+           {"method = \"ipopt\"\nwhat = 1\n", "unknown key; allowed: method, options"}}) {
+    std::ofstream(t.path + "/bad.toml")
+        << grid.substr(0, grid.find("[variants")) + "[variants.v]\n" + body;
+    const auto bad = run_arcverify("run -q --grid " + t.path + "/bad.toml --out " + t.path + "/b");
+    BOOST_TEST(bad.exit_code == 2, body << bad.err);
+    BOOST_TEST(bad.err.find(message) != std::string::npos, body << bad.err);
+    BOOST_TEST(!fs::exists(t.path + "/b"));
+  }
+}

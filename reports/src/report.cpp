@@ -15,6 +15,7 @@
 #include "arcverify/sweep/shard.hpp"
 #include "baseline.hpp"
 #include "best_possible_section.hpp"
+#include "candidate_verdicts.hpp"
 #include "junit.hpp"
 #include "plots.hpp"
 #include "report_document.hpp"
@@ -122,6 +123,8 @@ ReportOutcome write_report(const ReportOptions& options) {
   for (const auto& k : cmp.registry) outcome.stale_findings += k.matched + k.exceeded == 0;
   outcome.missing = static_cast<long long>(missing.size());
   outcome.verdict = verdict_line(cmp, outcome.missing);
+  for (const auto& v : candidate_verdicts(cmp, manifest))
+    outcome.candidate_verdicts.push_back("candidate " + v.name + ": " + v.verdict);
 
   Json summary = summary_json(cmp, manifest, outcome.verdict, overrides);
   const BaselineDiff baseline = diff_baseline(base, summary);

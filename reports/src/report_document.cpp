@@ -9,6 +9,7 @@
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/solver/errata.hpp"
 #include "best_possible_section.hpp"
+#include "candidate_verdicts.hpp"
 #include "text_format.hpp"
 
 namespace arcverify::reports {
@@ -25,9 +26,19 @@ Table flag_table(const std::vector<const Flag*>& flags) {
   return t;
 }
 
+// One row per external candidate: its verdict, and what it said it is (as text).
+void candidates_table(Document& doc, const ReportInputs& in) {
+  const auto verdicts = candidate_verdicts(in.comparison, in.manifest);
+  if (verdicts.empty()) return;
+  Table t{{"candidate", "says it is", "command", "verdict"}, {}};
+  for (const auto& v : verdicts) t.rows.push_back({v.name, v.says, v.command, v.verdict});
+  doc.table(std::move(t));
+}
+
 void run_section(Document& doc, const ReportInputs& in) {
   const Json& manifest = in.manifest;
   doc.paragraph("**" + in.verdict + "**");
+  candidates_table(doc, in);
   doc.paragraph(fmt::format(
       "Run: grid `{}` (hash `{}`), {} results over {} methods; shard {}/{}; jobs {}; host `{}`; "
       "{} to {}. arcverify {} ({}).",

@@ -35,11 +35,18 @@ void add_history_command(CLI::App& app, std::function<int()>& run);
 int default_jobs();
 // --jobs as given (absent: the number of cores); throws InvalidInput outside [1, jobs_max].
 int jobs_from(std::optional<int> requested);
+// The grid with --methods, --candidate and -o applied; every candidate greeted (one that fails
+// its hello is refused here, before anything is written).
 Grid grid_from(const std::string& path, const std::string& methods,
-               const std::vector<std::string>& options);
+               const std::vector<std::string>& options,
+               const std::vector<std::string>& candidates = {});
+void greet_candidates(Grid& grid);
+// --candidate NAME=COMMAND on solve, sweep and run.
+void add_candidate_option(CLI::App* cmd, std::vector<std::string>& candidates);
 SweepSummary sweep_with_summary(const Grid& grid, const SweepOptions& options);
-// " --methods LIST -o m.k=v ..." as given, for the manifest's command.
-std::string recorded_arguments(const std::string& methods, const std::vector<std::string>& options);
+// " --methods LIST -o m.k=v --candidate ..." as given, for the manifest's command.
+std::string recorded_arguments(const std::string& methods, const std::vector<std::string>& options,
+                               const std::vector<std::string>& candidates = {});
 
 // Shared by report and run (report_command.cpp): prints the verdict and the files.
 int report_and_exit(const reports::ReportOptions& options);

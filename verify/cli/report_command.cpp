@@ -11,6 +11,7 @@ int report_and_exit(const reports::ReportOptions& options) {
     std::cerr << "arcverify: " << r.plot_problem << "; the report was written without plots\n";
   }
   std::cout << r.verdict << "\n";
+  for (const auto& v : r.candidate_verdicts) std::cout << "  " << v << "\n";
   for (const auto& f : r.files) std::cout << "  " << f << "\n";
   if (r.stale_findings > 0) {
     std::cout << "  " << r.stale_findings << " registry entries matched nothing (stale)\n";

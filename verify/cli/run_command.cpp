@@ -12,11 +12,11 @@ struct RunArgs {
   reports::ReportOptions report;  // the baseline options
   std::optional<int> jobs;        // unset: the number of cores
   bool resume = false, quiet = false;
-  std::vector<std::string> options;
+  std::vector<std::string> options, candidates;
 };
 
 int run_main_job(const RunArgs& a) {
-  const Grid grid = grid_from(a.grid, a.methods, a.options);
+  const Grid grid = grid_from(a.grid, a.methods, a.options, a.candidates);
   // Refused before any work: a store that cannot be opened, a baseline that cannot be read.
   if (!a.history.empty())
     history::HistoryStore check(a.history, history::HistoryStore::Open::create);
@@ -30,7 +30,7 @@ int run_main_job(const RunArgs& a) {
   s.resume = a.resume;
   s.progress = !a.quiet;
   s.command = "arcverify run" + (a.grid.empty() ? "" : " --grid " + a.grid) + " --out " + a.out +
-              recorded_arguments(a.methods, a.options);
+              recorded_arguments(a.methods, a.options, a.candidates);
   sweep_with_summary(grid, s);
   const int verdict = report_and_exit(r);
   if (!a.history.empty()) add_to_history(a.history, a.out);
@@ -58,6 +58,7 @@ void add_run_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--methods", a->methods, "comma-separated methods or all (overrides the grid)");
   cmd->add_option("--option,-o", a->options, "method option method.key=value (repeatable)");
   cmd->add_option("--registry", a->registry, "known findings file");
+  add_candidate_option(cmd, a->candidates);
   cmd->callback([a, &run] { run = [a] { return run_main_job(*a); }; });
 }
 

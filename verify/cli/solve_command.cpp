@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 
+#include "arcverify/methods/candidate.hpp"
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/results/result_json.hpp"
 #include "arcverify/solver/problem.hpp"
@@ -19,7 +20,7 @@ struct SolveArgs {
   double c = 0;
   std::string methods = "all";
   std::string format = "table";
-  std::vector<std::string> options;
+  std::vector<std::string> options, candidates;
 };
 
 std::string show(double v) {
@@ -56,6 +57,13 @@ void print_what_each_answers(const Problem& problem, const std::vector<MethodRes
   }
 }
 
+// Every NLopt algorithm that can take the problem, beyond the five named methods.
+std::string nlopt_line() {
+  std::string names;
+  for (const auto& m : nlopt_algorithm_methods()) names += (names.empty() ? "" : ", ") + m;
+  return "also, by name (not in all): " + names;
+}
+
 void print_table(const Problem& problem, const std::vector<MethodResult>& results) {
   fmt::print("case: n = {}, tf = {} s, phi = {} m/s^2, c = {} m, kappa = phi tf^2/c = {}\n",
              problem.n, show(problem.tf), show(problem.phi), show(problem.c), show(kappa(problem)));
@@ -63,7 +71,7 @@ void print_table(const Problem& problem, const std::vector<MethodResult>& result
   for (const auto& r : results) {
     if (has_role(r.method, MethodRole::reference) && r.status == Status::ok) reference = r.s_max;
   }
-  fmt::print("{:<18} {:<10} {:>17} {:>17} {:>17} {:>10} {:>17} {:>9} {:>10} {:<16} {:>6} {:>9}\n",
+  fmt::print("{:<22} {:<10} {:>17} {:>17} {:>17} {:>10} {:>17} {:>9} {:>10} {:<16} {:>6} {:>9}\n",
              "method", "status", "lambda1", "lambda2", "s_max [m]", "rel.diff", "max|a|/phi",
              "at [s]", "v(tf)[m/s]", "active bound", "iters", "time[ms]");
   for (const auto& r : results) {
@@ -72,7 +80,7 @@ void print_table(const Problem& problem, const std::vector<MethodResult>& result
             ? fmt::format("{:.2e}", (r.s_max - reference) / std::abs(reference))
             : "-";
     fmt::print(
-        "{:<18} {:<10} {:>17.10e} {:>17.10e} {:>17.14g} {:>10} {:>17.14g} {:>9.4g} "
+        "{:<22} {:<10} {:>17.10e} {:>17.10e} {:>17.14g} {:>10} {:>17.14g} {:>9.4g} "
         "{:>10.2e} {:<16} {:>6} {:>9.4f}\n",
         r.method, to_string(r.status), r.lambda1, r.lambda2, r.s_max, diff, r.max_accel_ratio,
         r.max_accel_at, r.end_velocity,
@@ -80,6 +88,7 @@ void print_table(const Problem& problem, const std::vector<MethodResult>& result
         r.wall_time_s * 1e3);
   }
   fmt::print("rel.diff: (s_max - s_max of certified) / s_max of certified\n");
+  fmt::print("methods {}\n", nlopt_line());
   print_what_each_answers(problem, results);
   for (const auto& r : results) {
     if (r.status != Status::ok) fmt::print("{}: {}\n", r.method, r.message);
@@ -93,7 +102,16 @@ int solve(const SolveArgs& args) {
   problem.phi = args.phi;
   problem.c = args.c;
   validate(problem);
-  const auto names = parse_method_list(args.methods);
+  for (const auto& c : args.candidates) {
+    const CandidateSpec spec = parse_candidate_argument(c);
+    add_candidate(spec);
+    greet_candidate(spec);
+  }
+  auto names = parse_method_list(args.methods);
+  for (const auto& c : args.candidates) {
+    const std::string name = c.substr(0, c.find('='));
+    if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+  }
   OptionOverrides overrides;
   for (const auto& o : args.options) add_override(overrides, o);
   std::vector<MethodResult> results;
@@ -124,11 +142,13 @@ void add_solve_command(CLI::App& app, std::function<int()>& run) {
                   "comma-separated methods, or all (default): " + known);
   cmd->add_option("--format", args->format, "table (for people) or json (the contract)")
       ->check(CLI::IsMember({"table", "json"}));
+  add_candidate_option(cmd, args->candidates);
   cmd->add_option("--option,-o", args->options,
                   "method option override method.key=value (repeatable)");
   std::string methods_help = "\nMethods:\n";
   for (const auto& m : all_methods())
     methods_help += fmt::format("  {:<15} {}\n", m.name, m.description);
+  methods_help += "  " + nlopt_line() + "\n";
   cmd->footer(methods_help);
   cmd->callback([args, &run] { run = [args] { return solve(*args); }; });
 }

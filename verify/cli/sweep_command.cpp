@@ -15,7 +15,7 @@ struct SweepArgs {
   bool resume = false;
   bool quiet = false;
   std::string methods;
-  std::vector<std::string> options;
+  std::vector<std::string> options, candidates;
 };
 
 }  // namespace
@@ -33,9 +33,10 @@ void add_sweep_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--methods", args->methods,
                   "comma-separated methods or all (overrides the grid)");
   cmd->add_option("--option,-o", args->options, "method option method.key=value (repeatable)");
+  add_candidate_option(cmd, args->candidates);
   cmd->callback([args, &run] {
     run = [args] {
-      Grid grid = grid_from(args->grid, args->methods, args->options);
+      Grid grid = grid_from(args->grid, args->methods, args->options, args->candidates);
       SweepOptions options;
       options.out_dir = args->out;
       options.jobs = jobs_from(args->jobs);
@@ -44,7 +45,7 @@ void add_sweep_command(CLI::App& app, std::function<int()>& run) {
       options.progress = !args->quiet;
       options.command = "arcverify sweep" + (args->grid.empty() ? "" : " --grid " + args->grid) +
                         " --out " + args->out + " --shard " + args->shard +
-                        recorded_arguments(args->methods, args->options);
+                        recorded_arguments(args->methods, args->options, args->candidates);
       sweep_with_summary(grid, options);
       return exit_code::ok;
     };

@@ -5,6 +5,7 @@
 
 #include <iostream>
 
+#include "arcverify/methods/candidate.hpp"
 #include "arcverify/methods/catalogue.hpp"
 #include "commands.hpp"
 
@@ -25,20 +26,34 @@ int jobs_from(std::optional<int> requested) {
 }
 
 Grid grid_from(const std::string& path, const std::string& methods,
-               const std::vector<std::string>& options) {
+               const std::vector<std::string>& options,
+               const std::vector<std::string>& candidates) {
   Grid grid = path.empty() ? default_grid() : load_grid_file(path);
   if (!methods.empty()) set_methods(grid, parse_method_list(methods));
+  for (const auto& c : candidates) add_grid_candidate(grid, parse_candidate_argument(c));
   if (!options.empty()) {
     for (const auto& o : options) add_override(grid.options, o);
     refresh_hash(grid);
   }
+  greet_candidates(grid);
   return grid;
 }
 
-std::string recorded_arguments(const std::string& methods,
-                               const std::vector<std::string>& options) {
+void greet_candidates(Grid& grid) {
+  for (const auto& c : grid.candidates) grid.hellos[c.name] = greet_candidate(c);
+}
+
+void add_candidate_option(CLI::App* cmd, std::vector<std::string>& candidates) {
+  cmd->add_option("--candidate", candidates,
+                  "an external candidate NAME=COMMAND (repeatable; split like a shell, run "
+                  "without one; protocol: README, DESIGN §8)");
+}
+
+std::string recorded_arguments(const std::string& methods, const std::vector<std::string>& options,
+                               const std::vector<std::string>& candidates) {
   std::string text = methods.empty() ? "" : " --methods " + methods;
   for (const auto& o : options) text += " -o " + o;
+  for (const auto& c : candidates) text += " --candidate '" + c + "'";
   return text;
 }
 

@@ -1,5 +1,6 @@
 # The method catalogue, the shared formulation, the exchange method, and the Ipopt and NLopt
-# adapters: the only target that includes Ipopt or NLopt headers.
+# adapters, external candidates: the only target that includes Ipopt or NLopt headers or starts
+# a candidate process.
 arcverify_library(methods SOURCES
   src/catalogue.cpp
   src/method_options.cpp
@@ -16,6 +17,11 @@ arcverify_library(methods SOURCES
   src/best_possible_methods.cpp
   src/limit_transcription.cpp
   src/nlopt_adapter.cpp
+  src/nlopt_algorithms.cpp
   src/library_versions.cpp
+  src/candidate.cpp
+  src/candidate_process.cpp
+  src/candidate_session.cpp
+  src/variant.cpp
   PUBLIC arcverify::solver
-  PRIVATE PkgConfig::IPOPT NLopt::nlopt fmt::fmt arcverify::proof)
+  PRIVATE PkgConfig::IPOPT NLopt::nlopt fmt::fmt arcverify::proof nlohmann_json::nlohmann_json)

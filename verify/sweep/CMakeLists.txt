@@ -2,6 +2,7 @@
 arcverify_library(sweep SOURCES
   src/grid.cpp
   src/grid_axis.cpp
+  src/grid_candidates.cpp
   src/default_grid.cpp
   src/shard.cpp
   src/manifest.cpp

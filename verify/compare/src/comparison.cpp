@@ -89,12 +89,27 @@ void check_against_reference(Comparison& out, std::size_t i, const MethodResult&
   if (!(e.end_velocity_rel <= check_tol::end_velocity_rel)) {
     add_flag(out, i, "end_velocity", "", e.end_velocity_rel, check_tol::end_velocity_rel);
   }
-  if (has_role(r.method, MethodRole::subject) && r.active_bound != ActiveBound::both &&
-      ref.active_bound != ActiveBound::both && r.active_bound != ref.active_bound) {
+  // A candidate does not say which bound binds (unknown): nothing to compare.
+  if (has_role(r.method, MethodRole::subject) && r.active_bound != ActiveBound::unknown &&
+      r.active_bound != ActiveBound::both && ref.active_bound != ActiveBound::both &&
+      r.active_bound != ref.active_bound) {
     add_flag(out, i, "active_bound",
              fmt::format("{} {} vs {} {}", r.method, to_string(r.active_bound), ref.method,
                          to_string(ref.active_bound)),
              NAN, NAN);
+  }
+}
+
+// An external candidate's claimed s_max against the one its own coefficients give.
+void check_claim(Comparison& out, std::size_t i) {
+  const auto& r = out.rows[i].result;
+  if (!r.claimed_s_max) return;
+  const double d = rel(*r.claimed_s_max, r.s_max);
+  if (!(d <= check_tol::claim_rel)) {
+    add_flag(out, i, "claim",
+             fmt::format("claimed s_max {:.17g}, its coefficients give {:.17g}", *r.claimed_s_max,
+                         r.s_max),
+             d, check_tol::claim_rel);
   }
 }
 
@@ -141,6 +156,7 @@ void check_row(Comparison& out, std::size_t i, const MethodResult* ref,
     if (!(e.violation <= feasibility)) add_flag(out, i, "infeasible", "", e.violation, feasibility);
     return;
   }
+  check_claim(out, i);
   // Without a reference for this case, the reference's own flag says so.
   if (ref) check_against_reference(out, i, *ref, effective_tolerance(r.method, overrides));
 }

@@ -2,6 +2,7 @@
 // Internal: the optimizer adapters. They only translate between the shared formulation and the
 // solver's API; Ipopt and NLopt types stay inside their .cpp files.
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "arcverify/methods/catalogue.hpp"
@@ -10,6 +11,12 @@ namespace arcverify::detail {
 
 MethodSpec ipopt_method();
 std::vector<MethodSpec> nlopt_methods();
+// `nlopt:NAME`: any NLopt algorithm that can take this problem, its formulation chosen from what
+// it supports (nlopt_algorithms.hpp). Throws InvalidInput for one that cannot, with the list of
+// those that can.
+bool is_nlopt_algorithm_method(std::string_view method);
+MethodSpec nlopt_algorithm_method(const std::string& method);
+std::vector<std::string> nlopt_algorithm_method_names();
 // The best-possible methods (DESIGN §7): the general polynomial by Ipopt and by SLSQP.
 MethodSpec general_poly_method();
 MethodSpec general_poly_slsqp_method();

@@ -115,6 +115,15 @@ const MethodSpec* find_method(std::string_view name) {
   for (const auto& m : catalogue()) {
     if (m.name == name) return &m;
   }
+  // nlopt:NAME methods exist once named (a grid, the command line, a manifest's results).
+  if (detail::is_nlopt_algorithm_method(name)) {
+    try {
+      catalogue().push_back(detail::nlopt_algorithm_method(std::string(name)));
+      return &catalogue().back();
+    } catch (const InvalidInput&) {
+      return nullptr;
+    }
+  }
   return nullptr;
 }
 
@@ -150,6 +159,10 @@ void add_method(MethodSpec spec) {
   catalogue().push_back(std::move(spec));
 }
 
+std::vector<std::string> nlopt_algorithm_methods() {
+  return detail::nlopt_algorithm_method_names();
+}
+
 std::vector<std::string> parse_method_list(std::string_view list) {
   if (list == "all") return method_names();
   std::vector<std::string> out;
@@ -157,6 +170,9 @@ std::vector<std::string> parse_method_list(std::string_view list) {
   while (start <= list.size()) {
     const std::size_t end = std::min(list.find(',', start), list.size());
     const std::string name(list.substr(start, end - start));
+    if (!find_method(name) && detail::is_nlopt_algorithm_method(name)) {
+      detail::nlopt_algorithm_method(name);  // throws the reason, with the list that fits
+    }
     if (!find_method(name)) {
       std::string known;
       for (const auto& n : method_names()) known += (known.empty() ? "" : ", ") + n;

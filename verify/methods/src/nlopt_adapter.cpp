@@ -12,15 +12,24 @@
 
 #include "adapters.hpp"
 #include "arcverify/methods/exchange.hpp"
+#include "nlopt_algorithms.hpp"
 
 namespace arcverify::detail {
 namespace {
 
 enum class Form { two_variables, one_variable };
 
+struct Callback;
+// One node constraint on its own, for algorithms that take no vector constraint (GN_AGS).
+struct NodeRef {
+  Callback* cb;
+  int node;
+};
+
 struct Callback {
   const Formulation* f;
   long long evaluations = 0;
+  std::vector<NodeRef> nodes;  // kept alive for NLopt while it runs
 };
 
 // Callbacks only do arithmetic on valid data: nothing in them can throw through NLopt's C code.
@@ -58,6 +67,12 @@ void inequalities_2d(unsigned m, double* result, unsigned, const double* y, doub
   }
 }
 
+double inequality_1d_scalar(unsigned, const double* y, double* grad, void* data) {
+  const auto* ref = static_cast<NodeRef*>(data);
+  if (grad) grad[0] = ref->cb->f->inequality_1d_derivative(ref->node, y[0]);
+  return ref->cb->f->inequality_1d(ref->node, y[0]);
+}
+
 double objective_1d(unsigned, const double* y, double* grad, void* data) {
   ++static_cast<Callback*>(data)->evaluations;
   if (grad) grad[0] = -1.0;
@@ -89,17 +104,9 @@ struct AlgorithmSpec {
 };
 
 nlopt::algorithm algorithm_by_name(const std::string& name) {
-  if (name == "LD_SLSQP") return nlopt::LD_SLSQP;
-  if (name == "LN_COBYLA") return nlopt::LN_COBYLA;
-  if (name == "LD_MMA") return nlopt::LD_MMA;
-  if (name == "LD_CCSAQ") return nlopt::LD_CCSAQ;
-  if (name == "AUGLAG") return nlopt::AUGLAG;
-  if (name == "LD_LBFGS") return nlopt::LD_LBFGS;
-  if (name == "GN_ISRES") return nlopt::GN_ISRES;
-  throw InvalidInput(
-      "NLopt algorithm must be one of LD_SLSQP, LN_COBYLA, LD_MMA, LD_CCSAQ, "
-      "AUGLAG, LD_LBFGS, GN_ISRES; got '" +
-      name + "'");
+  if (const NloptAlgorithm* a = find_nlopt_algorithm(name)) return a->id;
+  throw InvalidInput("unknown NLopt algorithm '" + name +
+                     "'; those that take this problem: " + algorithms_that_fit());
 }
 
 Status to_status(nlopt::result r, bool maxeval_is_normal_stop) {
@@ -131,6 +138,12 @@ void define_problem(nlopt::opt& opt, bool two, const Options& o, const Formulati
     opt.set_min_objective(objective_2d, &cb);
     opt.add_equality_constraint(equality_2d, &cb, option_double(o, "constraint_tol"));
     opt.add_inequality_mconstraint(inequalities_2d, &cb, tolerances);
+  } else if (!takes_vector_constraints(*find_nlopt_algorithm(option_string(o, "algorithm")))) {
+    opt.set_min_objective(objective_1d, &cb);
+    cb.nodes.clear();
+    for (int j = 0; j < f.node_count(); ++j) cb.nodes.push_back({&cb, j});
+    for (auto& ref : cb.nodes)
+      opt.add_inequality_constraint(inequality_1d_scalar, &ref, option_double(o, "constraint_tol"));
   } else {
     opt.set_min_objective(objective_1d, &cb);
     opt.add_inequality_mconstraint(inequalities_1d, &cb, tolerances);
@@ -141,28 +154,36 @@ void define_problem(nlopt::opt& opt, bool two, const Options& o, const Formulati
   opt.set_maxtime(option_double(o, "max_time_s"));
 }
 
-// What one algorithm needs beyond the common options.
+bool has_key(const Options& o, std::string_view key) {
+  return std::any_of(o.begin(), o.end(), [&](const auto& kv) { return kv.first == key; });
+}
+
+// What one algorithm needs beyond the common options, by what it is (nlopt_algorithms.hpp) and
+// the options its method carries.
 void set_algorithm_options(nlopt::opt& opt, const std::string& algorithm, unsigned dim,
                            const Options& o) {
-  if (algorithm == "LN_COBYLA") {
+  const NloptAlgorithm& a = *find_nlopt_algorithm(algorithm);
+  if (has_key(o, "initial_step")) {
     opt.set_initial_step(std::vector<double>(dim, option_double(o, "initial_step")));
   }
-  if (algorithm == "LD_MMA" || algorithm == "LD_CCSAQ") {
+  if (has_key(o, "inner_maxeval")) {
     // The MMA dual subproblem is itself an optimization; at the switch (two constraints
     // active on one variable) it is degenerate and, left unbounded, takes seconds.
     opt.set_param("inner_maxeval", static_cast<double>(option_int(o, "inner_maxeval")));
     opt.set_param("dual_maxeval", static_cast<double>(option_int(o, "dual_maxeval")));
   }
-  if (algorithm == "AUGLAG") {
+  if (a.needs_local) {
     nlopt::opt local(algorithm_by_name(option_string(o, "local_algorithm")), dim);
     local.set_ftol_rel(option_double(o, "local_ftol_rel"));
     local.set_xtol_rel(option_double(o, "local_xtol_rel"));
     local.set_maxeval(static_cast<int>(option_int(o, "maxeval")));
     opt.set_local_optimizer(local);
   }
-  if (algorithm == "GN_ISRES") {
+  if (has_key(o, "seed")) {
     // NLopt's generator is global: seed it right before each solve for reproducibility.
     nlopt::srand(static_cast<unsigned long>(option_int(o, "seed")));
+  }
+  if (has_key(o, "population")) {
     if (const long long population = option_int(o, "population"); population > 0) {
       opt.set_population(static_cast<unsigned>(population));
     }
@@ -205,7 +226,7 @@ Stop optimize_with_restarts(nlopt::opt& opt, std::vector<double>& x, bool two, c
 InnerOutcome solve_once(const AlgorithmSpec& spec, const Options& o, const Formulation& f,
                         const std::array<double, 2>& start) {
   InnerOutcome out;
-  Callback cb{&f};
+  Callback cb{&f, 0, {}};
   const bool two = spec.form == Form::two_variables;
   const unsigned dim = two ? 2 : 1;
   std::vector<double> x =
@@ -255,13 +276,25 @@ const std::vector<AlgorithmNeeds>& algorithm_needs() {
   return table;
 }
 
-bool has_key(const Options& o, std::string_view key) {
-  return std::any_of(o.begin(), o.end(), [&](const auto& kv) { return kv.first == key; });
+// Every NLopt method's options but the algorithm's name.
+void check_common_options(const Options& o) {
+  check_exchange_options(o);
+  for (const char* key : {"constraint_tol", "ftol_rel", "xtol_rel", "local_ftol_rel",
+                          "local_xtol_rel", "restart_inactive"}) {
+    if (has_key(o, key)) require_between(o, key, 0.0, 1.0);
+  }
+  for (const char* key : {"max_time_s", "box", "initial_step"}) {
+    if (has_key(o, key)) require_between(o, key, DBL_MIN, 1e20);
+  }
+  require_int_at_least(o, "maxeval", 1);
+  require_between(o, "restarts", 0, 1000);
+  for (const char* key : {"inner_maxeval", "dual_maxeval", "population", "seed"}) {
+    if (has_key(o, key)) require_int_at_least(o, key, 0);
+  }
 }
 
 std::function<void(const Options&)> options_check(Form form) {
   return [form](const Options& o) {
-    check_exchange_options(o);
     std::vector<std::string> allowed;
     for (const auto& a : algorithm_needs()) {
       const bool carried = std::all_of(a.keys.begin(), a.keys.end(),
@@ -272,18 +305,7 @@ std::function<void(const Options&)> options_check(Form form) {
     if (has_key(o, "local_algorithm")) {
       require_one_of(o, "local_algorithm", {"LD_LBFGS", "LD_SLSQP", "LD_MMA", "LD_CCSAQ"});
     }
-    for (const char* key : {"constraint_tol", "ftol_rel", "xtol_rel", "local_ftol_rel",
-                            "local_xtol_rel", "restart_inactive"}) {
-      if (has_key(o, key)) require_between(o, key, 0.0, 1.0);
-    }
-    for (const char* key : {"max_time_s", "box", "initial_step"}) {
-      if (has_key(o, key)) require_between(o, key, DBL_MIN, 1e20);
-    }
-    require_int_at_least(o, "maxeval", 1);
-    require_between(o, "restarts", 0, 1000);
-    for (const char* key : {"inner_maxeval", "dual_maxeval", "population", "seed"}) {
-      if (has_key(o, key)) require_int_at_least(o, key, 0);
-    }
+    check_common_options(o);
   };
 }
 
@@ -321,12 +343,108 @@ ExchangeOptions judged_at(double feasibility_tol, double active_tol) {
   return e;
 }
 
+// The family an nlopt:NAME method is judged like: the named method of the same kind.
+struct Family {
+  MethodTolerance tolerance;
+  ExchangeOptions exchange;
+};
+
+Family family_of(const NloptAlgorithm& a) {
+  if (a.global) return {tol::method::nlopt_isres, judged_at(1e-6, 1e-2)};
+  if (a.needs_local) return {tol::method::nlopt_auglag, judged_at(1e-8, 1e-8)};
+  if (a.id == nlopt::LD_SLSQP) return {tol::method::nlopt_slsqp, judged_at(1e-10, 1e-9)};
+  if (!a.gradient) return {tol::method::nlopt_cobyla, judged_at(1e-8, 1e-8)};
+  return {tol::method::nlopt_mma, judged_at(1e-7, 1e-7)};
+}
+
+// The options an algorithm of this kind needs (set_algorithm_options reads them).
+Options algorithm_defaults(const NloptAlgorithm& a) {
+  Options o = {{"algorithm", std::string(a.name)},
+               {"constraint_tol", a.gradient ? 1e-14 : 0.0},
+               {"ftol_rel", 1e-15},
+               {"xtol_rel", 1e-14},
+               {"maxeval", a.global        ? 4000LL
+                           : a.needs_local ? 20000LL
+                                           : 2000LL},
+               {"max_time_s", 10.0},
+               {"box", 2.0}};
+  if (!a.gradient && !a.global && !a.needs_local) o.emplace_back("initial_step", 0.1);
+  if (a.id == nlopt::LD_MMA || a.id == nlopt::LD_CCSAQ) {
+    o.emplace_back("inner_maxeval", 0LL);
+    o.emplace_back("dual_maxeval", 100000LL);
+  }
+  if (a.needs_local) {
+    const char* local = a.local_needs_inequality ? (a.gradient ? "LD_SLSQP" : "LN_COBYLA")
+                                                 : (a.gradient ? "LD_SLSQP" : "LN_BOBYQA");
+    o.emplace_back("local_algorithm", std::string(local));
+    o.emplace_back("local_ftol_rel", 1e-14);
+    o.emplace_back("local_xtol_rel", 1e-13);
+  }
+  if (a.global) o.emplace_back("seed", 20261214LL);
+  if (a.id == nlopt::GN_ISRES) o.emplace_back("population", 0LL);
+  return o;
+}
+
 }  // namespace
 
 std::string nlopt_version() {
   int major = 0, minor = 0, bugfix = 0;
   nlopt::version(major, minor, bugfix);
   return std::to_string(major) + "." + std::to_string(minor) + "." + std::to_string(bugfix);
+}
+
+std::vector<std::string> nlopt_algorithm_method_names() {
+  std::vector<std::string> out;
+  for (const auto& a : nlopt_algorithms())
+    if (takes_this_problem(a)) out.push_back(std::string("nlopt:") + a.name);
+  return out;
+}
+
+bool is_nlopt_algorithm_method(std::string_view method) {
+  return method.rfind("nlopt:", 0) == 0;
+}
+
+MethodSpec nlopt_algorithm_method(const std::string& method) {
+  const std::string name = method.substr(6);
+  const NloptAlgorithm* a = find_nlopt_algorithm(name);
+  if (!a) {
+    throw InvalidInput("method " + method + ": NLopt has no algorithm '" + name +
+                       "'; those that take this problem: " + algorithms_that_fit());
+  }
+  if (!compiled_in(*a)) {
+    throw InvalidInput("method " + method + ": this NLopt (" + nlopt_version() +
+                       ") was built without " + name +
+                       "; those that take this problem: " + algorithms_that_fit());
+  }
+  if (!takes_this_problem(*a)) {
+    throw InvalidInput(
+        "method " + method + ": NLopt's " + name +
+        " takes no nonlinear inequality constraint, and this problem's |a| <= Phi "
+        "is one; those that can: " +
+        algorithms_that_fit() +
+        " (or inside AUGLAG: --method nlopt:AUGLAG -o nlopt:AUGLAG.local_algorithm=" + name + ")");
+  }
+  // Two variables with the equality only where a gradient method takes equalities itself
+  // (SLSQP); elsewhere the equality is eliminated exactly, which every other algorithm handles
+  // better than a penalized (AUGLAG) or sampled (ISRES, COBYLA) equality: measured, README.
+  const Form form =
+      a->equality && a->gradient && !a->needs_local ? Form::two_variables : Form::one_variable;
+  const Family family = family_of(*a);
+  MethodSpec spec = make_method({"", "", form, a->global}, family.tolerance, family.exchange,
+                                algorithm_defaults(*a));
+  spec.name = method;
+  spec.description = std::string("NLopt ") + name + ", " +
+                     (form == Form::two_variables ? "two variables with the equality"
+                                                  : "one variable after eliminating lambda1") +
+                     (a->needs_local ? ", local optimizer by option local_algorithm" : "");
+  const bool local_inequality = a->local_needs_inequality;
+  spec.check = [local_inequality, name](const Options& o) {
+    require_one_of(o, "algorithm", {name});  // the method is its algorithm
+    if (has_key(o, "local_algorithm"))
+      require_one_of(o, "local_algorithm", local_algorithms(local_inequality));
+    check_common_options(o);
+  };
+  return spec;
 }
 
 std::vector<MethodSpec> nlopt_methods() {

@@ -64,6 +64,7 @@ Json result_to_json(const MethodResult& r) {
   if (r.s_bracket) j["s_bracket"] = {number(r.s_bracket->first), number(r.s_bracket->second)};
   if (r.proved) j["proved"] = *r.proved;
   if (r.example_s_max) j["example_s_max"] = number(*r.example_s_max);
+  if (r.claimed_s_max) j["claimed_s_max"] = number(*r.claimed_s_max);
   if (r.exchange_rounds) j["exchange_rounds"] = *r.exchange_rounds;
   if (r.node_count) j["nodes"] = *r.node_count;
   return j;
@@ -116,6 +117,7 @@ MethodResult result_from_json(const Json& j) {
   }
   if (j.contains("proved")) r.proved = j.at("proved").get<bool>();
   if (j.contains("example_s_max")) r.example_s_max = number_or_nan(j.at("example_s_max"));
+  if (j.contains("claimed_s_max")) r.claimed_s_max = number_or_nan(j.at("claimed_s_max"));
   if (j.contains("exchange_rounds")) r.exchange_rounds = j.at("exchange_rounds").get<long long>();
   if (j.contains("nodes")) r.node_count = j.at("nodes").get<long long>();
   return r;

@@ -10,8 +10,11 @@
 #include <sstream>
 
 #include "arcverify/methods/catalogue.hpp"
+#include "arcverify/methods/variant.hpp"
 #include "arcverify/results/result_json.hpp"
 #include "arcverify/solver/closed_form.hpp"
+#include "arcverify/sweep/grid_candidates.hpp"
+#include "candidate_table.hpp"
 #include "grid_axis.hpp"
 
 namespace arcverify {
@@ -64,8 +67,10 @@ std::uint64_t fnv1a(std::uint64_t h, const std::string& text) {
 void check_top_level(const toml::table& root, const std::string& source) {
   for (const auto& [key, node] : root) {
     const std::string k(key.str());
-    if (k != "grid" && k != "run" && k != "options" && k != "tolerances") {
-      grid_error(source, node, k, "unknown key; allowed: grid, run, options, tolerances");
+    if (k != "grid" && k != "run" && k != "options" && k != "tolerances" && k != "candidates" &&
+        k != "variants") {
+      grid_error(source, node, k,
+                 "unknown key; allowed: grid, run, options, tolerances, candidates, variants");
     }
     if (!node.is_table()) grid_error(source, node, k, "must be a table");
   }
@@ -199,6 +204,41 @@ void parse_options(Grid& grid, const toml::table& options) {
   }
 }
 
+// [variants.NAME] method = "...", options = { key = value, ... }: added to the catalogue.
+std::vector<VariantSpec> parse_variants(const std::string& source, const toml::table& variants) {
+  std::vector<VariantSpec> out;
+  for (const auto& [key, node] : variants) {
+    VariantSpec v;
+    v.name = std::string(key.str());
+    const std::string prefix = "variants." + v.name;
+    const auto* t = node.as_table();
+    if (!t) grid_error(source, node, prefix, "must be a table");
+    for (const auto& [k, value] : *t) {
+      const std::string name(k.str());
+      if (name == "method") {
+        const auto base = value.value<std::string>();
+        if (!base) grid_error(source, value, prefix + ".method", "must be a method name");
+        v.base = *base;
+      } else if (name == "options") {
+        const auto* options = value.as_table();
+        if (!options) grid_error(source, value, prefix + ".options", "must be a table");
+        for (const auto& [option, v2] : *options)
+          v.assignments.push_back(std::string(option.str()) + "=" + option_text(v2));
+      } else {
+        grid_error(source, value, prefix + "." + name, "unknown key; allowed: method, options");
+      }
+    }
+    if (v.base.empty()) grid_error(source, node, prefix, "needs method = \"...\"");
+    try {
+      add_variant(v);
+    } catch (const InvalidInput& e) {
+      grid_error(source, node, prefix, e.what());
+    }
+    out.push_back(v);
+  }
+  return out;
+}
+
 void parse_tolerances(Grid& grid, const toml::table& tolerances) {
   for (const auto& [method, table] : tolerances) {
     const std::string m(method.str());
@@ -240,6 +280,12 @@ void refresh_hash(Grid& grid) {
   }
   j["tolerances"] = tolerances;
   j["case_timeout_s"] = grid.case_timeout_s;
+  Json candidates = Json::array();
+  for (const auto& c : grid.candidates) candidates.push_back(candidate_json(c, {}));
+  if (!grid.candidates.empty()) j["candidates"] = candidates;  // older grids hash as before
+  Json variants = Json::array();
+  for (const auto& v : grid.variants) variants.push_back({v.name, v.base, v.assignments});
+  if (!grid.variants.empty()) j["variants"] = variants;
   grid.hash = fmt::format("{:016x}", fnv1a(h, j.dump()));
 }
 
@@ -268,11 +314,40 @@ Grid parse_grid(const std::string& text, const std::string& source) {
   Axes axes = parse_axes(*g, source);
   expand_cases(grid, axes, g->source().begin.line);
   grid.methods = method_names();
+  std::vector<CandidateSpec> candidates;
+  if (const auto* c = root["candidates"].as_table()) {
+    candidates = detail::parse_candidates(source, *c);
+    for (const auto& spec : candidates) {
+      try {
+        add_candidate(spec);  // before [run]: its methods may name them
+      } catch (const InvalidInput& e) {
+        grid_error(source, *c, "candidates." + spec.name, e.what());
+      }
+    }
+  }
+  if (const auto* v = root["variants"].as_table()) grid.variants = parse_variants(source, *v);
   if (const auto* run = root["run"].as_table()) parse_run(grid, *run);
+  for (const auto& v : grid.variants) {
+    if (std::find(grid.methods.begin(), grid.methods.end(), v.name) == grid.methods.end())
+      grid.methods.push_back(v.name);
+  }
+  for (const auto& spec : candidates) {
+    grid.candidates.push_back(spec);
+    if (std::find(grid.methods.begin(), grid.methods.end(), spec.name) == grid.methods.end())
+      grid.methods.push_back(spec.name);
+  }
   if (const auto* options = root["options"].as_table()) parse_options(grid, *options);
   if (const auto* tolerances = root["tolerances"].as_table()) parse_tolerances(grid, *tolerances);
   refresh_hash(grid);
   return grid;
+}
+
+void add_grid_candidate(Grid& grid, const CandidateSpec& spec) {
+  add_candidate(spec);
+  grid.candidates.push_back(spec);
+  if (std::find(grid.methods.begin(), grid.methods.end(), spec.name) == grid.methods.end())
+    grid.methods.push_back(spec.name);
+  refresh_hash(grid);
 }
 
 void set_methods(Grid& grid, const std::vector<std::string>& methods) {

@@ -13,6 +13,7 @@
 #include "arcverify/proof/interval_proof.hpp"
 #include "arcverify/results/atomic_file.hpp"
 #include "arcverify/results/git_revision.hpp"
+#include "arcverify/sweep/grid_candidates.hpp"
 
 namespace arcverify {
 
@@ -129,6 +130,11 @@ void check_manifest_shape(const Json& m, const std::string& path) {
 Json read_manifest(const std::string& path) {
   Json m = read_json_file(path);
   check_manifest_shape(m, path);
+  // Its candidates are methods of its results: known to whoever reads them.
+  if (const auto it = m.find("candidates"); it != m.end()) {
+    if (!it->is_array()) throw InvalidInput(path + ": candidates: must be an array");
+    for (const auto& c : *it) add_candidate(candidate_from_json(c, path));
+  }
   return m;
 }
 
@@ -146,6 +152,19 @@ Json tool_versions() {
   v["compiler"] = compiler();
   return v;
 }
+
+namespace {
+
+Json candidates_json(const Grid& grid) {
+  Json out = Json::array();
+  for (const auto& c : grid.candidates) {
+    const auto hello = grid.hellos.find(c.name);
+    out.push_back(candidate_json(c, hello == grid.hellos.end() ? CandidateHello{} : hello->second));
+  }
+  return out;
+}
+
+}  // namespace
 
 Json new_manifest(const Grid& grid, const SweepOptions& options) {
   return Json{{"tool", "arcverify"},
@@ -166,7 +185,8 @@ Json new_manifest(const Grid& grid, const SweepOptions& options) {
               {"start", utc_now()},
               {"end", nullptr},
               {"complete", false},
-              {"resumed", Json::array()}};
+              {"resumed", Json::array()},
+              {"candidates", candidates_json(grid)}};
 }
 
 Grid recorded_grid(const Json& manifest, const std::string& where) {
@@ -178,6 +198,16 @@ Grid recorded_grid(const Json& manifest, const std::string& where) {
         const std::string text = value.is_string() ? value.get<std::string>() : value.dump();
         add_override(grid.options, method + "." + key + "=" + text);
       }
+    }
+  }
+  // Candidates from the command line are not in the grid text: the manifest has them all.
+  for (const auto& c : manifest.value("candidates", Json::array())) {
+    const CandidateSpec spec = candidate_from_json(c, where);
+    const bool in_text = std::any_of(grid.candidates.begin(), grid.candidates.end(),
+                                     [&](const CandidateSpec& g) { return g.name == spec.name; });
+    if (!in_text) add_grid_candidate(grid, spec);
+    if (c.contains("hello") && c["hello"].is_object()) {
+      grid.hellos[spec.name] = {c["hello"].value("name", ""), c["hello"].value("version", "")};
     }
   }
   set_methods(grid, manifest.at("methods").get<std::vector<std::string>>());

@@ -23,7 +23,8 @@ struct ReportOutcome {
   bool plots_written = false;
   std::string plot_problem;  // why there are no plots
   std::vector<std::string> files;
-  std::string verdict;  // one line
+  std::string verdict;                          // one line
+  std::vector<std::string> candidate_verdicts;  // "candidate NAME: PASS: ..." per candidate
 };
 
 // Throws InvalidInput for bad input (missing files, bad registry) and std::runtime_error for

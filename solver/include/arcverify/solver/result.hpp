@@ -69,6 +69,9 @@ struct MethodResult {
   std::optional<long long> node_count;       // optimizers: final number of tau nodes
   // The best-possible methods: [certified lower, upper] of the distance of their problem [m].
   std::optional<std::pair<double, double>> s_bracket;
+  // External candidates: the s_max the candidate claimed [m]; s_max is recomputed from its
+  // coefficients, and a claim that disagrees is a flag of kind `claim`.
+  std::optional<double> claimed_s_max;
 };
 
 // Marks every number of a result as absent (NaN, null in JSON): for a method that produced no

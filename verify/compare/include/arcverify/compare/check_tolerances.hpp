@@ -17,5 +17,8 @@ inline constexpr double bound_rounding = 1e-12;
 // limit_transcription with N intervals may fall short of the limit by this / N (relative): the
 // gap measured is O(1/N), at most 0.95 / N (N = 50, kappa = 1e6; README, best possible).
 inline constexpr double transcription_gap_factor = 2.0;
+// An external candidate's claimed s_max against c theta(t_f) from its own coefficients
+// (relative): the same number computed two ways differs by rounding, a few 1e-16.
+inline constexpr double claim_rel = 1e-12;
 
 }  // namespace arcverify::check_tol

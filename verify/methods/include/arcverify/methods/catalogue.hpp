@@ -57,7 +57,12 @@ const std::string& reference_method();
 // from input check them first. Invalidates pointers from find_method.
 void add_method(MethodSpec spec);
 
-// Parses "all" or a comma-separated list; throws InvalidInput naming an unknown method.
+// Besides the catalogue: "nlopt:NAME" for every NLopt algorithm of this build that can take the
+// problem (a method once named: find_method adds it), formulation chosen from what it takes.
+std::vector<std::string> nlopt_algorithm_methods();
+
+// Parses "all" or a comma-separated list; throws InvalidInput naming an unknown method (or, for
+// nlopt:NAME, why that algorithm cannot take the problem, with the list of those that can).
 std::vector<std::string> parse_method_list(std::string_view list);
 
 // Runs one method with the given overrides; times it; never throws for a valid problem.

@@ -14,12 +14,19 @@
 //   tol = 1e-10
 //   [tolerances.ipopt]          # per-method tolerance overrides for the report
 //   s_max_rel = 5e-2
+//   [candidates.mine]           # an external candidate (grid_candidates.hpp): runs a command
+//   command = ["python3", "impl.py"]
+//   [variants.ipopt_adaptive]   # a method under a name of its own, other defaults (variant.hpp)
+//   method = "ipopt"
+//   options = { mu_strategy = "adaptive" }
 #include <map>
 #include <string>
 #include <vector>
 
+#include "arcverify/methods/candidate.hpp"
 #include "arcverify/methods/method_options.hpp"
 #include "arcverify/methods/method_tolerances.hpp"
+#include "arcverify/methods/variant.hpp"
 #include "arcverify/results/case_id.hpp"
 #include "arcverify/solver/problem.hpp"
 
@@ -39,7 +46,12 @@ struct Grid {
   OptionOverrides options;
   ToleranceOverrides tolerances;
   double case_timeout_s = 60.0;  // per case and method [s]
-  std::string hash;              // of the expansion, methods, options and tolerances
+  // External candidates (in the catalogue once added), from the file and the command line;
+  // each also in `methods`. Their hellos, once greeted, go into the manifest.
+  std::vector<CandidateSpec> candidates;
+  std::map<std::string, CandidateHello> hellos;
+  std::vector<VariantSpec> variants;  // named variants of methods, in the catalogue once parsed
+  std::string hash;  // of the expansion, methods, options, tolerances and candidates
 };
 
 // Throws InvalidInput naming the file, line and key.
@@ -52,5 +64,8 @@ const std::string& default_grid_text();
 void set_methods(Grid& grid, const std::vector<std::string>& methods);
 // Recomputes the hash after the grid's options or tolerances changed.
 void refresh_hash(Grid& grid);
+// Adds a candidate (to the catalogue, the grid and its methods) and recomputes the hash; throws
+// InvalidInput for a name taken by a method or by another candidate.
+void add_grid_candidate(Grid& grid, const CandidateSpec& spec);
 
 }  // namespace arcverify

@@ -1,0 +1,44 @@
+#include "candidate_verdicts.hpp"
+
+#include <fmt/format.h>
+
+#include <map>
+
+namespace arcverify::reports {
+
+std::vector<CandidateVerdict> candidate_verdicts(const Comparison& cmp, const Json& manifest) {
+  std::vector<CandidateVerdict> out;
+  for (const auto& c : manifest.value("candidates", Json::array())) {
+    CandidateVerdict v;
+    v.name = c.value("name", "");
+    const Json hello = c.value("hello", Json::object());
+    v.says = hello.value("name", "") + " " + hello.value("version", "");
+    for (const auto& word : c.value("command", Json::array())) {
+      if (!v.command.empty()) v.command += ' ';
+      v.command += word.get<std::string>();
+    }
+    const auto summary = cmp.methods.find(v.name);
+    v.results = summary == cmp.methods.end() ? 0 : summary->second.results;
+    std::map<std::string, long long> by_kind;
+    for (const auto& f : cmp.flags) {
+      if (f.method != v.name || f.known()) continue;
+      ++by_kind[f.kind];
+      ++v.new_flags;
+    }
+    if (v.new_flags == 0) {
+      v.verdict = fmt::format("PASS: {} results, no new flags", v.results);
+    } else {
+      std::string kinds;
+      for (const auto& [kind, n] : by_kind) {
+        if (!kinds.empty()) kinds += ", ";
+        kinds += fmt::format("{} {}", kind, n);
+      }
+      v.verdict =
+          fmt::format("FAIL: {} new flags in {} results ({})", v.new_flags, v.results, kinds);
+    }
+    out.push_back(std::move(v));
+  }
+  return out;
+}
+
+}  // namespace arcverify::reports

@@ -1,0 +1,19 @@
+#pragma once
+// External candidates in grid files and manifests (DESIGN §8):
+//   [candidates.mine]
+//   command = ["python3", "impl.py"]   # argv, no shell (or one string, split like a shell)
+//   case_timeout_s = 10.0              # optional: per case and for the hello [s]
+//   env = { PYTHONHASHSEED = "0" }     # optional: added to the environment
+//   cwd = "examples/candidates"        # optional: where it runs
+// A grid file with [candidates] runs those commands, as a Makefile does.
+#include "arcverify/methods/candidate.hpp"
+#include "arcverify/results/result_json.hpp"
+
+namespace arcverify {
+
+// The manifest's record of a candidate: its spec and what its hello said.
+Json candidate_json(const CandidateSpec& spec, const CandidateHello& hello);
+// Throws InvalidInput naming the manifest key that is wrong.
+CandidateSpec candidate_from_json(const Json& j, const std::string& where);
+
+}  // namespace arcverify
