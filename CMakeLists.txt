@@ -72,6 +72,8 @@ add_subdirectory(verify)
 add_subdirectory(reports)
 # The command line sits on top of everything (it lives in verify/cli, as the layout asks).
 add_subdirectory(verify/cli)
+include(cmake/install.cmake)
+
 # The example candidates of DESIGN §8 (the C one is built; the Python ones run as they are).
 add_subdirectory(examples/candidates)
 

@@ -45,6 +45,14 @@ target_compile_definitions(test_candidates PRIVATE
 arcverify_test(test_history arcverify::reports SQLite::SQLite3)
 add_dependencies(test_history arcverify)
 
+# cmake --install, then a consumer project's find_package(arcverify) calling the certified
+# reference on the paper's example.
+add_test(NAME install_consumer
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DSRC=${CMAKE_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_consumer.cmake)
+set_tests_properties(install_consumer PROPERTIES TIMEOUT 300 LABELS long)
+
 # scripts/nightly.sh three times on one store, the third night with a planted regression: the
 # trend must mark it and the night must exit 1 (tests/nightly/three_nights.sh says what else).
 add_test(NAME nightly_three_nights

@@ -1,0 +1,25 @@
+# `cmake --install`: the arcverify command, the solver library with its headers, and the package
+# files that let another project say find_package(arcverify) and link arcverify::solver
+# (tests/install builds such a consumer). The verify/ and reports/ layers are the command's.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+set_target_properties(arcverify_solver PROPERTIES EXPORT_NAME solver)
+set_target_properties(arcverify_warnings PROPERTIES EXPORT_NAME warnings)
+install(TARGETS arcverify_solver arcverify_warnings EXPORT arcverifyTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/solver/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS arcverify RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+set(ARCVERIFY_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/arcverify)
+install(EXPORT arcverifyTargets NAMESPACE arcverify:: DESTINATION ${ARCVERIFY_CMAKE_DIR})
+configure_package_config_file(${CMAKE_SOURCE_DIR}/cmake/arcverifyConfig.cmake.in
+                              ${CMAKE_BINARY_DIR}/arcverifyConfig.cmake
+                              INSTALL_DESTINATION ${ARCVERIFY_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/arcverifyConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/arcverifyConfig.cmake
+              ${CMAKE_BINARY_DIR}/arcverifyConfigVersion.cmake
+        DESTINATION ${ARCVERIFY_CMAKE_DIR})
