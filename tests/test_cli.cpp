@@ -76,3 +76,30 @@ BOOST_AUTO_TEST_CASE(bad_input_exit_2_one_line_naming_the_value) {
     }
   }
 }
+
+// nlopt:NAME on the command line (issue 10): two algorithms that fit solve the paper's example
+// (n = 5: 1.25 m, hand-derived) within their family's tolerances (MMA's 1e-7, ISRES's 1e-2); one
+// that cannot take the constraint is refused with exit 2 and the list of those that can.
+BOOST_AUTO_TEST_CASE(solve_takes_any_nlopt_algorithm_that_fits_and_refuses_one_that_does_not) {
+  const auto r = run_arcverify(
+      "solve --n 5 --tf 5 --phi 1 --c 1 --method nlopt:LD_CCSAQ,nlopt:GN_ORIG_DIRECT_L --format "
+      "json");
+  BOOST_TEST_REQUIRE(r.exit_code == 0, r.err);
+  const auto j = nlohmann::json::parse(r.out);
+  std::map<std::string, double> s_max;
+  for (const auto& m : j["results"]) {
+    BOOST_TEST(m["status"] == "ok", m["method"]);
+    s_max[m["method"].get<std::string>()] = m["s_max"].get<double>();
+  }
+  BOOST_TEST(rel_diff(s_max.at("nlopt:LD_CCSAQ"), 1.25) <= 1e-7);
+  BOOST_TEST(rel_diff(s_max.at("nlopt:GN_ORIG_DIRECT_L"), 1.25) <= 1e-2);
+  const auto refused = run_arcverify("solve --n 5 --tf 5 --phi 1 --c 1 --method nlopt:LN_BOBYQA");
+  BOOST_TEST(refused.exit_code == 2);
+  BOOST_TEST(refused.out.empty());
+  BOOST_TEST(refused.err.find("those that can: GN_ORIG_DIRECT, GN_ORIG_DIRECT_L, LD_MMA, "
+                              "LN_COBYLA") != std::string::npos,
+             refused.err);
+  const auto table = run_arcverify("solve --n 5 --tf 5 --phi 1 --c 1 --method closed_form");
+  BOOST_TEST(table.out.find("also, by name (not in all): nlopt:GN_ORIG_DIRECT") !=
+             std::string::npos);
+}
