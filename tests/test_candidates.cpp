@@ -63,9 +63,13 @@ std::map<std::string, int> new_flags_by_kind(const std::string& dir, const std::
   return out;
 }
 
+// The hang costs case_timeout_s a case, so the hang runs with 2 s; the rest with the default
+// 10 s, and every run with a hello timeout (2 s) that the slow hello passes but a start on a
+// loaded machine does not.
 std::string grid_with_bad(const std::string& mode) {
-  return "[candidates.bad]\ncommand = [\"python3\", \"" + misbehave + "\", \"" + mode +
-         "\"]\ncase_timeout_s = 1.0\n";
+  return "[candidates.bad]\ncommand = [\"python3\", \"" + misbehave + "\", \"" + mode + "\"]\n" +
+         (mode == "hang" ? "case_timeout_s = 2.0\n" : "") +
+         (mode == "slow_hello" ? "hello_timeout_s = 2.0\n" : "");
 }
 
 }  // namespace
@@ -132,7 +136,7 @@ BOOST_AUTO_TEST_CASE(each_misbehaviour_costs_only_its_own_cases) {
        {"crashed",
         "it exited with code 3 before its response; stderr: misbehave: "
         "crashing on purpose"}},
-      {"hang", {"timeout", "no response within 1 s"}},
+      {"hang", {"timeout", "no response within 2 s"}},
       {"garbage",
        {"failed", "not a JSON object instead of its response: 'this is not <json> | at all'"}},
       {"wrong_id", {"failed", "answered id 'not-n4_"}},
@@ -165,7 +169,7 @@ BOOST_AUTO_TEST_CASE(a_candidate_that_fails_its_hello_is_refused_before_anything
   const auto r = run_arcverify("run -q --grid " + grid_file(t, grid_with_bad("slow_hello")) +
                                " --out " + t.path + "/run");
   BOOST_TEST(r.exit_code == 2, r.err);
-  BOOST_TEST(r.err.find("candidate 'bad' (python3) failed its hello: no hello within 1 s") !=
+  BOOST_TEST(r.err.find("candidate 'bad' (python3) failed its hello: no hello within 2 s") !=
                  std::string::npos,
              r.err);
   BOOST_TEST(!fs::exists(t.path + "/run"));
@@ -268,7 +272,8 @@ BOOST_AUTO_TEST_CASE(bad_candidate_input_is_refused_with_exit_2_and_nothing_writ
        "candidates.x.command: must be a non-empty list"},
       {"run -q --grid " +
            grid_file(t, "[candidates.x]\ncommand = [\"a\"]\ntimeout = 1\n", "key.toml") + out,
-       "candidates.x.timeout: unknown key; allowed: command, case_timeout_s, env, cwd"},
+       "candidates.x.timeout: unknown key; allowed: command, case_timeout_s, hello_timeout_s, env, "
+       "cwd"},
       {"solve --n 4 --tf 1 --phi 1 --c 1 --candidate x=/nonexistent/impl", "failed its hello"},
   };
   for (const auto& [args, message] : cases) {

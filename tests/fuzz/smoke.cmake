@@ -6,12 +6,14 @@
 include(${CMAKE_CURRENT_LIST_DIR}/../run_step.cmake)
 
 find_program(CLANGXX clang++ REQUIRED)
-run_step(fuzz ${CMAKE_COMMAND} -S ${SRC} -B ${BIN} -DCMAKE_CXX_COMPILER=${CLANGXX} -DARCVERIFY_FUZZ=ON
+find_program(CLANG clang REQUIRED)
+run_step(fuzz ${CMAKE_COMMAND} -S ${SRC} -B ${BIN} -DCMAKE_CXX_COMPILER=${CLANGXX}
+    -DCMAKE_C_COMPILER=${CLANG} -DARCVERIFY_FUZZ=ON
     -DARCVERIFY_BUILD_TESTS=OFF -DARCVERIFY_BUILD_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1)
 run_step(fuzz ${CMAKE_COMMAND} --build ${BIN} -j2 --target fuzz_targets)
 
-foreach(name grid results manifest registry)
+foreach(name grid results manifest registry candidate)
   set(scratch ${BIN}/corpus-${name})
   file(REMOVE_RECURSE ${scratch})
   file(MAKE_DIRECTORY ${scratch})

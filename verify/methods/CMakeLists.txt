@@ -21,6 +21,7 @@ arcverify_library(methods SOURCES
   src/library_versions.cpp
   src/candidate.cpp
   src/candidate_process.cpp
+  src/candidate_protocol.cpp
   src/candidate_session.cpp
   src/variant.cpp
   PUBLIC arcverify::solver

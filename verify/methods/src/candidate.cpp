@@ -20,7 +20,7 @@ std::vector<CandidateSpec>& candidates() {
 
 bool same(const CandidateSpec& a, const CandidateSpec& b) {
   return a.name == b.name && a.command == b.command && a.case_timeout_s == b.case_timeout_s &&
-         a.env == b.env && a.cwd == b.cwd;
+         a.hello_timeout_s == b.hello_timeout_s && a.env == b.env && a.cwd == b.cwd;
 }
 
 }  // namespace
@@ -109,8 +109,9 @@ void add_candidate(const CandidateSpec& spec) {
     throw InvalidInput("candidate '" + spec.name +
                        "': the name of a built-in method; choose another");
   if (spec.command.empty()) throw InvalidInput("candidate '" + spec.name + "': empty command");
-  if (!(spec.case_timeout_s > 0))
-    throw InvalidInput("candidate '" + spec.name + "': case_timeout_s must be > 0");
+  if (!(spec.case_timeout_s > 0) || !(spec.hello_timeout_s > 0))
+    throw InvalidInput("candidate '" + spec.name +
+                       "': case_timeout_s and hello_timeout_s must be > 0");
   candidates().push_back(spec);
   const std::string name = spec.name;
   add_method(

@@ -1,5 +1,7 @@
 #include "candidate_process.hpp"
 
+#include "arcverify/methods/candidate_protocol.hpp"
+
 #include <fcntl.h>
 #include <poll.h>
 #include <pthread.h>
@@ -53,44 +55,6 @@ void make_pipe(int fds[2]) {
 }
 
 }  // namespace
-
-// The length of the valid UTF-8 sequence at text[i] (1 to 4), or 0 when it is not one.
-std::size_t utf8_length(const std::string& text, std::size_t i) {
-  const auto b = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
-  const unsigned char lead = b(i);
-  const std::size_t n = lead < 0x80           ? 1
-                        : (lead >> 5) == 0x6  ? 2
-                        : (lead >> 4) == 0xe  ? 3
-                        : (lead >> 3) == 0x1e ? 4
-                                              : 0;
-  if (n == 0 || i + n > text.size()) return 0;
-  for (std::size_t k = 1; k < n; ++k)
-    if ((b(i + k) & 0xc0) != 0x80) return 0;
-  if (n == 2 && lead < 0xc2) return 0;  // overlong
-  return n;
-}
-
-std::string quoted_excerpt(const std::string& text, std::size_t limit) {
-  // Whatever a candidate printed ends up in JSON, XML and Markdown: valid UTF-8 only (a byte
-  // that is not becomes '?'), no control characters, cut on a character boundary.
-  std::string out;
-  std::size_t i = 0, chars = 0;
-  for (; i < text.size() && chars < limit; ++chars) {
-    const std::size_t n = utf8_length(text, i);
-    const auto ch = static_cast<unsigned char>(text[i]);
-    if (n == 0) {
-      out += '?';
-      ++i;
-    } else if (n == 1) {
-      out += ch < 0x20 || ch == 0x7f ? ' ' : text[i];
-      ++i;
-    } else {
-      out.append(text, i, n);
-      i += n;
-    }
-  }
-  return i < text.size() ? out + "…" : out;
-}
 
 CandidateProcess::CandidateProcess(const ProcessSetup& s) {
   if (s.argv.empty()) throw std::runtime_error("an empty command");

@@ -58,8 +58,4 @@ class CandidateProcess {
   bool reaped_ = false;
 };
 
-// The text cut to `limit` characters with "…" when cut, control characters as spaces: what a
-// message may quote of what a candidate printed.
-std::string quoted_excerpt(const std::string& text, std::size_t limit = 200);
-
 }  // namespace arcverify

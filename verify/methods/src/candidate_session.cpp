@@ -1,81 +1,63 @@
 // A candidate's conversation: the hello, one request and response per case, and what each way
-// of failing costs (DESIGN §8).
+// of failing costs (DESIGN §8). The messages themselves are candidate_protocol.hpp's.
 #include <fmt/format.h>
 #include <unistd.h>
 
-#include <cmath>
 #include <map>
 #include <memory>
-#include <nlohmann/json.hpp>
 
 #include "arcverify/methods/candidate.hpp"
-#include "arcverify/solver/derived.hpp"
+#include "arcverify/methods/candidate_protocol.hpp"
 #include "candidate_process.hpp"
 
 namespace arcverify {
 namespace {
 
-using Json = nlohmann::json;
-
 ProcessSetup setup_of(const CandidateSpec& spec) {
   return {spec.command, spec.env, spec.cwd};
 }
 
-// What a message says of a failure: what happened, the line quoted, the stderr tail.
-std::string failure(const std::string& what, const std::string& line, CandidateProcess& p) {
-  std::string m = what;
-  if (!line.empty()) m += ": '" + quoted_excerpt(line) + "'";
+// A message with the candidate's last stderr lines, if any.
+std::string with_stderr(const std::string& message, CandidateProcess& p) {
   const std::string tail = p.stderr_tail();
-  if (!tail.empty()) m += "; stderr: " + tail;
-  return m;
+  return tail.empty() ? message : message + "; stderr: " + tail;
 }
 
-struct Outcome {
-  Status status = Status::ok;
-  std::string message;
-  Json response;  // when status is ok
+struct Line {
+  Status status = Status::ok;  // ok: `text` is a whole line
+  std::string text;            // the line, or why there is none
 };
 
-// Reads one JSON object line; anything else is the failure it is.
-Outcome read_object(CandidateProcess& p, double timeout_s, const std::string& waiting_for) {
+// One line, or the way there was none.
+Line read_one(CandidateProcess& p, double timeout_s, const std::string& waiting_for) {
   std::string line;
-  switch (p.read_line(line, timeout_s)) {
+  const auto read = p.read_line(line, timeout_s);
+  const std::string part = line.empty() ? "" : ": '" + quoted_excerpt(line) + "'";
+  switch (read) {
+    case CandidateProcess::Read::line:
+      return {Status::ok, line};
     case CandidateProcess::Read::timeout:
       return {Status::timeout,
-              failure(fmt::format("no {} within {} s", waiting_for, timeout_s), line, p),
-              {}};
+              with_stderr(fmt::format("no {} within {} s{}", waiting_for, timeout_s, part), p)};
     case CandidateProcess::Read::eof:
       return {Status::crashed,
-              failure("it " + p.exit_description() + " before its " + waiting_for, line, p),
-              {}};
+              with_stderr("it " + p.exit_description() + " before its " + waiting_for + part, p)};
     case CandidateProcess::Read::too_long:
-      return {
-          Status::failed, failure("a line past 1 MiB instead of its " + waiting_for, line, p), {}};
-    case CandidateProcess::Read::line:
-      break;
+      return {Status::failed,
+              with_stderr("a line past 1 MiB instead of its " + waiting_for + part, p)};
   }
-  Json j = Json::parse(line, nullptr, false);
-  if (j.is_discarded() || !j.is_object())
-    return {
-        Status::failed, failure("not a JSON object instead of its " + waiting_for, line, p), {}};
-  return {Status::ok, "", std::move(j)};
-}
-
-std::string text_of(const Json& j, const char* key) {
-  if (!j.contains(key)) return "";
-  return j[key].is_string() ? j[key].get<std::string>() : j[key].dump();
+  return {Status::failed, "unreadable"};
 }
 
 // The hello; throws std::runtime_error with the reason.
 CandidateHello hello(CandidateProcess& p, const CandidateSpec& spec) {
-  if (!p.write_line(Json{{"hello", candidate_protocol_version}}.dump()))
-    throw std::runtime_error(failure("it closed its stdin at once", "", p));
-  const Outcome o = read_object(p, spec.case_timeout_s, "hello");
-  if (o.status != Status::ok) throw std::runtime_error(o.message);
-  if (!o.response.contains("name") || !o.response["name"].is_string())
-    throw std::runtime_error(failure("a hello without a \"name\" string", o.response.dump(), p));
-  return {quoted_excerpt(o.response["name"].get<std::string>()),
-          quoted_excerpt(text_of(o.response, "version"))};
+  if (!p.write_line(candidate_hello_request()))
+    throw std::runtime_error(with_stderr("it closed its stdin at once", p));
+  const Line line = read_one(p, spec.hello_timeout_s, "hello");
+  if (line.status != Status::ok) throw std::runtime_error(line.text);
+  const JudgedHello h = judge_hello_line(line.text);
+  if (!h.ok) throw std::runtime_error(with_stderr(h.problem, p));
+  return {h.name, h.version};
 }
 
 // A process per candidate in this process. A worker forked from a process that had one must not
@@ -105,54 +87,6 @@ void restart_next_time(const CandidateSpec& spec) {
   sessions().erase(spec.name);  // stops it: stdin closed, then killed
 }
 
-std::string request_id(const Problem& p) {
-  return fmt::format("n{}_tf{}_phi{}_c{}", p.n, p.tf, p.phi, p.c);
-}
-
-Json request(const Problem& p, const std::string& id) {
-  return {{"id", id}, {"n", p.n}, {"tf", p.tf}, {"phi", p.phi}, {"c", p.c}};
-}
-
-bool finite_number(const Json& j, const char* key) {
-  return j.contains(key) && j[key].is_number() && std::isfinite(j[key].get<double>());
-}
-
-// The response judged: ok with coefficients, the candidate's own failure, or a protocol error.
-MethodResult judge(const Json& response, const std::string& id, const Problem& problem,
-                   CandidateProcess& p, bool& protocol_error) {
-  MethodResult r;
-  const std::string line = response.dump();
-  protocol_error = true;
-  if (text_of(response, "id") != id) {
-    r.message = failure(
-        "answered id '" + quoted_excerpt(text_of(response, "id"), 80) + "' to request '" + id + "'",
-        line, p);
-    return r;
-  }
-  const std::string status = response.contains("status") ? text_of(response, "status") : "ok";
-  if (status == "failed") {
-    protocol_error = false;
-    r.message = "the candidate failed: " + quoted_excerpt(text_of(response, "message"));
-    return r;
-  }
-  if (status != "ok" || !finite_number(response, "lambda1") ||
-      !finite_number(response, "lambda2")) {
-    r.message =
-        failure("not a response (status ok or failed, finite lambda1 and lambda2)", line, p);
-    return r;
-  }
-  protocol_error = false;
-  r.status = Status::ok;
-  r.lambda1 = response["lambda1"].get<double>();
-  r.lambda2 = response["lambda2"].get<double>();
-  fill_derived(problem, r);
-  if (response.contains("s_max")) {
-    r.claimed_s_max = response["s_max"].is_number() ? response["s_max"].get<double>() : NAN;
-  }
-  r.message = quoted_excerpt(text_of(response, "message"));
-  return r;
-}
-
 MethodResult failed_case(Status status, const std::string& message) {
   MethodResult r;
   r.status = status;
@@ -167,7 +101,7 @@ CandidateHello greet_candidate(const CandidateSpec& spec) {
   try {
     CandidateProcess p(setup_of(spec));
     const CandidateHello h = hello(p, spec);
-    p.stop(spec.case_timeout_s);
+    p.stop(spec.hello_timeout_s);
     return h;
   } catch (const std::runtime_error& e) {
     throw InvalidInput("candidate '" + spec.name + "' (" +
@@ -184,22 +118,23 @@ MethodResult run_candidate(const CandidateSpec& spec, const Problem& problem) {
     restart_next_time(spec);
     return failed_case(Status::crashed, std::string("could not start or greet it: ") + e.what());
   }
-  const std::string id = request_id(problem);
-  if (!p->write_line(request(problem, id).dump())) {
-    const std::string m = failure("it " + p->exit_description() + " before the request", "", *p);
+  const std::string id = candidate_request_id(problem);
+  if (!p->write_line(candidate_request(problem, id))) {
+    const std::string m = with_stderr("it " + p->exit_description() + " before the request", *p);
     restart_next_time(spec);
     return failed_case(Status::crashed, m);
   }
-  const Outcome o = read_object(*p, spec.case_timeout_s, "response");
-  if (o.status != Status::ok) {
+  const Line line = read_one(*p, spec.case_timeout_s, "response");
+  if (line.status != Status::ok) {
     restart_next_time(spec);
-    return failed_case(o.status, o.message);
+    return failed_case(line.status, line.text);
   }
-  bool protocol_error = false;
-  MethodResult r = judge(o.response, id, problem, *p, protocol_error);
-  if (protocol_error) restart_next_time(spec);
-  if (r.status != Status::ok) clear_numbers(r);
-  return r;
+  JudgedLine judged = judge_response_line(line.text, id, problem);
+  if (judged.protocol_error) {
+    judged.result.message = with_stderr(judged.result.message, *p);
+    restart_next_time(spec);
+  }
+  return judged.result;
 }
 
 }  // namespace arcverify

@@ -39,11 +39,11 @@ CandidateSpec parse_one(const std::string& source, const std::string& name, cons
     const std::string k(key.str());
     if (k == "command") {
       spec.command = command_of(source, node, prefix + ".command");
-    } else if (k == "case_timeout_s") {
+    } else if (k == "case_timeout_s" || k == "hello_timeout_s") {
       const auto v = node.value<double>();
       if (!v || !(*v > 0) || !std::isfinite(*v))
         grid_error(source, node, prefix + "." + k, "must be a number > 0 [s]");
-      spec.case_timeout_s = *v;
+      (k == "case_timeout_s" ? spec.case_timeout_s : spec.hello_timeout_s) = *v;
     } else if (k == "env") {
       const auto* env = node.as_table();
       if (!env) grid_error(source, node, prefix + ".env", "must be a table of strings");
@@ -59,7 +59,7 @@ CandidateSpec parse_one(const std::string& source, const std::string& name, cons
       spec.cwd = *dir;
     } else {
       grid_error(source, node, prefix + "." + k,
-                 "unknown key; allowed: command, case_timeout_s, env, cwd");
+                 "unknown key; allowed: command, case_timeout_s, hello_timeout_s, env, cwd");
     }
   }
   if (spec.command.empty()) grid_error(source, t, prefix, "needs a command");
@@ -104,6 +104,7 @@ CandidateSpec candidate_from_json(const Json& j, const std::string& where) {
     check_candidate_name(spec.name);
     spec.command = j.at("command").get<std::vector<std::string>>();
     spec.case_timeout_s = j.at("case_timeout_s").get<double>();
+    spec.hello_timeout_s = j.value("hello_timeout_s", spec.hello_timeout_s);
     for (const auto& [k, v] : j.at("env").items()) spec.env.emplace_back(k, v.get<std::string>());
     spec.cwd = j.at("cwd").get<std::string>();
     return spec;

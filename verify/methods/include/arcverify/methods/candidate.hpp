@@ -24,7 +24,10 @@ namespace arcverify {
 struct CandidateSpec {
   std::string name;                  // the method's name: letters, digits, _ . - (<= 64)
   std::vector<std::string> command;  // argv, run without a shell; argv[0] looked up on PATH
-  double case_timeout_s = 10.0;      // per case, and for the hello [s]
+  double case_timeout_s = 10.0;      // per case [s]
+  // For the start and the hello [s]: an interpreter or a JIT may take far longer to start than
+  // to answer a case, and a loaded machine longer still.
+  double hello_timeout_s = 30.0;
   std::vector<std::pair<std::string, std::string>> env;  // added to the environment
   std::string cwd;                                       // empty: the current directory
 };

@@ -2,7 +2,8 @@
 // External candidates in grid files and manifests (DESIGN §8):
 //   [candidates.mine]
 //   command = ["python3", "impl.py"]   # argv, no shell (or one string, split like a shell)
-//   case_timeout_s = 10.0              # optional: per case and for the hello [s]
+//   case_timeout_s = 10.0              # optional: per case [s]
+//   hello_timeout_s = 30.0             # optional: to start and say hello [s]
 //   env = { PYTHONHASHSEED = "0" }     # optional: added to the environment
 //   cwd = "examples/candidates"        # optional: where it runs
 // A grid file with [candidates] runs those commands, as a Makefile does.
