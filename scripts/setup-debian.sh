@@ -6,7 +6,7 @@ set -euo pipefail
 
 packages=(
   # toolchain
-  g++ make cmake pkg-config git clang-format ca-certificates
+  gcc g++ make cmake pkg-config git clang-format ca-certificates
   # lint (clang_tidy test; run-clang-tidy is a Python script) and scripts/compare-results
   clang-tidy python3
   # solver core

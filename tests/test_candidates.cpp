@@ -8,6 +8,7 @@
 
 #include "arcverify/compare/check_tolerances.hpp"
 #include "arcverify/methods/candidate.hpp"
+#include "arcverify/methods/candidate_protocol.hpp"
 #include "test_support.hpp"
 
 using namespace arcverify;
@@ -283,6 +284,36 @@ BOOST_AUTO_TEST_CASE(bad_candidate_input_is_refused_with_exit_2_and_nothing_writ
     BOOST_TEST(r.out.empty(), args);
     BOOST_TEST(!fs::exists(t.path + "/run"), args);
   }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(excerpts)
+
+// What a message quotes of a candidate's output must be valid UTF-8 that nlohmann's dump takes
+// (fuzz_candidate found E0 8C A0, an overlong form, passing as a character): each invalid form
+// of the Unicode standard's table 3-7 becomes '?', valid characters stay, and nothing is cut
+// inside a character.
+BOOST_AUTO_TEST_CASE(a_quoted_excerpt_is_always_valid_utf8) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"caf\xc3\xa9", "caf\xc3\xa9"},            // é
+      {"\xe2\x82\xac", "\xe2\x82\xac"},          // €
+      {"\xf0\x9f\x98\x80", "\xf0\x9f\x98\x80"},  // U+1F600
+      {"\xe0\x8c\xa0", "???"},                   // overlong 3-byte form
+      {"\xc0\xaf", "??"},                        // overlong 2-byte form
+      {"\xed\xa0\x80", "???"},                   // a surrogate
+      {"\xf4\x90\x80\x80", "????"},              // past U+10FFFF
+      {"\xf8\x88\x80\x80\x80", "?????"},         // no such lead byte
+      {"a\nb\x01", "a b "},                      // control characters
+      {"\xc3", "?"},                             // cut short
+  };
+  for (const auto& [in, want] : cases) {
+    const std::string out = quoted_excerpt(in);
+    BOOST_TEST(out == want);
+    BOOST_CHECK_NO_THROW((void)json(out).dump());
+  }
+  // Cut at 3 characters, not 3 bytes: three é and the mark.
+  BOOST_TEST(quoted_excerpt("\xc3\xa9\xc3\xa9\xc3\xa9\xc3\xa9", 3) == "\xc3\xa9\xc3\xa9\xc3\xa9…");
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -46,12 +46,10 @@ std::string sweep(const TempDir& t, const std::string& name, const std::string& 
 }
 
 // Plot scratch directories (arcverify-plot-*) in the temporary directory.
-long plot_scratch_dirs() {
-  long n = 0;
-  for (const auto& e : fs::directory_iterator(fs::temp_directory_path())) {
-    n += e.path().filename().string().rfind("arcverify-plot-", 0) == 0;
-  }
-  return n;
+// What is left in DIR: the reports below run with TMPDIR=DIR, a directory of this test's own,
+// so that the plots other tests draw meanwhile (ctest -j) cannot be counted as ours.
+long entries_in(const std::string& dir) {
+  return static_cast<long>(std::distance(fs::directory_iterator(dir), {}));
 }
 
 // An attribute of <testsuites>, and the sums of the same attributes over the <testsuite>s.
@@ -170,19 +168,22 @@ BOOST_AUTO_TEST_CASE(planted_error_is_flagged_exit_1_and_in_the_baseline_diff) {
 BOOST_AUTO_TEST_CASE(without_gnuplot_the_report_is_written_without_plots) {
   TempDir t;
   const auto dir = sweep(t, "clean", grid_text);
-  const long before = plot_scratch_dirs();
+  const std::string scratch = t.path + "/tmp";
+  fs::create_directories(scratch);
+  setenv("TMPDIR", scratch.c_str(), 1);
   const auto r = run_arcverify("report " + dir + " --out " + t.path + "/noplots");
   BOOST_TEST_REQUIRE(r.exit_code == 0);  // with gnuplot, for contrast below
   setenv("ARCVERIFY_GNUPLOT", "/nonexistent/gnuplot", 1);
   const auto none = run_arcverify("report " + dir + " --out " + t.path + "/noplots");
   unsetenv("ARCVERIFY_GNUPLOT");
+  unsetenv("TMPDIR");
   BOOST_TEST(none.exit_code == 0, none.err);
   BOOST_TEST(none.err.find("gnuplot not found") != std::string::npos, none.err);
   const std::string html = slurp(t.path + "/noplots/report.html");
   BOOST_TEST(html.find("Plots not written") != std::string::npos);
   BOOST_TEST(occurrences(html, "<svg") == 0u);
   BOOST_TEST(std::system(("xmllint --noout " + t.path + "/noplots/report.html").c_str()) == 0);
-  BOOST_TEST(plot_scratch_dirs() == before, "plot scratch directories left behind");
+  BOOST_TEST(entries_in(scratch) == 0, "plot scratch directories left behind");
   std::size_t files = std::distance(fs::directory_iterator(t.path + "/noplots"), {});
   BOOST_TEST(files == 5u);  // report.md, report.html, results.csv, summary.json, junit.xml
 }
