@@ -78,9 +78,10 @@ std::vector<MethodSpec> closed_methods() {
   return methods;
 }
 
-std::vector<MethodSpec>& catalogue() {
-  static std::vector<MethodSpec> methods = [] {
-    std::vector<MethodSpec> all = closed_methods();
+std::deque<MethodSpec>& catalogue() {
+  static std::deque<MethodSpec> methods = [] {
+    const std::vector<MethodSpec> closed = closed_methods();
+    std::deque<MethodSpec> all(closed.begin(), closed.end());
     all.push_back(detail::ipopt_method());
     for (auto& spec : detail::nlopt_methods()) all.push_back(std::move(spec));
     for (auto& spec : detail::best_possible_methods()) all.push_back(std::move(spec));
@@ -107,7 +108,7 @@ std::string_view to_string(MethodRole role) {
   return "optimizer";
 }
 
-const std::vector<MethodSpec>& all_methods() {
+const std::deque<MethodSpec>& all_methods() {
   return catalogue();
 }
 

@@ -204,6 +204,12 @@ void parse_options(Grid& grid, const toml::table& options) {
   }
 }
 
+// A declared variant or candidate runs whether or not [run] methods names it.
+void join_methods(Grid& grid, const std::string& name) {
+  if (std::find(grid.methods.begin(), grid.methods.end(), name) == grid.methods.end())
+    grid.methods.push_back(name);
+}
+
 // [variants.NAME] method = "...", options = { key = value, ... }: added to the catalogue.
 std::vector<VariantSpec> parse_variants(const std::string& source, const toml::table& variants) {
   std::vector<VariantSpec> out;
@@ -327,14 +333,10 @@ Grid parse_grid(const std::string& text, const std::string& source) {
   }
   if (const auto* v = root["variants"].as_table()) grid.variants = parse_variants(source, *v);
   if (const auto* run = root["run"].as_table()) parse_run(grid, *run);
-  for (const auto& v : grid.variants) {
-    if (std::find(grid.methods.begin(), grid.methods.end(), v.name) == grid.methods.end())
-      grid.methods.push_back(v.name);
-  }
+  for (const auto& v : grid.variants) join_methods(grid, v.name);
   for (const auto& spec : candidates) {
     grid.candidates.push_back(spec);
-    if (std::find(grid.methods.begin(), grid.methods.end(), spec.name) == grid.methods.end())
-      grid.methods.push_back(spec.name);
+    join_methods(grid, spec.name);
   }
   if (const auto* options = root["options"].as_table()) parse_options(grid, *options);
   if (const auto* tolerances = root["tolerances"].as_table()) parse_tolerances(grid, *tolerances);
@@ -345,8 +347,7 @@ Grid parse_grid(const std::string& text, const std::string& source) {
 void add_grid_candidate(Grid& grid, const CandidateSpec& spec) {
   add_candidate(spec);
   grid.candidates.push_back(spec);
-  if (std::find(grid.methods.begin(), grid.methods.end(), spec.name) == grid.methods.end())
-    grid.methods.push_back(spec.name);
+  join_methods(grid, spec.name);
   refresh_hash(grid);
 }
 

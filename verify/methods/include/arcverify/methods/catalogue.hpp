@@ -1,6 +1,7 @@
 #pragma once
 // Every method arcverify runs, by name, with its role, its tolerance, its options and their
 // defaults. Callers ask a method's role, never compare its name.
+#include <deque>
 #include <functional>
 #include <optional>
 #include <string>
@@ -41,7 +42,9 @@ struct MethodSpec {
 };
 
 // In report order: closed forms, reference, optimizers, then methods added at start-up.
-const std::vector<MethodSpec>& all_methods();
+// A deque: a method added later (add_method, or find_method meeting an nlopt:NAME) leaves every
+// reference and pointer to the others valid.
+const std::deque<MethodSpec>& all_methods();
 const MethodSpec* find_method(std::string_view name);
 std::vector<std::string> method_names();
 
@@ -54,7 +57,7 @@ const std::string& reference_method();
 
 // Adds a method before any run (a test's fault methods; external candidates). A name the
 // catalogue holds already is a defect of the caller (std::logic_error): callers that take names
-// from input check them first. Invalidates pointers from find_method.
+// from input check them first.
 void add_method(MethodSpec spec);
 
 // Besides the catalogue: "nlopt:NAME" for every NLopt algorithm of this build that can take the
