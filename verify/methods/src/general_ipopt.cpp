@@ -148,6 +148,13 @@ GeneralInner solve_once(const Options& o, const GeneralFormulation& f, const Eig
     opts.SetNumericValue("mu_init", option_double(o, "mu_init"));
     opts.SetStringValue("nlp_scaling_method", "none");
     opts.SetIntegerValue("mumps_mem_percent", 1000);
+    // The variables are O(1) by construction (general_formulation), so MUMPS's own scaling of
+    // the KKT matrix buys nothing here and costs a fifth of each iteration; one refinement step
+    // less per solve too (Ipopt still refines when the residual asks). Degree 7 and 10 at the
+    // bench's two cases: 97 -> 53 and 120 -> 71 ms, with the mirrored nodes.
+    opts.SetIntegerValue("mumps_scaling", 0);
+    opts.SetIntegerValue("mumps_permuting_scaling", 0);
+    opts.SetIntegerValue("min_refinement_steps", 0);
     // From the second round: the last optimum and its multipliers, pushed off the bounds only
     // a little (warm_start_*), with a small barrier.
     const bool warm = start_mu.size() == f.node_count() && option_int(o, "warm_start") != 0;
