@@ -300,3 +300,33 @@ BOOST_AUTO_TEST_CASE(an_nlopt_algorithm_that_cannot_take_the_constraint_is_refus
   BOOST_CHECK_THROW(add_override(o, "nlopt:AUGLAG.algorithm=LD_MMA"), InvalidInput);
   BOOST_CHECK_THROW(add_override(o, "nlopt:AUGLAG_EQ.local_algorithm=LN_BOBYQA"), InvalidInput);
 }
+
+// Issue 13, item 1: MMA sees the node constraints as one, their maximum. At the switch (two
+// nodes binding at one value of its variable) it converges to the certified optimum; where the
+// maximum changes node at the optimum it runs out of evaluations and the nodes apart finish it.
+// The nodes apart, and a value that is neither, are options too.
+BOOST_AUTO_TEST_CASE(mma_takes_the_nodes_as_one_maximum_and_finishes_apart_where_it_creeps) {
+  struct Case {
+    Problem problem;
+    bool finished_apart;
+  };
+  const Case cases[] = {
+      {{4, 2, 45.5625455625, 4}, false},  // kappa = 45.5625, the switch of n = 4
+      {{18, 0.38620691213162672, 0.017143674765973067, 0.12523287783110734}, true}};
+  for (const auto& [p, finished_apart] : cases) {
+    const auto r = run_method(*find_method("nlopt_mma"), p, {});
+    BOOST_TEST_CONTEXT(describe(p) << ": " << r.message) {
+      BOOST_TEST(r.status == Status::ok);
+      BOOST_TEST(rel_diff(r.s_max, certified(p).s_max) <= tol::method::nlopt_mma.s_max_rel);
+      BOOST_TEST(r.max_accel_ratio - 1.0 <= tol::method::nlopt_mma.feasibility);
+      BOOST_TEST((r.message.find("after MAXEVAL_REACHED") != std::string::npos) == finished_apart);
+    }
+  }
+  OptionOverrides apart;
+  add_override(apart, "nlopt_mma.node_constraints=each");
+  const Problem example{5, 5, 1, 1};
+  const auto r = run_method(*find_method("nlopt_mma"), example, apart);
+  BOOST_TEST(r.status == Status::ok, r.message);
+  BOOST_TEST(rel_diff(r.s_max, certified(example).s_max) <= tol::method::nlopt_mma.s_max_rel);
+  BOOST_CHECK_THROW(add_override(apart, "nlopt_mma.node_constraints=sum"), InvalidInput);
+}

@@ -88,6 +88,26 @@ void inequalities_1d(unsigned m, double* result, unsigned, const double* y, doub
   }
 }
 
+// The node constraints of the one-variable form as one: their maximum. Every c_j is convex and
+// increasing in y > 0, so max_j c_j <= 0 is the same feasible set (y up to the smallest root)
+// and the maximum is convex too; its derivative is that of the node attaining it. MMA needs
+// this at the switch, where two nodes bind at the same y: with them apart, its dual subproblem
+// is degenerate (only the multipliers' sum is determined) and takes seconds a case.
+double node_maximum_1d(unsigned, const double* y, double* grad, void* data) {
+  const auto* cb = static_cast<Callback*>(data);
+  int at = 0;
+  double most = -std::numeric_limits<double>::infinity();
+  for (int j = 0; j < cb->f->node_count(); ++j) {
+    if (const double c = cb->f->inequality_1d(j, y[0]); c > most) most = c, at = j;
+  }
+  if (grad) grad[0] = cb->f->inequality_1d_derivative(at, y[0]);
+  return most;
+}
+
+bool has_key(const Options& o, std::string_view key) {
+  return std::any_of(o.begin(), o.end(), [&](const auto& kv) { return kv.first == key; });
+}
+
 // The largest node constraint c_j(x) (0 when a node binds, < 0 when all are slack).
 double most_active(const Formulation& f, const std::vector<double>& x, bool two) {
   const std::array<double, 2> y = two ? std::array<double, 2>{x[0], x[1]} : f.expand_1d(x[0]);
@@ -144,6 +164,9 @@ void define_problem(nlopt::opt& opt, bool two, const Options& o, const Formulati
     for (int j = 0; j < f.node_count(); ++j) cb.nodes.push_back({&cb, j});
     for (auto& ref : cb.nodes)
       opt.add_inequality_constraint(inequality_1d_scalar, &ref, option_double(o, "constraint_tol"));
+  } else if (has_key(o, "node_constraints") && option_string(o, "node_constraints") == "max") {
+    opt.set_min_objective(objective_1d, &cb);
+    opt.add_inequality_constraint(node_maximum_1d, &cb, option_double(o, "constraint_tol"));
   } else {
     opt.set_min_objective(objective_1d, &cb);
     opt.add_inequality_mconstraint(inequalities_1d, &cb, tolerances);
@@ -152,10 +175,6 @@ void define_problem(nlopt::opt& opt, bool two, const Options& o, const Formulati
   opt.set_xtol_rel(option_double(o, "xtol_rel"));
   opt.set_maxeval(static_cast<int>(option_int(o, "maxeval")));
   opt.set_maxtime(option_double(o, "max_time_s"));
-}
-
-bool has_key(const Options& o, std::string_view key) {
-  return std::any_of(o.begin(), o.end(), [&](const auto& kv) { return kv.first == key; });
 }
 
 // What one algorithm needs beyond the common options, by what it is (nlopt_algorithms.hpp) and
@@ -167,8 +186,9 @@ void set_algorithm_options(nlopt::opt& opt, const std::string& algorithm, unsign
     opt.set_initial_step(std::vector<double>(dim, option_double(o, "initial_step")));
   }
   if (has_key(o, "inner_maxeval")) {
-    // The MMA dual subproblem is itself an optimization; at the switch (two constraints
-    // active on one variable) it is degenerate and, left unbounded, takes seconds.
+    // The MMA dual subproblem is itself an optimization; with the nodes apart
+    // (node_constraints = each) it is degenerate at the switch and, left unbounded, takes
+    // seconds.
     opt.set_param("inner_maxeval", static_cast<double>(option_int(o, "inner_maxeval")));
     opt.set_param("dual_maxeval", static_cast<double>(option_int(o, "dual_maxeval")));
   }
@@ -258,6 +278,30 @@ InnerOutcome solve_once(const AlgorithmSpec& spec, const Options& o, const Formu
   return out;
 }
 
+// With the nodes as one maximum, MMA's convex model of one node underestimates the next where
+// the maximum changes node; if that happens right at the optimum it creeps there (6 of 1,010
+// random cases: within 2e-9, but out of evaluations). From that point, the nodes apart finish
+// it in a few dozen evaluations; their degenerate dual (the switch) is not met on these cases.
+InnerOutcome solve_once_or_apart(const AlgorithmSpec& spec, const Options& o, const Formulation& f,
+                                 const std::array<double, 2>& start) {
+  InnerOutcome first = solve_once(spec, o, f, start);
+  const bool as_maximum =
+      has_key(o, "node_constraints") && option_string(o, "node_constraints") == "max";
+  if (!as_maximum || !first.point_usable ||
+      first.message.find("MAXEVAL_REACHED") == std::string::npos) {
+    return first;
+  }
+  Options apart = o;
+  for (auto& [key, value] : apart) {
+    if (key == "node_constraints") value = std::string("each");
+  }
+  InnerOutcome second = solve_once(spec, apart, f, first.y);
+  second.evaluations += first.evaluations;
+  second.iterations += first.iterations;
+  second.message += " (after MAXEVAL_REACHED with the nodes as one maximum)";
+  return second;
+}
+
 // The algorithms a method may be switched to: those whose own options (set_algorithm_options)
 // the method carries, and that take the constraints of its form (MMA and CCSA: no equality).
 struct AlgorithmNeeds {
@@ -269,8 +313,8 @@ const std::vector<AlgorithmNeeds>& algorithm_needs() {
   static const std::vector<AlgorithmNeeds> table{
       {"LD_SLSQP", {}, true},
       {"LN_COBYLA", {"initial_step"}, true},
-      {"LD_MMA", {"inner_maxeval", "dual_maxeval"}, false},
-      {"LD_CCSAQ", {"inner_maxeval", "dual_maxeval"}, false},
+      {"LD_MMA", {"inner_maxeval", "dual_maxeval", "node_constraints"}, false},
+      {"LD_CCSAQ", {"inner_maxeval", "dual_maxeval", "node_constraints"}, false},
       {"AUGLAG", {"local_algorithm", "local_ftol_rel", "local_xtol_rel"}, true},
       {"GN_ISRES", {"seed", "population"}, true}};
   return table;
@@ -291,6 +335,7 @@ void check_common_options(const Options& o) {
   for (const char* key : {"inner_maxeval", "dual_maxeval", "population", "seed"}) {
     if (has_key(o, key)) require_int_at_least(o, key, 0);
   }
+  if (has_key(o, "node_constraints")) require_one_of(o, "node_constraints", {"max", "each"});
 }
 
 std::function<void(const Options&)> options_check(Form form) {
@@ -327,7 +372,7 @@ MethodSpec make_method(const AlgorithmSpec& spec, MethodTolerance tolerance,
           [spec](const Problem& p, const Options& o) {
             return solve_with_exchange(p, exchange_options_from(o),
                                        [&](const Formulation& f, const auto& start) {
-                                         return solve_once(spec, o, f, start);
+                                         return solve_once_or_apart(spec, o, f, start);
                                        });
           },
           options_check(spec.form),
@@ -372,6 +417,7 @@ Options algorithm_defaults(const NloptAlgorithm& a) {
   if (a.id == nlopt::LD_MMA || a.id == nlopt::LD_CCSAQ) {
     o.emplace_back("inner_maxeval", 0LL);
     o.emplace_back("dual_maxeval", 100000LL);
+    o.emplace_back("node_constraints", std::string("max"));
   }
   if (a.needs_local) {
     const char* local = a.local_needs_inequality ? (a.gradient ? "LD_SLSQP" : "LN_COBYLA")
@@ -483,7 +529,8 @@ std::vector<MethodSpec> nlopt_methods() {
                    {"max_time_s", 10.0},
                    {"box", 2.0},
                    {"inner_maxeval", 0LL},
-                   {"dual_maxeval", 100000LL}}));
+                   {"dual_maxeval", 100000LL},
+                   {"node_constraints", std::string("max")}}));
   methods.push_back(make_method(
       {"nlopt_auglag", "NLopt AUGLAG with LD_LBFGS, one variable after eliminating lambda1",
        Form::one_variable, false},
