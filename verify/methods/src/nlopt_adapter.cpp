@@ -557,7 +557,9 @@ std::vector<MethodSpec> nlopt_methods() {
                    {"max_time_s", 10.0},
                    {"box", 2.0},
                    {"seed", 20261214LL},
-                   {"population", 0LL}}));
+                   // Not NLopt's 20 (n + 1) = 40: the same evaluations in more generations,
+                   // 30 % less time and a smaller worst error (README, measured).
+                   {"population", 25LL}}));
   return methods;
 }
 
