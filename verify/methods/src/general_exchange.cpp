@@ -52,23 +52,39 @@ void add_node_and_mirror(GeneralFormulation& f, double tau) {
 }
 
 // Besides the certified worst point, every local maximum of h above the limit on a uniform
-// sample becomes a node: one re-solve then fixes several violations, not one.
-void add_sampled_violations(GeneralFormulation& f, const Eigen::VectorXd& y, double limit) {
-  constexpr int samples = 2048;
-  const Eigen::VectorXd c = f.coefficients(y);
-  std::vector<double> ratio(samples + 1);
-  for (int i = 0; i <= samples; ++i) {
-    const double tau = static_cast<double>(i) / samples;
-    const double p = f.basis().p_at(c, tau), q = f.basis().q_at(c, tau);
-    ratio[i] = std::sqrt(p * p + q * q * q * q) / f.kappa();
-  }
-  for (int i = 1; i < samples; ++i) {
-    const double tau = static_cast<double>(i) / samples;
-    if (ratio[i] > limit && ratio[i] >= ratio[i - 1] && ratio[i] >= ratio[i + 1]) {
-      add_node_and_mirror(f, tau);
+// sample becomes a node: one re-solve then fixes several violations, not one. The basis rows
+// at the samples are computed once a case (on the first round that needs them), so that each
+// round's scan is two matrix-vector products.
+class SampledViolations {
+ public:
+  void add_to(GeneralFormulation& f, const Eigen::VectorXd& y, double limit) {
+    if (q_.rows() == 0) tabulate(f.basis());
+    const Eigen::VectorXd c = f.coefficients(y);
+    const Eigen::ArrayXd q = (q_ * c).array(), p = (p_ * c).array();
+    const Eigen::ArrayXd ratio = (p.square() + q.square().square()).sqrt() / f.kappa();
+    for (int i = 1; i < samples; ++i) {
+      if (ratio[i] > limit && ratio[i] >= ratio[i - 1] && ratio[i] >= ratio[i + 1]) {
+        add_node_and_mirror(f, static_cast<double>(i) / samples);
+      }
     }
   }
-}
+
+ private:
+  static constexpr int samples = 2048;
+
+  void tabulate(const GeneralBasis& basis) {
+    q_.resize(samples + 1, basis.size());
+    p_.resize(samples + 1, basis.size());
+    Eigen::VectorXd q(basis.size()), p(basis.size());
+    for (int i = 0; i <= samples; ++i) {
+      basis.rows(static_cast<double>(i) / samples, q, p);
+      q_.row(i) = q.transpose();
+      p_.row(i) = p.transpose();
+    }
+  }
+
+  Eigen::MatrixXd q_, p_;
+};
 
 // The bracket of the last point: below, the point scaled into certified feasibility; above,
 // the dual with the solver's multipliers (or estimated ones). Fills every number of r, its
@@ -125,6 +141,7 @@ MethodResult solve_general(const Problem& problem, const GeneralOptions& options
   Eigen::VectorXd start = f.start(), start_mu;
   GeneralInner last;
   GeneralMax worst;
+  SampledViolations sampled;
   MethodResult r;
   long long rounds = 0, pieces_total = 0;
   std::string note;
@@ -144,7 +161,7 @@ MethodResult solve_general(const Problem& problem, const GeneralOptions& options
       break;
     }
     add_node_and_mirror(f, worst.tau);
-    add_sampled_violations(f, last.y, 1.0 + options.feasibility_tol);
+    sampled.add_to(f, last.y, 1.0 + options.feasibility_tol);
     start = last.y;
     start_mu = Eigen::VectorXd::Zero(f.node_count());
     if (last.mu.size() <= start_mu.size()) start_mu.head(last.mu.size()) = last.mu;
