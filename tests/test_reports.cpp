@@ -10,6 +10,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <set>
 
 #include "test_support.hpp"
 
@@ -103,6 +104,16 @@ BOOST_AUTO_TEST_CASE(clean_run_exits_0_errata_known_html_well_formed_with_every_
     BOOST_TEST(md.find("| " + std::string(method) + " |") != std::string::npos, method);
   }
   BOOST_TEST(std::system(("xmllint --noout " + dir + "/junit.xml").c_str()) == 0);
+  // One test case per (method, check), whatever the number of cases: each pair once, and every
+  // method's status among them.
+  const std::string junit = slurp(dir + "/junit.xml");
+  std::set<std::string> pairs;
+  for (auto at = junit.find("<testcase "); at != std::string::npos;
+       at = junit.find("<testcase ", at + 1)) {
+    const std::string tag = junit.substr(at, junit.find('>', at) - at);
+    BOOST_TEST(pairs.insert(tag.substr(0, tag.find(" time"))).second, tag);
+  }
+  BOOST_TEST(occurrences(junit, "name=\"status\"") == grid_methods - 1);  // all but the printed
   const std::string csv = slurp(dir + "/results.csv");
   BOOST_TEST(occurrences(csv, "\n") == 1u + 36u * grid_methods);
 }
@@ -153,13 +164,25 @@ BOOST_AUTO_TEST_CASE(planted_error_is_flagged_exit_1_and_in_the_baseline_diff) {
   BOOST_TEST(stored["baseline"]["source"] == db + " run 1");
   BOOST_TEST(stored["baseline"]["appeared_flags"] == summary["baseline"]["appeared_flags"]);
   BOOST_TEST(stored["baseline"]["methods"] == summary["baseline"]["methods"]);
-  // JUnit counts test cases (results), not flags: the row with two new flags is one failure, and
-  // the top level's counts are the sums of the suites'.
+  // JUnit has a test case per (method, check): the planted row's two new flags fail two checks
+  // of nlopt_slsqp, each naming the planted case; the known errata are one skip; the top level's
+  // counts are the sums of the suites'.
   const std::string junit = slurp(bad + "/junit.xml");
-  BOOST_TEST(occurrences(junit, "<failure") == 1u);
-  BOOST_TEST(junit.find("<skipped") != std::string::npos);  // the known errata
+  BOOST_TEST(occurrences(junit, "<failure") == 2u);
+  for (const std::string check : {"s_max_error", "lambda1_error"}) {
+    const auto at = junit.find("classname=\"arcverify.nlopt_slsqp\" name=\"" + check + "\">");
+    BOOST_TEST_REQUIRE(at != std::string::npos, check);
+    const std::string failure = junit.substr(at, junit.find("</testcase>", at) - at);
+    BOOST_TEST(
+        failure.find("<failure message=\"1 new of 1 flags over 36 results\">") != std::string::npos,
+        failure);
+    BOOST_TEST(failure.find(planted_case + ": 1.00e-04") != std::string::npos, failure);
+  }
+  // The known errata: one check, skipped.
+  BOOST_TEST(occurrences(junit, "name=\"erratum\"") == 1u);
+  BOOST_TEST(junit.find("name=\"erratum\">\n      <skipped message=\"") != std::string::npos);
   const auto sums = junit_suite_sums(junit);
-  BOOST_TEST(junit_top_level(junit, "failures") == 1);
+  BOOST_TEST(junit_top_level(junit, "failures") == 2);
   BOOST_TEST(junit_top_level(junit, "failures") == sums.at("failures"));
   BOOST_TEST(junit_top_level(junit, "skipped") == sums.at("skipped"));
   BOOST_TEST(junit_top_level(junit, "tests") == sums.at("tests"));

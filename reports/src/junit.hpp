@@ -1,6 +1,7 @@
 #pragma once
-// junit.xml: a suite per method, a test case per (case, method); a new flag is a failure, a
-// known one a skip with the finding's reason.
+// junit.xml: a suite per method, a test case per (method, check) with its counts; a check with
+// a new flag is a failure listing its worst cases, one with only known flags a skip naming the
+// findings. Its size does not grow with the number of results.
 #include <string>
 
 #include "arcverify/compare/comparison.hpp"
