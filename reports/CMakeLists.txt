@@ -13,6 +13,7 @@ arcverify_library(reports SOURCES
   src/junit.cpp
   src/paper.cpp
   src/document.cpp
+  src/plot_cells.cpp
   src/plots.cpp
   src/trend_plot.cpp
   src/trend_report.cpp

@@ -188,6 +188,37 @@ BOOST_AUTO_TEST_CASE(planted_error_is_flagged_exit_1_and_in_the_baseline_diff) {
   BOOST_TEST(junit_top_level(junit, "tests") == sums.at("tests"));
 }
 
+// Issue 13, item 6: the plots of many results aggregate over (n, kappa) cells, so that
+// report.html does not grow with the grid. At 2,500 distinct (n, kappa) pairs (10 n x 250 kappa)
+// each is a point of its own; at 2,510 they are binned: 50 kappa bins, at most 500 points.
+BOOST_AUTO_TEST_CASE(plots_aggregate_over_cells_past_the_exact_limit) {
+  TempDir t;
+  for (const int kappas : {250, 251}) {
+    const std::string grid = "[grid]\nn = { range = [3, 12] }\nkappa = { logspace = [0.01, 1e6, " +
+                             std::to_string(kappas) +
+                             "] }\ntf = [1.0]\nc = [1.0]\n[run]\nmethods = [\"certified\", "
+                             "\"closed_form\"]\n[options.certified]\nprove = 0\n";
+    const auto dir = sweep(t, "cells" + std::to_string(kappas), grid);
+    const auto r = run_arcverify("report " + dir);
+    BOOST_TEST_REQUIRE(r.exit_code == 0, r.out << r.err);
+    const std::string html = slurp(dir + "/report.html");
+    const auto at = html.find("<figure id=\"errors\">");
+    BOOST_TEST_REQUIRE(at != std::string::npos);
+    const std::string figure = html.substr(at, html.find("</figure>", at) - at);
+    const auto points = occurrences(figure, "<use xlink:href='#gpPt4' transform");  // squares
+    BOOST_TEST_CONTEXT(kappas << " kappa values, " << points << " points") {
+      if (kappas == 250) {
+        BOOST_TEST(points == 2500u);
+        BOOST_TEST(figure.find("per (n, kappa),") != std::string::npos);
+      } else {
+        BOOST_TEST(points <= 500u);
+        BOOST_TEST(points >= 400u);
+        BOOST_TEST(figure.find("per cell of 50 logarithmic kappa bins") != std::string::npos);
+      }
+    }
+  }
+}
+
 BOOST_AUTO_TEST_CASE(without_gnuplot_the_report_is_written_without_plots) {
   TempDir t;
   const auto dir = sweep(t, "clean", grid_text);

@@ -10,6 +10,7 @@
 
 #include "arcverify/methods/best_possible.hpp"
 #include "arcverify/methods/catalogue.hpp"
+#include "plot_cells.hpp"
 
 namespace arcverify::reports {
 namespace {
@@ -70,6 +71,7 @@ bool has_best_possible(const Comparison& cmp) {
 std::optional<Plot> best_possible_plot(Plotter& plotter, const Comparison& cmp) {
   if (!has_best_possible(cmp)) return std::nullopt;
   const auto by_n = collect(cmp);
+  const PlotCells cells(cmp.rows);
   std::ostringstream script, data;
   script << "set logscale x\nset format x '10^{%L}'\nset grid\nset xlabel 'kappa = phi t_f^2 / c'\n"
             "set ylabel 's / s_{limit}'\nset yrange [0:1.05]\nset key outside right\nplot ";
@@ -77,9 +79,13 @@ std::optional<Plot> best_possible_plot(Plotter& plotter, const Comparison& cmp) 
   for (const auto& [n, points] : by_n) {
     for (const auto family : {&Point::two_term, &Point::general}) {
       std::ostringstream line;
+      double last_cell = NAN;  // one point per kappa cell (plot_cells.hpp): the first in it
       for (const auto& [k, p] : points) {
         const double share = p.*family / p.limit;
-        if (std::isfinite(share)) line << k << ' ' << share << '\n';
+        const double cell = cells.cell(n, k).second;
+        if (!std::isfinite(share) || cell == last_cell) continue;
+        line << k << ' ' << share << '\n';
+        last_cell = cell;
       }
       if (line.str().empty()) continue;
       const bool two = family == &Point::two_term;

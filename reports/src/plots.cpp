@@ -11,11 +11,13 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/solver/closed_form.hpp"
 #include "arcverify/solver/trajectory.hpp"
+#include "plot_cells.hpp"
 
 namespace arcverify::reports {
 namespace {
@@ -137,19 +139,39 @@ std::optional<Plot> figure2(Plotter& plotter) {
               *svg};
 }
 
+// Which bound binds, per (n, kappa) cell: the one bound of its cases, or "mixed".
+namespace {
+
+// How the cells of a plot are made, for its caption.
+std::string cell_words(const PlotCells& cells) {
+  return cells.exact() ? "(n, kappa)"
+                       : fmt::format(
+                             "cell of {} logarithmic kappa bins (and n bins where n spans "
+                             "more than {} values)",
+                             PlotCells::bins, PlotCells::bins);
+}
+
+}  // namespace
+
 std::optional<Plot> regime_map(Plotter& plotter, const Comparison& comparison) {
-  std::map<std::string, std::ostringstream> by_bound;
+  const PlotCells cells(comparison.rows);
+  std::map<std::pair<double, double>, std::set<std::string>> bounds;
   int n_min = 1000, n_max = 0;
   for (const auto& row : comparison.rows) {
     if (!has_role(row.result.method, MethodRole::reference) || row.result.status != Status::ok) {
       continue;
     }
-    by_bound[std::string(to_string(row.result.active_bound))] << row.problem.n << ' '
-                                                              << kappa(row.problem) << '\n';
+    bounds[cells.cell(row.problem.n, kappa(row.problem))].insert(
+        std::string(to_string(row.result.active_bound)));
     n_min = std::min(n_min, row.problem.n);
     n_max = std::max(n_max, row.problem.n);
   }
-  if (by_bound.empty()) return std::nullopt;
+  if (bounds.empty()) return std::nullopt;
+  std::map<std::string, std::ostringstream> by_bound;
+  for (const auto& [cell, names] : bounds) {
+    by_bound[names.size() == 1 ? *names.begin() : "mixed (cell of several)"] << cell.first << ' '
+                                                                             << cell.second << '\n';
+  }
   std::ostringstream script, curve;
   for (int n = std::max(3, n_min); n <= n_max; ++n) curve << n << ' ' << switch_kappa(n) << '\n';
   script << "set logscale y\nset format y '10^{%L}'\nset grid\nset xlabel 'n'\n"
@@ -168,29 +190,41 @@ std::optional<Plot> regime_map(Plotter& plotter, const Comparison& comparison) {
   if (!svg) return std::nullopt;
   return Plot{"regime", "Regime map over (n, kappa)",
               "Which constraint binds at the certified optimum, found by the certified maximum "
-              "(not assumed); the line is the closed form's switch sqrt(kappa) = (n-1) "
-              "((n-1)/(n-2))^(n-2).",
+              "(not assumed), per " +
+                  cell_words(cells) +
+                  "; the line is the closed form's switch sqrt(kappa) = (n-1) "
+                  "((n-1)/(n-2))^(n-2).",
               *svg};
 }
 
+// The worst relative error of s_max per (method, cell), ok results only.
 std::optional<Plot> error_maps(Plotter& plotter, const Comparison& comparison) {
+  const PlotCells cells(comparison.rows);
   std::vector<std::string> methods;
-  std::map<std::string, std::ostringstream> data;
+  std::map<std::string, std::map<std::pair<double, double>, double>> worst;
   int n_min = 1000, n_max = 0;
   for (std::size_t i = 0; i < comparison.rows.size(); ++i) {
-    const auto& r = comparison.rows[i].result;
+    const auto& row = comparison.rows[i];
+    const auto& r = row.result;
     if (has_role(r.method, MethodRole::reference) || has_role(r.method, MethodRole::printed) ||
         has_role(r.method, MethodRole::bound)) {
       continue;
     }
-    if (!data.count(r.method)) methods.push_back(r.method);
-    data[r.method];
-    n_min = std::min(n_min, comparison.rows[i].problem.n);
-    n_max = std::max(n_max, comparison.rows[i].problem.n);
+    if (!worst.count(r.method)) methods.push_back(r.method);
+    auto& by_cell = worst[r.method];
+    n_min = std::min(n_min, row.problem.n);
+    n_max = std::max(n_max, row.problem.n);
     const double e = comparison.errors[i].s_max_rel;
     if (r.status != Status::ok || !std::isfinite(e)) continue;
-    data[r.method] << comparison.rows[i].problem.n << ' ' << kappa(comparison.rows[i].problem)
-                   << ' ' << std::log10(std::max(e, 1e-17)) << '\n';
+    const auto [it, fresh] = by_cell.emplace(cells.cell(row.problem.n, kappa(row.problem)), e);
+    if (!fresh) it->second = std::max(it->second, e);
+  }
+  std::map<std::string, std::ostringstream> data;
+  for (const auto& [m, by_cell] : worst) {
+    auto& d = data[m];
+    for (const auto& [cell, e] : by_cell) {
+      d << cell.first << ' ' << cell.second << ' ' << std::log10(std::max(e, 1e-17)) << '\n';
+    }
   }
   if (methods.empty()) return std::nullopt;
   // The report's method order, not the order the results arrived in.
@@ -223,8 +257,8 @@ std::optional<Plot> error_maps(Plotter& plotter, const Comparison& comparison) {
   auto svg = plotter.render(script.str(), 1200, 360 * rows);
   if (!svg) return std::nullopt;
   return Plot{"errors", "Error per method over (n, kappa)",
-              "Relative error of s_max against certified, ok results only (colour: log10; "
-              "1e-17 stands for 0).",
+              "The worst relative error of s_max against certified per " + cell_words(cells) +
+                  ", ok results only (colour: log10; 1e-17 stands for 0).",
               *svg};
 }
 
