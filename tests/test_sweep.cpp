@@ -212,7 +212,8 @@ c = [1.0]
 methods = ["closed_form", "fault_crash", "fault_hang"]
 case_timeout_s = 1.0
 )");
-  // One worker: three crashes and three hangs in a row, each replacement must work.
+  // One worker: three crashes and three hangs in a row, each replacement must work. The tasks go
+  // out in batches (9 here): a crash or hang costs its task alone, the rest of its batch runs.
   const auto r = arcverify::test::run_program(
       ARCVERIFY_WITH_FAULTS_EXE, "sweep -q --grid " + grid + " --out " + t.path + "/f --jobs 1");
   BOOST_TEST_REQUIRE(r.exit_code == 0, r.err);

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
+#include <string_view>
 
 #include "arcverify/results/atomic_file.hpp"
 #include "arcverify/results/output_directory.hpp"
@@ -62,8 +63,9 @@ class SignalScope {
   struct sigaction old_xfsz_ {};
 };
 
-// results.jsonl, appended one whole line at a time and flushed, so that a kill loses only what
-// is in flight. Every write is checked: the first failure (a full disk) stops the sweep.
+// results.jsonl, appended whole lines at a time and flushed after each batch a worker sent, so
+// that a kill loses only what is in flight. Every write is checked: the first failure (a full disk)
+// stops the sweep.
 class ResultsFile {
  public:
   explicit ResultsFile(const std::string& path) : path_(path) {
@@ -76,9 +78,15 @@ class ResultsFile {
   ResultsFile(const ResultsFile&) = delete;
   ResultsFile& operator=(const ResultsFile&) = delete;
 
-  void append(const std::string& line) {
+  void append(std::string_view line) {
     if (std::fwrite(line.data(), 1, line.size(), file_) != line.size() ||
-        std::fputc('\n', file_) == EOF || std::fflush(file_) != 0) {
+        std::fputc('\n', file_) == EOF) {
+      throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
+    }
+  }
+  // After each batch of lines from one read: a kill loses only what is in flight.
+  void flush() {
+    if (std::fflush(file_) != 0) {
       throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
     }
   }
@@ -169,12 +177,15 @@ SweepSummary run_sweep(const Grid& grid, const SweepOptions& options) {
   Progress progress(static_cast<long long>(tasks.size()), options.progress);
   if (options.progress) announce(grid, options, tasks.size(), summary, jobs);
   {
-    detail::WorkerPool pool(grid, tasks, jobs, [&](const std::string& line, bool ok) {
-      results.append(line);
-      ++summary.written;
-      if (!ok) ++summary.not_ok;
-      progress.step(!ok);
-    });
+    detail::WorkerPool pool(
+        grid, tasks, jobs,
+        [&](std::string_view line, bool ok) {
+          results.append(line);
+          ++summary.written;
+          if (!ok) ++summary.not_ok;
+          progress.step(!ok);
+        },
+        [&] { results.flush(); });
     pool.run(interrupted);
     pool.shutdown(interrupted != 0);
     results.close();

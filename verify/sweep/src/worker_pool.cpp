@@ -7,10 +7,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
+#include <string_view>
+#include <tuple>
 
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/results/result_line.hpp"
@@ -29,9 +33,10 @@ bool write_all(int fd, const std::string& data) {
   return true;
 }
 
-// A worker: reads task indices, one a line, and answers each with one results line. Nothing
-// may unwind out of it into the parent's code: any exception ends the process (exit code 3),
-// which the parent records as the task's crash.
+// A worker: reads batches of tasks, "first count" a line, and answers each task with one line,
+// its status ('1' ok, '0' not) and then its results line, written as soon as the task ends so
+// that a crash loses that task alone. Nothing may unwind out of it into the parent's code: any
+// exception ends the process (exit code 3), which the parent records as the task's crash.
 [[noreturn]] void worker_main(int task_fd, int result_fd, const Grid& grid,
                               const std::vector<Task>& tasks) {
   prctl(PR_SET_PDEATHSIG, SIGKILL);  // never outlive the sweep (kill -9 of the parent)
@@ -49,13 +54,20 @@ bool write_all(int fd, const std::string& data) {
         buffer.append(chunk, static_cast<std::size_t>(r));
         continue;
       }
-      const std::size_t index = std::stoul(buffer.substr(0, newline));
+      char* end = nullptr;
+      const std::size_t first = std::strtoul(buffer.c_str(), &end, 10);
+      const std::size_t count = std::strtoul(end, nullptr, 10);
       buffer.erase(0, newline + 1);
-      const Task& t = tasks.at(index);
-      const GridCase& c = grid.cases[t.case_index];
-      const MethodResult r =
-          run_method(*find_method(grid.methods[t.method_index]), c.problem, grid.options);
-      if (!write_all(result_fd, result_line(c.id(), c.problem, r).dump() + "\n")) _exit(1);
+      for (std::size_t index = first; index < first + count; ++index) {
+        const Task& t = tasks.at(index);
+        const GridCase& c = grid.cases[t.case_index];
+        const MethodResult r =
+            run_method(*find_method(grid.methods[t.method_index]), c.problem, grid.options);
+        std::string line = r.status == Status::ok ? "1" : "0";
+        line += result_line(c.id(), c.problem, r).dump();
+        line += '\n';
+        if (!write_all(result_fd, line)) _exit(1);
+      }
     }
   } catch (...) {
     _exit(3);
@@ -64,8 +76,9 @@ bool write_all(int fd, const std::string& data) {
 
 }  // namespace
 
-WorkerPool::WorkerPool(const Grid& grid, const std::vector<Task>& tasks, int jobs, Record record)
-    : grid_(grid), tasks_(tasks), record_(std::move(record)) {
+WorkerPool::WorkerPool(const Grid& grid, const std::vector<Task>& tasks, int jobs, Record record,
+                       Flush flush)
+    : grid_(grid), tasks_(tasks), record_(std::move(record)), flush_(std::move(flush)) {
   try {
     for (int i = 0; i < jobs && !tasks.empty(); ++i) workers_.push_back(spawn());
   } catch (...) {
@@ -142,19 +155,43 @@ void WorkerPool::record_lost(const Worker& w, Status status, const std::string& 
   r.options = merged_options(*find_method(r.method), grid_.options);
   const GridCase& c = grid_.cases[t.case_index];
   record_(result_line(c.id(), c.problem, r).dump(), false);
+  flush_();
   ++finished_;
 }
 
+// Tasks go out in batches, so that a worker costs the sweep a message and a wake-up per batch,
+// not per task: at most max_batch, and fewer as the end nears (a quarter of a fair share), so
+// that no worker holds the last tasks while the others idle. Tasks given back by a worker that
+// died or hung go out again first.
 void WorkerPool::dispatch() {
+  constexpr std::size_t max_batch = 64;
   for (auto& w : workers_) {
-    if (w.busy || next_ >= tasks_.size()) continue;
-    w.task = next_++;
+    if (w.busy) continue;
+    std::size_t first = 0, count = 0;
+    if (!returned_.empty()) {
+      std::tie(first, count) = returned_.back();
+      returned_.pop_back();
+    } else if (next_ < tasks_.size()) {
+      const std::size_t fair = (tasks_.size() - next_) / (4 * workers_.size());
+      count = std::clamp<std::size_t>(fair, 1, max_batch);
+      first = next_;
+      next_ += count;
+    } else {
+      continue;
+    }
+    w.task = first;
+    w.batch_end = first + count;
     w.busy = true;
     w.started = Clock::now();
     // A failed write means the worker is gone: the poll sees its end and records this task
     // as crashed.
-    write_all(w.to, std::to_string(w.task) + "\n");
+    write_all(w.to, fmt::format("{} {}\n", first, count));
   }
+}
+
+// The tasks of a lost worker's batch after the one it was running: not run, so run again.
+void WorkerPool::give_back_rest(const Worker& w) {
+  if (w.task + 1 < w.batch_end) returned_.emplace_back(w.task + 1, w.batch_end - w.task - 1);
 }
 
 void WorkerPool::read_from(Worker& w) {
@@ -166,19 +203,18 @@ void WorkerPool::read_from(Worker& w) {
     return;
   }
   w.buffer.append(chunk, static_cast<std::size_t>(r));
-  std::size_t newline;
-  while ((newline = w.buffer.find('\n')) != std::string::npos) {
-    const std::string line = w.buffer.substr(0, newline);
-    w.buffer.erase(0, newline + 1);
-    bool ok = false;
-    try {
-      ok = Json::parse(line).at("status").get<std::string>() == "ok";
-    } catch (const std::exception&) {
-    }
-    record_(line, ok);
-    w.busy = false;
+  std::size_t start = 0, newline;
+  while ((newline = w.buffer.find('\n', start)) != std::string::npos) {
+    record_(std::string_view(w.buffer).substr(start + 1, newline - start - 1),
+            w.buffer[start] == '1');
+    start = newline + 1;
     ++finished_;
+    ++w.task;
+    w.started = Clock::now();  // the next task's time starts now
+    if (w.task == w.batch_end) w.busy = false;
   }
+  w.buffer.erase(0, start);
+  flush_();
 }
 
 // End of file: the worker died. What it was doing is lost; say so, and start another.
@@ -190,6 +226,7 @@ void WorkerPool::replace_dead(Worker& w) {
   while (waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {
   }
   if (w.busy) {
+    give_back_rest(w);
     const std::string why = WIFSIGNALED(status)
                                 ? fmt::format("worker died on signal {} ({})", WTERMSIG(status),
                                               strsignal(WTERMSIG(status)))
@@ -201,6 +238,7 @@ void WorkerPool::replace_dead(Worker& w) {
 
 void WorkerPool::replace_hung(Worker& w) {
   stop_worker(w, true);
+  give_back_rest(w);
   record_lost(
       w, Status::timeout,
       fmt::format("no result within case_timeout_s = {} s; worker killed", grid_.case_timeout_s));

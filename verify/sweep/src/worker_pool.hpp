@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "arcverify/solver/result.hpp"
@@ -24,9 +26,12 @@ struct Task {
 class WorkerPool {
  public:
   // Called once per finished task with its results line; ok: its status is ok.
-  using Record = std::function<void(const std::string& line, bool ok)>;
+  using Record = std::function<void(std::string_view line, bool ok)>;
+  // Called after the lines of one read (or a lost task's) are recorded: the moment to flush.
+  using Flush = std::function<void()>;
 
-  WorkerPool(const Grid& grid, const std::vector<Task>& tasks, int jobs, Record record);
+  WorkerPool(const Grid& grid, const std::vector<Task>& tasks, int jobs, Record record,
+             Flush flush);
   ~WorkerPool();  // kills and reaps any worker still running (an exception's path)
   WorkerPool(const WorkerPool&) = delete;
   WorkerPool& operator=(const WorkerPool&) = delete;
@@ -44,12 +49,14 @@ class WorkerPool {
     int from = -1;  // result pipe, parent's end
     std::string buffer;
     bool busy = false;
-    std::size_t task = 0;
+    std::size_t task = 0;       // the task it runs now
+    std::size_t batch_end = 0;  // one past its batch's last task
     Clock::time_point started;
   };
 
   Worker spawn();
   void dispatch();
+  void give_back_rest(const Worker& w);
   void read_from(Worker& w);
   void replace_dead(Worker& w);
   void replace_hung(Worker& w);
@@ -59,7 +66,9 @@ class WorkerPool {
   const Grid& grid_;
   const std::vector<Task>& tasks_;
   Record record_;
+  Flush flush_;
   std::vector<Worker> workers_;
+  std::vector<std::pair<std::size_t, std::size_t>> returned_;  // (first, count) to run again
   std::size_t next_ = 0;
   std::size_t finished_ = 0;
 };
