@@ -1,0 +1,118 @@
+#!/usr/bin/env bash
+# Issue 13's figures in one run, so that the next person can see whether a change made things
+# faster: the methods' Google Benchmark medians, the default grid's wall time, the sweep's rate
+# against its methods' own, Ipopt's median per case, MMA at the switch, ISRES, and the report's
+# memory, time and file sizes. Not a test: it prints numbers, and says which targets it meets.
+#
+#   bash scripts/bench.sh [BUILD_DIR]       (default: build; a Release build of this checkout)
+#
+# About 4 minutes on the 2-core machine of the README. Scratch goes to a temporary directory that
+# is removed however the script ends.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build}
+exe=$build/arcverify
+bench=$build/bench/bench_methods
+for program in "$exe" "$bench"; do
+  [[ -x $program ]] || { echo "bench.sh: $program is missing: build first (README)" >&2; exit 2; }
+done
+command -v python3 >/dev/null || { echo "bench.sh: python3 is missing (scripts/setup-debian.sh)" >&2; exit 2; }
+scratch=$(mktemp -d "${TMPDIR:-/tmp}/arcverify-bench.XXXXXX")
+trap 'rm -rf "$scratch"' EXIT
+
+echo "# arcverify bench, $(date -u +%FT%TZ), $(git rev-parse --short HEAD 2>/dev/null || echo '?')"
+echo "machine: $(nproc) cores, $(awk '/MemTotal/ {printf "%.0f GiB", $2 / 1048576}' /proc/meminfo), $(uname -r); load $(cut -d' ' -f1-3 /proc/loadavg)"
+echo
+
+# The per-result figures of a results file, by method: results, sum and median of wall times.
+digest() {
+  python3 - "$@" <<'PY'
+import json, statistics, sys
+times = {}
+for line in open(sys.argv[1]):
+    r = json.loads(line)
+    times.setdefault(r["method"], []).append(r["wall_time_s"])
+for m, t in times.items():
+    print(f"{m} {len(t)} {sum(t):.6f} {statistics.median(t):.9f}")
+PY
+}
+figure() {  # figure FILE METHOD COLUMN: 2 results, 3 sum [s], 4 median [s]
+  awk -v m="$2" -v c="$3" '$1 == m { print $c }' "$1"
+}
+verdict() {  # verdict NAME VALUE OP TARGET
+  python3 -c "import sys; v, t = float(sys.argv[2]), float(sys.argv[4]); ok = v <= t if sys.argv[3] == '<=' else v >= t; print(f'{sys.argv[1]}: {v:.4g} (target {sys.argv[3]} {t:g}): ' + ('met' if ok else 'NOT met'))" "$@"
+}
+
+echo "## 1. Google Benchmark medians (3 repetitions)"
+ARCVERIFY_BENCH_OPTIONS="certified.prove=0" "$bench" \
+  --benchmark_filter='BM_method/(closed_form|certified|ipopt|nlopt_mma|nlopt_isres)$|BM_bound_method' \
+  --benchmark_repetitions=3 --benchmark_report_aggregates_only=true 2>/dev/null |
+  awk '/_median/ { printf "  %-50s %10s %s\n", $1, $2, $3 }' | tee "$scratch/bench.txt"
+echo "  (BM_method: per case, the mean over 8 fixed cases; certified with prove = 0)"
+echo
+
+echo "## 2. The default grid, --jobs 2 (run: sweep and report)"
+start=$(date +%s.%N)
+set +e
+"$exe" run --out "$scratch/default" --jobs 2 -q >"$scratch/default.log" 2>&1
+code=$?
+set -e
+wall=$(python3 -c "import sys, time; print(f'{time.time() - float(sys.argv[1]):.1f}')" "$start")
+digest "$scratch/default/results.jsonl" >"$scratch/default.txt"
+echo "  exit $code; $(grep -m1 -oE '(PASS|FAIL|INCOMPLETE)[^*]*' "$scratch/default/report.md")"
+verdict "  default grid wall [s]" "$wall" "<=" 20
+echo "  method time sums [s]: $(awk '{ printf "%s %.2f, ", $1, $3 }' "$scratch/default.txt")"
+verdict "  nlopt_mma, all 2,160 cases [s]" "$(figure "$scratch/default.txt" nlopt_mma 3)" "<=" 2
+echo "  nlopt_isres, all 2,160 cases [s]: $(figure "$scratch/default.txt" nlopt_isres 3) (17.2 before issue 13)"
+echo "  report.html $(stat -c %s "$scratch/default/report.html") B, junit.xml $(stat -c %s "$scratch/default/junit.xml") B"
+echo
+
+echo "## 3. Ipopt, median per case"
+cat >"$scratch/mix.toml" <<'TOML'
+# 48 mixed cases: 8 degrees x 6 kappa, both regimes, near the switch and far from it.
+[grid]
+n = [3, 4, 5, 6, 8, 12, 20, 30]
+kappa = [0.01, 1.0, 25.0, 100.0, 1e3, 1e6]
+tf = [1.0]
+c = [1.0]
+[run]
+methods = ["ipopt"]
+TOML
+"$exe" sweep --grid "$scratch/mix.toml" --out "$scratch/mix" --jobs 1 -q 2>/dev/null
+digest "$scratch/mix/results.jsonl" >"$scratch/mix.txt"
+median_ms=$(python3 -c "import sys; print(float(sys.argv[1]) * 1e3)" "$(figure "$scratch/mix.txt" ipopt 4)")
+verdict "  ipopt over the 48-case mix [ms]" "$median_ms" "<=" 3
+bench_ms=$(awk '$1 ~ /BM_method\/ipopt_median/ { v = $2 } END { print v / 1e6 }' "$scratch/bench.txt")
+verdict "  ipopt, Google Benchmark's 8 cases [ms]" "$bench_ms" "<=" 3
+echo
+
+echo "## 4. The sweep against its methods' own rate (closed_form + certified, prove = 0, 20,000 cases, one worker)"
+cat >"$scratch/fast.toml" <<'TOML'
+[grid]
+n = { range = [3, 22] }
+kappa = { logspace = [0.01, 1e6, 1000] }
+tf = [1.0]
+c = [1.0]
+[run]
+methods = ["closed_form", "certified"]
+[options.certified]
+prove = 0
+TOML
+"$exe" sweep --grid "$scratch/fast.toml" --out "$scratch/fast" --jobs 1 2>"$scratch/fast.log"
+sweep_rate=$(grep -oE '[0-9.]+ results/s' "$scratch/fast.log" | tail -1 | cut -d' ' -f1)
+digest "$scratch/fast/results.jsonl" >"$scratch/fast.txt"
+own_rate=$(awk '{ n += $2; s += $3 } END { printf "%.0f", n / s }' "$scratch/fast.txt")
+bench_rate=$(awk '$1 ~ /BM_method\/(closed_form|certified)_median/ { s += $2 } END { printf "%.0f", 2e9 / s }' "$scratch/bench.txt")
+echo "  sweep ${sweep_rate} results/s; the methods alone: ${own_rate} results/s by their own wall times in the sweep, ${bench_rate} by Google Benchmark (section 1)"
+verdict "  sweep / methods" "$(python3 -c "import sys; print(float(sys.argv[1]) / float(sys.argv[2]))" "$sweep_rate" "$own_rate")" ">=" 0.8
+echo
+
+echo "## 5. The report of the 40,000 results of 4 (two methods), and of the default grid's 23,760 (eleven)"
+for dir in "$scratch/fast" "$scratch/default"; do
+  /usr/bin/time -f "%e %M" -o "$scratch/time.txt" "$exe" report "$dir" --out "$scratch/rep" >/dev/null 2>&1 || true
+  read -r seconds kb <"$scratch/time.txt"
+  lines=$(wc -l <"$dir/results.jsonl")
+  echo "  $lines results: ${seconds} s, peak RSS $((kb / 1024)) MB ($((kb * 1024 / lines)) B a result); report.html $(stat -c %s "$scratch/rep/report.html") B, junit.xml $(stat -c %s "$scratch/rep/junit.xml") B"
+  [[ $dir == "$scratch/fast" ]] && per_result=$((kb * 1024 / lines))
+done
+echo "  3,000,000 results at the first rate: about $((per_result * 3000000 / 1048576)) MB (target <= 500 MB: not met, the report holds every result)"
