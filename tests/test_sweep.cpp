@@ -15,6 +15,9 @@
 #include <set>
 #include <thread>
 
+#include "arcverify/methods/catalogue.hpp"
+#include "arcverify/results/result_line.hpp"
+#include "arcverify/results/result_text.hpp"
 #include "test_support.hpp"
 
 using arcverify::test::result_set;
@@ -39,6 +42,50 @@ methods = ["closed_form", "certified", "ipopt", "nlopt_slsqp", "nlopt_isres"]
 )";
 
 }  // namespace
+
+// The workers write results lines straight to text (result_text.hpp): the same JSON as
+// result_line's document. Every method's result at three cases, and one result with every
+// optional field and the numbers and strings JSON treats specially, parse to the same document;
+// where both print the shortest digits the text is the same byte for byte. Text that is not
+// UTF-8 is refused as nlohmann refuses it.
+BOOST_AUTO_TEST_CASE(results_text_is_the_json_of_result_line) {
+  using arcverify::Json;
+  auto text_of = [](const std::string& id, const arcverify::Problem& p,
+                    const arcverify::MethodResult& r) {
+    std::string out;
+    arcverify::append_result_text(out, id, p, r);
+    return out;
+  };
+  const arcverify::Problem cases[] = {{5, 5, 1, 1}, {3, 0.5, 0.02, 0.5}, {12, 8, 1e4, 4}};
+  for (const auto& p : cases) {
+    for (const auto& name : {"closed_form", "paper_printed", "certified", "nlopt_slsqp",
+                             "physical_limit", "general_poly_slsqp"}) {
+      const auto r = arcverify::run_method(*arcverify::find_method(name), p, {});
+      BOOST_TEST(Json::parse(text_of("id", p, r)) == arcverify::result_line("id", p, r), name);
+    }
+  }
+  arcverify::MethodResult r;
+  r.method = "m";
+  r.status = arcverify::Status::ok;
+  r.message = "quote \" backslash \\ tab \t newline \n bell \a unicode \xc3\xa9";
+  r.lambda1 = -0.0, r.lambda2 = 1e15, r.s_max = 1e16;
+  r.max_accel_ratio = 1e-4, r.max_accel_at = 1e-5, r.end_velocity = NAN;
+  r.iterations = -3, r.evaluations = 1LL << 40, r.wall_time_s = INFINITY;
+  r.options = {{"int", 7LL}, {"double", 0.5}, {"whole", 2.0}, {"text", std::string("a\"b")}};
+  r.lambda2_interval = std::pair{1.5e-300, 1.5e300};
+  r.s_bracket = std::pair{3.5, 4.0};
+  r.proved = false, r.example_s_max = 123456.789, r.claimed_s_max = -2.5e-7;
+  r.exchange_rounds = 2, r.node_count = 17;
+  const arcverify::Problem p{4, 2, 45.5625455625, 4};
+  const std::string text = text_of("n4_tf2_phi45.5625455625_c4", p, r);
+  const std::string dumped = arcverify::result_line("n4_tf2_phi45.5625455625_c4", p, r).dump();
+  BOOST_TEST(text == dumped);
+  r.message = "ASCII only: quote \" backslash \\ tab \t newline \n bell \a delete \x7f";
+  BOOST_TEST(text_of("id", p, r) == arcverify::result_line("id", p, r).dump());
+  r.message = "not UTF-8: \xff";
+  BOOST_CHECK_THROW(arcverify::result_line("x", p, r).dump(), Json::type_error);
+  BOOST_CHECK_THROW(text_of("x", p, r), Json::type_error);
+}
 
 BOOST_AUTO_TEST_CASE(jobs_one_and_two_give_the_same_results) {
   TempDir t;
@@ -213,17 +260,20 @@ methods = ["closed_form", "fault_crash", "fault_hang"]
 case_timeout_s = 1.0
 )");
   // One worker: three crashes and three hangs in a row, each replacement must work. The tasks go
-  // out in batches (9 here): a crash or hang costs its task alone, the rest of its batch runs.
+  // out in batches (9 here) and their lines come back together: a crash or hang loses the lines
+  // not yet written, those tasks run again one at a time, and the culprit alone is recorded.
   const auto r = arcverify::test::run_program(
       ARCVERIFY_WITH_FAULTS_EXE, "sweep -q --grid " + grid + " --out " + t.path + "/f --jobs 1");
   BOOST_TEST_REQUIRE(r.exit_code == 0, r.err);
   int crashed = 0, timed_out = 0, ok = 0;
+  std::set<std::string> tasks;  // each (case, method) once: none lost, none run twice
   std::ifstream in(t.path + "/f/results.jsonl");
   std::string line;
   while (std::getline(in, line)) {
     const auto j = nlohmann::json::parse(line);
     const int n = j["case"]["n"].get<int>();
     const std::string method = j["method"], status = j["status"];
+    BOOST_TEST(tasks.insert(j["case_id"].get<std::string>() + " " + method).second, line);
     if (method == "fault_crash" && n == 4) {
       BOOST_TEST(status == "crashed", line);
       ++crashed;
@@ -238,6 +288,7 @@ case_timeout_s = 1.0
   BOOST_TEST(crashed == 3);
   BOOST_TEST(timed_out == 3);
   BOOST_TEST(ok == 4 * 3 * 3 - 6);
+  BOOST_TEST(tasks.size() == 4u * 3u * 3u);
 }
 
 BOOST_AUTO_TEST_CASE(malformed_grid_files_exit_2_naming_the_line) {

@@ -4,6 +4,7 @@ arcverify_library(results SOURCES
   src/result_json.cpp
   src/case_id.cpp
   src/result_line.cpp
+  src/result_text.cpp
   src/jsonl.cpp
   src/atomic_file.cpp
   src/output_directory.cpp

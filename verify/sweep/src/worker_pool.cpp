@@ -9,15 +9,16 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 #include <string_view>
-#include <tuple>
 
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/results/result_line.hpp"
+#include "arcverify/results/result_text.hpp"
 
 namespace arcverify::detail {
 namespace {
@@ -34,16 +35,22 @@ bool write_all(int fd, const std::string& data) {
 }
 
 // A worker: reads batches of tasks, "first count" a line, and answers each task with one line,
-// its status ('1' ok, '0' not) and then its results line, written as soon as the task ends so
-// that a crash loses that task alone. Nothing may unwind out of it into the parent's code: any
-// exception ends the process (exit code 3), which the parent records as the task's crash.
+// its status ('1' ok, '0' not) and then its results line. Lines are written together (at the
+// batch's end, past 32 KiB, or 5 ms after the last write), since a write per line cost the
+// fastest methods more than their own work; a crash or hang therefore loses the lines not yet
+// written, and the parent runs those tasks again one at a time (WorkerPool::lose). Nothing may
+// unwind out of it into the parent's code: any exception ends the process (exit code 3), which
+// the parent records as the task's crash.
 [[noreturn]] void worker_main(int task_fd, int result_fd, const Grid& grid,
                               const std::vector<Task>& tasks) {
+  using Clock = std::chrono::steady_clock;
+  constexpr std::size_t flush_bytes = 32 << 10;
+  constexpr auto flush_after = std::chrono::milliseconds(5);
   prctl(PR_SET_PDEATHSIG, SIGKILL);  // never outlive the sweep (kill -9 of the parent)
   signal(SIGINT, SIG_IGN);           // the parent decides what an interrupt means
   signal(SIGTERM, SIG_DFL);          // not the parent's handler
   try {
-    std::string buffer;
+    std::string buffer, lines;
     char chunk[256];
     while (true) {
       const std::size_t newline = buffer.find('\n');
@@ -58,15 +65,22 @@ bool write_all(int fd, const std::string& data) {
       const std::size_t first = std::strtoul(buffer.c_str(), &end, 10);
       const std::size_t count = std::strtoul(end, nullptr, 10);
       buffer.erase(0, newline + 1);
+      auto written = Clock::now();
       for (std::size_t index = first; index < first + count; ++index) {
         const Task& t = tasks.at(index);
         const GridCase& c = grid.cases[t.case_index];
         const MethodResult r =
             run_method(*find_method(grid.methods[t.method_index]), c.problem, grid.options);
-        std::string line = r.status == Status::ok ? "1" : "0";
-        line += result_line(c.id(), c.problem, r).dump();
-        line += '\n';
-        if (!write_all(result_fd, line)) _exit(1);
+        lines += r.status == Status::ok ? '1' : '0';
+        append_result_text(lines, c.id(), c.problem, r);
+        lines += '\n';
+        const auto now = Clock::now();
+        if (index + 1 == first + count || lines.size() >= flush_bytes ||
+            now - written >= flush_after) {
+          if (!write_all(result_fd, lines)) _exit(1);
+          lines.clear();
+          written = now;
+        }
       }
     }
   } catch (...) {
@@ -159,18 +173,19 @@ void WorkerPool::record_lost(const Worker& w, Status status, const std::string& 
   ++finished_;
 }
 
-// Tasks go out in batches, so that a worker costs the sweep a message and a wake-up per batch,
+// Tasks go out in batches, so that a worker costs the sweep a message and a write per batch,
 // not per task: at most max_batch, and fewer as the end nears (a quarter of a fair share), so
-// that no worker holds the last tasks while the others idle. Tasks given back by a worker that
-// died or hung go out again first.
+// that no worker holds the last tasks while the others idle. The suspects of a lost batch go
+// out first, one at a time.
 void WorkerPool::dispatch() {
   constexpr std::size_t max_batch = 64;
   for (auto& w : workers_) {
     if (w.busy) continue;
     std::size_t first = 0, count = 0;
-    if (!returned_.empty()) {
-      std::tie(first, count) = returned_.back();
-      returned_.pop_back();
+    if (!suspects_.empty()) {
+      first = suspects_.front();
+      count = 1;
+      suspects_.pop_front();
     } else if (next_ < tasks_.size()) {
       const std::size_t fair = (tasks_.size() - next_) / (4 * workers_.size());
       count = std::clamp<std::size_t>(fair, 1, max_batch);
@@ -189,9 +204,16 @@ void WorkerPool::dispatch() {
   }
 }
 
-// The tasks of a lost worker's batch after the one it was running: not run, so run again.
-void WorkerPool::give_back_rest(const Worker& w) {
-  if (w.task + 1 < w.batch_end) returned_.emplace_back(w.task + 1, w.batch_end - w.task - 1);
+// A worker died or hung with tasks of its batch unreported. With one, that task is the culprit:
+// recorded with the status and reason. With several, the culprit may be any of them (the lines
+// of those before it may have been unwritten): each runs again alone, and the culprit then
+// fails alone, exactly attributed; a hang costs its case_timeout_s twice.
+void WorkerPool::lose(const Worker& w, Status status, const std::string& why) {
+  if (w.batch_end - w.task == 1) {
+    record_lost(w, status, why);
+    return;
+  }
+  for (std::size_t t = w.task; t < w.batch_end; ++t) suspects_.push_back(t);
 }
 
 void WorkerPool::read_from(Worker& w) {
@@ -217,7 +239,7 @@ void WorkerPool::read_from(Worker& w) {
   flush_();
 }
 
-// End of file: the worker died. What it was doing is lost; say so, and start another.
+// End of file: the worker died. What it was doing is lost (lose), and another starts.
 void WorkerPool::replace_dead(Worker& w) {
   int status = 0;
   close(w.to);
@@ -226,22 +248,19 @@ void WorkerPool::replace_dead(Worker& w) {
   while (waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {
   }
   if (w.busy) {
-    give_back_rest(w);
     const std::string why = WIFSIGNALED(status)
                                 ? fmt::format("worker died on signal {} ({})", WTERMSIG(status),
                                               strsignal(WTERMSIG(status)))
                                 : fmt::format("worker exited with code {}", WEXITSTATUS(status));
-    record_lost(w, Status::crashed, why);
+    lose(w, Status::crashed, why);
   }
   w = spawn();
 }
 
 void WorkerPool::replace_hung(Worker& w) {
   stop_worker(w, true);
-  give_back_rest(w);
-  record_lost(
-      w, Status::timeout,
-      fmt::format("no result within case_timeout_s = {} s; worker killed", grid_.case_timeout_s));
+  lose(w, Status::timeout,
+       fmt::format("no result within case_timeout_s = {} s; worker killed", grid_.case_timeout_s));
   w = spawn();
 }
 

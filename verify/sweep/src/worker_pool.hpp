@@ -7,6 +7,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <string>
 #include <string_view>
@@ -56,7 +57,7 @@ class WorkerPool {
 
   Worker spawn();
   void dispatch();
-  void give_back_rest(const Worker& w);
+  void lose(const Worker& w, Status status, const std::string& why);
   void read_from(Worker& w);
   void replace_dead(Worker& w);
   void replace_hung(Worker& w);
@@ -68,7 +69,7 @@ class WorkerPool {
   Record record_;
   Flush flush_;
   std::vector<Worker> workers_;
-  std::vector<std::pair<std::size_t, std::size_t>> returned_;  // (first, count) to run again
+  std::deque<std::size_t> suspects_;  // tasks of a lost batch, to run again one at a time
   std::size_t next_ = 0;
   std::size_t finished_ = 0;
 };
