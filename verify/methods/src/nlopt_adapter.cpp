@@ -243,8 +243,9 @@ Stop optimize_with_restarts(nlopt::opt& opt, std::vector<double>& x, bool two, c
   return stop;
 }
 
+// `stopped`, where given, receives NLopt's own result code (FAILURE if it never ran).
 InnerOutcome solve_once(const AlgorithmSpec& spec, const Options& o, const Formulation& f,
-                        const std::array<double, 2>& start) {
+                        const std::array<double, 2>& start, nlopt::result* stopped = nullptr) {
   InnerOutcome out;
   Callback cb{&f, 0, {}};
   const bool two = spec.form == Form::two_variables;
@@ -266,6 +267,7 @@ InnerOutcome solve_once(const AlgorithmSpec& spec, const Options& o, const Formu
     return out;
   }
   const nlopt::result code = stop.code;
+  if (stopped) *stopped = code;
   out.status = to_status(code, spec.maxeval_is_normal_stop);
   out.message = std::string("NLopt: ") + nlopt_result_to_string(static_cast<nlopt_result>(code));
   if (!stop.thrown.empty()) out.message += " (" + stop.thrown + ")";
@@ -284,11 +286,11 @@ InnerOutcome solve_once(const AlgorithmSpec& spec, const Options& o, const Formu
 // it in a few dozen evaluations; their degenerate dual (the switch) is not met on these cases.
 InnerOutcome solve_once_or_apart(const AlgorithmSpec& spec, const Options& o, const Formulation& f,
                                  const std::array<double, 2>& start) {
-  InnerOutcome first = solve_once(spec, o, f, start);
+  nlopt::result code = nlopt::FAILURE;
+  InnerOutcome first = solve_once(spec, o, f, start, &code);
   const bool as_maximum =
       has_key(o, "node_constraints") && option_string(o, "node_constraints") == "max";
-  if (!as_maximum || !first.point_usable ||
-      first.message.find("MAXEVAL_REACHED") == std::string::npos) {
+  if (!as_maximum || !first.point_usable || code != nlopt::MAXEVAL_REACHED) {
     return first;
   }
   Options apart = o;

@@ -17,7 +17,6 @@
 #include <string_view>
 
 #include "arcverify/methods/catalogue.hpp"
-#include "arcverify/results/result_line.hpp"
 #include "arcverify/results/result_text.hpp"
 
 namespace arcverify::detail {
@@ -168,7 +167,9 @@ void WorkerPool::record_lost(const Worker& w, Status status, const std::string& 
   clear_numbers(r);
   r.options = merged_options(*find_method(r.method), grid_.options);
   const GridCase& c = grid_.cases[t.case_index];
-  record_(result_line(c.id(), c.problem, r).dump(), false);
+  std::string line;
+  append_result_text(line, c.id(), c.problem, r);
+  record_(line, false);
   flush_();
   ++finished_;
 }
