@@ -81,8 +81,7 @@ std::map<std::string, Tally> tally(const Comparison& cmp) {
       ++t.new_by_kind[f.kind];
     }
   }
-  for (std::size_t i = 0; i < cmp.rows.size(); ++i) {
-    const auto& row = cmp.rows[i];
+  for (const auto& row : cmp.rows) {
     auto& t = out[row.result.method];
     ++t.results;
     if (row.result.status == Status::crashed) ++t.crashed;
@@ -91,8 +90,8 @@ std::map<std::string, Tally> tally(const Comparison& cmp) {
       continue;
     }
     ++t.ok;
-    if (std::isfinite(cmp.errors[i].s_max_rel)) {
-      t.worst_error = std::max(t.worst_error, cmp.errors[i].s_max_rel);
+    if (std::isfinite(row.errors.s_max_rel)) {
+      t.worst_error = std::max(t.worst_error, row.errors.s_max_rel);
     }
     const double v = sampled_violation(row);
     if (!(v <= t.worst_sampled_violation)) t.worst_sampled_violation = v;

@@ -6,6 +6,8 @@
 #define BOOST_TEST_MODULE compare
 #include <boost/test/unit_test.hpp>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <map>
 #include <optional>
 #include <string>
@@ -13,6 +15,7 @@
 
 #include "arcverify/compare/check_tolerances.hpp"
 #include "arcverify/compare/comparison.hpp"
+#include "arcverify/compare/row_spill.hpp"
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/results/case_id.hpp"
 #include "arcverify/solver/closed_form.hpp"
@@ -408,4 +411,113 @@ BOOST_AUTO_TEST_CASE(a_flag_outside_a_findings_where_is_not_matched_by_it) {
   BOOST_TEST(!flags[2].known());  // n = 3: outside [4, 5]
   BOOST_TEST(flags[3].known());
   BOOST_TEST(flags[1].over_bound.empty());  // not matched at all, so not over a bound
+}
+
+// The report's rows live on disk (row_spill.hpp): what comes back must be what went in, every
+// field, doubles bit for bit, across the reader's buffer boundaries and with two readers at once.
+BOOST_AUTO_TEST_CASE(rows_come_back_from_the_spill_bit_for_bit) {
+  std::vector<ResultRow> rows;
+  for (const auto& name : {"closed_form", "certified", "nlopt_slsqp", "general_poly_slsqp"}) {
+    rows.push_back({case_id(example), example, run_method(*find_method(name), example, {})});
+  }
+  MethodResult r;
+  r.method = "m";
+  r.status = Status::timeout;
+  r.message = std::string(3000, 'x') + " quote \" newline \n unicode \xc3\xa9";
+  r.lambda1 = -0.0, r.lambda2 = 1e15, r.s_max = NAN;
+  r.max_accel_ratio = 1e-4, r.max_accel_at = 1e-5, r.end_velocity = -INFINITY;
+  r.iterations = -3, r.evaluations = 1LL << 40, r.wall_time_s = INFINITY;
+  r.options = {{"int", 7LL}, {"double", 0.5}, {"text", std::string("a\"b")}, {"empty", ""}};
+  r.lambda2_interval = std::pair{1.5e-300, 1.5e300};
+  r.s_bracket = std::pair{3.5, 4.0};
+  r.proved = false, r.example_s_max = 123456.789, r.claimed_s_max = -2.5e-7;
+  r.exchange_rounds = 2, r.node_count = 17;
+  rows.push_back({"n4_tf2_phi45.5625455625_c4", {4, 2, 45.5625455625, 4}, r});
+  const RowErrors planted{-0.0, NAN, INFINITY, 1e-300, 5e-324, 3, 2};
+  RowSpill spill;
+  const std::size_t count = 2000;  // about 7 MB: several of the reader's 1 MiB buffers
+  for (std::size_t i = 0; i < count; ++i) spill.append(rows[i % rows.size()], planted);
+  spill.flush();
+  BOOST_TEST(spill.size() == count);
+  RowSpill::Reader first(spill), second(spill);
+  ComparedRow a, b;
+  for (std::size_t i = 0; i < count; ++i) {
+    BOOST_TEST_REQUIRE(first.next(a));
+    const auto& in = rows[i % rows.size()];
+    BOOST_TEST(result_line(a.case_id, a.problem, a.result).dump() ==
+               result_line(in.case_id, in.problem, in.result).dump());
+    BOOST_TEST(std::memcmp(&a.problem, &in.problem, sizeof a.problem) == 0);
+    BOOST_TEST(std::memcmp(&a.errors, &planted, sizeof planted) == 0);
+    if (i % 3 == 0) {  // the second reader a step behind, at its own pace
+      BOOST_TEST_REQUIRE(second.next(b));
+      BOOST_TEST(b.case_id == rows[(i / 3) % rows.size()].case_id);
+    }
+  }
+  BOOST_TEST(!first.next(a));
+}
+
+BOOST_AUTO_TEST_CASE(the_comparison_rows_come_in_order_with_their_errors_and_flag_counts) {
+  std::vector<ResultRow> rows;
+  for (const auto& p : same_kappa) {
+    rows.push_back(exact_row(p, reference_method()));
+    rows.push_back(exact_row(p, "nlopt_slsqp"));
+  }
+  const double tolerance = effective_tolerance("nlopt_slsqp", {}).s_max_rel;
+  rows[3].result.s_max *= 1 + 4 * tolerance;  // the second case's nlopt_slsqp: one s_max_error
+  const Comparison cmp = compare(rows, {}, {});
+  BOOST_TEST(cmp.rows.size() == rows.size());
+  for (int pass = 0; pass < 2; ++pass) {  // the rows can be read again
+    std::size_t i = 0;
+    for (const auto& row : cmp.rows) {
+      BOOST_TEST_REQUIRE(i < rows.size());
+      BOOST_TEST(row.case_id == rows[i].case_id);
+      BOOST_TEST(row.result.method == rows[i].result.method);
+      const double expected =
+          i == 3 ? std::abs(rows[3].result.s_max - rows[2].result.s_max) / rows[2].result.s_max
+                 : 0.0;
+      BOOST_TEST(row.errors.s_max_rel == expected, "row " << i);
+      BOOST_TEST(row.errors.flags == (i == 3 ? 1 : 0), "row " << i);
+      BOOST_TEST(row.errors.new_flags == (i == 3 ? 1 : 0), "row " << i);
+      ++i;
+    }
+    BOOST_TEST(i == rows.size());
+  }
+  BOOST_TEST_REQUIRE(cmp.flags.size() == 1u);
+  BOOST_TEST(cmp.flags[0].row == 3u);
+  BOOST_TEST(cmp.flags[0].kind == "s_max_error");
+}
+
+BOOST_AUTO_TEST_CASE(the_intake_knows_each_case_and_method_and_refuses_none_silently) {
+  ResultIntake intake;
+  const ResultRow row = exact_row(example, reference_method());
+  BOOST_TEST(!intake.has(row.case_id, reference_method()));
+  BOOST_TEST(intake.add(row));
+  BOOST_TEST(intake.has(row.case_id, reference_method()));
+  BOOST_TEST(!intake.has(row.case_id, "nlopt_slsqp"));
+  BOOST_TEST(!intake.has("another case", reference_method()));
+  BOOST_TEST(!intake.add(row));   // a repeat: the caller decides (the report refuses the file)
+  for (int m = 0; m < 70; ++m) {  // past the 64 methods that fit a case's bits
+    ResultRow other = row;
+    other.result.method = "candidate_" + std::to_string(m);
+    BOOST_TEST(intake.add(other), m);
+    BOOST_TEST(!intake.add(other), m);
+    BOOST_TEST(intake.has(row.case_id, other.result.method), m);
+  }
+  BOOST_TEST(!intake.has(row.case_id, "candidate_70"));
+  BOOST_TEST(intake.size() == 2u + 140u);
+}
+
+BOOST_AUTO_TEST_CASE(a_spill_without_a_writable_temporary_directory_says_where_and_what_to_do) {
+  const char* before = std::getenv("TMPDIR");
+  const std::string saved = before ? before : "";
+  setenv("TMPDIR", "/nonexistent/arcverify-tmp", 1);
+  try {
+    RowSpill spill;
+    BOOST_ERROR("made a spill in a directory that does not exist");
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    BOOST_TEST(what.find("/nonexistent/arcverify-tmp") != std::string::npos, what);
+    BOOST_TEST(what.find("TMPDIR") != std::string::npos, what);
+  }
+  before ? setenv("TMPDIR", saved.c_str(), 1) : unsetenv("TMPDIR");
 }

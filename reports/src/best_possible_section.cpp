@@ -60,10 +60,8 @@ std::string value(double v) {
 }  // namespace
 
 bool has_best_possible(const Comparison& cmp) {
-  for (const auto& row : cmp.rows) {
-    if (row.result.status == Status::ok && bound_kind_of(row.result.method) == BoundKind::limit) {
-      return true;
-    }
+  for (const auto& [method, s] : cmp.methods) {
+    if (s.ok > 0 && bound_kind_of(method) == BoundKind::limit) return true;
   }
   return false;
 }
@@ -71,7 +69,7 @@ bool has_best_possible(const Comparison& cmp) {
 std::optional<Plot> best_possible_plot(Plotter& plotter, const Comparison& cmp) {
   if (!has_best_possible(cmp)) return std::nullopt;
   const auto by_n = collect(cmp);
-  const PlotCells cells(cmp.rows);
+  const PlotCells cells(cmp.cases);
   std::ostringstream script, data;
   script << "set logscale x\nset format x '10^{%L}'\nset grid\nset xlabel 'kappa = phi t_f^2 / c'\n"
             "set ylabel 's / s_{limit}'\nset yrange [0:1.05]\nset key outside right\nplot ";

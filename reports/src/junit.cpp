@@ -125,10 +125,6 @@ void test_case(std::ostream& out, const std::string& method, const std::string& 
 std::string junit_xml(const Comparison& cmp) {
   std::map<std::string, std::map<std::string, std::vector<const Flag*>>> by_method;
   for (const auto& f : cmp.flags) by_method[f.method][f.kind].push_back(&f);
-  std::set<std::string> claiming;  // candidates that claim an s_max: the claim check applies
-  for (const auto& row : cmp.rows) {
-    if (row.result.claimed_s_max) claiming.insert(row.result.method);
-  }
   std::ostringstream suites;
   SuiteCounts all;
   for (const auto& m : cmp.method_order) {
@@ -137,7 +133,8 @@ std::string junit_xml(const Comparison& cmp) {
     const double time = summary == cmp.methods.end() ? 0.0 : summary->second.total_time_s;
     auto& kinds = by_method[m];
     std::vector<std::string> checks = checks_of(m);
-    if (claiming.count(m) != 0) checks.emplace_back("claim");
+    // A candidate that claims an s_max: the claim check applies.
+    if (summary != cmp.methods.end() && summary->second.claims > 0) checks.emplace_back("claim");
     for (const auto& [kind, flags] : kinds) {
       if (std::find(checks.begin(), checks.end(), kind) == checks.end()) checks.push_back(kind);
     }

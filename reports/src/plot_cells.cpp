@@ -16,19 +16,19 @@ double bin_centre(double x, double lo, double hi, int count) {
 
 }  // namespace
 
-PlotCells::PlotCells(const std::vector<ResultRow>& rows) {
+PlotCells::PlotCells(const std::vector<Problem>& cases) {
   std::set<std::pair<int, double>> pairs;
   log_lo_ = INFINITY, log_hi_ = -INFINITY;
   n_lo_ = 1 << 30, n_hi_ = 0;
-  for (const auto& row : rows) {
-    const double k = kappa(row.problem);
-    if (pairs.size() <= max_exact_cells) pairs.emplace(row.problem.n, k);
+  for (const auto& p : cases) {
+    const double k = kappa(p);
+    if (pairs.size() <= max_exact_cells) pairs.emplace(p.n, k);
     if (k > 0 && std::isfinite(k)) {
       log_lo_ = std::min(log_lo_, std::log10(k));
       log_hi_ = std::max(log_hi_, std::log10(k));
     }
-    n_lo_ = std::min(n_lo_, row.problem.n);
-    n_hi_ = std::max(n_hi_, row.problem.n);
+    n_lo_ = std::min(n_lo_, p.n);
+    n_hi_ = std::max(n_hi_, p.n);
   }
   exact_ = pairs.size() <= max_exact_cells;
 }

@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-#include "arcverify/results/result_line.hpp"
+#include "arcverify/solver/problem.hpp"
 
 namespace arcverify::reports {
 
@@ -14,7 +14,8 @@ class PlotCells {
   static constexpr std::size_t max_exact_cells = 2500;
   static constexpr int bins = 50;
 
-  explicit PlotCells(const std::vector<ResultRow>& rows);
+  // The cases of a comparison (Comparison::cases).
+  explicit PlotCells(const std::vector<Problem>& cases);
 
   bool exact() const { return exact_; }
   // The cell's point: (n, kappa) itself, or the centre of its bins (geometric in kappa).

@@ -154,7 +154,7 @@ std::string cell_words(const PlotCells& cells) {
 }  // namespace
 
 std::optional<Plot> regime_map(Plotter& plotter, const Comparison& comparison) {
-  const PlotCells cells(comparison.rows);
+  const PlotCells cells(comparison.cases);
   std::map<std::pair<double, double>, std::set<std::string>> bounds;
   int n_min = 1000, n_max = 0;
   for (const auto& row : comparison.rows) {
@@ -199,12 +199,11 @@ std::optional<Plot> regime_map(Plotter& plotter, const Comparison& comparison) {
 
 // The worst relative error of s_max per (method, cell), ok results only.
 std::optional<Plot> error_maps(Plotter& plotter, const Comparison& comparison) {
-  const PlotCells cells(comparison.rows);
+  const PlotCells cells(comparison.cases);
   std::vector<std::string> methods;
   std::map<std::string, std::map<std::pair<double, double>, double>> worst;
   int n_min = 1000, n_max = 0;
-  for (std::size_t i = 0; i < comparison.rows.size(); ++i) {
-    const auto& row = comparison.rows[i];
+  for (const auto& row : comparison.rows) {
     const auto& r = row.result;
     if (has_role(r.method, MethodRole::reference) || has_role(r.method, MethodRole::printed) ||
         has_role(r.method, MethodRole::bound)) {
@@ -214,7 +213,7 @@ std::optional<Plot> error_maps(Plotter& plotter, const Comparison& comparison) {
     auto& by_cell = worst[r.method];
     n_min = std::min(n_min, row.problem.n);
     n_max = std::max(n_max, row.problem.n);
-    const double e = comparison.errors[i].s_max_rel;
+    const double e = row.errors.s_max_rel;
     if (r.status != Status::ok || !std::isfinite(e)) continue;
     const auto [it, fresh] = by_cell.emplace(cells.cell(row.problem.n, kappa(row.problem)), e);
     if (!fresh) it->second = std::max(it->second, e);
@@ -263,22 +262,17 @@ std::optional<Plot> error_maps(Plotter& plotter, const Comparison& comparison) {
 }
 
 std::optional<Plot> time_per_method(Plotter& plotter, const Comparison& comparison) {
-  std::map<std::string, std::vector<double>> times;
-  for (const auto& row : comparison.rows) {
-    if (row.result.wall_time_s > 0) times[row.result.method].push_back(row.result.wall_time_s);
-  }
-  if (times.empty()) return std::nullopt;
-  std::ostringstream data, medians;
+  std::ostringstream data;
   int i = 0;
   for (const auto& m : comparison.method_order) {
-    auto& t = times[m];
-    if (t.empty()) continue;
-    std::sort(t.begin(), t.end());
-    auto q = [&](double f) { return t[static_cast<std::size_t>(f * (t.size() - 1))]; };
+    const auto s = comparison.methods.find(m);
+    if (s == comparison.methods.end() || s->second.time_quantiles.size() != 5) continue;
+    const auto& q = s->second.time_quantiles;
     ++i;
-    data << i << ' ' << q(0.0) << ' ' << q(0.1) << ' ' << q(0.5) << ' ' << q(0.9) << ' ' << q(1.0)
-         << " \"" << m << "\"\n";
+    data << i << ' ' << q[0] << ' ' << q[1] << ' ' << q[2] << ' ' << q[3] << ' ' << q[4] << " \""
+         << m << "\"\n";
   }
+  if (i == 0) return std::nullopt;
   std::ostringstream script;
   script
       << "set logscale y\nset format y '10^{%L}'\nset grid y\nset ylabel 'wall time per case [s]'\n"

@@ -5,7 +5,6 @@
 
 #include <filesystem>
 
-#include <unordered_set>
 #include "arcverify/compare/comparison.hpp"
 #include "arcverify/results/atomic_file.hpp"
 #include "arcverify/results/result_line.hpp"
@@ -33,30 +32,37 @@ ToleranceOverrides grid_tolerances(const Json& manifest) {
 }
 
 // A row for every (case, method) of the manifest's grid and shard that has no result on disk:
-// an unfinished sweep is not a pass, and each missing result is a flag of its own.
-std::vector<ResultRow> missing_rows(const Json& manifest, const std::vector<ResultRow>& rows,
-                                    const std::string& where) {
+// an unfinished sweep is not a pass, and each missing result is a flag of its own. Returns
+// their number.
+long long add_missing_rows(const Json& manifest, ResultIntake& intake, const std::string& where) {
   const Grid grid = recorded_grid(manifest, where);
   const Shard shard{manifest.at("shard").at("k").get<int>(),
                     manifest.at("shard").at("n").get<int>()};
-  std::unordered_set<std::string> present;
-  for (const auto& r : rows) present.insert(r.case_id + '\x1f' + r.result.method);
-  std::vector<ResultRow> missing;
+  long long missing = 0;
   for (std::size_t i = 0; i < grid.cases.size(); ++i) {
     if (!in_shard(i, shard)) continue;
     const GridCase& c = grid.cases[i];
+    const std::string id = c.id();
     for (const auto& m : grid.methods) {
-      if (present.count(c.id() + '\x1f' + m)) continue;
+      if (intake.has(id, m)) continue;
       MethodResult r;
       r.method = m;
       r.status = Status::missing;
       r.message = "no result: the sweep did not finish this case (--resume completes it)";
       clear_numbers(r);
       r.wall_time_s = 0.0;
-      missing.push_back({c.id(), c.problem, r});
+      intake.add({id, c.problem, r});
+      ++missing;
     }
   }
   return missing;
+}
+
+// The results file, one row at a time, into the comparison's first pass.
+ResultIntake take_results(const std::string& path) {
+  ResultIntake intake;
+  scan_results(path, [&](ResultRow&& row) { return intake.add(row); });
+  return intake;
 }
 
 std::string verdict_line(const Comparison& cmp, long long missing) {
@@ -111,17 +117,16 @@ ReportOutcome write_report(const ReportOptions& options) {
   const ToleranceOverrides overrides = grid_tolerances(manifest);
   const std::string registry_path =
       options.registry_path.empty() ? default_registry_path() : options.registry_path;
-  std::vector<ResultRow> rows = read_results(options.results_dir + "/results.jsonl");
-  const std::vector<ResultRow> missing = missing_rows(manifest, rows, options.results_dir);
-  rows.insert(rows.end(), missing.begin(), missing.end());
-  const Comparison cmp = compare(std::move(rows), overrides, load_registry(registry_path));
+  ResultIntake intake = take_results(options.results_dir + "/results.jsonl");
+  const long long missing = add_missing_rows(manifest, intake, options.results_dir);
+  const Comparison cmp = compare(std::move(intake), overrides, load_registry(registry_path));
   make_output_directory(out_dir);
 
   ReportOutcome outcome;
   outcome.new_flags = cmp.new_flags;
   outcome.known_flags = cmp.known_flags;
   for (const auto& k : cmp.registry) outcome.stale_findings += k.matched + k.exceeded == 0;
-  outcome.missing = static_cast<long long>(missing.size());
+  outcome.missing = missing;
   outcome.verdict = verdict_line(cmp, outcome.missing);
   for (const auto& v : candidate_verdicts(cmp, manifest))
     outcome.candidate_verdicts.push_back("candidate " + v.name + ": " + v.verdict);

@@ -135,8 +135,9 @@ void errata_section(Document& doc, const Comparison& cmp) {
   doc.heading("The paper's errata");
   std::map<std::string, std::pair<long long, double>> bites;
   long long printed_cases = 0;
-  for (const auto& row : cmp.rows)
-    printed_cases += has_role(row.result.method, MethodRole::printed);
+  for (const auto& [method, s] : cmp.methods) {
+    if (has_role(method, MethodRole::printed)) printed_cases += s.results;
+  }
   for (const auto& f : cmp.flags) {
     if (f.kind != "erratum") continue;
     auto& b = bites[f.detail];

@@ -38,7 +38,7 @@ void write_results_csv(const std::string& path, const Comparison& cmp) {
          "max_accel_at,end_velocity,active_bound,iterations,evaluations,wall_time_s,"
          "s_max_rel_error,lambda1_rel_error,lambda2_rel_error,violation,flags,new_flags,"
          "message\n";
-  for (std::size_t i = 0; i < cmp.rows.size(); ++i) write_row(csv, cmp.rows[i], cmp.errors[i]);
+  for (const auto& row : cmp.rows) write_row(csv, row, row.errors);
   csv.flush();
   if (!csv) throw std::runtime_error("cannot write " + path);
 }

@@ -2,6 +2,9 @@
 # and the selftest that plants faults in results to prove the checks catch them.
 arcverify_library(compare SOURCES
   src/comparison.cpp
+  src/consistency.cpp
+  src/method_statistics.cpp
+  src/row_spill.cpp
   src/bound_checks.cpp
   src/known_findings.cpp
   src/selftest.cpp

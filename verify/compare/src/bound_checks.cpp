@@ -13,19 +13,21 @@
 namespace arcverify::detail {
 namespace {
 
+using IndexedRow = std::pair<std::size_t, ResultRow>;
+
 struct CaseRows {
-  const ResultRow* two_term = nullptr;  // the reference
-  const ResultRow* limit = nullptr;
-  std::vector<std::size_t> general;         // polynomial brackets
-  std::vector<std::size_t> transcriptions;  // certified lower bounds of the limit
+  std::optional<MethodResult> two_term;  // the reference
+  const IndexedRow* limit = nullptr;
+  std::vector<const IndexedRow*> general;         // polynomial brackets
+  std::vector<const IndexedRow*> transcriptions;  // certified lower bounds of the limit
 };
 
 long long degree_of(const ResultRow& row) {
   return polynomial_degree(row.result, row.problem);
 }
 
-bool usable(const ResultRow* row) {
-  return row && row->result.status == Status::ok && std::isfinite(row->result.s_max);
+bool usable(const MethodResult* r) {
+  return r && r->status == Status::ok && std::isfinite(r->s_max);
 }
 
 long long intervals_of(const MethodResult& r) {
@@ -38,90 +40,107 @@ long long intervals_of(const MethodResult& r) {
 }
 
 // A transcription is a trajectory: at or below the limit, and within its discretization gap.
-void check_transcription(const Comparison& c, std::size_t i, const ResultRow& limit_row,
+void check_transcription(const IndexedRow& row, const ResultRow& limit_row,
                          std::vector<BoundBreach>& out) {
-  const double lower = c.rows[i].result.s_max, limit = limit_row.result.s_max;
+  const std::size_t i = row.first;
+  const double lower = row.second.result.s_max, limit = limit_row.result.s_max;
   if (!std::isfinite(lower)) return;
   if (!(lower <= limit * (1 + check_tol::bound_rounding))) {
-    out.push_back({i, "above_limit", fmt::format("{:.12g} m > limit {:.12g} m", lower, limit),
+    out.push_back({i, &row.second, "above_limit",
+                   fmt::format("{:.12g} m > limit {:.12g} m", lower, limit),
                    (lower - limit) / limit, check_tol::bound_rounding});
     return;
   }
-  const long long intervals = intervals_of(c.rows[i].result);
+  const long long intervals = intervals_of(row.second.result);
   if (intervals <= 0) return;
   const double gap = (limit - lower) / limit;
   const double allowed = check_tol::transcription_gap_factor / static_cast<double>(intervals);
   if (!(gap <= allowed)) {
-    out.push_back({i, "transcription_gap",
+    out.push_back({i, &row.second, "transcription_gap",
                    fmt::format("{:.12g} m below the limit {:.12g} m with {} intervals", lower,
                                limit, intervals),
                    gap, allowed});
   }
 }
 
+// A general polynomial of degree m >= n against the two-term optimum its family contains.
+void check_against_two_term(const IndexedRow& g, const MethodResult& two_term, double tolerance,
+                            std::vector<BoundBreach>& out) {
+  const auto [lower, upper] = *g.second.result.s_bracket;
+  const double two = two_term.s_max;
+  if (!(upper >= two * (1 - check_tol::bound_rounding))) {
+    out.push_back({g.first, &g.second, "below_two_term",
+                   fmt::format("upper end {:.12g} m < two-term {:.12g} m", upper, two),
+                   (two - upper) / two, check_tol::bound_rounding});
+  } else if (!(lower >= two * (1 - tolerance))) {
+    out.push_back({g.first, &g.second, "below_two_term",
+                   fmt::format("lower end {:.12g} m < two-term {:.12g} m", lower, two),
+                   (two - lower) / two, tolerance});
+  }
+}
+
+void check_general(const CaseRows& c, const IndexedRow& g, const ToleranceOverrides& overrides,
+                   std::vector<BoundBreach>& out) {
+  const auto [lower, upper] = *g.second.result.s_bracket;
+  const double tolerance = effective_tolerance(g.second.result.method, overrides).s_max_rel;
+  if (usable(c.two_term ? &*c.two_term : nullptr) && degree_of(g.second) >= g.second.problem.n) {
+    check_against_two_term(g, *c.two_term, tolerance, out);
+  }
+  if (c.limit && usable(&c.limit->second.result) &&
+      !(lower <= c.limit->second.result.s_max * (1 + check_tol::bound_rounding))) {
+    const double limit = c.limit->second.result.s_max;
+    out.push_back({g.first, &g.second, "above_limit",
+                   fmt::format("lower end {:.12g} m > limit {:.12g} m", lower, limit),
+                   (lower - limit) / limit, check_tol::bound_rounding});
+  }
+  for (const IndexedRow* other : c.general) {
+    if (other->first <= g.first || degree_of(other->second) != degree_of(g.second)) continue;
+    const auto [other_lower, other_upper] = *other->second.result.s_bracket;
+    const double gap = std::max(lower - other_upper, other_lower - upper);
+    if (gap > check_tol::bound_rounding * lower) {
+      out.push_back({other->first, &other->second, "brackets_apart",
+                     fmt::format("[{:.12g}, {:.12g}] m vs {} [{:.12g}, {:.12g}] m", other_lower,
+                                 other_upper, g.second.result.method, lower, upper),
+                     gap / lower, check_tol::bound_rounding});
+    }
+  }
+}
+
+void check_case(const CaseRows& c, const ToleranceOverrides& overrides,
+                std::vector<BoundBreach>& out) {
+  for (const IndexedRow* g : c.general) check_general(c, *g, overrides, out);
+  const bool limit_usable = c.limit && usable(&c.limit->second.result);
+  if (limit_usable) {
+    for (const IndexedRow* t : c.transcriptions) check_transcription(*t, c.limit->second, out);
+  }
+  if (usable(c.two_term ? &*c.two_term : nullptr) && limit_usable &&
+      !(c.two_term->s_max <= c.limit->second.result.s_max * (1 + check_tol::bound_rounding))) {
+    const double two = c.two_term->s_max, limit = c.limit->second.result.s_max;
+    out.push_back({c.limit->first, &c.limit->second, "above_limit",
+                   fmt::format("two-term {:.12g} m > limit {:.12g} m", two, limit),
+                   (two - limit) / limit, check_tol::bound_rounding});
+  }
+}
+
 }  // namespace
 
-std::vector<BoundBreach> check_bounds(const Comparison& c, const ToleranceOverrides& overrides) {
+std::vector<BoundBreach> check_bounds(const std::vector<IndexedRow>& rows,
+                                      const ReferenceLookup& reference,
+                                      const ToleranceOverrides& overrides) {
   std::map<std::string, CaseRows> cases;
-  for (std::size_t i = 0; i < c.rows.size(); ++i) {
-    const auto& row = c.rows[i];
-    const auto role = role_of(row.result.method);
+  for (const auto& indexed : rows) {
+    const auto& row = indexed.second;
+    if (row.result.status != Status::ok) continue;
     auto& slot = cases[row.case_id];
-    if (role == MethodRole::reference) slot.two_term = &row;
-    if (role != MethodRole::bound || row.result.status != Status::ok) continue;
     const auto kind = bound_kind_of(row.result.method);
-    if (kind == BoundKind::limit) slot.limit = &row;
-    if (kind == BoundKind::polynomial && row.result.s_bracket) slot.general.push_back(i);
-    if (kind == BoundKind::transcription) slot.transcriptions.push_back(i);
+    if (kind == BoundKind::limit) slot.limit = &indexed;
+    if (kind == BoundKind::polynomial && row.result.s_bracket) slot.general.push_back(&indexed);
+    if (kind == BoundKind::transcription) slot.transcriptions.push_back(&indexed);
   }
   std::vector<BoundBreach> out;
-  for (const auto& [id, rows] : cases) {
-    for (std::size_t i : rows.general) {
-      const auto& g = c.rows[i];
-      const auto [lower, upper] = *g.result.s_bracket;
-      const double tolerance = effective_tolerance(g.result.method, overrides).s_max_rel;
-      if (usable(rows.two_term) && degree_of(g) >= g.problem.n) {
-        const double two = rows.two_term->result.s_max;
-        if (!(upper >= two * (1 - check_tol::bound_rounding))) {
-          out.push_back({i, "below_two_term",
-                         fmt::format("upper end {:.12g} m < two-term {:.12g} m", upper, two),
-                         (two - upper) / two, check_tol::bound_rounding});
-        } else if (!(lower >= two * (1 - tolerance))) {
-          out.push_back({i, "below_two_term",
-                         fmt::format("lower end {:.12g} m < two-term {:.12g} m", lower, two),
-                         (two - lower) / two, tolerance});
-        }
-      }
-      if (usable(rows.limit) &&
-          !(lower <= rows.limit->result.s_max * (1 + check_tol::bound_rounding))) {
-        const double limit = rows.limit->result.s_max;
-        out.push_back({i, "above_limit",
-                       fmt::format("lower end {:.12g} m > limit {:.12g} m", lower, limit),
-                       (lower - limit) / limit, check_tol::bound_rounding});
-      }
-      for (std::size_t j : rows.general) {
-        if (j <= i || degree_of(c.rows[j]) != degree_of(g)) continue;
-        const auto [other_lower, other_upper] = *c.rows[j].result.s_bracket;
-        const double gap = std::max(lower - other_upper, other_lower - upper);
-        if (gap > check_tol::bound_rounding * lower) {
-          out.push_back({j, "brackets_apart",
-                         fmt::format("[{:.12g}, {:.12g}] m vs {} [{:.12g}, {:.12g}] m", other_lower,
-                                     other_upper, g.result.method, lower, upper),
-                         gap / lower, check_tol::bound_rounding});
-        }
-      }
-    }
-    if (usable(rows.limit)) {
-      for (std::size_t i : rows.transcriptions) check_transcription(c, i, *rows.limit, out);
-    }
-    if (usable(rows.two_term) && usable(rows.limit) &&
-        !(rows.two_term->result.s_max <=
-          rows.limit->result.s_max * (1 + check_tol::bound_rounding))) {
-      const double two = rows.two_term->result.s_max, limit = rows.limit->result.s_max;
-      out.push_back({static_cast<std::size_t>(rows.limit - c.rows.data()), "above_limit",
-                     fmt::format("two-term {:.12g} m > limit {:.12g} m", two, limit),
-                     (two - limit) / limit, check_tol::bound_rounding});
-    }
+  for (auto& [id, c] : cases) {
+    c.two_term = reference(id);
+    check_case(c, overrides, out);
   }
   return out;
 }

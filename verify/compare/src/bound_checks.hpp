@@ -10,7 +10,10 @@
 //   transcription_gap  a transcription of N intervals further below the limit than
 //                    check_tol::transcription_gap_factor / N (relative).
 #include <cstddef>
+#include <functional>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "arcverify/compare/comparison.hpp"
@@ -18,11 +21,18 @@
 namespace arcverify::detail {
 
 struct BoundBreach {
-  std::size_t row;
+  std::size_t row;      // its place in Comparison::rows
+  const ResultRow* of;  // the row itself
   std::string kind, detail;
   double size, tolerance;
 };
 
-std::vector<BoundBreach> check_bounds(const Comparison& c, const ToleranceOverrides& overrides);
+// The case's reference result, if it has one that is ok.
+using ReferenceLookup = std::function<std::optional<MethodResult>(const std::string& case_id)>;
+
+// `rows`: the best-possible methods' rows with their places.
+std::vector<BoundBreach> check_bounds(const std::vector<std::pair<std::size_t, ResultRow>>& rows,
+                                      const ReferenceLookup& reference,
+                                      const ToleranceOverrides& overrides);
 
 }  // namespace arcverify::detail

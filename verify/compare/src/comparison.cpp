@@ -12,6 +12,8 @@
 #include "arcverify/solver/errata.hpp"
 #include "arcverify/solver/tolerances.hpp"
 #include "bound_checks.hpp"
+#include "consistency.hpp"
+#include "method_statistics.hpp"
 
 namespace arcverify {
 namespace {
@@ -20,120 +22,90 @@ double rel(double value, double reference) {
   return std::abs(value - reference) / std::abs(reference);
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const std::size_t m = v.size() / 2;
-  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-}
+// One row under judgement: its flags go to the comparison's list, counted on the row.
+struct RowUnderTest {
+  const ResultRow& row;
+  std::size_t index;
+  RowErrors& errors;
+  std::vector<Flag>& flags;
 
-// Equal (n, kappa) up to the rounding of kappa = phi tf^2 / c.
-std::string normalized_key(const Problem& p) {
-  return fmt::format("{}:{:.10e}", p.n, kappa(p));
-}
-
-void add_flag(Comparison& out, std::size_t row, const std::string& kind, const std::string& detail,
-              double size, double tolerance) {
-  const auto& r = out.rows[row];
-  out.flags.push_back(
-      {r.case_id, r.problem, r.result.method, kind, detail, size, tolerance, "", "", ""});
-  ++out.errors[row].flags;
-}
-
-// The methods in the catalogue's order, whatever order the results arrived in; case id -> the
-// row of its reference.
-std::unordered_map<std::string, std::size_t> index_rows(Comparison& out) {
-  std::unordered_map<std::string, std::size_t> reference;
-  for (std::size_t i = 0; i < out.rows.size(); ++i) {
-    const auto& r = out.rows[i];
-    if (std::find(out.method_order.begin(), out.method_order.end(), r.result.method) ==
-        out.method_order.end()) {
-      out.method_order.push_back(r.result.method);
-    }
-    if (has_role(r.result.method, MethodRole::reference)) reference[r.case_id] = i;
+  void flag(const std::string& kind, const std::string& detail, double size, double tolerance) {
+    flags.push_back({row.case_id, row.problem, row.result.method, kind, detail, size, tolerance, "",
+                     "", "", index});
+    ++errors.flags;
   }
-  const auto known_order = method_names();
-  auto rank = [&](const std::string& m) {
-    const auto it = std::find(known_order.begin(), known_order.end(), m);
-    return static_cast<std::size_t>(it - known_order.begin());
-  };
-  std::stable_sort(out.method_order.begin(), out.method_order.end(),
-                   [&](const std::string& a, const std::string& b) { return rank(a) < rank(b); });
-  return reference;
-}
+};
 
 // The printed formula is expected to differ: what it shows is which erratum bites.
-void check_errata_row(Comparison& out, std::size_t i) {
-  const auto& row = out.rows[i];
-  for (const auto& erratum : check_errata(row.problem)) {
+void check_errata_row(RowUnderTest& t) {
+  for (const auto& erratum : check_errata(t.row.problem)) {
     if (!erratum.bites) continue;
     const double size = erratum.id == "strict-inequality" ? erratum.printed - erratum.corrected
                                                           : rel(erratum.printed, erratum.corrected);
-    add_flag(out, i, "erratum", erratum.id, size, tol::closed_form_vs_certified);
+    t.flag("erratum", erratum.id, size, tol::closed_form_vs_certified);
   }
 }
 
-void check_against_reference(Comparison& out, std::size_t i, const MethodResult& ref,
-                             const MethodTolerance& t) {
-  const auto& r = out.rows[i].result;
-  const auto& e = out.errors[i];
-  if (!(e.s_max_rel <= t.s_max_rel)) add_flag(out, i, "s_max_error", "", e.s_max_rel, t.s_max_rel);
-  if (!(e.lambda1_rel <= t.s_max_rel)) {
-    add_flag(out, i, "lambda1_error", "", e.lambda1_rel, t.s_max_rel);
-  }
-  if (!(e.lambda2_rel <= t.s_max_rel)) {
-    add_flag(out, i, "lambda2_error", "", e.lambda2_rel, t.s_max_rel);
-  }
-  if (!(e.violation <= t.feasibility))
-    add_flag(out, i, "infeasible", "", e.violation, t.feasibility);
+void check_against_reference(RowUnderTest& t, const MethodResult& ref, const MethodTolerance& tol) {
+  const auto& r = t.row.result;
+  const auto& e = t.errors;
+  if (!(e.s_max_rel <= tol.s_max_rel)) t.flag("s_max_error", "", e.s_max_rel, tol.s_max_rel);
+  if (!(e.lambda1_rel <= tol.s_max_rel)) t.flag("lambda1_error", "", e.lambda1_rel, tol.s_max_rel);
+  if (!(e.lambda2_rel <= tol.s_max_rel)) t.flag("lambda2_error", "", e.lambda2_rel, tol.s_max_rel);
+  if (!(e.violation <= tol.feasibility)) t.flag("infeasible", "", e.violation, tol.feasibility);
   if (!(e.end_velocity_rel <= check_tol::end_velocity_rel)) {
-    add_flag(out, i, "end_velocity", "", e.end_velocity_rel, check_tol::end_velocity_rel);
+    t.flag("end_velocity", "", e.end_velocity_rel, check_tol::end_velocity_rel);
   }
   // A candidate does not say which bound binds (unknown): nothing to compare.
   if (has_role(r.method, MethodRole::subject) && r.active_bound != ActiveBound::unknown &&
       r.active_bound != ActiveBound::both && ref.active_bound != ActiveBound::both &&
       r.active_bound != ref.active_bound) {
-    add_flag(out, i, "active_bound",
-             fmt::format("{} {} vs {} {}", r.method, to_string(r.active_bound), ref.method,
-                         to_string(ref.active_bound)),
-             NAN, NAN);
+    t.flag("active_bound",
+           fmt::format("{} {} vs {} {}", r.method, to_string(r.active_bound), ref.method,
+                       to_string(ref.active_bound)),
+           NAN, NAN);
   }
 }
 
 // An external candidate's claimed s_max against the one its own coefficients give.
-void check_claim(Comparison& out, std::size_t i) {
-  const auto& r = out.rows[i].result;
+void check_claim(RowUnderTest& t) {
+  const auto& r = t.row.result;
   if (!r.claimed_s_max) return;
   const double d = rel(*r.claimed_s_max, r.s_max);
   if (!(d <= check_tol::claim_rel)) {
-    add_flag(out, i, "claim",
-             fmt::format("claimed s_max {:.17g}, its coefficients give {:.17g}", *r.claimed_s_max,
-                         r.s_max),
-             d, check_tol::claim_rel);
+    t.flag("claim",
+           fmt::format("claimed s_max {:.17g}, its coefficients give {:.17g}", *r.claimed_s_max,
+                       r.s_max),
+           d, check_tol::claim_rel);
   }
 }
 
-void check_row(Comparison& out, std::size_t i, const MethodResult* ref,
-               const ToleranceOverrides& overrides) {
-  const auto& row = out.rows[i];
+// The reference's own flags: none for its case, or an interval resting on the rounding model.
+// False when there is nothing more to judge.
+bool check_reference_row(RowUnderTest& t, const MethodResult* ref) {
+  const auto& r = t.row.result;
+  if (!ref) {
+    t.flag("reference", std::string(to_string(r.status)) + ": " + r.message, NAN, NAN);
+    return false;
+  }
+  // The detail is the proof's reason: the message after the catalogue's "interval not proved: ".
+  if (r.proved && !*r.proved) {
+    constexpr std::string_view marker = "interval not proved: ";
+    const auto why = r.message.find(marker);
+    t.flag("unproved", why == std::string::npos ? r.message : r.message.substr(why + marker.size()),
+           NAN, NAN);
+  }
+  return true;
+}
+
+void check_row(RowUnderTest& t, const MethodResult* ref, const ToleranceOverrides& overrides) {
+  const auto& row = t.row;
   const auto& r = row.result;
-  auto& e = out.errors[i];
+  auto& e = t.errors;
   e.s_max_rel = e.lambda1_rel = e.lambda2_rel = e.end_velocity_rel = NAN;
   e.violation = r.max_accel_ratio - 1.0;
   const auto role = role_of(r.method);
-  if (role == MethodRole::reference && !ref) {
-    add_flag(out, i, "reference", std::string(to_string(r.status)) + ": " + r.message, NAN, NAN);
-    return;
-  }
-  // The reference's interval rests on the rounding model only where its proof failed.
-  // The detail is the proof's reason: the message after the catalogue's "interval not proved: ".
-  if (role == MethodRole::reference && r.proved && !*r.proved) {
-    constexpr std::string_view marker = "interval not proved: ";
-    const auto why = r.message.find(marker);
-    add_flag(out, i, "unproved",
-             why == std::string::npos ? r.message : r.message.substr(why + marker.size()), NAN,
-             NAN);
-  }
+  if (role == MethodRole::reference && !check_reference_row(t, ref)) return;
   if (ref) {
     e.s_max_rel = rel(r.s_max, ref->s_max);
     e.lambda1_rel = rel(r.lambda1, ref->lambda1);
@@ -141,11 +113,11 @@ void check_row(Comparison& out, std::size_t i, const MethodResult* ref,
     e.end_velocity_rel = std::abs(r.end_velocity) * row.problem.tf / std::abs(ref->s_max);
   }
   if (role == MethodRole::printed) {
-    check_errata_row(out, i);
+    check_errata_row(t);
     return;
   }
   if (r.status != Status::ok) {
-    add_flag(out, i, "status", std::string(to_string(r.status)) + ": " + r.message, NAN, NAN);
+    t.flag("status", std::string(to_string(r.status)) + ": " + r.message, NAN, NAN);
     return;
   }
   // Another problem than the reference's: the bound checks judge it (bound_checks.hpp); its own
@@ -153,123 +125,202 @@ void check_row(Comparison& out, std::size_t i, const MethodResult* ref,
   if (role == MethodRole::bound) {
     e.s_max_rel = e.lambda1_rel = e.lambda2_rel = e.end_velocity_rel = NAN;
     const double feasibility = effective_tolerance(r.method, overrides).feasibility;
-    if (!(e.violation <= feasibility)) add_flag(out, i, "infeasible", "", e.violation, feasibility);
+    if (!(e.violation <= feasibility)) t.flag("infeasible", "", e.violation, feasibility);
     return;
   }
-  check_claim(out, i);
+  check_claim(t);
   // Without a reference for this case, the reference's own flag says so.
-  if (ref) check_against_reference(out, i, *ref, effective_tolerance(r.method, overrides));
+  if (ref) check_against_reference(t, *ref, effective_tolerance(r.method, overrides));
 }
 
-// Equal (n, kappa): the normalized answer theta2 = lambda2 tf^(n-1) must agree.
-void check_consistency(Comparison& out, const ToleranceOverrides& overrides) {
-  std::map<std::pair<std::string, std::string>, std::vector<std::size_t>> groups;
-  for (std::size_t i = 0; i < out.rows.size(); ++i) {
-    const auto& r = out.rows[i];
-    if (r.result.status != Status::ok || has_role(r.result.method, MethodRole::printed) ||
-        has_role(r.result.method, MethodRole::bound)) {
-      continue;
-    }
-    groups[{r.result.method, normalized_key(r.problem)}].push_back(i);
-  }
-  for (const auto& [key, members] : groups) {
-    if (members.size() < 2) continue;
-    std::vector<double> theta;
-    for (std::size_t i : members) {
-      const auto& r = out.rows[i];
-      theta.push_back(r.result.lambda2 * std::pow(r.problem.tf, r.problem.n - 1));
-    }
-    const double mid = median(theta);
-    std::size_t worst = 0;
-    for (std::size_t j = 1; j < theta.size(); ++j) {
-      if (std::abs(theta[j] - mid) > std::abs(theta[worst] - mid)) worst = j;
-    }
-    const double spread = rel(theta[worst], mid);
-    const auto role = role_of(key.first);
-    const bool exact = role == MethodRole::subject || role == MethodRole::reference;
-    const double tolerance = exact ? check_tol::consistency_exact
-                                   : check_tol::consistency_optimizer_factor *
-                                         effective_tolerance(key.first, overrides).s_max_rel;
-    if (!(spread <= tolerance)) {
-      const auto& p = out.rows[members[worst]].problem;
-      add_flag(out, members[worst], "consistency",
-               fmt::format("{} cases with n = {}, kappa = {}", members.size(), p.n, kappa(p)),
-               spread, tolerance);
-    }
-  }
-}
-
-void summarize(Comparison& out, const ToleranceOverrides& overrides) {
-  std::map<std::string, std::vector<double>> errors, times;
-  for (std::size_t i = 0; i < out.rows.size(); ++i) {
-    const auto& r = out.rows[i].result;
-    auto& s = out.methods[r.method];
-    ++s.results;
-    times[r.method].push_back(r.wall_time_s);
-    s.total_time_s += r.wall_time_s;
-    if (r.status != Status::ok) continue;
-    ++s.ok;
-    if (r.proved && *r.proved) ++s.proved;
-    if (std::isfinite(out.errors[i].s_max_rel)) {
-      errors[r.method].push_back(out.errors[i].s_max_rel);
-      s.worst_error = std::max(s.worst_error, out.errors[i].s_max_rel);
-    }
-    if (std::isfinite(out.errors[i].violation)) {
-      s.worst_violation = std::max(s.worst_violation, out.errors[i].violation);
-    }
-  }
-  for (auto& [method, s] : out.methods) {
-    s.median_error = median(errors[method]);
-    s.median_time_s = median(times[method]);
-    const MethodTolerance t = effective_tolerance(method, overrides);
-    s.tolerance_s_max = t.s_max_rel;
-    s.tolerance_feasibility = t.feasibility;
-  }
-  for (const auto& f : out.flags) {
-    auto& s = out.methods[f.method];
-    ++(f.known() ? s.known_flags : s.new_flags);
-  }
-}
-
-// Row-level new-flag counts (for the CSV and JUnit).
-void count_row_flags(Comparison& out) {
-  std::unordered_map<std::string, std::size_t> row_of;
-  for (std::size_t i = 0; i < out.rows.size(); ++i) {
-    row_of[out.rows[i].case_id + '\x1f' + out.rows[i].result.method] = i;
-  }
-  for (const auto& f : out.flags) {
-    if (!f.known()) ++out.errors[row_of[f.case_id + '\x1f' + f.method]].new_flags;
-  }
+// The methods in the catalogue's order, whatever order the results arrived in.
+std::vector<std::string> catalogue_order(std::vector<std::string> methods) {
+  const auto known_order = method_names();
+  auto rank = [&](const std::string& m) {
+    const auto it = std::find(known_order.begin(), known_order.end(), m);
+    return static_cast<std::size_t>(it - known_order.begin());
+  };
+  std::stable_sort(methods.begin(), methods.end(),
+                   [&](const std::string& a, const std::string& b) { return rank(a) < rank(b); });
+  return methods;
 }
 
 }  // namespace
 
-Comparison compare(std::vector<ResultRow> rows, const ToleranceOverrides& overrides,
-                   std::vector<KnownFinding> registry) {
+namespace detail {
+
+// compare(): the second pass, with the intake's private parts.
+struct Judgement {
+  ResultIntake& intake;
+  const ToleranceOverrides& overrides;
   Comparison out;
-  out.registry = std::move(registry);
-  out.rows = std::move(rows);
-  out.errors.resize(out.rows.size());
-  const auto reference = index_rows(out);
-  for (std::size_t i = 0; i < out.rows.size(); ++i) {
-    const auto it = reference.find(out.rows[i].case_id);
-    const MethodResult* ref =
-        it != reference.end() && out.rows[it->second].result.status == Status::ok
-            ? &out.rows[it->second].result
-            : nullptr;
-    check_row(out, i, ref, overrides);
+
+  // The case's reference as the checks see it, or none where it is missing or not ok.
+  std::optional<MethodResult> reference_of(std::uint32_t case_index) const {
+    const auto& ref = intake.references_[case_index];
+    if (!ref || !ref->ok) return std::nullopt;
+    MethodResult r;
+    r.method = intake.methods_[ref->method];
+    r.status = Status::ok;
+    r.s_max = ref->s_max, r.lambda1 = ref->lambda1, r.lambda2 = ref->lambda2;
+    r.active_bound = ref->active_bound;
+    return r;
   }
-  check_consistency(out, overrides);
-  for (const auto& b : detail::check_bounds(out, overrides)) {
-    add_flag(out, b.row, b.kind, b.detail, b.size, b.tolerance);
+
+  std::uint32_t case_of(const std::string& case_id) const { return intake.case_index_.at(case_id); }
+
+  std::uint32_t method_of(const std::string& method) const {
+    const auto& m = intake.methods_;
+    return static_cast<std::uint32_t>(std::find(m.begin(), m.end(), method) - m.begin());
   }
-  std::map<std::string, long long> results;
-  for (const auto& row : out.rows) ++results[row.result.method];
-  out.known_flags = mark_known(out.flags, out.registry, results);
-  out.new_flags = static_cast<long long>(out.flags.size()) - out.known_flags;
-  summarize(out, overrides);
-  count_row_flags(out);
-  return out;
+
+  // Each row against its case's reference, to a second spill that holds the errors too.
+  void judge_rows(MethodStatistics& statistics, ConsistencyGroups& consistency) {
+    intake.spill_->flush();
+    auto judged = std::make_shared<RowSpill>();
+    RowSpill::Reader reader(*intake.spill_);
+    ComparedRow row;
+    std::uint32_t c = 0;
+    std::optional<MethodResult> ref;
+    for (std::size_t i = 0; reader.next(row); ++i) {
+      if (i == 0 || row.case_id != *intake.case_ids_[c]) {
+        c = case_of(row.case_id);
+        ref = reference_of(c);
+      }
+      row.errors = {};
+      RowUnderTest t{row, i, row.errors, out.flags};
+      check_row(t, ref ? &*ref : nullptr, overrides);
+      statistics.add(row.result, row.errors);
+      consistency.add(row, i, method_of(row.result.method), c);
+      judged->append(row, row.errors);
+    }
+    judged->flush();
+    intake.spill_.reset();
+    out.rows.spill_ = judged;
+  }
+
+  void judge_groups(ConsistencyGroups& consistency) {
+    for (auto& f :
+         consistency.flags(overrides, intake.methods_, intake.case_ids_, intake.problems_)) {
+      out.flags.push_back(std::move(f));
+    }
+    const auto reference = [&](const std::string& id) { return reference_of(case_of(id)); };
+    for (const auto& b : check_bounds(intake.bound_rows_, reference, overrides)) {
+      out.flags.push_back({b.of->case_id, b.of->problem, b.of->result.method, b.kind, b.detail,
+                           b.size, b.tolerance, "", "", "", b.row});
+    }
+  }
+
+  void run(std::vector<KnownFinding> registry) {
+    out.registry = std::move(registry);
+    out.method_order = catalogue_order(intake.methods_);
+    MethodStatistics statistics;
+    ConsistencyGroups consistency;
+    judge_rows(statistics, consistency);
+    judge_groups(consistency);
+    statistics.summarize(out.methods, overrides);
+    mark_and_count();
+    out.cases = std::move(intake.problems_);
+  }
+
+  void mark_and_count() {
+    std::map<std::string, long long> results;
+    for (const auto& [method, s] : out.methods) results[method] = s.results;
+    out.known_flags = mark_known(out.flags, out.registry, results);
+    out.new_flags = static_cast<long long>(out.flags.size()) - out.known_flags;
+    for (const auto& f : out.flags) {
+      auto& s = out.methods[f.method];
+      ++(f.known() ? s.known_flags : s.new_flags);
+      auto& counts = out.rows.flag_counts_[f.row];
+      ++counts.first;
+      counts.second += !f.known();
+    }
+  }
+};
+
+}  // namespace detail
+
+ComparedRows::iterator::iterator(const ComparedRows& rows)
+    : rows_(&rows), reader_(std::make_shared<RowSpill::Reader>(*rows.spill_)) {
+  index_ = static_cast<std::size_t>(-1);
+  ++*this;
+}
+
+ComparedRows::iterator& ComparedRows::iterator::operator++() {
+  if (!reader_->next(row_)) {
+    reader_.reset();
+    return *this;
+  }
+  ++index_;
+  const auto it = rows_->flag_counts_.find(index_);
+  row_.errors.flags = it == rows_->flag_counts_.end() ? 0 : it->second.first;
+  row_.errors.new_flags = it == rows_->flag_counts_.end() ? 0 : it->second.second;
+  return *this;
+}
+
+ResultIntake::ResultIntake() : spill_(std::make_shared<RowSpill>()) {}
+
+std::uint32_t ResultIntake::method_index(const std::string& method) {
+  const auto it = std::find(methods_.begin(), methods_.end(), method);
+  if (it != methods_.end()) return static_cast<std::uint32_t>(it - methods_.begin());
+  methods_.push_back(method);
+  return static_cast<std::uint32_t>(methods_.size() - 1);
+}
+
+bool ResultIntake::add(const ResultRow& row) {
+  const auto [at, fresh_case] =
+      case_index_.emplace(row.case_id, static_cast<std::uint32_t>(case_index_.size()));
+  const std::uint32_t c = at->second;
+  const std::uint32_t m = method_index(row.result.method);
+  if (fresh_case) {
+    case_ids_.push_back(&at->first);
+    problems_.push_back(row.problem);
+    method_bits_.push_back(0);
+    references_.emplace_back();
+  }
+  bool fresh = true;
+  if (m < 64) {
+    fresh = (method_bits_[c] >> m & 1U) == 0;
+    method_bits_[c] |= std::uint64_t{1} << m;
+  } else {
+    fresh = more_methods_.emplace(c, m).second;
+  }
+  const auto role = role_of(row.result.method);
+  const auto& r = row.result;
+  if (role == MethodRole::reference) {
+    references_[c] =
+        Reference{r.s_max, r.lambda1, r.lambda2, r.active_bound, r.status == Status::ok, m};
+  }
+  if (role == MethodRole::bound) bound_rows_.emplace_back(spill_->size(), row);
+  spill_->append(row);
+  return fresh;
+}
+
+bool ResultIntake::has(const std::string& case_id, const std::string& method) const {
+  const auto c = case_index_.find(case_id);
+  const auto m = std::find(methods_.begin(), methods_.end(), method);
+  if (c == case_index_.end() || m == methods_.end()) return false;
+  const auto index = static_cast<std::uint32_t>(m - methods_.begin());
+  return index < 64 ? (method_bits_[c->second] >> index & 1U) != 0
+                    : more_methods_.count({c->second, index}) != 0;
+}
+
+std::size_t ResultIntake::size() const {
+  return spill_ ? spill_->size() : 0;
+}
+
+Comparison compare(ResultIntake intake, const ToleranceOverrides& overrides,
+                   std::vector<KnownFinding> registry) {
+  detail::Judgement j{intake, overrides, {}};
+  j.run(std::move(registry));
+  return std::move(j.out);
+}
+
+Comparison compare(const std::vector<ResultRow>& rows, const ToleranceOverrides& overrides,
+                   std::vector<KnownFinding> registry) {
+  ResultIntake intake;
+  for (const auto& row : rows) intake.add(row);
+  return compare(std::move(intake), overrides, std::move(registry));
 }
 
 }  // namespace arcverify

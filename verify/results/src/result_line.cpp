@@ -36,4 +36,21 @@ std::vector<ResultRow> read_results(const std::string& path) {
   return rows;
 }
 
+void scan_results(const std::string& path, const ResultRowSink& on_row) {
+  scan_jsonl(path, [&](const std::string&, const Json& j, long long) {
+    ResultRow row = row_from_line(j);
+    const std::string case_id = row.case_id, method = row.result.method;
+    if (on_row(std::move(row))) return;
+    // Where the first one was: a second scan, on this error's path only.
+    long long first = 0;
+    scan_jsonl(path, [&](const std::string&, const Json& k, long long line) {
+      if (first == 0 && k.value("case_id", "") == case_id && k.value("method", "") == method) {
+        first = line;
+      }
+    });
+    throw std::invalid_argument(fmt::format(
+        "duplicate result for case {} method {} (first at line {})", case_id, method, first));
+  });
+}
+
 }  // namespace arcverify

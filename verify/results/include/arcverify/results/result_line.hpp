@@ -1,5 +1,6 @@
 #pragma once
 // One line of results.jsonl: the case's id, the case, and the fields of the method's result.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -23,5 +24,10 @@ ResultRow row_from_line(const Json& line);
 // result then counts as missing in a report). A second line for the same (case, method)
 // is bad input (two sweeps wrote into one file), naming both lines.
 std::vector<ResultRow> read_results(const std::string& path);
+
+// The same rows one at a time, for a reader that keeps less than all of them. `on_row` says
+// whether its (case, method) is new; a repeat is bad input as in read_results.
+using ResultRowSink = std::function<bool(ResultRow&& row)>;
+void scan_results(const std::string& path, const ResultRowSink& on_row);
 
 }  // namespace arcverify

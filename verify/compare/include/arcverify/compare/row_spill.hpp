@@ -1,0 +1,69 @@
+#pragma once
+// The rows of a comparison on disk: a temporary binary file written once and read as often as
+// the report needs, so that memory does not grow with the number of results (issue 13). Each
+// record is one row and its errors, every field exactly (doubles bit for bit); the file is
+// unlinked as soon as it is made, so a killed report leaves nothing behind.
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "arcverify/results/result_line.hpp"
+
+namespace arcverify {
+
+// Per (case, method): the errors against the reference (NaN where undefined).
+struct RowErrors {
+  double s_max_rel = 0.0;
+  double lambda1_rel = 0.0;
+  double lambda2_rel = 0.0;
+  double violation = 0.0;         // certified max |a|/phi - 1
+  double end_velocity_rel = 0.0;  // |v(t_f)| t_f / |s_max(reference)|
+  int flags = 0;
+  int new_flags = 0;
+};
+
+struct ComparedRow : ResultRow {
+  RowErrors errors;
+};
+
+class RowSpill {
+ public:
+  // In std::filesystem::temp_directory_path() (TMPDIR); throws std::runtime_error naming the
+  // directory when it cannot be made.
+  RowSpill();
+  ~RowSpill();
+  RowSpill(const RowSpill&) = delete;
+  RowSpill& operator=(const RowSpill&) = delete;
+
+  // Throws std::runtime_error when the disk refuses the write (full, quota).
+  void append(const ResultRow& row, const RowErrors& errors = {});
+  // Everything appended becomes readable; readers made before see it too.
+  void flush();
+  std::size_t size() const { return rows_; }
+
+  // Reads the rows in the order they were appended, independently of other readers.
+  class Reader {
+   public:
+    explicit Reader(const RowSpill& spill);
+    // False at the end.
+    bool next(ComparedRow& out);
+
+   private:
+    bool fill(std::size_t need);
+    const RowSpill* spill_;
+    std::uint64_t offset_ = 0;  // of buffer_[0] in the file
+    std::string buffer_;
+    std::size_t at_ = 0;
+  };
+
+ private:
+  void write_out();
+  int fd_ = -1;
+  std::string directory_;
+  std::string pending_;
+  std::uint64_t written_ = 0;
+  std::size_t rows_ = 0;
+};
+
+}  // namespace arcverify
