@@ -6,7 +6,8 @@
 #
 #   bash scripts/bench.sh [BUILD_DIR]       (default: build; a Release build of this checkout)
 #
-# About 4 minutes on the 2-core machine of the README. Scratch goes to a temporary directory that
+# About 4 minutes on the 2-core machine of the README (section 6, the 3,000,000-result report, only
+# with BENCH_BIG: see there). Scratch goes to a temporary directory that
 # is removed however the script ends.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -110,9 +111,35 @@ echo
 echo "## 5. The report of the 40,000 results of 4 (two methods), and of the default grid's 23,760 (eleven)"
 for dir in "$scratch/fast" "$scratch/default"; do
   /usr/bin/time -f "%e %M" -o "$scratch/time.txt" "$exe" report "$dir" --out "$scratch/rep" >/dev/null 2>&1 || true
-  read -r seconds kb <"$scratch/time.txt"
+  read -r seconds kb < <(tail -n 1 "$scratch/time.txt")  # after "Command exited with ..." when not 0
   lines=$(wc -l <"$dir/results.jsonl")
   echo "  $lines results: ${seconds} s, peak RSS $((kb / 1024)) MB ($((kb * 1024 / lines)) B a result); report.html $(stat -c %s "$scratch/rep/report.html") B, junit.xml $(stat -c %s "$scratch/rep/junit.xml") B"
-  [[ $dir == "$scratch/fast" ]] && per_result=$((kb * 1024 / lines))
 done
-echo "  3,000,000 results at the first rate: about $((per_result * 3000000 / 1048576)) MB (target <= 500 MB: not met, the report holds every result)"
+echo
+
+echo "## 6. The report of 3,000,000 results (1e6 cases x closed_form, certified, nlopt_slsqp)"
+# The sweep alone takes about 9 minutes here, so this one is asked for: BENCH_BIG=1 sweeps into
+# the scratch directory; BENCH_BIG=DIR reports an earlier sweep of that grid in DIR.
+if [[ -z ${BENCH_BIG:-} ]]; then
+  echo "  not measured: BENCH_BIG=1 (about 10 minutes) or BENCH_BIG=DIR (an earlier sweep of it)"
+else
+  big=$BENCH_BIG
+  if [[ $big == 1 ]]; then
+    big=$scratch/big
+    cat >"$scratch/big.toml" <<'TOML'
+[grid]
+n = { range = [3, 22] }
+kappa = { logspace = [0.01, 1e6, 50000] }
+tf = [1.0]
+c = [1.0]
+[run]
+methods = ["closed_form", "certified", "nlopt_slsqp"]
+TOML
+    "$exe" sweep --grid "$scratch/big.toml" --out "$big" -q
+  fi
+  /usr/bin/time -f "%e %M" -o "$scratch/time.txt" "$exe" report "$big" --out "$scratch/bigrep" >/dev/null 2>&1 || true
+  read -r seconds kb < <(tail -n 1 "$scratch/time.txt")  # after "Command exited with ..." when not 0
+  echo "  $(wc -l <"$big/results.jsonl") results; report.html $(stat -c %s "$scratch/bigrep/report.html") B, junit.xml $(stat -c %s "$scratch/bigrep/junit.xml") B; $(grep -m1 -oE '(PASS|FAIL|INCOMPLETE)[^*]*' "$scratch/bigrep/report.md")"
+  verdict "  report peak RSS [MB]" "$((kb / 1024))" "<=" 500
+  verdict "  report wall [s]" "$seconds" "<=" 120
+fi

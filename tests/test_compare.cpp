@@ -454,6 +454,20 @@ BOOST_AUTO_TEST_CASE(rows_come_back_from_the_spill_bit_for_bit) {
     }
   }
   BOOST_TEST(!first.next(a));
+  // Errors rewritten in place, every 7th record: a fresh reader sees them, and nothing else moved.
+  const RowErrors judged{1.0, 2.0, NAN, -1e-9, 0.0, 1, 0};
+  RowSpill::Reader rewriter(spill);
+  for (std::size_t i = 0; rewriter.next(a); ++i) {
+    if (i % 7 == 0) spill.rewrite_errors(rewriter.record_end(), judged);
+  }
+  RowSpill::Reader again(spill);
+  for (std::size_t i = 0; i < count; ++i) {
+    BOOST_TEST_REQUIRE(again.next(a));
+    const RowErrors& expected = i % 7 == 0 ? judged : planted;
+    BOOST_TEST(std::memcmp(&a.errors, &expected, sizeof expected) == 0, "row " << i);
+    BOOST_TEST(a.case_id == rows[i % rows.size()].case_id, "row " << i);
+  }
+  BOOST_TEST(!again.next(a));
 }
 
 BOOST_AUTO_TEST_CASE(the_comparison_rows_come_in_order_with_their_errors_and_flag_counts) {
@@ -514,7 +528,7 @@ BOOST_AUTO_TEST_CASE(a_spill_without_a_writable_temporary_directory_says_where_a
   try {
     RowSpill spill;
     BOOST_ERROR("made a spill in a directory that does not exist");
-  } catch (const std::runtime_error& e) {
+  } catch (const InvalidInput& e) {
     const std::string what = e.what();
     BOOST_TEST(what.find("/nonexistent/arcverify-tmp") != std::string::npos, what);
     BOOST_TEST(what.find("TMPDIR") != std::string::npos, what);

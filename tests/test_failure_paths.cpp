@@ -324,3 +324,39 @@ BOOST_AUTO_TEST_CASE(a_program_started_by_a_worker_inherits_only_stdio) {
     BOOST_TEST(nlohmann::json::parse(line)["message"] == "none", line);
   }
 }
+
+// Issue 13: the report's rows wait in a temporary file in TMPDIR. A TMPDIR that is not a
+// directory is bad input (exit 2); a write refused past the file size limit (a full disk, as
+// far as the writer can tell) is exit 3 naming the directory. Neither writes any document.
+BOOST_AUTO_TEST_CASE(a_report_whose_rows_cannot_wait_on_disk_says_why_and_writes_nothing) {
+  TempDir t;
+  const auto grid = write_file(t.path, "g.toml", fast_grid);
+  const std::string sweep = t.path + "/sweep";
+  const auto swept =
+      run_program(ARCVERIFY_EXE, "sweep -q --grid " + grid + " --out " + sweep + " --jobs 2");
+  BOOST_TEST_REQUIRE(swept.exit_code == 0, swept.err);
+
+  const std::string nowhere = t.path + "/no-such-dir";
+  const auto bad = run_program("/usr/bin/env", "TMPDIR=" + nowhere + " " + ARCVERIFY_EXE +
+                                                   " report " + sweep + " --out " + t.path + "/a");
+  BOOST_TEST(bad.exit_code == 2, bad.err);
+  BOOST_TEST(bad.err.find("TMPDIR = " + nowhere + " is not a directory") != std::string::npos,
+             bad.err);
+  BOOST_TEST(!fs::exists(t.path + "/a"));
+
+  // 16 KiB: the spill of 120 rows (about 60 KB) does not fit.
+  const std::string spill_dir = t.path + "/spill";
+  fs::create_directory(spill_dir);
+  const auto full = run_program(
+      "/bin/sh", "-c 'ulimit -f 16 && TMPDIR=" + spill_dir + " exec \"$0\" \"$@\"' " +
+                     std::string(ARCVERIFY_EXE) + " report " + sweep + " --out " + t.path + "/b");
+  BOOST_TEST(full.exit_code == 3, full.err);
+  BOOST_TEST(full.err.find("cannot write the report's rows to a temporary file in " + spill_dir +
+                           ": File too large") != std::string::npos,
+             full.err);
+  BOOST_TEST(!fs::exists(t.path + "/b"));
+  BOOST_TEST(fs::is_empty(spill_dir));  // unlinked at once: nothing left behind
+
+  const auto fine = run_program(ARCVERIFY_EXE, "report " + sweep + " --out " + t.path + "/c");
+  BOOST_TEST(fine.exit_code == 0, fine.err);
+}

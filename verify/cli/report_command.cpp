@@ -1,3 +1,4 @@
+#include <csignal>
 #include <iostream>
 #include <memory>
 
@@ -6,6 +7,9 @@
 namespace arcverify::cli {
 
 int report_and_exit(const reports::ReportOptions& options) {
+  // Past a file size limit a write then fails with EFBIG, and its writer says which file, where
+  // SIGXFSZ would end the process without a word.
+  std::signal(SIGXFSZ, SIG_IGN);
   const auto r = reports::write_report(options);
   if (!r.plots_written) {
     std::cerr << "arcverify: " << r.plot_problem << "; the report was written without plots\n";
@@ -31,7 +35,8 @@ void add_report_command(CLI::App& app, std::function<int()>& run) {
   CLI::App* cmd =
       app.add_subcommand("report",
                          "Compare a sweep's results with certified; write report.md, report.html, "
-                         "results.csv, summary.json, junit.xml. Exit 0: no new flag, 1: new flags");
+                         "results.csv, summary.json, junit.xml. Exit 0: no new flag, 1: new flags. "
+                         "The rows wait in a temporary file in TMPDIR (about 0.5 KB a result)");
   cmd->add_option("dir", o->results_dir, "sweep directory (results.jsonl, manifest.json)")
       ->required();
   cmd->add_option("--out", o->out_dir, "where the documents go (default: the sweep directory)");

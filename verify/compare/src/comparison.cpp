@@ -174,11 +174,11 @@ struct Judgement {
     return static_cast<std::uint32_t>(std::find(m.begin(), m.end(), method) - m.begin());
   }
 
-  // Each row against its case's reference, to a second spill that holds the errors too.
+  // Each row against its case's reference; its errors go into its record, in place.
   void judge_rows(MethodStatistics& statistics, ConsistencyGroups& consistency) {
-    intake.spill_->flush();
-    auto judged = std::make_shared<RowSpill>();
-    RowSpill::Reader reader(*intake.spill_);
+    RowSpill& spill = *intake.spill_;
+    spill.flush();
+    RowSpill::Reader reader(spill);
     ComparedRow row;
     std::uint32_t c = 0;
     std::optional<MethodResult> ref;
@@ -192,11 +192,9 @@ struct Judgement {
       check_row(t, ref ? &*ref : nullptr, overrides);
       statistics.add(row.result, row.errors);
       consistency.add(row, i, method_of(row.result.method), c);
-      judged->append(row, row.errors);
+      spill.rewrite_errors(reader.record_end(), row.errors);
     }
-    judged->flush();
-    intake.spill_.reset();
-    out.rows.spill_ = judged;
+    out.rows.spill_ = std::move(intake.spill_);
   }
 
   void judge_groups(ConsistencyGroups& consistency) {
@@ -215,7 +213,7 @@ struct Judgement {
     out.registry = std::move(registry);
     out.method_order = catalogue_order(intake.methods_);
     MethodStatistics statistics;
-    ConsistencyGroups consistency;
+    ConsistencyGroups consistency(intake.problems_);
     judge_rows(statistics, consistency);
     judge_groups(consistency);
     statistics.summarize(out.methods, overrides);

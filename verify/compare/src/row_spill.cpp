@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "arcverify/solver/problem.hpp"
+
 namespace arcverify {
 namespace {
 
@@ -140,7 +142,7 @@ RowSpill::RowSpill() {
   directory_ = std::filesystem::temp_directory_path(error).string();
   if (error) {
     const char* tmpdir = std::getenv("TMPDIR");
-    throw std::runtime_error(fmt::format(
+    throw InvalidInput(fmt::format(
         "no temporary directory for the report's rows: TMPDIR = {} is not a directory (set "
         "TMPDIR to a writable directory)",
         tmpdir ? tmpdir : "(unset)"));
@@ -192,6 +194,24 @@ void RowSpill::write_out() {
   }
   written_ += done;
   pending_.clear();
+}
+
+void RowSpill::rewrite_errors(std::uint64_t record_end, const RowErrors& errors) {
+  // The errors are each record's last field (fields()), stored as their bytes.
+  const auto at = static_cast<off_t>(record_end - sizeof errors);
+  const auto* bytes = reinterpret_cast<const char*>(&errors);
+  for (std::size_t done = 0; done < sizeof errors;) {
+    const ssize_t n =
+        pwrite(fd_, bytes + done, sizeof errors - done, at + static_cast<off_t>(done));
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      throw std::runtime_error(
+          fmt::format("cannot write the report's rows to a temporary file in "
+                      "{}: {}",
+                      directory_, n < 0 ? std::strerror(errno) : "no space"));
+    }
+    done += static_cast<std::size_t>(n);
+  }
 }
 
 RowSpill::Reader::Reader(const RowSpill& spill) : spill_(&spill) {}

@@ -1,8 +1,8 @@
 #pragma once
 // The rows of a comparison on disk: a temporary binary file written once and read as often as
 // the report needs, so that memory does not grow with the number of results (issue 13). Each
-// record is one row and its errors, every field exactly (doubles bit for bit); the file is
-// unlinked as soon as it is made, so a killed report leaves nothing behind.
+// record is one row and its errors, every field exactly (doubles bit for bit), about 0.5 KB;
+// the file is unlinked as soon as it is made, so a killed report leaves nothing behind.
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -29,8 +29,8 @@ struct ComparedRow : ResultRow {
 
 class RowSpill {
  public:
-  // In std::filesystem::temp_directory_path() (TMPDIR); throws std::runtime_error naming the
-  // directory when it cannot be made.
+  // In std::filesystem::temp_directory_path() (TMPDIR); throws InvalidInput naming the
+  // directory when it cannot be made there.
   RowSpill();
   ~RowSpill();
   RowSpill(const RowSpill&) = delete;
@@ -40,6 +40,9 @@ class RowSpill {
   void append(const ResultRow& row, const RowErrors& errors = {});
   // Everything appended becomes readable; readers made before see it too.
   void flush();
+  // Replaces the errors of the record that ends at `record_end` (Reader::record_end), in place:
+  // the comparison judges the rows it spilled without writing them again.
+  void rewrite_errors(std::uint64_t record_end, const RowErrors& errors);
   std::size_t size() const { return rows_; }
 
   // Reads the rows in the order they were appended, independently of other readers.
@@ -48,6 +51,8 @@ class RowSpill {
     explicit Reader(const RowSpill& spill);
     // False at the end.
     bool next(ComparedRow& out);
+    // Where the record last read ends in the file.
+    std::uint64_t record_end() const { return offset_ + at_; }
 
    private:
     bool fill(std::size_t need);
