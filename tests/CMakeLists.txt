@@ -29,6 +29,8 @@ add_dependencies(test_sweep arcverify_with_faults)
 target_compile_definitions(test_sweep PRIVATE
                            ARCVERIFY_WITH_FAULTS_EXE="$<TARGET_FILE:arcverify_with_faults>")
 arcverify_test(test_compare arcverify::verify)
+# and the comparison's internal order statistics (verify/compare/src/order_statistics.hpp)
+target_include_directories(test_compare PRIVATE ${CMAKE_SOURCE_DIR}/verify/compare/src)
 arcverify_test(test_proof arcverify::proof)
 arcverify_test(test_bad_input arcverify::solver fmt::fmt)
 add_dependencies(test_bad_input arcverify)

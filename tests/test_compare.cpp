@@ -4,12 +4,15 @@
 // the tolerance headers themselves, so a new method or tolerance gets its test. Then the
 // registry's semantics: each match key narrows, an entry that matches nothing is stale.
 #define BOOST_TEST_MODULE compare
+#include <algorithm>
 #include <boost/test/unit_test.hpp>
+#include <cfloat>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <map>
 #include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -19,6 +22,7 @@
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/results/case_id.hpp"
 #include "arcverify/solver/closed_form.hpp"
+#include "order_statistics.hpp"
 
 using namespace arcverify;
 
@@ -534,4 +538,65 @@ BOOST_AUTO_TEST_CASE(a_spill_without_a_writable_temporary_directory_says_where_a
     BOOST_TEST(what.find("TMPDIR") != std::string::npos, what);
   }
   before ? setenv("TMPDIR", saved.c_str(), 1) : unsetenv("TMPDIR");
+}
+
+namespace {
+
+// The values at `ranks` by OrderStatistics, against a sort; returns the passes it took after
+// the first.
+int passes_and_check(const std::vector<double>& values, const std::vector<std::uint64_t>& ranks) {
+  detail::OrderStatistics s;
+  for (double v : values) s.count(v);
+  std::vector<double> sorted;
+  for (double v : values) {
+    if (!std::isnan(v)) sorted.push_back(v);
+  }
+  std::sort(sorted.begin(), sorted.end());
+  BOOST_TEST_REQUIRE(s.size() == sorted.size());
+  for (auto r : ranks) s.want(r);
+  int passes = 0;
+  while (!s.done()) {
+    for (auto it = values.rbegin(); it != values.rend(); ++it) s.see(*it);  // any order
+    s.end_pass();
+    ++passes;
+    BOOST_TEST_REQUIRE(passes <= 4);
+  }
+  for (auto r : ranks) {
+    const double got = s.value(r), want = sorted[r];
+    BOOST_TEST(std::memcmp(&got, &want, sizeof got) == 0,
+               "rank " << r << ": " << got << " vs " << want);
+  }
+  return passes;
+}
+
+}  // namespace
+
+// The report's medians and quantiles (method_statistics.cpp) rest on these: exact, whatever the
+// values, in bounded memory.
+BOOST_AUTO_TEST_CASE(order_statistics_are_exact_for_any_values) {
+  std::mt19937_64 random(13);
+  std::vector<double> mixed = {0.0,   -0.0, 5e-324, -5e-324, INFINITY, -INFINITY, NAN,     1e-300,
+                               1e300, -1.0, 1.0,    1.0,     2.0,      0.5,       DBL_MAX, DBL_MIN};
+  std::uniform_real_distribution<double> exponent(-300, 300);
+  for (int i = 0; i < 5000; ++i) {
+    mixed.push_back((random() % 2 ? 1 : -1) * std::pow(10.0, exponent(random)));
+  }
+  std::vector<std::uint64_t> every;
+  for (std::uint64_t r = 0; r + 1 < mixed.size(); ++r) every.push_back(r);  // all but NaN's
+  passes_and_check(mixed, every);
+}
+
+BOOST_AUTO_TEST_CASE(order_statistics_narrow_past_the_collect_limit_and_collect_up_to_it) {
+  // One class of the top 16 bits holding exactly the limit: kept and sorted, one pass.
+  const std::size_t limit = detail::OrderStatistics::collect_limit;
+  std::vector<double> at(limit);
+  for (std::size_t i = 0; i < limit; ++i) at[i] = 1.0 + static_cast<double>(i) * 1e-9;
+  BOOST_TEST(passes_and_check(at, {0, limit / 2, limit - 1}) == 1);
+  // One more value in that class: narrowed to the next 16 bits first (classes of about 1,000),
+  // then kept.
+  at.push_back(1.0 + 0.5e-9);
+  BOOST_TEST(passes_and_check(at, {0, limit / 2, limit}) == 2);
+  // 200,000 equal values: no class is ever small, so it narrows down to all 64 bits.
+  const std::vector<double> same(200000, 3e-6);
+  BOOST_TEST(passes_and_check(same, {0, 99999, 100000, 199999}) == 3);
 }

@@ -4,6 +4,7 @@ arcverify_library(compare SOURCES
   src/comparison.cpp
   src/consistency.cpp
   src/method_statistics.cpp
+  src/order_statistics.cpp
   src/row_spill.cpp
   src/bound_checks.cpp
   src/known_findings.cpp

@@ -215,6 +215,10 @@ struct Judgement {
     MethodStatistics statistics;
     ConsistencyGroups consistency(intake.problems_);
     judge_rows(statistics, consistency);
+    while (!statistics.done()) {  // the medians' further passes (order_statistics.hpp)
+      for (const auto& row : out.rows) statistics.see(row.result, row.errors);
+      statistics.end_pass();
+    }
     judge_groups(consistency);
     statistics.summarize(out.methods, overrides);
     mark_and_count();
