@@ -1,15 +1,38 @@
 #include "arcverify/results/result_text.hpp"
 
+#include <fmt/compile.h>
 #include <fmt/format.h>
 
 #include <cmath>
 #include <cstdlib>
+#include <string_view>
 #include <variant>
 
 #include "arcverify/results/result_json.hpp"
 
 namespace arcverify {
 namespace {
+
+// At most 17 significant digits, without the heap.
+class Digits {
+ public:
+  bool empty() const { return size_ == 0; }
+  std::size_t size() const { return size_; }
+  char back() const { return text_[size_ - 1]; }
+  char operator[](std::size_t i) const { return text_[i]; }
+  void pop_back() { --size_; }
+  Digits& operator+=(char c) {
+    text_[size_++] = c;
+    return *this;
+  }
+  std::string_view view(std::size_t from = 0, std::size_t count = std::string_view::npos) const {
+    return std::string_view(text_, size_).substr(from, count);
+  }
+
+ private:
+  char text_[32] = {};
+  std::size_t size_ = 0;
+};
 
 // A double as nlohmann's dump writes it: the shortest digits that round-trip, laid out as its
 // format_buffer does (plain with ".0" for 1e-4 < |v| < 1e15 integers and decimals, else
@@ -26,11 +49,11 @@ void append_number(std::string& out, double v) {
   // fmt's shortest round-trip text ("1234.5", "0.0001", "1e-05", "1.5e+20"), read back as
   // digits d1..dk and the position n of the decimal point: v = 0.d1..dk x 10^n.
   char buffer[40];
-  const auto end = fmt::format_to_n(buffer, sizeof buffer - 1, "{}", v).out;
+  const auto end = fmt::format_to_n(buffer, sizeof buffer - 1, FMT_COMPILE("{}"), v).out;
   *end = '\0';
   const char* p = buffer;
   if (*p == '-') out += *p++;
-  std::string digits;
+  Digits digits;
   long n = 0;
   bool before_point = true;
   for (; *p != '\0' && *p != 'e'; ++p) {
@@ -49,22 +72,22 @@ void append_number(std::string& out, double v) {
   while (digits.size() > 1 && digits.back() == '0') digits.pop_back();
   const long k = static_cast<long>(digits.size());
   if (k <= n && n <= 15) {
-    out += digits;
+    out += digits.view();
     out.append(static_cast<std::size_t>(n - k), '0');
     out += ".0";
   } else if (0 < n && n <= 15) {
-    out.append(digits, 0, static_cast<std::size_t>(n));
+    out += digits.view(0, static_cast<std::size_t>(n));
     out += '.';
-    out.append(digits, static_cast<std::size_t>(n));
+    out += digits.view(static_cast<std::size_t>(n));
   } else if (-4 < n && n <= 0) {
     out += "0.";
     out.append(static_cast<std::size_t>(-n), '0');
-    out += digits;
+    out += digits.view();
   } else {
     out += digits[0];
     if (k > 1) {
       out += '.';
-      out.append(digits, 1);
+      out += digits.view(1);
     }
     fmt::format_to(std::back_inserter(out), "e{}{:02}", n - 1 < 0 ? '-' : '+', std::abs(n - 1));
   }
@@ -73,13 +96,21 @@ void append_number(std::string& out, double v) {
 // A string as nlohmann's dump escapes it. Text with bytes past ASCII goes through nlohmann
 // itself, which checks that it is UTF-8 (and throws where it is not, as result_line would).
 void append_string(std::string& out, const std::string& s) {
+  bool plain = true;  // nothing to escape: the common case, copied whole
   for (const char c : s) {
-    if (static_cast<unsigned char>(c) >= 0x80) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u >= 0x80) {
       out += Json(s).dump();
       return;
     }
+    plain = plain && u >= 0x20 && c != '"' && c != '\\';
   }
   out += '"';
+  if (plain) {
+    out += s;
+    out += '"';
+    return;
+  }
   for (const char c : s) {
     switch (c) {
       case '"':
