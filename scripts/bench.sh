@@ -105,7 +105,10 @@ digest "$scratch/fast/results.jsonl" >"$scratch/fast.txt"
 own_rate=$(awk '{ n += $2; s += $3 } END { printf "%.0f", n / s }' "$scratch/fast.txt")
 bench_rate=$(awk '$1 ~ /BM_method\/(closed_form|certified)_median/ { s += $2 } END { printf "%.0f", 2e9 / s }' "$scratch/bench.txt")
 echo "  sweep ${sweep_rate} results/s; the methods alone: ${own_rate} results/s by their own wall times in the sweep, ${bench_rate} by Google Benchmark (section 1)"
-verdict "  sweep / methods" "$(python3 -c "import sys; print(float(sys.argv[1]) / float(sys.argv[2]))" "$sweep_rate" "$own_rate")" ">=" 0.8
+# Both denominators: the issue names Google Benchmark's rate (its 8 fixed cases); the methods'
+# own wall times in this very sweep are the stricter, like-for-like one.
+verdict "  sweep / methods, by their wall times in the sweep" "$(python3 -c "import sys; print(float(sys.argv[1]) / float(sys.argv[2]))" "$sweep_rate" "$own_rate")" ">=" 0.8
+verdict "  sweep / methods, by Google Benchmark" "$(python3 -c "import sys; print(float(sys.argv[1]) / float(sys.argv[2]))" "$sweep_rate" "$bench_rate")" ">=" 0.8
 echo
 
 echo "## 5. The report of the 40,000 results of 4 (two methods), and of the default grid's 23,760 (eleven)"

@@ -108,12 +108,17 @@ struct Comparison {
   long long known_flags = 0;
 };
 
-// The first of the comparison's two passes over the results: each row goes to disk, and only
-// what judging the others needs stays in memory: per case its reference (compactly) and which
-// methods it has, and the rows of the best-possible methods (their checks pair them per case).
+// The comparison's first pass over the results: each row goes to disk, and only what judging
+// the others needs stays in memory: per case its reference (compactly) and which methods it
+// has, and the rows of the best-possible methods (their checks pair them per case). Move-only:
+// case_ids_ points into case_index_.
 class ResultIntake {
  public:
   ResultIntake();
+  ResultIntake(const ResultIntake&) = delete;
+  ResultIntake& operator=(const ResultIntake&) = delete;
+  ResultIntake(ResultIntake&&) = default;
+  ResultIntake& operator=(ResultIntake&&) = default;
   // Keeps the row; false if its (case, method) came before (a results file must not say so).
   bool add(const ResultRow& row);
   bool has(const std::string& case_id, const std::string& method) const;
@@ -140,8 +145,9 @@ class ResultIntake {
   std::vector<std::pair<std::size_t, ResultRow>> bound_rows_;       // (row, the row)
 };
 
-// The second pass: every row against its case's reference, the consistency and bound checks,
-// the registry, the summaries.
+// The passes after it: every row against its case's reference (its errors written back into
+// its record), the medians' order statistics, the consistency and bound checks, the registry,
+// the summaries.
 Comparison compare(ResultIntake intake, const ToleranceOverrides& overrides,
                    std::vector<KnownFinding> registry);
 Comparison compare(const std::vector<ResultRow>& rows, const ToleranceOverrides& overrides,
