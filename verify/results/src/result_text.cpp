@@ -48,8 +48,8 @@ void append_number(std::string& out, double v) {
   }
   // fmt's shortest round-trip text ("1234.5", "0.0001", "1e-05", "1.5e+20"), read back as
   // digits d1..dk and the position n of the decimal point: v = 0.d1..dk x 10^n.
-  char buffer[40];
-  const auto end = fmt::format_to_n(buffer, sizeof buffer - 1, FMT_COMPILE("{}"), v).out;
+  char buffer[40];  // the longest shortest form is 24 characters ("-2.2250738585072014e-308")
+  char* const end = fmt::format_to(buffer, FMT_COMPILE("{}"), v);
   *end = '\0';
   const char* p = buffer;
   if (*p == '-') out += *p++;
