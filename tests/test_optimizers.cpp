@@ -305,6 +305,35 @@ BOOST_AUTO_TEST_CASE(an_nlopt_algorithm_that_cannot_take_the_constraint_is_refus
 // nodes binding at one value of its variable) it converges to the certified optimum; where the
 // maximum changes node at the optimum it runs out of evaluations and the nodes apart finish it.
 // The nodes apart, and a value that is neither, are options too.
+// ISRES's population of 25 ends with every node slack at some high degrees (a soak's cases,
+// n = 41 and 55); above population_up_to_degree (36) it takes NLopt's, and is then accurate.
+// The boundary: with the rule at 40 the n = 41 case takes NLopt's population and is ok; at 41 it
+// keeps 25 and fails.
+BOOST_AUTO_TEST_CASE(isres_takes_nlopts_population_above_its_degree_limit) {
+  const Problem cases[] = {{5, 5, 1, 1},
+                           {41, 0.6459777008657351, 4268917.052298188, 0.22939695586776446},
+                           {55, 2.493239414645305, 2298035560.792596, 7.089803528175598}};
+  for (const auto& p : cases) {
+    const auto r = run_method(*find_method("nlopt_isres"), p, {});
+    BOOST_TEST_CONTEXT(describe(p) << ": " << r.message) {
+      BOOST_TEST(r.status == Status::ok);
+      BOOST_TEST(rel_diff(r.s_max, certified(p).s_max) <= tol::method::nlopt_isres.s_max_rel);
+      BOOST_TEST(r.max_accel_ratio - 1.0 <= tol::method::nlopt_isres.feasibility);
+    }
+  }
+  auto run_with = [&](const std::string& rule) {
+    OptionOverrides o;
+    add_override(o, "nlopt_isres.population_up_to_degree=" + rule);
+    return run_method(*find_method("nlopt_isres"), cases[1], o);
+  };
+  BOOST_TEST(run_with("40").status == Status::ok);
+  const auto kept = run_with("41");
+  BOOST_TEST(kept.status == Status::failed, kept.message);
+  BOOST_TEST(kept.message.find("constraint inactive") != std::string::npos, kept.message);
+  OptionOverrides bad;
+  BOOST_CHECK_THROW(add_override(bad, "nlopt_isres.population_up_to_degree=-1"), InvalidInput);
+}
+
 BOOST_AUTO_TEST_CASE(mma_takes_the_nodes_as_one_maximum_and_finishes_apart_where_it_creeps) {
   struct Case {
     Problem problem;

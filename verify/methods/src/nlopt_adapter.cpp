@@ -334,7 +334,8 @@ void check_common_options(const Options& o) {
   }
   require_int_at_least(o, "maxeval", 1);
   require_between(o, "restarts", 0, 1000);
-  for (const char* key : {"inner_maxeval", "dual_maxeval", "population", "seed"}) {
+  for (const char* key :
+       {"inner_maxeval", "dual_maxeval", "population", "seed", "population_up_to_degree"}) {
     if (has_key(o, key)) require_int_at_least(o, key, 0);
   }
   if (has_key(o, "node_constraints")) require_one_of(o, "node_constraints", {"max", "each"});
@@ -356,6 +357,22 @@ std::function<void(const Options&)> options_check(Form form) {
   };
 }
 
+// ISRES's population of 25 (not NLopt's 20 (n + 1) = 40) spends the same evaluations in more
+// generations: 30 % faster on the default grid and as accurate. At high degree it ends more
+// often with every node slack: on n = 24, 28, ..., 60 at 19 kappa each, 25 failed 28 of 95 cases
+// from n = 40 up and none below, NLopt's 10. So above population_up_to_degree (36, the last
+// degree measured clean) the population is NLopt's.
+Options population_for_degree(const Options& o, int n) {
+  if (!has_key(o, "population_up_to_degree") || n <= option_int(o, "population_up_to_degree")) {
+    return o;
+  }
+  Options wider = o;
+  for (auto& [key, value] : wider) {
+    if (key == "population") value = 0LL;
+  }
+  return wider;
+}
+
 // One NLopt method: its exchange options (the shared defaults with its departures), then the
 // restart options, then the algorithm's own.
 MethodSpec make_method(const AlgorithmSpec& spec, MethodTolerance tolerance,
@@ -371,7 +388,8 @@ MethodSpec make_method(const AlgorithmSpec& spec, MethodTolerance tolerance,
           MethodRole::optimizer,
           tolerance,
           defaults,
-          [spec](const Problem& p, const Options& o) {
+          [spec](const Problem& p, const Options& given) {
+            const Options o = population_for_degree(given, p.n);
             return solve_with_exchange(p, exchange_options_from(o),
                                        [&](const Formulation& f, const auto& start) {
                                          return solve_once_or_apart(spec, o, f, start);
@@ -560,8 +578,10 @@ std::vector<MethodSpec> nlopt_methods() {
                    {"box", 2.0},
                    {"seed", 20261214LL},
                    // Not NLopt's 20 (n + 1) = 40: the same evaluations in more generations,
-                   // 30 % less time and a smaller worst error (README, measured).
-                   {"population", 25LL}}));
+                   // 30 % less time and a smaller worst error (README, measured); NLopt's
+                   // above degree 36 (population_for_degree).
+                   {"population", 25LL},
+                   {"population_up_to_degree", 36LL}}));
   return methods;
 }
 
