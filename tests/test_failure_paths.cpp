@@ -327,8 +327,9 @@ BOOST_AUTO_TEST_CASE(a_program_started_by_a_worker_inherits_only_stdio) {
 
 // Issue 13: the report's rows wait in a temporary file in TMPDIR. A TMPDIR that is not a
 // directory is bad input (exit 2); a write refused past the file size limit (a full disk, as
-// far as the writer can tell) is exit 3 naming the directory. Neither writes any document.
-BOOST_AUTO_TEST_CASE(a_report_whose_rows_cannot_wait_on_disk_says_why_and_writes_nothing) {
+// far as the writer can tell) is exit 3 naming the directory. Neither writes any document. And
+// results.csv, the one document streamed, is whole or absent like the others.
+BOOST_AUTO_TEST_CASE(a_report_that_cannot_write_its_rows_says_why_and_leaves_no_partial_file) {
   TempDir t;
   const auto grid = write_file(t.path, "g.toml", fast_grid);
   const std::string sweep = t.path + "/sweep";
@@ -359,4 +360,12 @@ BOOST_AUTO_TEST_CASE(a_report_whose_rows_cannot_wait_on_disk_says_why_and_writes
 
   const auto fine = run_program(ARCVERIFY_EXE, "report " + sweep + " --out " + t.path + "/c");
   BOOST_TEST(fine.exit_code == 0, fine.err);
+
+  // results.csv, streamed, is whole or absent like the others: here its place is taken.
+  fs::create_directories(t.path + "/d/results.csv/occupied");
+  const auto taken = run_program(ARCVERIFY_EXE, "report " + sweep + " --out " + t.path + "/d");
+  BOOST_TEST(taken.exit_code == 3, taken.err);
+  BOOST_TEST(taken.err.find("cannot write " + t.path + "/d/results.csv") != std::string::npos,
+             taken.err);
+  BOOST_TEST(!fs::exists(t.path + "/d/results.csv.tmp"));
 }

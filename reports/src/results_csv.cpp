@@ -1,5 +1,6 @@
 #include "results_csv.hpp"
 
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
@@ -32,15 +33,33 @@ void write_row(std::ostream& csv, const ResultRow& row, const RowErrors& e) {
 
 }  // namespace
 
+// Whole or absent, like the other documents (atomic_file.hpp), but streamed: it is the one
+// document as long as the results (1.1 GB at 3,000,000).
 void write_results_csv(const std::string& path, const Comparison& cmp) {
-  std::ofstream csv(path, std::ios::trunc);
-  csv << "case_id,n,tf,phi,c,kappa,method,status,lambda1,lambda2,s_max,max_accel_ratio,"
-         "max_accel_at,end_velocity,active_bound,iterations,evaluations,wall_time_s,"
-         "s_max_rel_error,lambda1_rel_error,lambda2_rel_error,violation,flags,new_flags,"
-         "message\n";
-  for (const auto& row : cmp.rows) write_row(csv, row, row.errors);
-  csv.flush();
-  if (!csv) throw std::runtime_error("cannot write " + path);
+  const std::string partial = path + ".tmp";
+  {
+    std::ofstream csv(partial, std::ios::trunc);
+    csv << "case_id,n,tf,phi,c,kappa,method,status,lambda1,lambda2,s_max,max_accel_ratio,"
+           "max_accel_at,end_velocity,active_bound,iterations,evaluations,wall_time_s,"
+           "s_max_rel_error,lambda1_rel_error,lambda2_rel_error,violation,flags,new_flags,"
+           "message\n";
+    for (const auto& row : cmp.rows) {
+      write_row(csv, row, row.errors);
+      if (!csv) break;
+    }
+    csv.flush();
+    if (!csv) {
+      std::error_code ignored;
+      std::filesystem::remove(partial, ignored);
+      throw std::runtime_error("cannot write " + path);
+    }
+  }
+  std::error_code error, ignored;
+  std::filesystem::rename(partial, path, error);
+  if (error) {
+    std::filesystem::remove(partial, ignored);
+    throw std::runtime_error("cannot write " + path + ": " + error.message());
+  }
 }
 
 }  // namespace arcverify::reports

@@ -6,7 +6,7 @@
 
 namespace arcverify::reports {
 
-// Throws std::runtime_error naming the file when it cannot be written.
+// Throws std::runtime_error naming the file when it cannot be written; PATH is then as it was.
 void write_results_csv(const std::string& path, const Comparison& comparison);
 
 }  // namespace arcverify::reports
