@@ -149,7 +149,7 @@ std::vector<std::string> catalogue_order(std::vector<std::string> methods) {
 
 namespace detail {
 
-// compare(): the second pass, with the intake's private parts.
+// compare(): the passes after the intake, with its private parts.
 struct Judgement {
   ResultIntake& intake;
   const ToleranceOverrides& overrides;

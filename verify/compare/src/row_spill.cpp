@@ -178,11 +178,9 @@ void RowSpill::flush() {
   write_out();
 }
 
-void RowSpill::write_out() {
-  std::size_t done = 0;
-  while (done < pending_.size()) {
-    const ssize_t n = pwrite(fd_, pending_.data() + done, pending_.size() - done,
-                             static_cast<off_t>(written_ + done));
+void RowSpill::write_at(const char* data, std::size_t size, std::uint64_t offset) const {
+  for (std::size_t done = 0; done < size;) {
+    const ssize_t n = pwrite(fd_, data + done, size - done, static_cast<off_t>(offset + done));
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
       throw std::runtime_error(
@@ -192,26 +190,17 @@ void RowSpill::write_out() {
     }
     done += static_cast<std::size_t>(n);
   }
-  written_ += done;
+}
+
+void RowSpill::write_out() {
+  write_at(pending_.data(), pending_.size(), written_);
+  written_ += pending_.size();
   pending_.clear();
 }
 
 void RowSpill::rewrite_errors(std::uint64_t record_end, const RowErrors& errors) {
   // The errors are each record's last field (fields()), stored as their bytes.
-  const auto at = static_cast<off_t>(record_end - sizeof errors);
-  const auto* bytes = reinterpret_cast<const char*>(&errors);
-  for (std::size_t done = 0; done < sizeof errors;) {
-    const ssize_t n =
-        pwrite(fd_, bytes + done, sizeof errors - done, at + static_cast<off_t>(done));
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      throw std::runtime_error(
-          fmt::format("cannot write the report's rows to a temporary file in "
-                      "{}: {}",
-                      directory_, n < 0 ? std::strerror(errno) : "no space"));
-    }
-    done += static_cast<std::size_t>(n);
-  }
+  write_at(reinterpret_cast<const char*>(&errors), sizeof errors, record_end - sizeof errors);
 }
 
 RowSpill::Reader::Reader(const RowSpill& spill) : spill_(&spill) {}

@@ -63,6 +63,8 @@ class RowSpill {
   };
 
  private:
+  // Throws std::runtime_error naming the directory when the disk refuses.
+  void write_at(const char* data, std::size_t size, std::uint64_t offset) const;
   void write_out();
   int fd_ = -1;
   std::string directory_;
