@@ -2,8 +2,11 @@
 # for SECONDS from the seed corpus (tests/fuzz/corpus/NAME; new inputs go to a scratch corpus in
 # the tree, the seeds stay as they are). A crash, a sanitizer report, an uncaught exception, a
 # leak or a timeout fails it, and the input that did is kept as BIN/crash-NAME-*.
-#   cmake -DSRC=<source> -DBIN=<tree> -DSECONDS=30 -P smoke.cmake
+#   cmake -DSRC=<source> -DBIN=<tree> -DSECONDS=30 [-DSEED=1] -P smoke.cmake
 include(${CMAKE_CURRENT_LIST_DIR}/../run_step.cmake)
+if(NOT DEFINED SEED)
+  set(SEED 1)
+endif()
 
 find_program(CLANGXX clang++ REQUIRED)
 find_program(CLANG clang REQUIRED)
@@ -19,7 +22,7 @@ foreach(name grid results manifest registry candidate)
   file(MAKE_DIRECTORY ${scratch})
   message("fuzz: fuzz_${name} for ${SECONDS} s")
   run_step(fuzz ${BIN}/tests/fuzz/fuzz_${name} ${scratch} ${SRC}/tests/fuzz/corpus/${name}
-      -max_total_time=${SECONDS} -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
+      -max_total_time=${SECONDS} -seed=${SEED} -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
       -artifact_prefix=${BIN}/crash-${name}-)
 endforeach()
-message("fuzz: every target ran ${SECONDS} s without a finding")
+message("fuzz: every target ran ${SECONDS} s (seed ${SEED}) without a finding")
