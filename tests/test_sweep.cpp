@@ -87,6 +87,27 @@ BOOST_AUTO_TEST_CASE(results_text_is_the_json_of_result_line) {
   BOOST_CHECK_THROW(text_of("x", p, r), Json::type_error);
 }
 
+// An integer field given as a float out of range was converted anyway, undefined behaviour
+// (fuzz_results' finding); now it is bad input naming the field, and an integer still reads.
+BOOST_AUTO_TEST_CASE(an_integer_field_out_of_range_is_bad_input_not_a_conversion) {
+  const arcverify::Problem p{5, 5, 1, 1};
+  const auto r = arcverify::run_method(*arcverify::find_method("closed_form"), p, {});
+  auto line = arcverify::result_line("id", p, r);
+  line["iterations"] = 7;
+  BOOST_TEST(arcverify::row_from_line(line).result.iterations == 7);
+  line["iterations"] = 6.666666666666667e33;
+  try {
+    arcverify::row_from_line(line);
+    BOOST_ERROR("a float of 6.7e33 iterations was read");
+  } catch (const std::invalid_argument& e) {
+    BOOST_TEST(std::string(e.what()).find("iterations must be an integer") != std::string::npos,
+               e.what());
+  }
+  line["iterations"] = 7;
+  line["case"]["n"] = 1e40;
+  BOOST_CHECK_THROW(arcverify::row_from_line(line), std::invalid_argument);
+}
+
 BOOST_AUTO_TEST_CASE(jobs_one_and_two_give_the_same_results) {
   TempDir t;
   const auto grid = write_file(t.path, "g.toml", small_grid);

@@ -1,8 +1,10 @@
 #include "arcverify/results/result_json.hpp"
 
+#include <climits>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace arcverify {
@@ -76,9 +78,28 @@ Json solve_to_json(const Problem& problem, const std::vector<MethodResult>& resu
   return Json{{"case", case_to_json(problem)}, {"results", list}};
 }
 
+namespace {
+
+// An integer field: a JSON integer within [lo, hi]. A float there (6.7e33 iterations) would be
+// converted out of range, which is undefined behaviour, not an error (fuzz_results' finding).
+long long integer_of(const Json& v, const char* key, long long lo = LLONG_MIN,
+                     long long hi = LLONG_MAX) {
+  const bool fits =
+      v.is_number_integer() &&
+      (v.is_number_unsigned() ? v.get<unsigned long long>() <= static_cast<unsigned long long>(hi)
+                              : v.get<long long>() >= lo && v.get<long long>() <= hi);
+  if (!fits) {
+    throw std::invalid_argument(std::string(key) + " must be an integer in [" + std::to_string(lo) +
+                                ", " + std::to_string(hi) + "], got " + v.dump());
+  }
+  return v.get<long long>();
+}
+
+}  // namespace
+
 Problem case_from_json(const Json& j) {
-  return {j.at("n").get<int>(), j.at("tf").get<double>(), j.at("phi").get<double>(),
-          j.at("c").get<double>()};
+  return {static_cast<int>(integer_of(j.at("n"), "n", INT_MIN, INT_MAX)), j.at("tf").get<double>(),
+          j.at("phi").get<double>(), j.at("c").get<double>()};
 }
 
 MethodResult result_from_json(const Json& j) {
@@ -97,12 +118,12 @@ MethodResult result_from_json(const Json& j) {
   r.max_accel_ratio = number_or_nan(j.at("max_accel_ratio"));
   r.max_accel_at = number_or_nan(j.at("max_accel_at"));
   r.end_velocity = number_or_nan(j.at("end_velocity"));
-  r.iterations = j.value("iterations", 0LL);
-  r.evaluations = j.value("evaluations", 0LL);
+  r.iterations = j.contains("iterations") ? integer_of(j.at("iterations"), "iterations") : 0;
+  r.evaluations = j.contains("evaluations") ? integer_of(j.at("evaluations"), "evaluations") : 0;
   r.wall_time_s = number_or_nan(j.at("wall_time_s"));
   for (const auto& [key, value] : j.at("options").items()) {
     if (value.is_number_integer()) {
-      r.options.emplace_back(key, value.get<long long>());
+      r.options.emplace_back(key, integer_of(value, key.c_str()));
     } else if (value.is_number()) {
       r.options.emplace_back(key, value.get<double>());
     } else {
@@ -118,8 +139,10 @@ MethodResult result_from_json(const Json& j) {
   if (j.contains("proved")) r.proved = j.at("proved").get<bool>();
   if (j.contains("example_s_max")) r.example_s_max = number_or_nan(j.at("example_s_max"));
   if (j.contains("claimed_s_max")) r.claimed_s_max = number_or_nan(j.at("claimed_s_max"));
-  if (j.contains("exchange_rounds")) r.exchange_rounds = j.at("exchange_rounds").get<long long>();
-  if (j.contains("nodes")) r.node_count = j.at("nodes").get<long long>();
+  if (j.contains("exchange_rounds")) {
+    r.exchange_rounds = integer_of(j.at("exchange_rounds"), "exchange_rounds");
+  }
+  if (j.contains("nodes")) r.node_count = integer_of(j.at("nodes"), "nodes");
   return r;
 }
 
