@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Issue 13's figures in one run, so that the next person can see whether a change made things
-# faster: the methods' Google Benchmark medians, the default grid's wall time, the sweep's rate
+# faster: the methods' Google Benchmark medians (with issue 11's targets for the bound methods),
+# the default grid's wall time, the sweep's rate
 # against its methods' own, Ipopt's median per case, MMA at the switch, ISRES, and the report's
 # memory, time and file sizes. Not a test: it prints numbers, and says which targets it meets.
 #
@@ -46,10 +47,19 @@ verdict() {  # verdict NAME VALUE OP TARGET
 
 echo "## 1. Google Benchmark medians (3 repetitions)"
 ARCVERIFY_BENCH_OPTIONS="certified.prove=0" "$bench" \
-  --benchmark_filter='BM_method/(closed_form|certified|ipopt|nlopt_mma|nlopt_isres)$|BM_bound_method' \
+  --benchmark_filter='BM_method/(closed_form|certified|ipopt|nlopt_mma|nlopt_isres)$|BM_bound_method|BM_physical_limit' \
   --benchmark_repetitions=3 --benchmark_report_aggregates_only=true 2>/dev/null |
   awk '/_median/ { printf "  %-50s %10s %s\n", $1, $2, $3 }' | tee "$scratch/bench.txt"
 echo "  (BM_method: per case, the mean over 8 fixed cases; certified with prove = 0)"
+# Issue 11's targets: the bound methods alternate kappa = 25 and 1e4 (bench_methods.cpp).
+median_of() {  # median_of NAME: the median's value in the benchmark's own unit
+  awk -v name="$1" '$1 == name "_median" { print $2 }' "$scratch/bench.txt"
+}
+for degree in 5 7 10; do
+  verdict "  general_poly, degree $degree [ms]" "$(median_of "BM_bound_method/general_poly/$degree")" "<=" 20
+done
+verdict "  limit_transcription, 200 intervals [ms]" "$(median_of BM_bound_method/limit_transcription/200)" "<=" 200
+verdict "  physical_limit_normalized [ns]" "$(median_of BM_physical_limit_formula)" "<=" 1000
 echo
 
 echo "## 2. The default grid, --jobs 2 (run: sweep and report)"

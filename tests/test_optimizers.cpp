@@ -10,6 +10,8 @@
 #include "arcverify/methods/exchange.hpp"
 #include "arcverify/solver/certified.hpp"
 #include "arcverify/solver/closed_form.hpp"
+#include "general_exchange.hpp"  // internal: verify/methods/src
+#include "general_slsqp.hpp"
 #include "test_support.hpp"
 
 using namespace arcverify;
@@ -226,6 +228,80 @@ BOOST_AUTO_TEST_CASE(general_polynomials_at_the_papers_example_match_design_sect
   }
   const MethodResult two_term = run_method(*find_method(reference_method()), example, {});
   BOOST_TEST(rel_diff(two_term.s_max, 1.25) <= 1e-12);
+}
+
+// general_poly's exchange is SLSQP's, then Ipopt's from its point and nodes (seed_slsqp = 1, the
+// default); alone (0) Ipopt runs the whole exchange. Both must give the same bracket: the lower
+// ends agree to their feasibility scaling (feasibility_tol 1e-8), both brackets hold DESIGN §7's
+// value, and each is within bracket_tol. At the example (degree 5, 7, 10) and in the cruise
+// (kappa = 1e4).
+BOOST_AUTO_TEST_CASE(general_poly_seeded_by_slsqp_gives_the_bracket_of_ipopt_alone) {
+  constexpr double scaling = 1e-8;  // GeneralOptions::feasibility_tol
+  const Problem example{5, 5.0, 1.0, 1.0}, cruise{5, 10.0, 1e2, 1.0};
+  const std::map<int, double> design{{5, 3.5}, {7, 3.83090}, {10, 0.0}};
+  for (const Problem& p : {example, cruise}) {
+    for (const auto& [degree, value] : design) {
+      MethodResult r[2];
+      for (int seeded = 0; seeded < 2; ++seeded) {
+        OptionOverrides o;
+        add_override(o, "general_poly.degree=" + std::to_string(degree));
+        add_override(o, "general_poly.seed_slsqp=" + std::to_string(seeded));
+        r[seeded] = run_method(*find_method("general_poly"), p, o);
+      }
+      BOOST_TEST_CONTEXT(describe(p) << " degree " << degree << ": " << r[1].message) {
+        BOOST_TEST_REQUIRE((r[0].status == Status::ok && r[1].status == Status::ok));
+        BOOST_TEST(r[1].message.find("nodes and start from NLopt LD_SLSQP") != std::string::npos);
+        BOOST_TEST(rel_diff(r[1].s_max, r[0].s_max) <= scaling);
+        BOOST_TEST(r[1].s_bracket->first <= r[0].s_bracket->second);
+        BOOST_TEST(r[0].s_bracket->first <= r[1].s_bracket->second);
+        BOOST_TEST((r[1].s_bracket->second - r[1].s_bracket->first) / r[1].s_max <= 1e-3);
+        BOOST_TEST(r[1].max_accel_ratio <= 1.0);
+        if (&p == &example && value > 0) {
+          BOOST_TEST(r[1].s_bracket->first <= value * (1 + 1e-6));
+          BOOST_TEST(r[1].s_bracket->second >= value * (1 - 1e-6));
+        }
+      }
+    }
+  }
+}
+
+// Where the seed gives no usable point, or a point with a failed status, the exchange starts
+// again from the uniform nodes with its own solver: the result is then exactly the unseeded one,
+// and says so. Where the seed succeeds, the same solver after it gives the same bracket.
+BOOST_AUTO_TEST_CASE(a_seed_that_fails_leaves_the_whole_exchange_to_the_solver) {
+  using namespace arcverify::detail;
+  const Problem example{5, 5.0, 1.0, 1.0};
+  GeneralOptions options;
+  options.degree = 7;
+  const Options slsqp_options = general_slsqp_solver_defaults();
+  const GeneralSolve slsqp = [&](const GeneralFormulation& f, const Eigen::VectorXd& start,
+                                 const Eigen::VectorXd&) {
+    return general_slsqp_solve(slsqp_options, f, start);
+  };
+  const MethodResult alone = solve_general(example, options, slsqp);
+  BOOST_TEST_REQUIRE(alone.status == Status::ok, alone.message);
+  for (const bool usable : {false, true}) {
+    const GeneralSolve planted = [&](const GeneralFormulation& f, const Eigen::VectorXd& start,
+                                     const Eigen::VectorXd&) {
+      GeneralInner out;
+      out.message = "planted failure";
+      out.y = start;
+      out.point_usable = usable;  // status failed either way
+      (void)f;
+      return out;
+    };
+    const MethodResult r = solve_general(example, options, slsqp, &planted);
+    BOOST_TEST_CONTEXT("usable " << usable << ": " << r.message) {
+      BOOST_TEST(r.status == Status::ok);
+      BOOST_TEST(r.s_max == alone.s_max);
+      BOOST_TEST(r.s_bracket->second == alone.s_bracket->second);
+      BOOST_TEST(r.message.find("the seed gave no point (planted failure): from the uniform "
+                                "nodes") != std::string::npos);
+    }
+  }
+  const MethodResult seeded = solve_general(example, options, slsqp, &slsqp);
+  BOOST_TEST(seeded.status == Status::ok, seeded.message);
+  BOOST_TEST(rel_diff(seeded.s_max, alone.s_max) <= 1e-12);
 }
 
 // The transcription approaches the closed form from below as N grows (DESIGN §7), within the

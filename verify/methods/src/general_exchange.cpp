@@ -117,10 +117,49 @@ void finish_bracket(const Problem& problem, const GeneralFormulation& f, const G
   }
 }
 
+// One exchange on f from start: solve, certify, add the worst points, until the certified max
+// is within the feasibility tolerance, the worst point is already a node, the solver gives no
+// usable point or the rounds run out. f keeps the nodes it ends with.
+struct ExchangeRun {
+  GeneralInner last;
+  GeneralMax worst;
+  long long rounds = 0, pieces = 0, iterations = 0, evaluations = 0;
+  bool have_point = false;
+  std::string note;
+};
+
+ExchangeRun run_exchange(GeneralFormulation& f, Eigen::VectorXd start, Eigen::VectorXd start_mu,
+                         const GeneralSolve& solve, const GeneralOptions& options,
+                         double max_tolerance, SampledViolations& sampled) {
+  ExchangeRun run;
+  while (run.rounds < options.max_rounds) {
+    ++run.rounds;
+    run.last = solve(f, start, start_mu);
+    run.iterations += run.last.iterations;
+    run.evaluations += run.last.evaluations;
+    if (!run.last.point_usable) break;
+    run.have_point = true;
+    run.worst =
+        certified_general_max(f.basis(), f.coefficients(run.last.y), f.kappa(), max_tolerance);
+    run.pieces += run.worst.pieces;
+    if (run.worst.upper_ratio <= 1.0 + options.feasibility_tol) break;
+    if (f.has_node(run.worst.tau)) {
+      run.note = "; worst point already a node";
+      break;
+    }
+    add_node_and_mirror(f, run.worst.tau);
+    sampled.add_to(f, run.last.y, 1.0 + options.feasibility_tol);
+    start = run.last.y;
+    start_mu = Eigen::VectorXd::Zero(f.node_count());
+    if (run.last.mu.size() <= start_mu.size()) start_mu.head(run.last.mu.size()) = run.last.mu;
+  }
+  return run;
+}
+
 }  // namespace
 
 MethodResult solve_general(const Problem& problem, const GeneralOptions& options,
-                           const GeneralSolve& solve) {
+                           const GeneralSolve& solve, const GeneralSolve* seed) {
   try {
     validate(problem);
   } catch (const InvalidInput& e) {
@@ -137,45 +176,40 @@ MethodResult solve_general(const Problem& problem, const GeneralOptions& options
   // The certified maximum to a tenth of the feasibility tolerance (in h): tighter costs pieces
   // where h is nearly flat (high degree approaching the cruise), and buys nothing.
   const double max_tolerance = options.feasibility_tol / 10;
-  GeneralFormulation f(degree, kappa, options.nodes > 0 ? options.nodes : 4 * (degree - 2) + 9);
+  const int nodes = options.nodes > 0 ? options.nodes : 4 * (degree - 2) + 9;
+  GeneralFormulation f(degree, kappa, nodes);
   Eigen::VectorXd start = f.start(), start_mu;
-  GeneralInner last;
-  GeneralMax worst;
   SampledViolations sampled;
-  MethodResult r;
-  long long rounds = 0, pieces_total = 0;
-  std::string note;
-  bool have_point = false;
-  while (rounds < options.max_rounds) {
-    ++rounds;
-    last = solve(f, start, start_mu);
-    r.iterations += last.iterations;
-    r.evaluations += last.evaluations;
-    if (!last.point_usable) break;
-    have_point = true;
-    worst = certified_general_max(f.basis(), f.coefficients(last.y), kappa, max_tolerance);
-    pieces_total += worst.pieces;
-    if (worst.upper_ratio <= 1.0 + options.feasibility_tol) break;
-    if (f.has_node(worst.tau)) {
-      note = "; worst point already a node";
-      break;
+  ExchangeRun seeded;
+  std::string seed_note;
+  if (seed) {
+    seeded = run_exchange(f, start, start_mu, *seed, options, max_tolerance, sampled);
+    if (seeded.have_point && seeded.last.status == Status::ok) {
+      start = seeded.last.y;
+      start_mu = f.estimate_multipliers(start);
+      seed_note = fmt::format("; nodes and start from {} ({} rounds, {} evaluations)",
+                              seeded.last.message, seeded.rounds, seeded.evaluations);
+    } else {
+      f = GeneralFormulation(degree, kappa, nodes);
+      seed_note =
+          fmt::format("; the seed gave no point ({}): from the uniform nodes", seeded.last.message);
     }
-    add_node_and_mirror(f, worst.tau);
-    sampled.add_to(f, last.y, 1.0 + options.feasibility_tol);
-    start = last.y;
-    start_mu = Eigen::VectorXd::Zero(f.node_count());
-    if (last.mu.size() <= start_mu.size()) start_mu.head(last.mu.size()) = last.mu;
   }
-  r.exchange_rounds = rounds;
+  ExchangeRun run = run_exchange(f, start, start_mu, solve, options, max_tolerance, sampled);
+  MethodResult r;
+  r.iterations = run.iterations;
+  r.evaluations = run.evaluations + seeded.evaluations;
+  r.exchange_rounds = run.rounds + seeded.rounds;
   r.node_count = f.node_count();
-  if (!have_point) {
-    r.status = last.status == Status::ok ? Status::failed : last.status;
-    r.message = last.message;
+  if (!run.have_point) {
+    r.status = run.last.status == Status::ok ? Status::failed : run.last.status;
+    r.message = run.last.message + seed_note;
     clear_numbers(r);
     return r;
   }
-  note += fmt::format("; certified-max pieces {} in all", pieces_total);
-  finish_bracket(problem, f, last, worst, max_tolerance, options.bracket_tol, note, r);
+  const std::string note = fmt::format("{}{}; certified-max pieces {} in all", seed_note, run.note,
+                                       run.pieces + seeded.pieces);
+  finish_bracket(problem, f, run.last, run.worst, max_tolerance, options.bracket_tol, note, r);
   return r;
 }
 

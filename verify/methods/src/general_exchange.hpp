@@ -48,7 +48,10 @@ GeneralOptions general_options_from(const Options& o);
 void check_general_options(const Options& o);
 
 // Fills everything but method, options and wall time. s_max is the bracket's lower end.
+// With a seed, the seed's exchange runs first and solve's continues from its last point, nodes
+// and estimated multipliers (or from the uniform nodes, where the seed gives no point); the
+// bracket is solve's.
 MethodResult solve_general(const Problem& problem, const GeneralOptions& options,
-                           const GeneralSolve& solve);
+                           const GeneralSolve& solve, const GeneralSolve* seed = nullptr);
 
 }  // namespace arcverify::detail

@@ -6,6 +6,7 @@
 
 #include "adapters.hpp"
 #include "general_exchange.hpp"
+#include "general_slsqp.hpp"
 #include "ipopt_session.hpp"
 
 namespace arcverify::detail {
@@ -186,20 +187,30 @@ GeneralInner solve_once(const Options& o, const GeneralFormulation& f, const Eig
 
 MethodSpec general_poly_method() {
   Options defaults = general_option_list({});
-  const Options own{{"tol", 1e-11},    {"max_iter", 500LL}, {"max_time_s", 10.0},
-                    {"mu_init", 1e-4}, {"warm_start", 1LL}, {"warm_mu_init", 1e-9}};
+  const Options own{{"tol", 1e-11},     {"max_iter", 500LL}, {"max_time_s", 10.0},
+                    {"mu_init", 1e-4},  {"warm_start", 1LL}, {"warm_mu_init", 1e-9},
+                    {"seed_slsqp", 1LL}};
   defaults.insert(defaults.end(), own.begin(), own.end());
   return {"general_poly",
-          "best polynomial of degree m (default n) at rest at both ends: Ipopt, exchange, "
-          "bracket [scaled feasible, dual]",
+          "best polynomial of degree m (default n) at rest at both ends: Ipopt, exchange "
+          "(seeded by SLSQP's), bracket [scaled feasible, dual]",
           MethodRole::bound,
           tol::method::general_poly,
           defaults,
           [](const Problem& p, const Options& o) {
-            return solve_general(
-                p, general_options_from(o),
+            const GeneralSolve ipopt =
                 [&](const GeneralFormulation& f, const Eigen::VectorXd& start,
-                    const Eigen::VectorXd& start_mu) { return solve_once(o, f, start, start_mu); });
+                    const Eigen::VectorXd& start_mu) { return solve_once(o, f, start, start_mu); };
+            // Ipopt pays 6 to 20 interior-point iterations a round however close its start,
+            // SLSQP a few evaluations: SLSQP's exchange finds the nodes, Ipopt solves on them
+            // from its point and gives the multipliers of the bracket's dual end.
+            const Options slsqp_options = general_slsqp_solver_defaults();
+            const GeneralSolve slsqp = [&](const GeneralFormulation& f,
+                                           const Eigen::VectorXd& start, const Eigen::VectorXd&) {
+              return general_slsqp_solve(slsqp_options, f, start);
+            };
+            return solve_general(p, general_options_from(o), ipopt,
+                                 option_int(o, "seed_slsqp") != 0 ? &slsqp : nullptr);
           },
           [](const Options& o) {
             check_general_options(o);
@@ -209,6 +220,7 @@ MethodSpec general_poly_method() {
             require_between(o, "mu_init", 1e-300, 1e20);
             require_between(o, "warm_start", 0, 1);
             require_between(o, "warm_mu_init", 1e-300, 1e20);
+            require_between(o, "seed_slsqp", 0, 1);
           },
           BoundKind::polynomial};
 }

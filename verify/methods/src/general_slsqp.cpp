@@ -8,6 +8,7 @@
 
 #include "adapters.hpp"
 #include "general_exchange.hpp"
+#include "general_slsqp.hpp"
 
 namespace arcverify::detail {
 namespace {
@@ -31,8 +32,15 @@ void constraints(unsigned m, double* result, unsigned n, const double* x, double
   }
 }
 
-GeneralInner solve_once(const Options& o, const GeneralFormulation& f,
-                        const Eigen::VectorXd& start) {
+}  // namespace
+
+Options general_slsqp_solver_defaults() {
+  return {
+      {"ftol_rel", 1e-14}, {"constraint_tol", 1e-12}, {"maxeval", 2000LL}, {"max_time_s", 10.0}};
+}
+
+GeneralInner general_slsqp_solve(const Options& o, const GeneralFormulation& f,
+                                 const Eigen::VectorXd& start) {
   GeneralInner out;
   const auto n = static_cast<unsigned>(f.size());
   std::vector<double> x(start.data(), start.data() + start.size());
@@ -69,8 +77,6 @@ GeneralInner solve_once(const Options& o, const GeneralFormulation& f,
   return out;
 }
 
-}  // namespace
-
 MethodSpec general_poly_slsqp_method() {
   // SLSQP returns no multipliers: the estimated ones make the dual end much looser (measured up
   // to 4.7e-2 relative, n = 11, kappa = 0.01, grids/best_possible.toml), so its bracket is a
@@ -78,8 +84,7 @@ MethodSpec general_poly_slsqp_method() {
   GeneralOptions own_defaults;
   own_defaults.bracket_tol = 0.1;
   Options defaults = general_option_list(own_defaults);
-  const Options own{
-      {"ftol_rel", 1e-14}, {"constraint_tol", 1e-12}, {"maxeval", 2000LL}, {"max_time_s", 10.0}};
+  const Options own = general_slsqp_solver_defaults();
   defaults.insert(defaults.end(), own.begin(), own.end());
   return {"general_poly_slsqp",
           "the same degree-m problem through NLopt SLSQP: an independent bracket",
@@ -87,9 +92,10 @@ MethodSpec general_poly_slsqp_method() {
           tol::method::general_poly,
           defaults,
           [](const Problem& p, const Options& o) {
-            return solve_general(p, general_options_from(o),
-                                 [&](const GeneralFormulation& f, const Eigen::VectorXd& start,
-                                     const Eigen::VectorXd&) { return solve_once(o, f, start); });
+            return solve_general(
+                p, general_options_from(o),
+                [&](const GeneralFormulation& f, const Eigen::VectorXd& start,
+                    const Eigen::VectorXd&) { return general_slsqp_solve(o, f, start); });
           },
           [](const Options& o) {
             check_general_options(o);

@@ -6,7 +6,8 @@ namespace arcverify {
 // n 3..12; kappa over both regimes (1e-2..1e6) and closely around each n's switch; three t_f
 // and three c, so every (n, kappa) appears 9 times (the equal-kappa consistency check).
 // 10 x (15 + 9) x 3 x 3 = 2160 cases. Every method but general_poly (Ipopt on the general
-// polynomial, ~0.1-1 s a case: grids/best_possible.toml runs it).
+// polynomial, 1-16 ms a case, which would add about a quarter to this grid's time) and
+// limit_transcription (30-60 ms): grids/best_possible.toml runs them.
 const std::string& default_grid_text() {
   static const std::string text = R"(# arcverify built-in default grid
 [grid]
