@@ -130,6 +130,19 @@ BOOST_AUTO_TEST_CASE(failure_paths_give_a_status_never_an_exception) {
   }
 }
 
+// Ipopt's max_cpu_time still stops a solve though its clock is coarse (coarse_cpu_clock.hpp:
+// copies at most 1 ms old): 20,000 nodes take 10 iterations and about 2.7 s untimed; with
+// max_time_s = 0.05 the solve ends at its first check, a timeout.
+BOOST_AUTO_TEST_CASE(ipopts_time_limit_holds_on_its_coarse_clock) {
+  OptionOverrides o;
+  add_override(o, "ipopt.nodes=20000");
+  add_override(o, "ipopt.max_time_s=0.05");
+  const MethodResult r = run_method(*find_method("ipopt"), Problem{6, 3, 2, 0.5}, o);
+  BOOST_TEST(r.status == Status::timeout, r.message);
+  BOOST_TEST(r.message.find("Maximum_CpuTime_Exceeded") != std::string::npos, r.message);
+  BOOST_TEST(r.iterations < 10);
+}
+
 // A solver that stops abnormally (roundoff) leaves a point the exchange judges by the certified
 // check alone: feasible and active is ok; inactive, or infeasible, is a failed solve (not an
 // infeasible result: the solver never claimed the point), with the judgement in the message.

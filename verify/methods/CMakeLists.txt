@@ -8,6 +8,7 @@ arcverify_library(methods SOURCES
   src/exchange_options.cpp
   src/formulation.cpp
   src/exchange.cpp
+  src/coarse_cpu_clock.cpp
   src/ipopt_session.cpp
   src/ipopt_adapter.cpp
   src/general_formulation.cpp

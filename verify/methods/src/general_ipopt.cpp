@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "adapters.hpp"
+#include "coarse_cpu_clock.hpp"
 #include "general_exchange.hpp"
 #include "general_slsqp.hpp"
 #include "ipopt_session.hpp"
@@ -167,7 +168,10 @@ GeneralInner solve_once(const Options& o, const GeneralFormulation& f, const Eig
       opts.SetNumericValue("warm_start_mult_bound_push", 1e-9);
     }
     Ipopt::SmartPtr<GeneralTnlp> tnlp = new GeneralTnlp(f, start, start_mu);
-    const auto status = app->OptimizeTNLP(tnlp);
+    const auto status = [&] {
+      const CoarseCpuClock cheap_timers;  // Ipopt's ~100 getrusage calls an iteration
+      return app->OptimizeTNLP(tnlp);
+    }();
     out.status = to_status(status);
     out.message = std::string("Ipopt: ") + status_text(status);
     out.y = tnlp->solution();

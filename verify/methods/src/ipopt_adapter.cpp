@@ -9,6 +9,7 @@
 
 #include "adapters.hpp"
 #include "arcverify/methods/exchange.hpp"
+#include "coarse_cpu_clock.hpp"
 #include "ipopt_session.hpp"
 
 namespace arcverify::detail {
@@ -155,7 +156,10 @@ InnerOutcome solve_once(const Options& o, const Formulation& formulation,
     opts.SetStringValue("nlp_scaling_method", option_string(o, "nlp_scaling_method"));
     opts.SetIntegerValue("mumps_mem_percent", static_cast<int>(option_int(o, "mumps_mem_percent")));
     Ipopt::SmartPtr<ArcTnlp> tnlp = new ArcTnlp(formulation, start);
-    const auto status = app->OptimizeTNLP(tnlp);
+    const auto status = [&] {
+      const CoarseCpuClock cheap_timers;  // Ipopt's ~100 getrusage calls an iteration
+      return app->OptimizeTNLP(tnlp);
+    }();
     out.status = to_status(status);
     out.message = std::string("Ipopt: ") + status_text(status);
     out.y = tnlp->solution();
