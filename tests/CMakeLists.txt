@@ -23,6 +23,9 @@ target_include_directories(test_optimizers PRIVATE ${CMAKE_SOURCE_DIR}/verify/me
 # Ipopt's CPU clock, internal to verify/methods/src
 arcverify_test(test_coarse_cpu_clock arcverify::verify)
 target_include_directories(test_coarse_cpu_clock PRIVATE ${CMAKE_SOURCE_DIR}/verify/methods/src)
+# and the dense KKT solver behind Ipopt's MA27 interface
+arcverify_test(test_dense_kkt_solver arcverify::verify PkgConfig::IPOPT)
+target_include_directories(test_dense_kkt_solver PRIVATE ${CMAKE_SOURCE_DIR}/verify/methods/src)
 arcverify_test(test_sweep arcverify::verify)
 add_dependencies(test_sweep arcverify)
 add_dependencies(test_optimizers arcverify)

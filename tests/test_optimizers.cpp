@@ -130,6 +130,54 @@ BOOST_AUTO_TEST_CASE(failure_paths_give_a_status_never_an_exception) {
   }
 }
 
+// Ipopt's small KKT systems go to a dense LAPACK solver (dense_kkt_solver.hpp) unless
+// linear_solver = mumps: both give the same optimum, against certified, for the two-term
+// problem over both regimes and the general polynomial of degree 5 and 7 (dimension 61 and 143,
+// both under the dense limit); a value outside the list is refused with the list.
+BOOST_AUTO_TEST_CASE(the_dense_kkt_solver_and_mumps_give_the_same_optimum) {
+  for (const Problem& p : {Problem{3, 5, 1, 1}, Problem{5, 5, 1, 1}, Problem{12, 2, 1e3, 0.5},
+                           Problem{4, 1, 1e6, 1}, Problem{20, 1, 0.01, 1}}) {
+    const auto reference = certified(p);
+    MethodResult r[2];
+    for (int mumps = 0; mumps < 2; ++mumps) {
+      OptionOverrides o;
+      add_override(o, std::string("ipopt.linear_solver=") + (mumps ? "mumps" : "auto"));
+      r[mumps] = run_method(*find_method("ipopt"), p, o);
+    }
+    BOOST_TEST_CONTEXT(describe(p) << ": " << r[0].message) {
+      BOOST_TEST_REQUIRE((r[0].status == Status::ok && r[1].status == Status::ok));
+      BOOST_TEST(rel_diff(r[0].s_max, r[1].s_max) <= 1e-12);
+      BOOST_TEST(rel_diff(r[0].s_max, reference.s_max) <= tol::method::ipopt.s_max_rel);
+      BOOST_TEST(r[0].max_accel_ratio - 1.0 <= tol::method::ipopt.feasibility);
+    }
+  }
+  for (const int degree : {5, 7}) {
+    MethodResult r[2];
+    for (int mumps = 0; mumps < 2; ++mumps) {
+      OptionOverrides o;
+      add_override(o, "general_poly.degree=" + std::to_string(degree));
+      add_override(o, std::string("general_poly.linear_solver=") + (mumps ? "mumps" : "auto"));
+      r[mumps] = run_method(*find_method("general_poly"), Problem{5, 5, 1, 1}, o);
+    }
+    BOOST_TEST_CONTEXT("degree " << degree << ": " << r[0].message) {
+      BOOST_TEST_REQUIRE((r[0].status == Status::ok && r[1].status == Status::ok));
+      BOOST_TEST(rel_diff(r[0].s_max, r[1].s_max) <= 1e-9);  // the feasibility scaling's 1e-8
+      BOOST_TEST(r[0].s_bracket->first <= r[1].s_bracket->second);
+      BOOST_TEST(r[1].s_bracket->first <= r[0].s_bracket->second);
+    }
+  }
+  OptionOverrides bad;
+  try {
+    add_override(bad, "ipopt.linear_solver=ma57");
+    run_method(*find_method("ipopt"), Problem{3, 5, 1, 1}, bad);
+    BOOST_FAIL("linear_solver=ma57 was accepted");
+  } catch (const InvalidInput& e) {
+    const std::string what = e.what();
+    BOOST_TEST(what.find("ma57") != std::string::npos, what);
+    BOOST_TEST(what.find("auto") != std::string::npos, what);
+  }
+}
+
 // Ipopt's max_cpu_time still stops a solve though its clock is coarse (coarse_cpu_clock.hpp:
 // copies at most 1 ms old): 20,000 nodes take 10 iterations and about 2.7 s untimed; with
 // max_time_s = 0.05 the solve ends at its first check, a timeout.

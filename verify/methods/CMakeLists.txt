@@ -9,6 +9,7 @@ arcverify_library(methods SOURCES
   src/formulation.cpp
   src/exchange.cpp
   src/coarse_cpu_clock.cpp
+  src/dense_kkt_solver.cpp
   src/ipopt_session.cpp
   src/ipopt_adapter.cpp
   src/general_formulation.cpp

@@ -6,6 +6,7 @@
 
 #include "adapters.hpp"
 #include "coarse_cpu_clock.hpp"
+#include "dense_kkt_solver.hpp"
 #include "general_exchange.hpp"
 #include "general_slsqp.hpp"
 #include "ipopt_session.hpp"
@@ -157,6 +158,8 @@ GeneralInner solve_once(const Options& o, const GeneralFormulation& f, const Eig
     opts.SetIntegerValue("mumps_scaling", 0);
     opts.SetIntegerValue("mumps_permuting_scaling", 0);
     opts.SetIntegerValue("min_refinement_steps", 0);
+    choose_kkt_solver(opts, kkt_dimension(f.size(), 0, f.node_count()),
+                      option_string(o, "linear_solver"));
     // From the second round: the last optimum and its multipliers, pushed off the bounds only
     // a little (warm_start_*), with a small barrier.
     const bool warm = start_mu.size() == f.node_count() && option_int(o, "warm_start") != 0;
@@ -191,9 +194,10 @@ GeneralInner solve_once(const Options& o, const GeneralFormulation& f, const Eig
 
 MethodSpec general_poly_method() {
   Options defaults = general_option_list({});
-  const Options own{{"tol", 1e-11},     {"max_iter", 500LL}, {"max_time_s", 10.0},
-                    {"mu_init", 1e-4},  {"warm_start", 1LL}, {"warm_mu_init", 1e-9},
-                    {"seed_slsqp", 1LL}};
+  const Options own{{"tol", 1e-11},       {"max_iter", 500LL},
+                    {"max_time_s", 10.0}, {"mu_init", 1e-4},
+                    {"warm_start", 1LL},  {"warm_mu_init", 1e-9},
+                    {"seed_slsqp", 1LL},  {"linear_solver", std::string("auto")}};
   defaults.insert(defaults.end(), own.begin(), own.end());
   return {"general_poly",
           "best polynomial of degree m (default n) at rest at both ends: Ipopt, exchange "
@@ -225,6 +229,7 @@ MethodSpec general_poly_method() {
             require_between(o, "warm_start", 0, 1);
             require_between(o, "warm_mu_init", 1e-300, 1e20);
             require_between(o, "seed_slsqp", 0, 1);
+            require_one_of(o, "linear_solver", {kkt_solver_choices[0], kkt_solver_choices[1]});
           },
           BoundKind::polynomial};
 }

@@ -10,6 +10,7 @@
 #include "adapters.hpp"
 #include "arcverify/methods/exchange.hpp"
 #include "coarse_cpu_clock.hpp"
+#include "dense_kkt_solver.hpp"
 #include "ipopt_session.hpp"
 
 namespace arcverify::detail {
@@ -155,6 +156,8 @@ InnerOutcome solve_once(const Options& o, const Formulation& formulation,
     opts.SetNumericValue("mu_init", option_double(o, "mu_init"));
     opts.SetStringValue("nlp_scaling_method", option_string(o, "nlp_scaling_method"));
     opts.SetIntegerValue("mumps_mem_percent", static_cast<int>(option_int(o, "mumps_mem_percent")));
+    choose_kkt_solver(opts, kkt_dimension(2, 1, formulation.node_count()),
+                      option_string(o, "linear_solver"));
     Ipopt::SmartPtr<ArcTnlp> tnlp = new ArcTnlp(formulation, start);
     const auto status = [&] {
       const CoarseCpuClock cheap_timers;  // Ipopt's ~100 getrusage calls an iteration
@@ -199,6 +202,7 @@ void check_ipopt_options(const Options& o) {
   require_one_of(o, "nlp_scaling_method",
                  {"none", "user-scaling", "gradient-based", "equilibration-based"});
   require_int_at_least(o, "mumps_mem_percent", 0);
+  require_one_of(o, "linear_solver", {kkt_solver_choices[0], kkt_solver_choices[1]});
 }
 
 }  // namespace
@@ -218,10 +222,12 @@ MethodSpec ipopt_method() {
                     {"mu_strategy", std::string("monotone")},
                     {"mu_init", 1e-6},
                     {"nlp_scaling_method", std::string("none")},
-                    {"mumps_mem_percent", 1000LL}};
+                    {"mumps_mem_percent", 1000LL},
+                    {"linear_solver", std::string("auto")}};
   defaults.insert(defaults.end(), own.begin(), own.end());
   return {"ipopt",
-          "Ipopt 3.11 interior point, exact Hessian, two variables with the equality",
+          "Ipopt 3.11 interior point, exact Hessian, two variables with the equality; a dense "
+          "KKT solver (LAPACK) for small systems",
           MethodRole::optimizer,
           tol::method::ipopt,
           defaults,

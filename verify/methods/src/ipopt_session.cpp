@@ -106,6 +106,8 @@ Ipopt::OptionsList& baseline_options(Ipopt::IpoptApplication& app) {
   opts.SetStringValue("sb", "yes");
   opts.SetStringValue("hessian_approximation", "exact");
   opts.SetStringValue("warm_start_init_point", "no");
+  opts.SetStringValue("linear_solver", "mumps");  // choose_kkt_solver may take the dense one
+  opts.SetStringValue("linear_system_scaling", "none");
   return opts;
 }
 
