@@ -178,6 +178,28 @@ BOOST_AUTO_TEST_CASE(the_dense_kkt_solver_and_mumps_give_the_same_optimum) {
   }
 }
 
+// The Ipopt application is shared by the process's methods: a solve's options are its own
+// whatever ran before it. ipopt after general_poly and limit_transcription (which set options
+// ipopt leaves at Ipopt's defaults: min_refinement_steps, mumps_scaling) is bit for bit ipopt
+// alone, on cases over both regimes.
+BOOST_AUTO_TEST_CASE(an_ipopt_solve_inherits_no_option_from_the_method_before_it) {
+  const Problem cases[] = {{5, 5, 1, 1}, {12, 2, 1e3, 0.5}, {4, 1, 1e6, 1}, {7, 3, 0.02, 2}};
+  std::vector<MethodResult> alone;
+  for (const Problem& p : cases) alone.push_back(run_method(*find_method("ipopt"), p, {}));
+  for (const char* before : {"general_poly", "limit_transcription"}) {
+    for (std::size_t i = 0; i < std::size(cases); ++i) {
+      run_method(*find_method(before), cases[i], {});
+      const MethodResult r = run_method(*find_method("ipopt"), cases[i], {});
+      BOOST_TEST_CONTEXT(before << ", " << describe(cases[i])) {
+        BOOST_TEST(r.s_max == alone[i].s_max);
+        BOOST_TEST(r.lambda1 == alone[i].lambda1);
+        BOOST_TEST(r.lambda2 == alone[i].lambda2);
+        BOOST_TEST(r.iterations == alone[i].iterations);
+      }
+    }
+  }
+}
+
 // Ipopt's max_cpu_time still stops a solve though its clock is coarse (coarse_cpu_clock.hpp:
 // copies at most 1 ms old): 20,000 nodes take 10 iterations and about 2.7 s untimed; with
 // max_time_s = 0.05 the solve ends at its first check, a timeout.

@@ -102,6 +102,10 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> ipopt_application(std::string& error) {
 
 Ipopt::OptionsList& baseline_options(Ipopt::IpoptApplication& app) {
   Ipopt::OptionsList& opts = *app.Options();
+  // Every option back to Ipopt's default first: the application is shared, and a method's
+  // option another method does not set (general_poly's min_refinement_steps, mumps_scaling)
+  // would otherwise change the next method's solve with the order of the cases in a worker.
+  opts.clear();
   opts.SetIntegerValue("print_level", 0);
   opts.SetStringValue("sb", "yes");
   opts.SetStringValue("hessian_approximation", "exact");

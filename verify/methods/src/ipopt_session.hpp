@@ -15,10 +15,10 @@ std::mutex& ipopt_lock();
 // null with `error` set where Ipopt cannot start.
 Ipopt::SmartPtr<Ipopt::IpoptApplication> ipopt_application(std::string& error);
 
-// The options every solve starts from, set before its own: silent (print_level 0, no banner),
+// The options every solve starts from, set before its own: every option cleared to Ipopt's
+// default (the application is shared per process, so a method that did not set an option
+// would otherwise inherit the last method's value), then silent (print_level 0, no banner),
 // the exact Hessian, no warm start, MUMPS with no linear-system scaling (Ipopt's default).
-// The application is shared per process, so a method that did not set an option would
-// otherwise inherit the last method's value.
 Ipopt::OptionsList& baseline_options(Ipopt::IpoptApplication& app);
 
 const char* status_text(Ipopt::ApplicationReturnStatus s);
