@@ -121,7 +121,7 @@ verdict "  sweep / methods, by their wall times in the sweep" "$(python3 -c "imp
 verdict "  sweep / methods, by Google Benchmark" "$(python3 -c "import sys; print(float(sys.argv[1]) / float(sys.argv[2]))" "$sweep_rate" "$bench_rate")" ">=" 0.8
 echo
 
-echo "## 5. The report of the 40,000 results of 4 (two methods), and of the default grid's 23,760 (eleven)"
+echo "## 5. The report of the 40,000 results of 4 (two methods), and of the default grid's 25,920 (twelve)"
 for dir in "$scratch/fast" "$scratch/default"; do
   /usr/bin/time -f "%e %M" -o "$scratch/time.txt" "$exe" report "$dir" --out "$scratch/rep" >/dev/null 2>&1 || true
   read -r seconds kb < <(tail -n 1 "$scratch/time.txt")  # after "Command exited with ..." when not 0

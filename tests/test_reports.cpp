@@ -23,9 +23,8 @@ using nlohmann::json;
 
 namespace {
 
-// Both regimes, the default grid's methods (all but the slow general_poly and
-// limit_transcription, which test_optimizers covers); away from the switch so the known switch
-// weaknesses stay out.
+// Both regimes, the default grid's methods (all but the slow limit_transcription, which
+// test_optimizers covers); away from the switch so the known switch weaknesses stay out.
 const char* const grid_text = R"(
 [grid]
 n = [3, 4, 6]
@@ -34,9 +33,10 @@ tf = [1.0, 4.0]
 c = [0.5, 2.0]
 [run]
 methods = ["closed_form", "paper_printed", "certified", "ipopt", "nlopt_slsqp", "nlopt_cobyla",
-           "nlopt_mma", "nlopt_auglag", "nlopt_isres", "physical_limit", "general_poly_slsqp"]
+           "nlopt_mma", "nlopt_auglag", "nlopt_isres", "physical_limit", "general_poly",
+           "general_poly_slsqp"]
 )";
-constexpr std::size_t grid_methods = 11;
+constexpr std::size_t grid_methods = 12;
 
 std::string sweep(const TempDir& t, const std::string& name, const std::string& text) {
   std::ofstream(t.path + "/" + name + ".toml") << text;

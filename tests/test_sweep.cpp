@@ -59,7 +59,7 @@ BOOST_AUTO_TEST_CASE(results_text_is_the_json_of_result_line) {
   const arcverify::Problem cases[] = {{5, 5, 1, 1}, {3, 0.5, 0.02, 0.5}, {12, 8, 1e4, 4}};
   for (const auto& p : cases) {
     for (const auto& name : {"closed_form", "paper_printed", "certified", "nlopt_slsqp",
-                             "physical_limit", "general_poly_slsqp"}) {
+                             "physical_limit", "general_poly", "general_poly_slsqp"}) {
       const auto r = arcverify::run_method(*arcverify::find_method(name), p, {});
       BOOST_TEST(Json::parse(text_of("id", p, r)) == arcverify::result_line("id", p, r), name);
     }

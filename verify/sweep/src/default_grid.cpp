@@ -5,9 +5,8 @@ namespace arcverify {
 
 // n 3..12; kappa over both regimes (1e-2..1e6) and closely around each n's switch; three t_f
 // and three c, so every (n, kappa) appears 9 times (the equal-kappa consistency check).
-// 10 x (15 + 9) x 3 x 3 = 2160 cases. Every method but general_poly (Ipopt on the general
-// polynomial, 1-16 ms a case, which would add about a quarter to this grid's time) and
-// limit_transcription (30-60 ms): grids/best_possible.toml runs them.
+// 10 x (15 + 9) x 3 x 3 = 2160 cases. Every method but limit_transcription (30-60 ms a case,
+// which would add about 40 s with two workers): grids/best_possible.toml runs it.
 const std::string& default_grid_text() {
   static const std::string text = R"(# arcverify built-in default grid
 [grid]
@@ -19,7 +18,8 @@ c = [0.5, 1.0, 4.0]
 
 [run]
 methods = ["closed_form", "paper_printed", "certified", "ipopt", "nlopt_slsqp", "nlopt_cobyla",
-           "nlopt_mma", "nlopt_auglag", "nlopt_isres", "physical_limit", "general_poly_slsqp"]
+           "nlopt_mma", "nlopt_auglag", "nlopt_isres", "physical_limit", "general_poly",
+           "general_poly_slsqp"]
 case_timeout_s = 60.0
 )";
   return text;
