@@ -27,4 +27,5 @@ arcverify_library(methods SOURCES
   src/candidate_session.cpp
   src/variant.cpp
   PUBLIC arcverify::solver
-  PRIVATE PkgConfig::IPOPT NLopt::nlopt fmt::fmt arcverify::proof nlohmann_json::nlohmann_json)
+  PRIVATE PkgConfig::IPOPT LAPACK::LAPACK NLopt::nlopt fmt::fmt arcverify::proof
+          nlohmann_json::nlohmann_json)
