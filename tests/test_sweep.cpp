@@ -64,6 +64,23 @@ BOOST_AUTO_TEST_CASE(results_text_is_the_json_of_result_line) {
       BOOST_TEST(Json::parse(text_of("id", p, r)) == arcverify::result_line("id", p, r), name);
     }
   }
+  // In two parts, as the worker writes them: the case's part kept for the case's methods, one
+  // OptionsText per method kept across cases, and one shared by methods whose options differ.
+  arcverify::OptionsText shared;
+  std::vector<arcverify::OptionsText> per_method(3);
+  for (const auto& p : cases) {
+    std::string case_text;
+    arcverify::append_case_text(case_text, "id", p);
+    int m = 0;
+    for (const auto& name : {"certified", "nlopt_slsqp", "general_poly_slsqp"}) {
+      const auto r = arcverify::run_method(*arcverify::find_method(name), p, {});
+      for (arcverify::OptionsText* options : {&shared, &per_method[m++]}) {
+        std::string line = case_text;
+        arcverify::append_method_text(line, r, *options);
+        BOOST_TEST(line == text_of("id", p, r), name);
+      }
+    }
+  }
   arcverify::MethodResult r;
   r.method = "m";
   r.status = arcverify::Status::ok;

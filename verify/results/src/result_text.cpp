@@ -212,8 +212,7 @@ void append_optional_fields(std::string& out, const MethodResult& r) {
 
 }  // namespace
 
-void append_result_text(std::string& out, const std::string& case_id, const Problem& p,
-                        const MethodResult& r) {
+void append_case_text(std::string& out, const std::string& case_id, const Problem& p) {
   out += "{\"case_id\":";
   append_string(out, case_id);
   fmt::format_to(std::back_inserter(out), ",\"case\":{{\"n\":{},\"tf\":", p.n);
@@ -224,7 +223,21 @@ void append_result_text(std::string& out, const std::string& case_id, const Prob
   append_number(out, p.c);
   append_key(out, "kappa");
   append_number(out, kappa(p));
-  out += "},\"method\":";
+  out += '}';
+}
+
+const std::string& OptionsText::of(const Options& options) {
+  if (!valid_ || options != options_) {
+    options_ = options;
+    text_.clear();
+    append_options(text_, options);
+    valid_ = true;
+  }
+  return text_;
+}
+
+void append_method_text(std::string& out, const MethodResult& r, OptionsText& options_text) {
+  out += ",\"method\":";
   append_string(out, r.method);
   append_key(out, "status");
   append_string(out, std::string(to_string(r.status)));
@@ -252,9 +265,16 @@ void append_result_text(std::string& out, const std::string& case_id, const Prob
                  r.evaluations);
   append_number(out, r.wall_time_s);
   append_key(out, "options");
-  append_options(out, r.options);
+  out += options_text.of(r.options);
   append_optional_fields(out, r);
   out += '}';
+}
+
+void append_result_text(std::string& out, const std::string& case_id, const Problem& p,
+                        const MethodResult& r) {
+  OptionsText options;
+  append_case_text(out, case_id, p);
+  append_method_text(out, r, options);
 }
 
 }  // namespace arcverify

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -51,6 +52,13 @@ bool write_all(int fd, const std::string& data) {
   try {
     std::string buffer, lines;
     char chunk[256];
+    // What stays the same from line to line, made once: each method's spec and options text,
+    // and the case's part of its lines (its methods' tasks come one after another).
+    std::vector<const MethodSpec*> specs;
+    for (const auto& name : grid.methods) specs.push_back(find_method(name));
+    std::vector<OptionsText> options_texts(grid.methods.size());
+    std::size_t text_case = SIZE_MAX;
+    std::string case_text;
     while (true) {
       const std::size_t newline = buffer.find('\n');
       if (newline == std::string::npos) {
@@ -68,10 +76,15 @@ bool write_all(int fd, const std::string& data) {
       for (std::size_t index = first; index < first + count; ++index) {
         const Task& t = tasks.at(index);
         const GridCase& c = grid.cases[t.case_index];
-        const MethodResult r =
-            run_method(*find_method(grid.methods[t.method_index]), c.problem, grid.options);
+        const MethodResult r = run_method(*specs.at(t.method_index), c.problem, grid.options);
         lines += r.status == Status::ok ? '1' : '0';
-        append_result_text(lines, c.id(), c.problem, r);
+        if (t.case_index != text_case) {
+          case_text.clear();
+          append_case_text(case_text, c.id(), c.problem);
+          text_case = t.case_index;
+        }
+        lines += case_text;
+        append_method_text(lines, r, options_texts[t.method_index]);
         lines += '\n';
         const auto now = Clock::now();
         if (index + 1 == first + count || lines.size() >= flush_bytes ||
