@@ -3,6 +3,7 @@
 #include <fmt/compile.h>
 #include <fmt/format.h>
 
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <string_view>
@@ -46,29 +47,20 @@ void append_number(std::string& out, double v) {
     out += std::signbit(v) ? "-0.0" : "0.0";
     return;
   }
-  // fmt's shortest round-trip text ("1234.5", "0.0001", "1e-05", "1.5e+20"), read back as
-  // digits d1..dk and the position n of the decimal point: v = 0.d1..dk x 10^n.
-  char buffer[40];  // the longest shortest form is 24 characters ("-2.2250738585072014e-308")
-  char* const end = fmt::format_to(buffer, FMT_COMPILE("{}"), v);
+  // The shortest round-trip digits d1..dk in scientific form ("-1.2345e+03"; std::to_chars,
+  // Ryu), and the position n of the decimal point: v = 0.d1..dk x 10^n.
+  char buffer[40];  // the longest is 24 characters ("-2.2250738585072014e-308")
+  const auto [end, error] =
+      std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::scientific);
+  (void)error;  // 40 characters always suffice
   *end = '\0';
   const char* p = buffer;
   if (*p == '-') out += *p++;
   Digits digits;
-  long n = 0;
-  bool before_point = true;
-  for (; *p != '\0' && *p != 'e'; ++p) {
-    if (*p == '.') {
-      before_point = false;
-      continue;
-    }
-    if (digits.empty() && *p == '0') {  // a leading zero moves the point, not a digit
-      if (!before_point) --n;
-      continue;
-    }
-    digits += *p;
-    if (before_point) ++n;
+  for (; *p != 'e'; ++p) {
+    if (*p != '.') digits += *p;
   }
-  if (*p == 'e') n += std::strtol(p + 1, nullptr, 10);
+  const long n = std::strtol(p + 1, nullptr, 10) + 1;
   while (digits.size() > 1 && digits.back() == '0') digits.pop_back();
   const long k = static_cast<long>(digits.size());
   if (k <= n && n <= 15) {
