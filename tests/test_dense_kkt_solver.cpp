@@ -4,7 +4,7 @@
 // at their boundaries.
 #define BOOST_TEST_MODULE dense_kkt_solver
 #include <Eigen/Dense>
-#include <IpIpoptApplication.hpp>
+#include <IpOptionsList.hpp>
 #include <boost/test/unit_test.hpp>
 #include <random>
 #include <vector>
@@ -189,8 +189,7 @@ BOOST_AUTO_TEST_CASE(an_index_out_of_range_is_iflag_1) {
 
 // Up to dense_kkt_max_dimension the dense solver, past it MUMPS; the scaling none either way.
 BOOST_AUTO_TEST_CASE(the_solver_is_dense_up_to_its_dimension_and_mumps_past_it) {
-  auto app = IpoptApplicationFactory();
-  auto& options = *app->Options();
+  Ipopt::OptionsList options;  // not an application's: Ipopt leaks one it destroys (LSan)
   std::string solver, scaling;
   choose_kkt_solver(options, dense_kkt_max_dimension);
   options.GetStringValue("linear_solver", solver, "");
