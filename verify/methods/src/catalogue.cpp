@@ -5,6 +5,7 @@
 #include <climits>
 #include <exception>
 #include <stdexcept>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -187,7 +188,7 @@ std::vector<std::string> parse_method_list(std::string_view list) {
 
 MethodResult run_method(const MethodSpec& spec, const Problem& problem,
                         const OptionOverrides& overrides) {
-  const Options options = merged_options(spec, overrides);
+  Options options = merged_options(spec, overrides);
   const auto start = std::chrono::steady_clock::now();
   MethodResult r;
   try {
@@ -198,7 +199,7 @@ MethodResult run_method(const MethodSpec& spec, const Problem& problem,
     r.message = std::string("exception: ") + e.what();
   }
   r.method = spec.name;
-  r.options = options;
+  r.options = std::move(options);  // the run is done with them
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }
