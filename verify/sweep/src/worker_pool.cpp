@@ -171,8 +171,8 @@ void WorkerPool::shutdown(bool kill) {
   workers_.clear();
 }
 
-void WorkerPool::record_lost(const Worker& w, Status status, const std::string& why) {
-  const Task& t = tasks_[w.task];
+void WorkerPool::record_lost(std::size_t task, Status status, const std::string& why) {
+  const Task& t = tasks_[task];
   MethodResult r;
   r.method = grid_.methods[t.method_index];
   r.status = status;
@@ -189,45 +189,51 @@ void WorkerPool::record_lost(const Worker& w, Status status, const std::string& 
 
 // Tasks go out in batches, so that a worker costs the sweep a message and a write per batch,
 // not per task: at most max_batch, and fewer as the end nears (a quarter of a fair share), so
-// that no worker holds the last tasks while the others idle. The suspects of a lost batch go
-// out first, one at a time.
+// that no worker holds the last tasks while the others idle. Each worker holds two batches, so
+// that the next one is already in its pipe when it ends one (with one, it idled for the
+// parent's read, record and answer after every batch: about a sixth of the fastest methods'
+// sweep). The suspects of a lost batch go out first, one at a time; then the batches a lost
+// worker never started.
 void WorkerPool::dispatch() {
-  constexpr std::size_t max_batch = 64;
+  constexpr std::size_t max_batch = 64, depth = 2;
   for (auto& w : workers_) {
-    if (w.busy) continue;
-    std::size_t first = 0, count = 0;
-    if (!suspects_.empty()) {
-      first = suspects_.front();
-      count = 1;
-      suspects_.pop_front();
-    } else if (next_ < tasks_.size()) {
-      const std::size_t fair = (tasks_.size() - next_) / (4 * workers_.size());
-      count = std::clamp<std::size_t>(fair, 1, max_batch);
-      first = next_;
-      next_ += count;
-    } else {
-      continue;
+    while (w.batches.size() < depth) {
+      Batch b;
+      if (!suspects_.empty()) {
+        b = {suspects_.front(), suspects_.front() + 1};
+        suspects_.pop_front();
+      } else if (!returned_.empty()) {
+        b = returned_.front();
+        returned_.pop_front();
+      } else if (next_ < tasks_.size()) {
+        const std::size_t fair = (tasks_.size() - next_) / (4 * workers_.size());
+        b = {next_, next_ + std::clamp<std::size_t>(fair, 1, max_batch)};
+        next_ = b.end;
+      } else {
+        break;
+      }
+      if (!w.busy()) w.started = Clock::now();
+      w.batches.push_back(b);
+      // A failed write means the worker is gone: the poll sees its end and records the loss.
+      write_all(w.to, fmt::format("{} {}\n", b.next, b.end - b.next));
     }
-    w.task = first;
-    w.batch_end = first + count;
-    w.busy = true;
-    w.started = Clock::now();
-    // A failed write means the worker is gone: the poll sees its end and records this task
-    // as crashed.
-    write_all(w.to, fmt::format("{} {}\n", first, count));
   }
 }
 
-// A worker died or hung with tasks of its batch unreported. With one, that task is the culprit:
-// recorded with the status and reason. With several, the culprit may be any of them (the lines
-// of those before it may have been unwritten): each runs again alone, and the culprit then
-// fails alone, exactly attributed; a hang costs its case_timeout_s twice.
+// A worker died or hung with tasks of its running batch unreported. With one, that task is the
+// culprit: recorded with the status and reason. With several, the culprit may be any of them
+// (the lines of those before it may have been unwritten): each runs again alone, and the
+// culprit then fails alone, exactly attributed; a hang costs its case_timeout_s twice. The
+// batch waiting behind it never started (a worker writes a batch's last line before it reads
+// the next): it goes out again whole.
 void WorkerPool::lose(const Worker& w, Status status, const std::string& why) {
-  if (w.batch_end - w.task == 1) {
-    record_lost(w, status, why);
-    return;
+  const Batch& running = w.batches.front();
+  if (running.end - running.next == 1) {
+    record_lost(running.next, status, why);
+  } else {
+    for (std::size_t t = running.next; t < running.end; ++t) suspects_.push_back(t);
   }
-  for (std::size_t t = w.task; t < w.batch_end; ++t) suspects_.push_back(t);
+  returned_.insert(returned_.end(), w.batches.begin() + 1, w.batches.end());
 }
 
 void WorkerPool::read_from(Worker& w) {
@@ -245,9 +251,8 @@ void WorkerPool::read_from(Worker& w) {
             w.buffer[start] == '1');
     start = newline + 1;
     ++finished_;
-    ++w.task;
     w.started = Clock::now();  // the next task's time starts now
-    if (w.task == w.batch_end) w.busy = false;
+    if (++w.batches.front().next == w.batches.front().end) w.batches.pop_front();
   }
   w.buffer.erase(0, start);
   flush_();
@@ -261,7 +266,7 @@ void WorkerPool::replace_dead(Worker& w) {
   w.to = w.from = -1;  // or the replacement's child would close its own new pipes
   while (waitpid(w.pid, &status, 0) < 0 && errno == EINTR) {
   }
-  if (w.busy) {
+  if (w.busy()) {
     const std::string why = WIFSIGNALED(status)
                                 ? fmt::format("worker died on signal {} ({})", WTERMSIG(status),
                                               strsignal(WTERMSIG(status)))
@@ -290,7 +295,7 @@ void WorkerPool::run(const volatile std::sig_atomic_t& stop) {
       Worker& w = workers_[i];
       if (ready > 0 && (fds[i].revents & (POLLIN | POLLHUP | POLLERR))) {
         read_from(w);
-      } else if (w.busy && Clock::now() - w.started > timeout) {
+      } else if (w.busy() && Clock::now() - w.started > timeout) {
         replace_hung(w);
       }
     }

@@ -43,15 +43,20 @@ class WorkerPool {
 
  private:
   using Clock = std::chrono::steady_clock;
+  // Tasks [next, end) of one batch sent to a worker: next is the first not yet reported.
+  struct Batch {
+    std::size_t next = 0, end = 0;
+  };
   struct Worker {
     pid_t pid = -1;
     int to = -1;    // task pipe, parent's end
     int from = -1;  // result pipe, parent's end
     std::string buffer;
-    bool busy = false;
-    std::size_t task = 0;       // the task it runs now
-    std::size_t batch_end = 0;  // one past its batch's last task
-    Clock::time_point started;
+    // The batches sent and not yet reported, in order: the front one runs, the next waits in
+    // the task pipe, so that the worker never idles while the parent answers.
+    std::deque<Batch> batches;
+    Clock::time_point started;  // of the task it runs now
+    bool busy() const { return !batches.empty(); }
   };
 
   Worker spawn();
@@ -60,7 +65,7 @@ class WorkerPool {
   void read_from(Worker& w);
   void replace_dead(Worker& w);
   void replace_hung(Worker& w);
-  void record_lost(const Worker& w, Status status, const std::string& why);
+  void record_lost(std::size_t task, Status status, const std::string& why);
   static void stop_worker(Worker& w, bool kill);
 
   const Grid& grid_;
@@ -69,6 +74,7 @@ class WorkerPool {
   Flush flush_;
   std::vector<Worker> workers_;
   std::deque<std::size_t> suspects_;  // tasks of a lost batch, to run again one at a time
+  std::deque<Batch> returned_;        // batches a lost worker never started, to send again
   std::size_t next_ = 0;
   std::size_t finished_ = 0;
 };
