@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Issue 13's figures in one run, so that the next person can see whether a change made things
 # faster: the methods' Google Benchmark medians (with issue 11's targets for the bound methods),
-# the default grid's wall time, the sweep's rate
-# against its methods' own, Ipopt's median per case, MMA at the switch, ISRES, and the report's
-# memory, time and file sizes. Not a test: it prints numbers, and says which targets it meets.
+# the default grid's wall time, the sweep's rate against its methods' own, Ipopt's median per
+# case, MMA at the switch, ISRES, and the report's memory, time and file sizes. Not a test: it
+# prints numbers, and says which targets it meets.
 #
 #   bash scripts/bench.sh [BUILD_DIR]       (default: build; a Release build of this checkout)
 #
