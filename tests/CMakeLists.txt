@@ -72,7 +72,7 @@ add_test(NAME nightly_three_nights
                  ${CMAKE_CURRENT_BINARY_DIR}/nightly_three_nights)
 set_tests_properties(nightly_three_nights PROPERTIES TIMEOUT 300 LABELS long)
 
-# The README's main job on the built-in default grid (2,160 cases x 9 methods, ~1 minute on
+# The README's main job on the built-in default grid (2,160 cases x 12 methods, 15-18 s on
 # 2 cores): a clean run must exit 0 with every method and every erratum in the report.
 add_test(NAME default_run
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:arcverify>
