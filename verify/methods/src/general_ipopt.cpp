@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "adapters.hpp"
-#include "coarse_cpu_clock.hpp"
 #include "dense_kkt_solver.hpp"
 #include "general_exchange.hpp"
 #include "general_slsqp.hpp"
@@ -171,10 +170,7 @@ GeneralInner solve_once(const Options& o, const GeneralFormulation& f, const Eig
       opts.SetNumericValue("warm_start_mult_bound_push", 1e-9);
     }
     Ipopt::SmartPtr<GeneralTnlp> tnlp = new GeneralTnlp(f, start, start_mu);
-    const auto status = [&] {
-      const CoarseCpuClock cheap_timers;  // Ipopt's ~100 getrusage calls an iteration
-      return app->OptimizeTNLP(tnlp);
-    }();
+    const auto status = optimize(*app, tnlp);
     out.status = to_status(status);
     out.message = std::string("Ipopt: ") + status_text(status);
     out.y = tnlp->solution();

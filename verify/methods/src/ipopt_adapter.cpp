@@ -9,7 +9,6 @@
 
 #include "adapters.hpp"
 #include "arcverify/methods/exchange.hpp"
-#include "coarse_cpu_clock.hpp"
 #include "dense_kkt_solver.hpp"
 #include "ipopt_session.hpp"
 
@@ -159,10 +158,7 @@ InnerOutcome solve_once(const Options& o, const Formulation& formulation,
     choose_kkt_solver(opts, kkt_dimension(2, 1, formulation.node_count()),
                       option_string(o, "linear_solver"));
     Ipopt::SmartPtr<ArcTnlp> tnlp = new ArcTnlp(formulation, start);
-    const auto status = [&] {
-      const CoarseCpuClock cheap_timers;  // Ipopt's ~100 getrusage calls an iteration
-      return app->OptimizeTNLP(tnlp);
-    }();
+    const auto status = optimize(*app, tnlp);
     out.status = to_status(status);
     out.message = std::string("Ipopt: ") + status_text(status);
     out.y = tnlp->solution();

@@ -1,5 +1,7 @@
 #include "ipopt_session.hpp"
 
+#include "coarse_cpu_clock.hpp"
+
 #include <malloc.h>
 #include <IpSolveStatistics.hpp>
 
@@ -113,6 +115,12 @@ Ipopt::OptionsList& baseline_options(Ipopt::IpoptApplication& app) {
   opts.SetStringValue("linear_solver", "mumps");  // choose_kkt_solver may take the dense one
   opts.SetStringValue("linear_system_scaling", "none");
   return opts;
+}
+
+Ipopt::ApplicationReturnStatus optimize(Ipopt::IpoptApplication& app,
+                                        const Ipopt::SmartPtr<Ipopt::TNLP>& tnlp) {
+  const CoarseCpuClock cheap_timers;
+  return app.OptimizeTNLP(tnlp);
 }
 
 IpoptCounts last_solve_counts(Ipopt::IpoptApplication& app) {

@@ -21,6 +21,11 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> ipopt_application(std::string& error);
 // the exact Hessian, no warm start, MUMPS with no linear-system scaling (Ipopt's default).
 Ipopt::OptionsList& baseline_options(Ipopt::IpoptApplication& app);
 
+// OptimizeTNLP with Ipopt's timers on the coarse clock (coarse_cpu_clock.hpp): its ~100
+// getrusage calls an iteration cost one system call a millisecond.
+Ipopt::ApplicationReturnStatus optimize(Ipopt::IpoptApplication& app,
+                                        const Ipopt::SmartPtr<Ipopt::TNLP>& tnlp);
+
 const char* status_text(Ipopt::ApplicationReturnStatus s);
 Status to_status(Ipopt::ApplicationReturnStatus s);
 // Solved_To_Acceptable_Level and a few failures still leave a point worth judging.

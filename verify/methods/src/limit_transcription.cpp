@@ -16,7 +16,6 @@
 
 #include "adapters.hpp"
 #include "arcverify/solver/derived.hpp"
-#include "coarse_cpu_clock.hpp"
 #include "ipopt_session.hpp"
 
 namespace arcverify::detail {
@@ -217,10 +216,7 @@ MethodResult transcribe(const Problem& problem, const Options& o) {
   opts.SetNumericValue("mu_init", option_double(o, "mu_init"));
   opts.SetStringValue("nlp_scaling_method", "none");
   Ipopt::SmartPtr<TranscriptionTnlp> tnlp = new TranscriptionTnlp(t);
-  const auto status = [&] {
-    const CoarseCpuClock cheap_timers;  // Ipopt's ~100 getrusage calls an iteration
-    return app->OptimizeTNLP(tnlp);
-  }();
+  const auto status = optimize(*app, tnlp);
   const IpoptCounts counts = last_solve_counts(*app);
   r.iterations = counts.iterations;
   r.evaluations = counts.evaluations;

@@ -1,6 +1,5 @@
 #include "arcverify/results/result_text.hpp"
 
-#include <fmt/compile.h>
 #include <fmt/format.h>
 
 #include <charconv>
@@ -17,7 +16,6 @@ namespace {
 // At most 17 significant digits, without the heap.
 class Digits {
  public:
-  bool empty() const { return size_ == 0; }
   std::size_t size() const { return size_; }
   char back() const { return text_[size_ - 1]; }
   char operator[](std::size_t i) const { return text_[i]; }
