@@ -11,6 +11,7 @@
 #include "arcverify/methods/candidate.hpp"
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/proof/interval_proof.hpp"
+#include "arcverify/results/result_text.hpp"
 #include "arcverify/solver/certified.hpp"
 #include "arcverify/solver/certified_max.hpp"
 #include "arcverify/solver/closed_form.hpp"
@@ -32,25 +33,29 @@ const std::vector<Problem>& cases() {
   return list;
 }
 
-void BM_method(benchmark::State& state, const char* name) {
-  const auto* spec = arcverify::find_method(name);
-  if (!spec) {
-    state.SkipWithError("unknown method");
-    return;
-  }
-  // ARCVERIFY_BENCH_OPTIONS="ipopt.nodes=8,ipopt.tol=1e-10" times other option sets.
+// ARCVERIFY_BENCH_OPTIONS="ipopt.nodes=8,ipopt.tol=1e-10" times other option sets.
+arcverify::OptionOverrides overrides_from_environment(const arcverify::MethodSpec& spec) {
   arcverify::OptionOverrides overrides;
   if (const char* env = std::getenv("ARCVERIFY_BENCH_OPTIONS")) {
     std::string list = env;
     for (std::size_t start = 0; start < list.size();) {
       const std::size_t end = std::min(list.find(',', start), list.size());
       const std::string item = list.substr(start, end - start);
-      if (item.rfind(spec->name + ".", 0) == 0) arcverify::add_override(overrides, item);
+      if (item.rfind(spec.name + ".", 0) == 0) arcverify::add_override(overrides, item);
       start = end + 1;
     }
   }
+  return overrides;
+}
+
+void BM_method(benchmark::State& state, const char* name) {
+  const auto* spec = arcverify::find_method(name);
+  if (!spec) {
+    state.SkipWithError("unknown method");
+    return;
+  }
   const auto& list = cases();
-  const auto options = arcverify::merged_options(*spec, overrides);
+  const auto options = arcverify::merged_options(*spec, overrides_from_environment(*spec));
   std::size_t i = 0;
   for (auto _ : state) {
     auto r = spec->run(list[i++ % list.size()], options);
@@ -146,6 +151,37 @@ void BM_candidate_round_trip(benchmark::State& state) {
   }
 }
 
+// The sweep worker's own work per result, next to BM_method's (the same cases and options): the
+// method through run_method (options merged per call, the clock, the result's name and
+// options) and its line's text (append_method_text, the options text made once per method, as
+// the worker does). Their sum over BM_method's is what a worker adds before a write.
+void BM_run_method(benchmark::State& state, const char* name) {
+  const auto* spec = arcverify::find_method(name);
+  const auto overrides = overrides_from_environment(*spec);
+  const auto& list = cases();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    auto r = arcverify::run_method(*spec, list[i++ % list.size()], overrides);
+    benchmark::DoNotOptimize(r);
+  }
+}
+
+void BM_method_text(benchmark::State& state, const char* name) {
+  const auto* spec = arcverify::find_method(name);
+  const auto overrides = overrides_from_environment(*spec);
+  std::vector<arcverify::MethodResult> results;
+  for (const auto& p : cases()) results.push_back(arcverify::run_method(*spec, p, overrides));
+  arcverify::OptionsText options_text;
+  std::string line;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    line.clear();
+    arcverify::append_method_text(line, results[i++ % results.size()], options_text);
+    benchmark::DoNotOptimize(line.data());
+  }
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * line.size()));
+}
+
 BENCHMARK(BM_closed_form_formula);
 BENCHMARK(BM_physical_limit_formula);
 BENCHMARK(BM_candidate_round_trip);
@@ -173,5 +209,9 @@ BENCHMARK_CAPTURE(BM_method, nlopt_cobyla, "nlopt_cobyla");
 BENCHMARK_CAPTURE(BM_method, nlopt_mma, "nlopt_mma");
 BENCHMARK_CAPTURE(BM_method, nlopt_auglag, "nlopt_auglag");
 BENCHMARK_CAPTURE(BM_method, nlopt_isres, "nlopt_isres");
+BENCHMARK_CAPTURE(BM_run_method, closed_form, "closed_form");
+BENCHMARK_CAPTURE(BM_run_method, certified, "certified");
+BENCHMARK_CAPTURE(BM_method_text, closed_form, "closed_form");
+BENCHMARK_CAPTURE(BM_method_text, certified, "certified");
 
 BENCHMARK_MAIN();

@@ -4,7 +4,7 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdlib>
+#include <cstring>
 #include <string_view>
 #include <variant>
 
@@ -13,116 +13,132 @@
 namespace arcverify {
 namespace {
 
-// At most 17 significant digits, without the heap.
-class Digits {
- public:
-  std::size_t size() const { return size_; }
-  char back() const { return text_[size_ - 1]; }
-  char operator[](std::size_t i) const { return text_[i]; }
-  void pop_back() { --size_; }
-  Digits& operator+=(char c) {
-    text_[size_++] = c;
-    return *this;
-  }
-  std::string_view view(std::size_t from = 0, std::size_t count = std::string_view::npos) const {
-    return std::string_view(text_, size_).substr(from, count);
-  }
-
- private:
-  char text_[32] = {};
-  std::size_t size_ = 0;
-};
+using namespace std::string_view_literals;
 
 // A double as nlohmann's dump writes it: the shortest digits that round-trip, laid out as its
 // format_buffer does (plain with ".0" for 1e-4 < |v| < 1e15 integers and decimals, else
-// d.ddde+XX), null for NaN and infinities.
+// d.ddde+XX), null for NaN and infinities. The digits are std::to_chars's (Ryu) in scientific
+// form, "-d.ddde+XX", read off in one pass; the text is laid out in a buffer and appended once.
 void append_number(std::string& out, double v) {
   if (!std::isfinite(v)) {
-    out += "null";
+    out += "null"sv;
     return;
   }
   if (v == 0.0) {
-    out += std::signbit(v) ? "-0.0" : "0.0";
+    out += std::signbit(v) ? "-0.0"sv : "0.0"sv;
     return;
   }
-  // The shortest round-trip digits d1..dk in scientific form ("-1.2345e+03"; std::to_chars,
-  // Ryu), and the position n of the decimal point: v = 0.d1..dk x 10^n.
-  char buffer[40];  // the longest is 24 characters ("-2.2250738585072014e-308")
-  const auto [end, error] =
-      std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::scientific);
-  (void)error;  // 40 characters always suffice
-  *end = '\0';
-  const char* p = buffer;
-  if (*p == '-') out += *p++;
-  Digits digits;
-  for (; *p != 'e'; ++p) {
-    if (*p != '.') digits += *p;
+  char scientific[40];  // the longest is 24 characters ("-2.2250738585072014e-308")
+  const char* const end =
+      std::to_chars(scientific, scientific + sizeof scientific, v, std::chars_format::scientific)
+          .ptr;
+  const char* p = scientific;
+  char text[48];  // the longest is 24 characters again, laid out
+  char* t = text;
+  if (*p == '-') *t++ = *p++;
+  // The digits d1..dk and the position n of the decimal point: v = 0.d1..dk x 10^n.
+  char digits[20];
+  std::size_t k = 0;
+  digits[k++] = *p++;
+  if (*p == '.') {
+    for (++p; *p != 'e'; ++p) digits[k++] = *p;
   }
-  const long n = std::strtol(p + 1, nullptr, 10) + 1;
-  while (digits.size() > 1 && digits.back() == '0') digits.pop_back();
-  const long k = static_cast<long>(digits.size());
-  if (k <= n && n <= 15) {
-    out += digits.view();
-    out.append(static_cast<std::size_t>(n - k), '0');
-    out += ".0";
+  ++p;  // the 'e'
+  const bool negative = *p++ == '-';
+  long exponent = 0;
+  for (; p < end; ++p) exponent = 10 * exponent + (*p - '0');
+  const long n = (negative ? -exponent : exponent) + 1;
+  while (k > 1 && digits[k - 1] == '0') --k;
+  const auto put = [&t](const char* from, std::size_t count) {
+    std::memcpy(t, from, count);
+    t += count;
+  };
+  const auto zeros = [&t](long count) {
+    for (long i = 0; i < count; ++i) *t++ = '0';
+  };
+  const long digit_count = static_cast<long>(k);
+  if (digit_count <= n && n <= 15) {
+    put(digits, k);
+    zeros(n - digit_count);
+    put(".0", 2);
   } else if (0 < n && n <= 15) {
-    out += digits.view(0, static_cast<std::size_t>(n));
-    out += '.';
-    out += digits.view(static_cast<std::size_t>(n));
+    put(digits, static_cast<std::size_t>(n));
+    *t++ = '.';
+    put(digits + n, k - static_cast<std::size_t>(n));
   } else if (-4 < n && n <= 0) {
-    out += "0.";
-    out.append(static_cast<std::size_t>(-n), '0');
-    out += digits.view();
+    put("0.", 2);
+    zeros(-n);
+    put(digits, k);
   } else {
-    out += digits[0];
+    *t++ = digits[0];
     if (k > 1) {
-      out += '.';
-      out += digits.view(1);
+      *t++ = '.';
+      put(digits + 1, k - 1);
     }
-    fmt::format_to(std::back_inserter(out), "e{}{:02}", n - 1 < 0 ? '-' : '+', std::abs(n - 1));
+    const long e = n - 1;
+    *t++ = 'e';
+    *t++ = e < 0 ? '-' : '+';
+    const long magnitude = e < 0 ? -e : e;
+    if (magnitude < 10) *t++ = '0';
+    t = std::to_chars(t, text + sizeof text, magnitude).ptr;
   }
+  out.append(text, static_cast<std::size_t>(t - text));
+}
+
+void append_integer(std::string& out, long long v) {
+  char text[24];
+  out.append(text, static_cast<std::size_t>(std::to_chars(text, text + sizeof text, v).ptr - text));
 }
 
 // A string as nlohmann's dump escapes it. Text with bytes past ASCII goes through nlohmann
 // itself, which checks that it is UTF-8 (and throws where it is not, as result_line would).
-void append_string(std::string& out, const std::string& s) {
-  bool plain = true;  // nothing to escape: the common case, copied whole
+void append_escaped(std::string& out, std::string_view s);
+void append_string(std::string& out, std::string_view s) {
+  // One pass without an early exit, which the compiler vectorizes: bytes past ASCII, and bytes
+  // to escape (none: the common case, copied whole).
+  unsigned high = 0, special = 0;
   for (const char c : s) {
     const auto u = static_cast<unsigned char>(c);
-    if (u >= 0x80) {
-      out += Json(s).dump();
-      return;
-    }
-    plain = plain && u >= 0x20 && c != '"' && c != '\\';
+    high |= u & 0x80U;
+    special |= static_cast<unsigned>(u < 0x20 || u == '"' || u == '\\');
   }
+  if (high != 0) {
+    out += Json(std::string(s)).dump();
+    return;
+  }
+  const bool plain = special == 0;
   out += '"';
   if (plain) {
     out += s;
-    out += '"';
-    return;
+  } else {
+    append_escaped(out, s);
   }
+  out += '"';
+}
+
+void append_escaped(std::string& out, std::string_view s) {
   for (const char c : s) {
     switch (c) {
       case '"':
-        out += "\\\"";
+        out += "\\\""sv;
         break;
       case '\\':
-        out += "\\\\";
+        out += "\\\\"sv;
         break;
       case '\b':
-        out += "\\b";
+        out += "\\b"sv;
         break;
       case '\f':
-        out += "\\f";
+        out += "\\f"sv;
         break;
       case '\n':
-        out += "\\n";
+        out += "\\n"sv;
         break;
       case '\r':
-        out += "\\r";
+        out += "\\r"sv;
         break;
       case '\t':
-        out += "\\t";
+        out += "\\t"sv;
         break;
       default:
         if (static_cast<unsigned char>(c) < 0x20) {
@@ -132,13 +148,6 @@ void append_string(std::string& out, const std::string& s) {
         }
     }
   }
-  out += '"';
-}
-
-void append_key(std::string& out, const char* key) {
-  out += ",\"";
-  out += key;
-  out += "\":";
 }
 
 void append_pair(std::string& out, const std::pair<double, double>& p) {
@@ -165,7 +174,7 @@ void append_options(std::string& out, const Options& options) {
           } else if constexpr (std::is_same_v<T, double>) {
             append_number(out, v);
           } else {
-            fmt::format_to(std::back_inserter(out), "{}", v);
+            append_integer(out, v);
           }
         },
         value);
@@ -176,42 +185,49 @@ void append_options(std::string& out, const Options& options) {
 // The optional fields, in result_to_json's order.
 void append_optional_fields(std::string& out, const MethodResult& r) {
   if (r.lambda2_interval) {
-    append_key(out, "lambda2_interval");
+    out += R"(,"lambda2_interval":)"sv;
     append_pair(out, *r.lambda2_interval);
   }
   if (r.s_bracket) {
-    append_key(out, "s_bracket");
+    out += R"(,"s_bracket":)"sv;
     append_pair(out, *r.s_bracket);
   }
   if (r.proved) {
-    append_key(out, "proved");
-    out += *r.proved ? "true" : "false";
+    out += R"(,"proved":)"sv;
+    out += *r.proved ? "true"sv : "false"sv;
   }
   if (r.example_s_max) {
-    append_key(out, "example_s_max");
+    out += R"(,"example_s_max":)"sv;
     append_number(out, *r.example_s_max);
   }
   if (r.claimed_s_max) {
-    append_key(out, "claimed_s_max");
+    out += R"(,"claimed_s_max":)"sv;
     append_number(out, *r.claimed_s_max);
   }
-  if (r.exchange_rounds)
-    fmt::format_to(std::back_inserter(out), ",\"exchange_rounds\":{}", *r.exchange_rounds);
-  if (r.node_count) fmt::format_to(std::back_inserter(out), ",\"nodes\":{}", *r.node_count);
+  if (r.exchange_rounds) {
+    out += R"(,"exchange_rounds":)"sv;
+    append_integer(out, *r.exchange_rounds);
+  }
+  if (r.node_count) {
+    out += R"(,"nodes":)"sv;
+    append_integer(out, *r.node_count);
+  }
 }
 
 }  // namespace
 
 void append_case_text(std::string& out, const std::string& case_id, const Problem& p) {
-  out += "{\"case_id\":";
+  out += "{\"case_id\":"sv;
   append_string(out, case_id);
-  fmt::format_to(std::back_inserter(out), ",\"case\":{{\"n\":{},\"tf\":", p.n);
+  out += ",\"case\":{\"n\":"sv;
+  append_integer(out, p.n);
+  out += R"(,"tf":)"sv;
   append_number(out, p.tf);
-  append_key(out, "phi");
+  out += R"(,"phi":)"sv;
   append_number(out, p.phi);
-  append_key(out, "c");
+  out += R"(,"c":)"sv;
   append_number(out, p.c);
-  append_key(out, "kappa");
+  out += R"(,"kappa":)"sv;
   append_number(out, kappa(p));
   out += '}';
 }
@@ -227,34 +243,37 @@ const std::string& OptionsText::of(const Options& options) {
 }
 
 void append_method_text(std::string& out, const MethodResult& r, OptionsText& options_text) {
-  out += ",\"method\":";
+  out += ",\"method\":"sv;
   append_string(out, r.method);
-  append_key(out, "status");
-  append_string(out, std::string(to_string(r.status)));
-  append_key(out, "message");
+  out += R"(,"status":)"sv;
+  append_string(out, to_string(r.status));
+  out += R"(,"message":)"sv;
   append_string(out, r.message);
-  for (const auto& [key, value] :
-       {std::pair{"lambda1", r.lambda1}, {"lambda2", r.lambda2}, {"s_max", r.s_max}}) {
-    append_key(out, key);
+  for (const auto& [key, value] : {std::pair{R"(,"lambda1":)"sv, r.lambda1},
+                                   {R"(,"lambda2":)"sv, r.lambda2},
+                                   {R"(,"s_max":)"sv, r.s_max}}) {
+    out += key;
     append_number(out, value);
   }
-  append_key(out, "active_bound");
+  out += R"(,"active_bound":)"sv;
   if (r.active_bound == ActiveBound::unknown) {
-    out += "null";
+    out += "null"sv;
   } else {
-    append_string(out, std::string(to_string(r.active_bound)));
+    append_string(out, to_string(r.active_bound));
   }
-  for (const auto& [key, value] : {std::pair{"max_accel_ratio", r.max_accel_ratio},
-                                   {"max_accel_at", r.max_accel_at},
-                                   {"end_velocity", r.end_velocity}}) {
-    append_key(out, key);
+  for (const auto& [key, value] : {std::pair{R"(,"max_accel_ratio":)"sv, r.max_accel_ratio},
+                                   {R"(,"max_accel_at":)"sv, r.max_accel_at},
+                                   {R"(,"end_velocity":)"sv, r.end_velocity}}) {
+    out += key;
     append_number(out, value);
   }
-  fmt::format_to(std::back_inserter(out),
-                 ",\"iterations\":{},\"evaluations\":{},\"wall_time_s\":", r.iterations,
-                 r.evaluations);
+  out += R"(,"iterations":)"sv;
+  append_integer(out, r.iterations);
+  out += R"(,"evaluations":)"sv;
+  append_integer(out, r.evaluations);
+  out += R"(,"wall_time_s":)"sv;
   append_number(out, r.wall_time_s);
-  append_key(out, "options");
+  out += R"(,"options":)"sv;
   out += options_text.of(r.options);
   append_optional_fields(out, r);
   out += '}';
