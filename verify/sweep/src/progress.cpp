@@ -14,9 +14,7 @@ Progress::Progress(long long total, bool enabled)
       start_(std::chrono::steady_clock::now()),
       last_(start_) {}
 
-void Progress::step(bool failure) {
-  ++done_;
-  if (failure) ++failures_;
+void Progress::tick() {
   if (!enabled_) return;
   const auto now = std::chrono::steady_clock::now();
   const auto every = terminal_ ? std::chrono::milliseconds(200) : std::chrono::milliseconds(10000);

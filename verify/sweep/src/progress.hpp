@@ -8,7 +8,14 @@ namespace arcverify {
 class Progress {
  public:
   Progress(long long total, bool enabled);
-  void step(bool failure);
+  // A result: counted only.
+  void step(bool failure) {
+    ++done_;
+    if (failure) ++failures_;
+  }
+  // After a batch of results: redrawn when its time has come (one clock read a batch, not a
+  // result).
+  void tick();
   void finish();
 
  private:

@@ -1,6 +1,8 @@
 #include "arcverify/sweep/sweep.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <chrono>
@@ -63,43 +65,65 @@ class SignalScope {
   struct sigaction old_xfsz_ {};
 };
 
-// results.jsonl, appended whole lines at a time and flushed after each batch a worker sent, so
-// that a kill loses only what is in flight. Every write is checked: the first failure (a full disk)
-// stops the sweep.
+// results.jsonl, appended whole lines at a time: the lines of each read from a worker are
+// gathered and written with one system call after it, so that a kill loses only what is in
+// flight (stdio's 4 KiB buffer had cost a write every seven lines, most of the parent's system
+// time). Every write is checked: the first failure (a full disk) stops the sweep. On an
+// exception's path the lines gathered are still written, as far as they go.
 class ResultsFile {
  public:
   explicit ResultsFile(const std::string& path) : path_(path) {
-    file_ = std::fopen(path.c_str(), "abe");  // e: O_CLOEXEC, never inherited by a program
-    if (!file_) throw std::runtime_error("cannot open " + path + ": " + std::strerror(errno));
+    fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0666);
+    if (fd_ < 0) throw std::runtime_error("cannot open " + path + ": " + std::strerror(errno));
   }
   ~ResultsFile() {
-    if (file_) std::fclose(file_);
+    if (fd_ < 0) return;
+    (void)write_pending();
+    ::close(fd_);
   }
   ResultsFile(const ResultsFile&) = delete;
   ResultsFile& operator=(const ResultsFile&) = delete;
 
   void append(std::string_view line) {
-    if (std::fwrite(line.data(), 1, line.size(), file_) != line.size() ||
-        std::fputc('\n', file_) == EOF) {
-      throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
-    }
+    pending_ += line;
+    pending_ += '\n';
   }
-  // After each batch of lines from one read: a kill loses only what is in flight.
+  // After each batch of lines from one read.
   void flush() {
-    if (std::fflush(file_) != 0) {
-      throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(errno));
+    if (const int error = write_pending(); error != 0) {
+      throw std::runtime_error("cannot write " + path_ + ": " + std::strerror(error));
     }
   }
   void close() {
-    const int failed = std::fclose(file_);
-    file_ = nullptr;
+    flush();
+    const int failed = ::close(fd_);
+    fd_ = -1;
     if (failed != 0)
       throw std::runtime_error("cannot close " + path_ + ": " + std::strerror(errno));
   }
 
  private:
+  // 0, or the errno of the write that failed (what it wrote stays: a torn last line, which
+  // a resume drops and runs again).
+  int write_pending() {
+    std::size_t done = 0;
+    while (done < pending_.size()) {
+      const ssize_t w = ::write(fd_, pending_.data() + done, pending_.size() - done);
+      if (w < 0 && errno == EINTR) continue;
+      if (w <= 0) {
+        const int error = w < 0 ? errno : EIO;
+        pending_.clear();
+        return error;
+      }
+      done += static_cast<std::size_t>(w);
+    }
+    pending_.clear();
+    return 0;
+  }
+
   std::string path_;
-  std::FILE* file_ = nullptr;
+  int fd_ = -1;
+  std::string pending_;
 };
 
 // The manifest of this run: a new one, or the one being resumed (checked to be the same grid
@@ -132,9 +156,12 @@ std::vector<Task> plan_tasks(const Grid& grid, const Shard& shard, const detail:
   std::vector<Task> tasks;
   for (std::size_t i = 0; i < grid.cases.size(); ++i) {
     if (!in_shard(i, shard)) continue;
+    // A case's id only for a resume: making it cost a fresh sweep of the fastest methods a
+    // twentieth of its time.
+    const std::string id = done.keys.empty() ? std::string() : grid.cases[i].id();
     for (std::size_t m = 0; m < grid.methods.size(); ++m) {
       ++summary.expected;
-      if (done.keys.count(detail::task_key(grid.cases[i].id(), grid.methods[m]))) {
+      if (!done.keys.empty() && done.keys.count(detail::task_key(id, grid.methods[m]))) {
         ++summary.skipped;
         continue;
       }
@@ -185,7 +212,10 @@ SweepSummary run_sweep(const Grid& grid, const SweepOptions& options) {
           if (!ok) ++summary.not_ok;
           progress.step(!ok);
         },
-        [&] { results.flush(); });
+        [&] {
+          results.flush();
+          progress.tick();
+        });
     pool.run(interrupted);
     pool.shutdown(interrupted != 0);
     results.close();

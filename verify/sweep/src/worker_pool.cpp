@@ -23,6 +23,8 @@
 namespace arcverify::detail {
 namespace {
 
+constexpr int result_pipe_bytes = 1 << 20;
+
 bool write_all(int fd, const std::string& data) {
   std::size_t done = 0;
   while (done < data.size()) {
@@ -36,15 +38,15 @@ bool write_all(int fd, const std::string& data) {
 
 // A worker: reads batches of tasks, "first count" a line, and answers each task with one line,
 // its status ('1' ok, '0' not) and then its results line. Lines are written together (at the
-// batch's end, past 32 KiB, or 5 ms after the last write), since a write per line cost the
-// fastest methods more than their own work; a crash or hang therefore loses the lines not yet
-// written, and the parent runs those tasks again one at a time (WorkerPool::lose). Nothing may
-// unwind out of it into the parent's code: any exception ends the process (exit code 3), which
-// the parent records as the task's crash.
+// batch's end, past 256 KiB, or 5 ms after the last write), since every write and the wake-up
+// of the parent it causes cost the fastest methods as much as a few results; a crash or hang
+// therefore loses the lines not yet written, and the parent runs those tasks again one at a
+// time (WorkerPool::lose). Nothing may unwind out of it into the parent's code: any exception
+// ends the process (exit code 3), which the parent records as the task's crash.
 [[noreturn]] void worker_main(int task_fd, int result_fd, const Grid& grid,
                               const std::vector<Task>& tasks) {
   using Clock = std::chrono::steady_clock;
-  constexpr std::size_t flush_bytes = 32 << 10;
+  constexpr std::size_t flush_bytes = 256 << 10;
   constexpr auto flush_after = std::chrono::milliseconds(5);
   prctl(PR_SET_PDEATHSIG, SIGKILL);  // never outlive the sweep (kill -9 of the parent)
   signal(SIGINT, SIG_IGN);           // the parent decides what an interrupt means
@@ -146,6 +148,9 @@ WorkerPool::Worker WorkerPool::spawn() {
   }
   close(task_pipe[0]);
   close(result_pipe[1]);
+  // Room for a few batches' lines (64 KiB by default): the worker never waits for the parent
+  // to read. Where the system refuses (a user's limit on pipe memory), the default serves.
+  (void)fcntl(result_pipe[0], F_SETPIPE_SZ, result_pipe_bytes);
   Worker w;
   w.pid = pid;
   w.to = task_pipe[1];
@@ -188,14 +193,15 @@ void WorkerPool::record_lost(std::size_t task, Status status, const std::string&
 }
 
 // Tasks go out in batches, so that a worker costs the sweep a message and a write per batch,
-// not per task: at most max_batch, and fewer as the end nears (a quarter of a fair share), so
-// that no worker holds the last tasks while the others idle. Each worker holds two batches, so
+// not per task: at most max_batch (with 64, the fastest methods' sweep was about 4 % slower),
+// and fewer as the end nears (a quarter of a fair share), so that no worker holds the last
+// tasks while the others idle. Each worker holds two batches, so
 // that the next one is already in its pipe when it ends one (with one, it idled for the
 // parent's read, record and answer after every batch: about an eighth of the fastest methods'
 // sweep). The suspects of a lost batch go out first, one at a time; then the batches a lost
 // worker never started.
 void WorkerPool::dispatch() {
-  constexpr std::size_t max_batch = 64, depth = 2;
+  constexpr std::size_t max_batch = 256, depth = 2;
   for (auto& w : workers_) {
     while (w.batches.size() < depth) {
       Batch b;
@@ -237,23 +243,22 @@ void WorkerPool::lose(const Worker& w, Status status, const std::string& why) {
 }
 
 void WorkerPool::read_from(Worker& w) {
-  char chunk[65536];
-  const ssize_t r = ::read(w.from, chunk, sizeof chunk);
+  const ssize_t r = ::read(w.from, read_buffer_.data(), read_buffer_.size());
   if (r < 0 && errno == EINTR) return;  // a signal, not a dead worker
   if (r <= 0) {
     replace_dead(w);
     return;
   }
-  w.buffer.append(chunk, static_cast<std::size_t>(r));
+  w.buffer.append(read_buffer_.data(), static_cast<std::size_t>(r));
   std::size_t start = 0, newline;
   while ((newline = w.buffer.find('\n', start)) != std::string::npos) {
     record_(std::string_view(w.buffer).substr(start + 1, newline - start - 1),
             w.buffer[start] == '1');
     start = newline + 1;
     ++finished_;
-    w.started = Clock::now();  // the next task's time starts now
     if (++w.batches.front().next == w.batches.front().end) w.batches.pop_front();
   }
+  if (start > 0) w.started = Clock::now();  // the next task's time starts now
   w.buffer.erase(0, start);
   flush_();
 }
