@@ -7,9 +7,9 @@
 #
 #   bash scripts/bench.sh [BUILD_DIR]       (default: build; a Release build of this checkout)
 #
-# About 4 minutes on the 2-core machine of the README (section 6, the 3,000,000-result report, only
-# with BENCH_BIG: see there). Scratch goes to a temporary directory that
-# is removed however the script ends.
+# About 4 minutes on the 2-core machine of the README (section 6, the 3,000,000-result report,
+# only with BENCH_BIG: see there). Scratch goes to a temporary directory that is removed however
+# the script ends.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
@@ -47,7 +47,7 @@ verdict() {  # verdict NAME VALUE OP TARGET
 
 echo "## 1. Google Benchmark medians (3 repetitions)"
 ARCVERIFY_BENCH_OPTIONS="certified.prove=0" "$bench" \
-  --benchmark_filter='BM_method/(closed_form|certified|ipopt|nlopt_mma|nlopt_isres)$|BM_bound_method|BM_physical_limit' \
+  --benchmark_filter='BM_method/(closed_form|certified|ipopt|nlopt_mma|nlopt_isres)$|BM_method_text|BM_bound_method|BM_physical_limit' \
   --benchmark_repetitions=3 --benchmark_report_aggregates_only=true 2>/dev/null |
   awk '/_median/ { printf "  %-50s %10s %s\n", $1, $2, $3 }' | tee "$scratch/bench.txt"
 echo "  (BM_method: per case, the mean over 8 fixed cases; certified with prove = 0)"
@@ -97,11 +97,15 @@ bench_ms=$(awk '$1 ~ /BM_method\/ipopt_median/ { v = $2 } END { print v / 1e6 }'
 verdict "  ipopt, Google Benchmark's 8 cases [ms]" "$bench_ms" "<=" 3
 echo
 
-echo "## 4. The sweep against its methods' own rate (closed_form + certified, prove = 0, 20,000 cases, one worker)"
+echo "## 4. The sweep against its methods' own rate (closed_form + certified, prove = 0, 100,000 cases, one worker)"
+# Three rounds, each Google Benchmark's rate of the two methods and then the sweep, so that both
+# sides of each ratio see the machine at the same speed (it swings by a third on this shared
+# machine); the medians of the rounds are printed. Each round's sweep is also held against the
+# methods' own wall times in it: the like-for-like measure, which follows the machine's speed.
 cat >"$scratch/fast.toml" <<'TOML'
 [grid]
 n = { range = [3, 22] }
-kappa = { logspace = [0.01, 1e6, 1000] }
+kappa = { logspace = [0.01, 1e6, 5000] }
 tf = [1.0]
 c = [1.0]
 [run]
@@ -109,19 +113,32 @@ methods = ["closed_form", "certified"]
 [options.certified]
 prove = 0
 TOML
-"$exe" sweep --grid "$scratch/fast.toml" --out "$scratch/fast" --jobs 1 2>"$scratch/fast.log"
-sweep_rate=$(grep -oE '[0-9.]+ results/s' "$scratch/fast.log" | tail -1 | cut -d' ' -f1)
-digest "$scratch/fast/results.jsonl" >"$scratch/fast.txt"
-own_rate=$(awk '{ n += $2; s += $3 } END { printf "%.0f", n / s }' "$scratch/fast.txt")
-bench_rate=$(awk '$1 ~ /BM_method\/(closed_form|certified)_median/ { s += $2 } END { printf "%.0f", 2e9 / s }' "$scratch/bench.txt")
-echo "  sweep ${sweep_rate} results/s; the methods alone: ${own_rate} results/s by their own wall times in the sweep, ${bench_rate} by Google Benchmark (section 1)"
-# Both denominators: the issue names Google Benchmark's rate (its 8 fixed cases); the methods'
-# own wall times in this very sweep are the stricter, like-for-like one.
-verdict "  sweep / methods, by their wall times in the sweep" "$(python3 -c "import sys; print(float(sys.argv[1]) / float(sys.argv[2]))" "$sweep_rate" "$own_rate")" ">=" 0.8
-verdict "  sweep / methods, by Google Benchmark" "$(python3 -c "import sys; print(float(sys.argv[1]) / float(sys.argv[2]))" "$sweep_rate" "$bench_rate")" ">=" 0.8
+for round in 1 2 3; do
+  ARCVERIFY_BENCH_OPTIONS="certified.prove=0" "$bench" \
+    --benchmark_filter='BM_method/(closed_form|certified)$' --benchmark_repetitions=3 \
+    --benchmark_report_aggregates_only=true 2>/dev/null >"$scratch/round.txt"
+  bench_rate=$(awk '$1 ~ /BM_method\/(closed_form|certified)_median/ { s += $2 } END { printf "%.0f", 2e9 / s }' "$scratch/round.txt")
+  rm -rf "$scratch/fast"
+  "$exe" sweep --grid "$scratch/fast.toml" --out "$scratch/fast" --jobs 1 2>"$scratch/fast.log"
+  sweep_rate=$(grep -oE '[0-9.]+ results/s' "$scratch/fast.log" | tail -1 | cut -d' ' -f1)
+  digest "$scratch/fast/results.jsonl" >"$scratch/fast.txt"
+  own_rate=$(awk '{ n += $2; s += $3 } END { printf "%.0f", n / s }' "$scratch/fast.txt")
+  echo "$sweep_rate $own_rate $bench_rate" >>"$scratch/rounds.txt"
+  echo "  round $round: sweep $sweep_rate results/s; the methods alone $own_rate by their wall times in the sweep, $bench_rate by Google Benchmark"
+done
+read -r sweep_rate own_ratio bench_ratio < <(python3 - "$scratch/rounds.txt" <<'PY'
+import statistics, sys
+rounds = [[float(x) for x in line.split()] for line in open(sys.argv[1])]
+print(statistics.median(r[0] for r in rounds), statistics.median(r[0] / r[1] for r in rounds),
+      statistics.median(r[0] / r[2] for r in rounds))
+PY
+)
+echo "  median sweep ${sweep_rate} results/s"
+verdict "  sweep / methods, by their wall times in the sweep (median of 3)" "$own_ratio" ">=" 0.8
+verdict "  sweep / methods, by Google Benchmark (median of 3)" "$bench_ratio" ">=" 0.8
 echo
 
-echo "## 5. The report of the 40,000 results of 4 (two methods), and of the default grid's 25,920 (twelve)"
+echo "## 5. The report of the 200,000 results of 4 (two methods), and of the default grid's 25,920 (twelve)"
 for dir in "$scratch/fast" "$scratch/default"; do
   /usr/bin/time -f "%e %M" -o "$scratch/time.txt" "$exe" report "$dir" --out "$scratch/rep" >/dev/null 2>&1 || true
   read -r seconds kb < <(tail -n 1 "$scratch/time.txt")  # after "Command exited with ..." when not 0
