@@ -195,11 +195,10 @@ void WorkerPool::record_lost(std::size_t task, Status status, const std::string&
 // Tasks go out in batches, so that a worker costs the sweep a message and a write per batch,
 // not per task: at most max_batch (with 64, the fastest methods' sweep was about 4 % slower),
 // and fewer as the end nears (a quarter of a fair share), so that no worker holds the last
-// tasks while the others idle. Each worker holds two batches, so
-// that the next one is already in its pipe when it ends one (with one, it idled for the
-// parent's read, record and answer after every batch: about an eighth of the fastest methods'
-// sweep). The suspects of a lost batch go out first, one at a time; then the batches a lost
-// worker never started.
+// tasks while the others idle. Each worker holds two batches, so that the next one is already
+// in its pipe when it ends one (with one, it idled for the parent's read, record and answer
+// after every batch: about an eighth of the fastest methods' sweep). The suspects of a lost
+// batch go out first, one at a time; then the batches a lost worker never started.
 void WorkerPool::dispatch() {
   constexpr std::size_t max_batch = 256, depth = 2;
   for (auto& w : workers_) {
