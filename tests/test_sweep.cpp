@@ -8,10 +8,14 @@
 #include <unistd.h>
 
 #include <boost/test/unit_test.hpp>
+#include <charconv>
 #include <chrono>
+#include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <set>
 #include <thread>
 
@@ -102,6 +106,51 @@ BOOST_AUTO_TEST_CASE(results_text_is_the_json_of_result_line) {
   r.message = "not UTF-8: \xff";
   BOOST_CHECK_THROW(arcverify::result_line("x", p, r).dump(), Json::type_error);
   BOOST_CHECK_THROW(text_of("x", p, r), Json::type_error);
+}
+
+// result_text's numbers, against std::to_chars (the C++ library's Ryu, not the digits
+// result_text reads): every double reads back to itself, bit for bit, with as many significant
+// digits as the shortest round trip has. 50,000 random bit patterns and their roundings to
+// integers, which take the plain layout.
+BOOST_AUTO_TEST_CASE(results_text_numbers_read_back_exactly_with_the_fewest_digits) {
+  const auto significant = [](std::string_view text) {  // digits of "-d.ddde+XX" or "0.00ddd"
+    text = text.substr(0, text.find('e'));
+    std::string digits;
+    for (const char c : text) {
+      if (c >= '0' && c <= '9' && !(digits.empty() && c == '0')) digits += c;
+    }
+    while (digits.size() > 1 && digits.back() == '0') digits.pop_back();
+    return digits.size();
+  };
+  std::mt19937_64 bits(29);
+  arcverify::MethodResult r;
+  r.method = "m";
+  int checked = 0, wrong = 0;
+  for (int i = 0; i < 50000; ++i) {
+    const std::uint64_t b = bits();
+    double v;
+    std::memcpy(&v, &b, sizeof v);
+    if (!std::isfinite(v) || v == 0.0) continue;
+    for (const double x : {v, std::round(std::fmod(v, 1e17))}) {
+      if (x == 0.0) continue;
+      r.lambda1 = x;
+      std::string line;
+      arcverify::append_result_text(line, "id", {5, 5, 1, 1}, r);
+      const std::size_t at = line.find("\"lambda1\":") + 10;
+      const std::string text = line.substr(at, line.find(',', at) - at);
+      char shortest[40];
+      const auto end =
+          std::to_chars(shortest, shortest + sizeof shortest, x, std::chars_format::scientific).ptr;
+      const double back = arcverify::Json::parse(text).get<double>();
+      if (std::memcmp(&back, &x, sizeof x) != 0 ||
+          significant(text) != significant({shortest, end})) {
+        BOOST_ERROR(text << " for " << std::string_view(shortest, end - shortest));
+        if (++wrong == 10) return;
+      }
+      ++checked;
+    }
+  }
+  BOOST_TEST(checked > 70000);  // about 75,000: half the patterns round to 0
 }
 
 // An integer field given as a float out of range was converted anyway, undefined behaviour
