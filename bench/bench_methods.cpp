@@ -5,6 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
+#include <numeric>
+#include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -16,6 +20,7 @@
 #include "arcverify/solver/certified_max.hpp"
 #include "arcverify/solver/closed_form.hpp"
 #include "arcverify/solver/physical_limit.hpp"
+#include "arcverify/sweep/grid.hpp"
 
 namespace {
 
@@ -214,4 +219,37 @@ BENCHMARK_CAPTURE(BM_run_method, certified, "certified");
 BENCHMARK_CAPTURE(BM_method_text, closed_form, "closed_form");
 BENCHMARK_CAPTURE(BM_method_text, certified, "certified");
 
-BENCHMARK_MAIN();
+// A sweep's own cases (scripts/bench.sh holds a sweep against these): with
+// ARCVERIFY_BENCH_GRID=FILE, BM_grid_method/NAME for each method of that grid, over its cases
+// and with its options, the cases in a fixed shuffled order, so that a run of any length sees
+// the whole grid's mix and not its first rows.
+void BM_grid_method(benchmark::State& state, const arcverify::Grid& grid, std::size_t method) {
+  const auto* spec = arcverify::find_method(grid.methods[method]);
+  const auto options = arcverify::merged_options(*spec, grid.options);
+  std::vector<std::size_t> order(grid.cases.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::shuffle(order.begin(), order.end(), std::mt19937_64(13));
+  std::size_t i = 0;
+  for (auto _ : state) {
+    auto r = spec->run(grid.cases[order[i++ % order.size()]].problem, options);
+    benchmark::DoNotOptimize(r);
+  }
+  state.SetLabel("per case, over " + std::to_string(grid.cases.size()) + " cases of " +
+                 grid.source);
+}
+
+int main(int argc, char** argv) {
+  std::optional<arcverify::Grid> grid;
+  if (const char* path = std::getenv("ARCVERIFY_BENCH_GRID")) {
+    grid = arcverify::load_grid_file(path);
+    for (std::size_t m = 0; m < grid->methods.size(); ++m) {
+      benchmark::RegisterBenchmark(("BM_grid_method/" + grid->methods[m]).c_str(), BM_grid_method,
+                                   std::cref(*grid), m);
+    }
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

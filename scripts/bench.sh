@@ -98,10 +98,11 @@ verdict "  ipopt, Google Benchmark's 8 cases [ms]" "$bench_ms" "<=" 3
 echo
 
 echo "## 4. The sweep against its methods' own rate (closed_form + certified, prove = 0, 100,000 cases, one worker)"
-# Three rounds, each Google Benchmark's rate of the two methods and then the sweep, so that both
-# sides of each ratio see the machine at the same speed (it swings by a third on this shared
+# Three rounds, each Google Benchmark's rate of the two methods over the sweep's own cases
+# (BM_grid_method, ARCVERIFY_BENCH_GRID) and then the sweep, so that both sides of each ratio
+# see the same cases and the machine at the same speed (it swings by a third on this shared
 # machine); the medians of the rounds are printed. Each round's sweep is also held against the
-# methods' own wall times in it: the like-for-like measure, which follows the machine's speed.
+# methods' own wall times in it, which follow the machine's speed within the run.
 cat >"$scratch/fast.toml" <<'TOML'
 [grid]
 n = { range = [3, 22] }
@@ -114,17 +115,16 @@ methods = ["closed_form", "certified"]
 prove = 0
 TOML
 for round in 1 2 3; do
-  ARCVERIFY_BENCH_OPTIONS="certified.prove=0" "$bench" \
-    --benchmark_filter='BM_method/(closed_form|certified)$' --benchmark_repetitions=3 \
-    --benchmark_report_aggregates_only=true 2>/dev/null >"$scratch/round.txt"
-  bench_rate=$(awk '$1 ~ /BM_method\/(closed_form|certified)_median/ { s += $2 } END { printf "%.0f", 2e9 / s }' "$scratch/round.txt")
+  ARCVERIFY_BENCH_GRID="$scratch/fast.toml" "$bench" --benchmark_filter='BM_grid_method/' \
+    --benchmark_repetitions=3 --benchmark_report_aggregates_only=true 2>/dev/null >"$scratch/round.txt"
+  bench_rate=$(awk '$1 ~ /BM_grid_method\/(closed_form|certified)_median/ { s += $2 } END { printf "%.0f", 2e9 / s }' "$scratch/round.txt")
   rm -rf "$scratch/fast"
   "$exe" sweep --grid "$scratch/fast.toml" --out "$scratch/fast" --jobs 1 2>"$scratch/fast.log"
   sweep_rate=$(grep -oE '[0-9.]+ results/s' "$scratch/fast.log" | tail -1 | cut -d' ' -f1)
   digest "$scratch/fast/results.jsonl" >"$scratch/fast.txt"
   own_rate=$(awk '{ n += $2; s += $3 } END { printf "%.0f", n / s }' "$scratch/fast.txt")
   echo "$sweep_rate $own_rate $bench_rate" >>"$scratch/rounds.txt"
-  echo "  round $round: sweep $sweep_rate results/s; the methods alone $own_rate by their wall times in the sweep, $bench_rate by Google Benchmark"
+  echo "  round $round: sweep $sweep_rate results/s; the methods alone $own_rate by their wall times in the sweep, $bench_rate by Google Benchmark on the same cases"
 done
 read -r sweep_rate own_ratio bench_ratio < <(python3 - "$scratch/rounds.txt" <<'PY'
 import statistics, sys
@@ -135,7 +135,7 @@ PY
 )
 echo "  median sweep ${sweep_rate} results/s"
 verdict "  sweep / methods, by their wall times in the sweep (median of 3)" "$own_ratio" ">=" 0.8
-verdict "  sweep / methods, by Google Benchmark (median of 3)" "$bench_ratio" ">=" 0.8
+verdict "  sweep / methods, by Google Benchmark on the same cases (median of 3)" "$bench_ratio" ">=" 0.8
 echo
 
 echo "## 5. The report of the 200,000 results of 4 (two methods), and of the default grid's 25,920 (twelve)"
