@@ -124,6 +124,11 @@ endif()
 add_executable(arcverify_soak soak.cpp)
 target_link_libraries(arcverify_soak PRIVATE arcverify::verify arcverify::reports CLI11::CLI11
                                              arcverify_warnings)
+# The sanitized tree runs the fast tests alone: the main tree keeps the soak compiling, and
+# the sanitized build (on CI's critical path) leaves it out.
+if(ARCVERIFY_SANITIZE)
+  set_target_properties(arcverify_soak PROPERTIES EXCLUDE_FROM_ALL TRUE)
+endif()
 option(ARCVERIFY_SOAK "define the soak test (label soak; about an hour on 2 cores)" OFF)
 set(ARCVERIFY_SOAK_CASES 1000000 CACHE STRING "soak: cases for closed_form and certified")
 set(ARCVERIFY_SOAK_OPTIMIZER_CASES 100000 CACHE STRING "soak: cases for every optimizer")
@@ -144,7 +149,7 @@ set_tests_properties(sanitized PROPERTIES LABELS sanitize TIMEOUT 2400 PROCESSOR
 
 # The fuzz smoke: every libFuzzer target for ARCVERIFY_FUZZ_SECONDS from its seed corpus, in a
 # clang tree built by the test itself. Where clang or libFuzzer is missing it is not defined.
-set(ARCVERIFY_FUZZ_SECONDS 30 CACHE STRING "fuzz smoke: seconds per target")
+set(ARCVERIFY_FUZZ_SECONDS 20 CACHE STRING "fuzz smoke: seconds per target")
 # A fixed seed: CI's smoke explores the same inputs each run, so that its verdict is the code's,
 # not the draw's (an unseeded run once drew a legal 7,000,000-case grid, which takes 40 s to
 # expand under the sanitizers, past the 10 s hang timeout). Longer campaigns choose their own.

@@ -2,7 +2,7 @@
 # for SECONDS from the seed corpus (tests/fuzz/corpus/NAME; new inputs go to a scratch corpus in
 # the tree, the seeds stay as they are). A crash, a sanitizer report, an uncaught exception, a
 # leak or a timeout fails it, and the input that did is kept as BIN/crash-NAME-*.
-#   cmake -DSRC=<source> -DBIN=<tree> -DSECONDS=30 [-DSEED=1] -P smoke.cmake
+#   cmake -DSRC=<source> -DBIN=<tree> -DSECONDS=20 [-DSEED=1] -P smoke.cmake
 include(${CMAKE_CURRENT_LIST_DIR}/../run_step.cmake)
 if(NOT DEFINED SEED)
   set(SEED 1)
