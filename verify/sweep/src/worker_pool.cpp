@@ -23,7 +23,12 @@
 namespace arcverify::detail {
 namespace {
 
-constexpr int result_pipe_bytes = 1 << 20;
+// A worker's result pipe: room for a few batches' lines, 1 MiB, but at most 32 MiB over all
+// workers, half of what Linux lets a user's pipes hold before it shrinks new ones (the
+// default pipe-user-pages-soft).
+int result_pipe_bytes(int jobs) {
+  return std::clamp((32 << 20) / std::max(jobs, 1), 64 << 10, 1 << 20);
+}
 
 bool write_all(int fd, const std::string& data) {
   std::size_t done = 0;
@@ -106,7 +111,11 @@ bool write_all(int fd, const std::string& data) {
 
 WorkerPool::WorkerPool(const Grid& grid, const std::vector<Task>& tasks, int jobs, Record record,
                        Flush flush)
-    : grid_(grid), tasks_(tasks), record_(std::move(record)), flush_(std::move(flush)) {
+    : grid_(grid),
+      tasks_(tasks),
+      record_(std::move(record)),
+      flush_(std::move(flush)),
+      pipe_bytes_(result_pipe_bytes(jobs)) {
   try {
     for (int i = 0; i < jobs && !tasks.empty(); ++i) workers_.push_back(spawn());
   } catch (...) {
@@ -150,7 +159,7 @@ WorkerPool::Worker WorkerPool::spawn() {
   close(result_pipe[1]);
   // Room for a few batches' lines (64 KiB by default): the worker never waits for the parent
   // to read. Where the system refuses (a user's limit on pipe memory), the default serves.
-  (void)fcntl(result_pipe[0], F_SETPIPE_SZ, result_pipe_bytes);
+  (void)fcntl(result_pipe[0], F_SETPIPE_SZ, pipe_bytes_);
   Worker w;
   w.pid = pid;
   w.to = task_pipe[1];

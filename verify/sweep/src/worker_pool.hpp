@@ -77,6 +77,7 @@ class WorkerPool {
   std::deque<Batch> returned_;        // batches a lost worker never started, to send again
   std::size_t next_ = 0;
   std::size_t finished_ = 0;
+  const int pipe_bytes_;                                          // of each result pipe
   std::vector<char> read_buffer_ = std::vector<char>(256 << 10);  // one read from a worker
 };
 
