@@ -68,7 +68,7 @@ class SignalScope {
 // results.jsonl, appended whole lines at a time: the lines of each read from a worker are
 // gathered and written with one system call after it, so that a kill loses only what is in
 // flight (stdio's 4 KiB buffer had cost a write every seven lines, most of the parent's system
-// time). Every write is checked: the first failure (a full disk) stops the sweep. On an
+// calls). Every write is checked: the first failure (a full disk) stops the sweep. On an
 // exception's path the lines gathered are still written, as far as they go.
 class ResultsFile {
  public:
@@ -156,8 +156,8 @@ std::vector<Task> plan_tasks(const Grid& grid, const Shard& shard, const detail:
   std::vector<Task> tasks;
   for (std::size_t i = 0; i < grid.cases.size(); ++i) {
     if (!in_shard(i, shard)) continue;
-    // A case's id only for a resume: making it cost a fresh sweep of the fastest methods a
-    // twentieth of its time.
+    // The case's id only to look it up for a resume: made for every task of a fresh sweep,
+    // the ids had cost the fastest methods' sweep a twentieth of its wall.
     const std::string id = done.keys.empty() ? std::string() : grid.cases[i].id();
     for (std::size_t m = 0; m < grid.methods.size(); ++m) {
       ++summary.expected;
