@@ -106,19 +106,9 @@ class ResultsFile {
   // 0, or the errno of the write that failed (what it wrote stays: a torn last line, which
   // a resume drops and runs again).
   int write_pending() {
-    std::size_t done = 0;
-    while (done < pending_.size()) {
-      const ssize_t w = ::write(fd_, pending_.data() + done, pending_.size() - done);
-      if (w < 0 && errno == EINTR) continue;
-      if (w <= 0) {
-        const int error = w < 0 ? errno : EIO;
-        pending_.clear();
-        return error;
-      }
-      done += static_cast<std::size_t>(w);
-    }
+    const int error = detail::write_all(fd_, pending_);
     pending_.clear();
-    return 0;
+    return error;
   }
 
   std::string path_;

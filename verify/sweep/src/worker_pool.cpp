@@ -21,6 +21,18 @@
 #include "arcverify/results/result_text.hpp"
 
 namespace arcverify::detail {
+
+int write_all(int fd, std::string_view data) {
+  std::size_t done = 0;
+  while (done < data.size()) {
+    const ssize_t w = ::write(fd, data.data() + done, data.size() - done);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) return w < 0 ? errno : EIO;
+    done += static_cast<std::size_t>(w);
+  }
+  return 0;
+}
+
 namespace {
 
 // A worker's result pipe: room for a few batches' lines, 1 MiB, but at most 32 MiB over all
@@ -28,17 +40,6 @@ namespace {
 // default pipe-user-pages-soft).
 int result_pipe_bytes(int jobs) {
   return std::clamp((32 << 20) / std::max(jobs, 1), 64 << 10, 1 << 20);
-}
-
-bool write_all(int fd, const std::string& data) {
-  std::size_t done = 0;
-  while (done < data.size()) {
-    const ssize_t w = ::write(fd, data.data() + done, data.size() - done);
-    if (w < 0 && errno == EINTR) continue;
-    if (w <= 0) return false;
-    done += static_cast<std::size_t>(w);
-  }
-  return true;
 }
 
 // A worker: reads batches of tasks, "first count" a line, and answers each task with one line,
@@ -96,7 +97,7 @@ bool write_all(int fd, const std::string& data) {
         const auto now = Clock::now();
         if (index + 1 == first + count || lines.size() >= flush_bytes ||
             now - written >= flush_after) {
-          if (!write_all(result_fd, lines)) _exit(1);
+          if (write_all(result_fd, lines) != 0) _exit(1);
           lines.clear();
           written = now;
         }
@@ -229,7 +230,7 @@ void WorkerPool::dispatch() {
       if (!w.busy()) w.started = Clock::now();
       w.batches.push_back(b);
       // A failed write means the worker is gone: the poll sees its end and records the loss.
-      write_all(w.to, fmt::format("{} {}\n", b.next, b.end - b.next));
+      (void)write_all(w.to, fmt::format("{} {}\n", b.next, b.end - b.next));
     }
   }
 }

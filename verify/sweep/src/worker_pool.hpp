@@ -23,6 +23,10 @@ struct Task {
   std::uint32_t method_index;
 };
 
+// Writes all of data to fd, again after EINTR: 0, or the errno of the write that failed (EIO
+// for one that wrote nothing). What was written before a failure stays written.
+int write_all(int fd, std::string_view data);
+
 class WorkerPool {
  public:
   // Called once per finished task with its results line; ok: its status is ok.
