@@ -44,16 +44,16 @@ int result_pipe_bytes(int jobs) {
 
 // A worker: reads batches of tasks, "first count" a line, and answers each task with one line,
 // its status ('1' ok, '0' not) and then its results line. Lines are written together (at the
-// batch's end, past 256 KiB, or 5 ms after the last write), since every write and the wake-up
+// batch's end, past 256 KiB, or once the methods have run 5 ms since the last write: their own
+// wall times, summed, so that no clock is read for it), since every write and the wake-up
 // of the parent it causes cost the fastest methods as much as a few results; a crash or hang
 // therefore loses the lines not yet written, and the parent runs those tasks again one at a
 // time (WorkerPool::lose). Nothing may unwind out of it into the parent's code: any exception
 // ends the process (exit code 3), which the parent records as the task's crash.
 [[noreturn]] void worker_main(int task_fd, int result_fd, const Grid& grid,
                               const std::vector<Task>& tasks) {
-  using Clock = std::chrono::steady_clock;
   constexpr std::size_t flush_bytes = 256 << 10;
-  constexpr auto flush_after = std::chrono::milliseconds(5);
+  constexpr double flush_after_s = 5e-3;
   prctl(PR_SET_PDEATHSIG, SIGKILL);  // never outlive the sweep (kill -9 of the parent)
   signal(SIGINT, SIG_IGN);           // the parent decides what an interrupt means
   signal(SIGTERM, SIG_DFL);          // not the parent's handler
@@ -80,7 +80,7 @@ int result_pipe_bytes(int jobs) {
       const std::size_t first = std::strtoul(buffer.c_str(), &end, 10);
       const std::size_t count = std::strtoul(end, nullptr, 10);
       buffer.erase(0, newline + 1);
-      auto written = Clock::now();
+      double unwritten_s = 0.0;  // the methods' time since the last write
       for (std::size_t index = first; index < first + count; ++index) {
         const Task& t = tasks.at(index);
         const GridCase& c = grid.cases[t.case_index];
@@ -94,12 +94,12 @@ int result_pipe_bytes(int jobs) {
         lines += case_text;
         append_method_text(lines, r, options_texts[t.method_index]);
         lines += '\n';
-        const auto now = Clock::now();
+        unwritten_s += r.wall_time_s;
         if (index + 1 == first + count || lines.size() >= flush_bytes ||
-            now - written >= flush_after) {
+            unwritten_s >= flush_after_s) {
           if (write_all(result_fd, lines) != 0) _exit(1);
           lines.clear();
-          written = now;
+          unwritten_s = 0.0;
         }
       }
     }
