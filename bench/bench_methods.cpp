@@ -1,14 +1,15 @@
 // Time per call of every method on a fixed set of cases, both regimes and the switch.
 // Run: build/bench/bench_methods --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <filesystem>
 #include <functional>
-#include <numeric>
 #include <optional>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,7 @@
 #include "arcverify/solver/closed_form.hpp"
 #include "arcverify/solver/physical_limit.hpp"
 #include "arcverify/sweep/grid.hpp"
+#include "arcverify/sweep/sweep.hpp"
 
 namespace {
 
@@ -220,22 +222,67 @@ BENCHMARK_CAPTURE(BM_method_text, closed_form, "closed_form");
 BENCHMARK_CAPTURE(BM_method_text, certified, "certified");
 
 // A sweep's own cases (scripts/bench.sh holds a sweep against these): with
-// ARCVERIFY_BENCH_GRID=FILE, BM_grid_method/NAME for each method of that grid, over its cases
-// and with its options, the cases in a fixed shuffled order, so that a run of any length sees
-// the whole grid's mix and not its first rows.
+// ARCVERIFY_BENCH_GRID=FILE, BM_grid_method/NAME for each method of that grid, with its options,
+// an iteration a pass over all its cases in the grid's order, as a sweep's worker meets them.
+// (A shuffled order of the same cases, as this benchmark had, cost 3-5 % more a case: the
+// sweep's neighbouring cases share the branches and the cache lines.)
 void BM_grid_method(benchmark::State& state, const arcverify::Grid& grid, std::size_t method) {
   const auto* spec = arcverify::find_method(grid.methods[method]);
   const auto options = arcverify::merged_options(*spec, grid.options);
-  std::vector<std::size_t> order(grid.cases.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::shuffle(order.begin(), order.end(), std::mt19937_64(13));
-  std::size_t i = 0;
   for (auto _ : state) {
-    auto r = spec->run(grid.cases[order[i++ % order.size()]].problem, options);
-    benchmark::DoNotOptimize(r);
+    for (const auto& c : grid.cases) {
+      auto r = spec->run(c.problem, options);
+      benchmark::DoNotOptimize(r);
+    }
   }
-  state.SetLabel("per case, over " + std::to_string(grid.cases.size()) + " cases of " +
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(grid.cases.size()));
+  state.SetLabel("a pass over the " + std::to_string(grid.cases.size()) + " cases of " +
                  grid.source);
+}
+
+// The sweep's own cost per result, apart from its methods (issue 13, item 5): with
+// ARCVERIFY_BENCH_GRID=FILE, that grid swept by one worker with each method replaced by a replay,
+// which returns a copy of what the method gave on the grid's middle case (lines as long, and
+// numbers with as many digits, as the real ones). What is left is the worker's run_method, text
+// and writes and the parent's reads and results file: the time a real sweep adds to its methods'
+// own, per result, without their noise. Its results.jsonl goes to a scratch directory.
+void BM_sweep_overhead(benchmark::State& state, const arcverify::Grid& grid) {
+  arcverify::Grid replay = grid;
+  std::vector<std::string> names;
+  const arcverify::Problem& middle = grid.cases[grid.cases.size() / 2].problem;
+  for (const auto& method : grid.methods) {
+    const auto* spec = arcverify::find_method(method);
+    const std::string name = "replay_" + method;
+    if (!arcverify::find_method(name)) {
+      const auto result = spec->run(middle, arcverify::merged_options(*spec, grid.options));
+      arcverify::add_method({name,
+                             "bench only: replays " + method,
+                             arcverify::MethodRole::printed,
+                             std::nullopt,
+                             spec->defaults,
+                             [result](const Problem&, const arcverify::Options&) { return result; },
+                             {},
+                             std::nullopt});
+    }
+    if (grid.options.count(method)) replay.options[name] = grid.options.at(method);
+    names.push_back(name);
+  }
+  arcverify::set_methods(replay, names);
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("arcverify-bench-sweep-" + std::to_string(::getpid()));
+  arcverify::SweepOptions options;
+  options.out_dir = dir.string();
+  options.progress = false;
+  long long results = 0;
+  for (auto _ : state) {
+    std::filesystem::remove_all(dir);
+    results += arcverify::run_sweep(replay, options).written;
+  }
+  std::filesystem::remove_all(dir);
+  state.counters["per_result"] = benchmark::Counter(
+      static_cast<double>(results), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.SetLabel(std::to_string(results / state.iterations()) + " results of " + grid.source +
+                 ", replayed, one worker");
 }
 
 int main(int argc, char** argv) {
@@ -244,8 +291,12 @@ int main(int argc, char** argv) {
     grid = arcverify::load_grid_file(path);
     for (std::size_t m = 0; m < grid->methods.size(); ++m) {
       benchmark::RegisterBenchmark(("BM_grid_method/" + grid->methods[m]).c_str(), BM_grid_method,
-                                   std::cref(*grid), m);
+                                   std::cref(*grid), m)
+          ->Unit(benchmark::kMillisecond);
     }
+    benchmark::RegisterBenchmark("BM_sweep_overhead", BM_sweep_overhead, std::cref(*grid))
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
   }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

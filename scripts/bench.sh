@@ -98,11 +98,13 @@ verdict "  ipopt, Google Benchmark's 8 cases [ms]" "$bench_ms" "<=" 3
 echo
 
 echo "## 4. The sweep against its methods' own rate (closed_form + certified, prove = 0, 100,000 cases, one worker)"
-# Three rounds, each Google Benchmark's rate of the two methods over the sweep's own cases
-# (BM_grid_method, ARCVERIFY_BENCH_GRID) and then the sweep, so that both sides of each ratio
+# Three rounds, each Google Benchmark's rate of the two methods over the sweep's own cases, in its
+# order (BM_grid_method, ARCVERIFY_BENCH_GRID), then the sweep, so that both sides of each ratio
 # see the same cases and the machine at the same speed (it swings by a third on this shared
 # machine); the medians of the rounds are printed. Each round's sweep is also held against the
-# methods' own wall times in it, which follow the machine's speed within the run.
+# methods' own wall times in it, which follow the machine's speed within the run. Last, the
+# sweep's own cost per result without its methods (BM_sweep_overhead: the same sweep with each
+# method replaced by a replay of one of its results), which is what a change to the sweep moves.
 cat >"$scratch/fast.toml" <<'TOML'
 [grid]
 n = { range = [3, 22] }
@@ -116,8 +118,12 @@ prove = 0
 TOML
 for round in 1 2 3; do
   ARCVERIFY_BENCH_GRID="$scratch/fast.toml" "$bench" --benchmark_filter='BM_grid_method/' \
-    --benchmark_repetitions=3 --benchmark_report_aggregates_only=true 2>/dev/null >"$scratch/round.txt"
-  bench_rate=$(awk '$1 ~ /BM_grid_method\/(closed_form|certified)_median/ { s += $2 } END { printf "%.0f", 2e9 / s }' "$scratch/round.txt")
+    --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
+    --benchmark_out="$scratch/round.json" --benchmark_out_format=json >/dev/null 2>&1
+  # Results/s of the two methods run one after the other on each case: 2 / (sum of 1 / rate).
+  bench_rate=$(python3 -c 'import json, sys
+rows = [b for b in json.load(open(sys.argv[1]))["benchmarks"] if b.get("aggregate_name") == "median"]
+print(round(len(rows) / sum(1 / b["items_per_second"] for b in rows)))' "$scratch/round.json")
   rm -rf "$scratch/fast"
   "$exe" sweep --grid "$scratch/fast.toml" --out "$scratch/fast" --jobs 1 2>"$scratch/fast.log"
   sweep_rate=$(grep -oE '[0-9.]+ results/s' "$scratch/fast.log" | tail -1 | cut -d' ' -f1)
@@ -126,16 +132,26 @@ for round in 1 2 3; do
   echo "$sweep_rate $own_rate $bench_rate" >>"$scratch/rounds.txt"
   echo "  round $round: sweep $sweep_rate results/s; the methods alone $own_rate by their wall times in the sweep, $bench_rate by Google Benchmark on the same cases"
 done
-read -r sweep_rate own_ratio bench_ratio < <(python3 - "$scratch/rounds.txt" <<'PY'
+read -r sweep_rate own_ratio bench_ratio bench_rate < <(python3 - "$scratch/rounds.txt" <<'PY'
 import statistics, sys
 rounds = [[float(x) for x in line.split()] for line in open(sys.argv[1])]
 print(statistics.median(r[0] for r in rounds), statistics.median(r[0] / r[1] for r in rounds),
-      statistics.median(r[0] / r[2] for r in rounds))
+      statistics.median(r[0] / r[2] for r in rounds), statistics.median(r[2] for r in rounds))
 PY
 )
 echo "  median sweep ${sweep_rate} results/s"
 verdict "  sweep / methods, by their wall times in the sweep (median of 3)" "$own_ratio" ">=" 0.8
 verdict "  sweep / methods, by Google Benchmark on the same cases (median of 3)" "$bench_ratio" ">=" 0.8
+ARCVERIFY_BENCH_GRID="$scratch/fast.toml" "$bench" --benchmark_filter='BM_sweep_overhead' \
+  --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+  --benchmark_out="$scratch/overhead.json" --benchmark_out_format=json >/dev/null 2>&1
+python3 - "$scratch/overhead.json" "$bench_rate" <<'PY'
+import json, sys
+row = next(b for b in json.load(open(sys.argv[1]))["benchmarks"] if b.get("aggregate_name") == "median")
+overhead, method = row["per_result"] * 1e9, 1e9 / float(sys.argv[2])
+print(f"  the sweep's own cost per result (BM_sweep_overhead, median of 5): {overhead:.0f} ns, "
+      f"beside the methods' {method:.0f} ns: at most {method / (method + overhead):.3f} of their rate")
+PY
 echo
 
 echo "## 5. The report of the 200,000 results of 4 (two methods), and of the default grid's 25,920 (twelve)"
