@@ -84,8 +84,10 @@ class ResultsFile {
   ResultsFile(const ResultsFile&) = delete;
   ResultsFile& operator=(const ResultsFile&) = delete;
 
-  void append(std::string_view line) {
-    pending_ += line;
+  // A line, given in parts.
+  void append(std::string_view first, std::string_view rest) {
+    pending_ += first;
+    pending_ += rest;
     pending_ += '\n';
   }
   // After each batch of lines from one read.
@@ -196,8 +198,8 @@ SweepSummary run_sweep(const Grid& grid, const SweepOptions& options) {
   {
     detail::WorkerPool pool(
         grid, tasks, jobs,
-        [&](std::string_view line, bool ok) {
-          results.append(line);
+        [&](std::string_view case_part, std::string_view method_part, bool ok) {
+          results.append(case_part, method_part);
           ++summary.written;
           if (!ok) ++summary.not_ok;
           progress.step(!ok);

@@ -43,7 +43,9 @@ int result_pipe_bytes(int jobs) {
 }
 
 // A worker: reads batches of tasks, "first count" a line, and answers each task with one line,
-// its status ('1' ok, '0' not) and then its results line. Lines are written together (at the
+// its status ('1' ok, '0' not) and then its results line without the case's part, which the
+// parent adds (a case id and four numbers: made here, they were a fifth of the sweep's own cost
+// per result, BM_sweep_overhead, and a quarter of the bytes). Lines are written together (at the
 // batch's end, past 256 KiB, or once the methods have run 5 ms since the last write: their own
 // wall times, summed, so that no clock is read for it), since every write and the wake-up
 // of the parent it causes cost the fastest methods as much as a few results; a crash or hang
@@ -60,13 +62,10 @@ int result_pipe_bytes(int jobs) {
   try {
     std::string buffer, lines;
     char chunk[256];
-    // What stays the same from line to line, made once: each method's spec and options text,
-    // and the case's part of its lines (its methods' tasks come one after another).
+    // What stays the same from line to line, made once: each method's spec and options text.
     std::vector<const MethodSpec*> specs;
     for (const auto& name : grid.methods) specs.push_back(find_method(name));
     std::vector<OptionsText> options_texts(grid.methods.size());
-    std::size_t text_case = SIZE_MAX;
-    std::string case_text;
     while (true) {
       const std::size_t newline = buffer.find('\n');
       if (newline == std::string::npos) {
@@ -83,15 +82,9 @@ int result_pipe_bytes(int jobs) {
       double unwritten_s = 0.0;  // the methods' time since the last write
       for (std::size_t index = first; index < first + count; ++index) {
         const Task& t = tasks.at(index);
-        const GridCase& c = grid.cases[t.case_index];
-        const MethodResult r = run_method(*specs.at(t.method_index), c.problem, grid.options);
+        const MethodResult r =
+            run_method(*specs.at(t.method_index), grid.cases[t.case_index].problem, grid.options);
         lines += r.status == Status::ok ? '1' : '0';
-        if (t.case_index != text_case) {
-          case_text.clear();
-          append_case_text(case_text, c.id(), c.problem);
-          text_case = t.case_index;
-        }
-        lines += case_text;
         append_method_text(lines, r, options_texts[t.method_index]);
         lines += '\n';
         unwritten_s += r.wall_time_s;
@@ -195,9 +188,11 @@ void WorkerPool::record_lost(std::size_t task, Status status, const std::string&
   clear_numbers(r);
   r.options = merged_options(*find_method(r.method), grid_.options);
   const GridCase& c = grid_.cases[t.case_index];
-  std::string line;
-  append_result_text(line, c.id(), c.problem, r);
-  record_(line, false);
+  std::string case_part, method_part;
+  append_case_text(case_part, c.id(), c.problem);
+  OptionsText options_text;
+  append_method_text(method_part, r, options_text);
+  record_(case_part, method_part, false);
   flush_();
   ++finished_;
 }
@@ -261,7 +256,14 @@ void WorkerPool::read_from(Worker& w) {
   w.buffer.append(read_buffer_.data(), static_cast<std::size_t>(r));
   std::size_t start = 0, newline;
   while ((newline = w.buffer.find('\n', start)) != std::string::npos) {
-    record_(std::string_view(w.buffer).substr(start + 1, newline - start - 1),
+    const std::size_t case_index = tasks_[w.batches.front().next].case_index;
+    if (case_index != w.text_case) {  // a case's methods come one after another
+      const GridCase& c = grid_.cases[case_index];
+      w.case_text.clear();
+      append_case_text(w.case_text, c.id(), c.problem);
+      w.text_case = case_index;
+    }
+    record_(w.case_text, std::string_view(w.buffer).substr(start + 1, newline - start - 1),
             w.buffer[start] == '1');
     start = newline + 1;
     ++finished_;

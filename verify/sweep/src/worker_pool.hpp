@@ -29,8 +29,10 @@ int write_all(int fd, std::string_view data);
 
 class WorkerPool {
  public:
-  // Called once per finished task with its results line; ok: its status is ok.
-  using Record = std::function<void(std::string_view line, bool ok)>;
+  // Called once per finished task with its results line in two parts, the case's (made here:
+  // append_case_text) and the rest (the worker's); ok: its status is ok.
+  using Record =
+      std::function<void(std::string_view case_part, std::string_view method_part, bool ok)>;
   // Called after the lines of one read (or a lost task's) are recorded: the moment to flush.
   using Flush = std::function<void()>;
 
@@ -60,6 +62,9 @@ class WorkerPool {
     // the task pipe, so that the worker never idles while the parent answers.
     std::deque<Batch> batches;
     Clock::time_point started;  // of the task it runs now
+    // The case part of its last line, and the index of its case.
+    std::string case_text;
+    std::size_t text_case = SIZE_MAX;
     bool busy() const { return !batches.empty(); }
   };
 

@@ -13,9 +13,9 @@ namespace arcverify {
 void append_result_text(std::string& out, const std::string& case_id, const Problem& problem,
                         const MethodResult& result);
 
-// The same line in two parts, for a writer of several methods' lines of one case (the sweep's
-// worker): the case's part ({"case_id":...,"case":{...}), which it can keep and copy, then the
-// method's (from ,"method": to the closing brace). A line's options object is the same for
+// The same line in two parts, for writers of several methods' lines of one case (the sweep's
+// parent keeps and copies the case's part, {"case_id":...,"case":{...}; its workers write the
+// method's, from ,"method": to the closing brace). A line's options object is the same for
 // every result of a method in a sweep, so OptionsText keeps its text and renders it again
 // only when the options differ from the last ones.
 void append_case_text(std::string& out, const std::string& case_id, const Problem& problem);
