@@ -99,12 +99,15 @@ echo
 
 echo "## 4. The sweep against its methods' own rate (closed_form + certified, prove = 0, 100,000 cases, one worker)"
 # Three rounds, each Google Benchmark's rate of the two methods over the sweep's own cases, in its
-# order (BM_grid_method, ARCVERIFY_BENCH_GRID), then the sweep, so that both sides of each ratio
-# see the same cases and the machine at the same speed (it swings by a third on this shared
-# machine); the medians of the rounds are printed. Each round's sweep is also held against the
-# methods' own wall times in it, which follow the machine's speed within the run. Last, the
-# sweep's own cost per result without its methods (BM_sweep_overhead: the same sweep with each
-# method replaced by a replay of one of its results), which is what a change to the sweep moves.
+# order (BM_grid_method, ARCVERIFY_BENCH_GRID), on each vCPU in turn (taskset), then the sweep,
+# whose worker's vCPU is sampled while it runs: the two vCPUs of this machine can differ in speed
+# by 30-40 % for minutes at a time (the host's other load), so the sweep is held against the
+# benchmark on its worker's vCPU. Both sides of each ratio see the same cases and the machine in
+# the same minute (it swings by a third); the medians of the rounds are printed. Each round's
+# sweep is also held against the methods' own wall times in it, measured in the worker itself.
+# Last, the sweep's own cost per result without its methods (BM_sweep_overhead: the same sweep
+# with each method replaced by a replay of one of its results), which is what a change to the
+# sweep moves.
 cat >"$scratch/fast.toml" <<'TOML'
 [grid]
 n = { range = [3, 22] }
@@ -116,21 +119,34 @@ methods = ["closed_form", "certified"]
 [options.certified]
 prove = 0
 TOML
+cpus=$(nproc)
 for round in 1 2 3; do
-  ARCVERIFY_BENCH_GRID="$scratch/fast.toml" "$bench" --benchmark_filter='BM_grid_method/' \
-    --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
-    --benchmark_out="$scratch/round.json" --benchmark_out_format=json >/dev/null 2>&1
-  # Results/s of the two methods run one after the other on each case: 2 / (sum of 1 / rate).
-  bench_rate=$(python3 -c 'import json, sys
+  bench_rates=()
+  for ((cpu = 0; cpu < cpus; ++cpu)); do
+    ARCVERIFY_BENCH_GRID="$scratch/fast.toml" taskset -c "$cpu" "$bench" \
+      --benchmark_filter='BM_grid_method/' --benchmark_repetitions=3 \
+      --benchmark_report_aggregates_only=true --benchmark_out="$scratch/round.json" \
+      --benchmark_out_format=json >/dev/null 2>&1
+    # Results/s of the two methods run one after the other on each case: 2 / (sum of 1 / rate).
+    bench_rates+=("$(python3 -c 'import json, sys
 rows = [b for b in json.load(open(sys.argv[1]))["benchmarks"] if b.get("aggregate_name") == "median"]
-print(round(len(rows) / sum(1 / b["items_per_second"] for b in rows)))' "$scratch/round.json")
-  rm -rf "$scratch/fast"
-  "$exe" sweep --grid "$scratch/fast.toml" --out "$scratch/fast" --jobs 1 2>"$scratch/fast.log"
+print(round(len(rows) / sum(1 / b["items_per_second"] for b in rows)))' "$scratch/round.json")")
+  done
+  rm -rf "$scratch/fast" "$scratch/psr.txt"
+  "$exe" sweep --grid "$scratch/fast.toml" --out "$scratch/fast" --jobs 1 2>"$scratch/fast.log" &
+  sweep_pid=$!
+  while kill -0 "$sweep_pid" 2>/dev/null; do
+    ps -o psr= --ppid "$sweep_pid" >>"$scratch/psr.txt" || true
+    sleep 0.05
+  done
+  wait "$sweep_pid"
+  worker_cpu=$(sort "$scratch/psr.txt" | uniq -c | sort -rn | awk 'NR == 1 { print $2 }')
+  bench_rate=${bench_rates[${worker_cpu:-0}]}
   sweep_rate=$(grep -oE '[0-9.]+ results/s' "$scratch/fast.log" | tail -1 | cut -d' ' -f1)
   digest "$scratch/fast/results.jsonl" >"$scratch/fast.txt"
   own_rate=$(awk '{ n += $2; s += $3 } END { printf "%.0f", n / s }' "$scratch/fast.txt")
   echo "$sweep_rate $own_rate $bench_rate" >>"$scratch/rounds.txt"
-  echo "  round $round: sweep $sweep_rate results/s; the methods alone $own_rate by their wall times in the sweep, $bench_rate by Google Benchmark on the same cases"
+  echo "  round $round: sweep $sweep_rate results/s, its worker on vCPU ${worker_cpu:-?}; the methods alone $own_rate by their wall times in the sweep, ${bench_rates[*]} by Google Benchmark on the same cases on vCPU 0..$((cpus - 1))"
 done
 read -r sweep_rate own_ratio bench_ratio bench_rate < <(python3 - "$scratch/rounds.txt" <<'PY'
 import statistics, sys
@@ -141,7 +157,7 @@ PY
 )
 echo "  median sweep ${sweep_rate} results/s"
 verdict "  sweep / methods, by their wall times in the sweep (median of 3)" "$own_ratio" ">=" 0.8
-verdict "  sweep / methods, by Google Benchmark on the same cases (median of 3)" "$bench_ratio" ">=" 0.8
+verdict "  sweep / methods, by Google Benchmark on the same cases and vCPU (median of 3)" "$bench_ratio" ">=" 0.8
 ARCVERIFY_BENCH_GRID="$scratch/fast.toml" "$bench" --benchmark_filter='BM_sweep_overhead' \
   --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
   --benchmark_out="$scratch/overhead.json" --benchmark_out_format=json >/dev/null 2>&1
