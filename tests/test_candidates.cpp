@@ -4,7 +4,9 @@
 // refused with exit 2 and nothing written.
 #define BOOST_TEST_MODULE candidates
 #include <csignal>
+#include <cstdlib>
 #include <map>
+#include <tuple>
 
 #include "arcverify/compare/check_tolerances.hpp"
 #include "arcverify/methods/candidate.hpp"
@@ -174,6 +176,41 @@ BOOST_AUTO_TEST_CASE(a_candidate_that_fails_its_hello_is_refused_before_anything
                  std::string::npos,
              r.err);
   BOOST_TEST(!fs::exists(t.path + "/run"));
+}
+
+// A candidate starts in its cwd, with its env set over the inherited environment: a variable
+// set in both is there once, with the grid's value. The candidate reads its environment as exec
+// gave it (/proc/self/environ; Debian's python3 by its path, since a wrapper script such as a
+// pyenv shim would tidy the environment on its way) and then runs the Python example by a path
+// relative to its directory; with the variable's value wrong, or without the cwd, it fails its
+// hello.
+BOOST_AUTO_TEST_CASE(a_candidate_runs_in_its_cwd_with_its_env) {
+  const std::string dir = source + "/examples/candidates";
+  const auto candidate = [&](const std::string& value, const std::string& cwd) {
+    return std::string("[candidates.here]\ncommand = [\"/usr/bin/python3\", \"-c\", ") +
+           R"('import runpy; e = open("/proc/self/environ", "rb").read().split(bytes(1)); )"
+           R"(assert [x for x in e if x.startswith(b"ARCVERIFY_PROBE=")] == )"
+           R"([b"ARCVERIFY_PROBE=yes"]; runpy.run_path("closed_form.py", run_name="__main__")'])" +
+           "\nenv = { ARCVERIFY_PROBE = \"" + value + "\" }\n" +
+           (cwd.empty() ? "" : "cwd = \"" + cwd + "\"\n");
+  };
+  setenv("ARCVERIFY_PROBE", "inherited", 1);
+  for (const auto& [value, cwd, code] :
+       {std::tuple{std::string("yes"), dir, 0}, std::tuple{std::string("no"), dir, 2},
+        std::tuple{std::string("yes"), std::string(), 2}}) {
+    TempDir t;
+    const auto r = run_arcverify("run -q --grid " + grid_file(t, candidate(value, cwd)) +
+                                 " --out " + t.path + "/run");
+    BOOST_TEST(r.exit_code == code, value << " " << cwd << ": " << r.out << r.err);
+    if (code == 0) {
+      BOOST_TEST(r.out.find("candidate here: PASS: 12 results") != std::string::npos, r.out);
+    } else {
+      BOOST_TEST(
+          r.err.find("candidate 'here' (/usr/bin/python3) failed its hello") != std::string::npos,
+          r.err);
+    }
+  }
+  unsetenv("ARCVERIFY_PROBE");
 }
 
 // claim_rel = 1e-12: a claim 1e-11 off is a `claim` flag on each of the 4 cases, 1e-13 off none.

@@ -9,10 +9,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
 #include <stdexcept>
+#include <string_view>
 #include <thread>
 
 namespace arcverify {
@@ -31,7 +33,32 @@ void make_pipe(int fds[2]) {
     throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
 }
 
-[[noreturn]] void exec_child(const ProcessSetup& s, int in, int out, int err, int report) {
+// What the child needs, made before fork(): after it, a child of a process with other threads
+// may call only async-signal-safe functions (no allocation, no setenv), since another thread
+// may have held the allocator's lock at the fork.
+struct ExecPlan {
+  explicit ExecPlan(const ProcessSetup& s) {
+    for (const auto& a : s.argv) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    // The inherited environment with s.env set over it, as setenv would have left it.
+    for (char** e = environ; *e; ++e) {
+      const std::string_view entry(*e);
+      const std::string_view key = entry.substr(0, entry.find('='));
+      const bool replaced =
+          std::any_of(s.env.begin(), s.env.end(), [&](const auto& kv) { return kv.first == key; });
+      if (!replaced) env_text.emplace_back(entry);
+    }
+    for (const auto& [key, value] : s.env) env_text.push_back(key + "=" + value);
+    for (auto& e : env_text) envp.push_back(e.data());
+    envp.push_back(nullptr);
+  }
+  std::vector<char*> argv;
+  std::vector<std::string> env_text;
+  std::vector<char*> envp;
+};
+
+[[noreturn]] void exec_child(const ProcessSetup& s, ExecPlan& plan, int in, int out, int err,
+                             int report) {
   dup2(in, 0);
   dup2(out, 1);
   dup2(err, 2);
@@ -39,16 +66,13 @@ void make_pipe(int fds[2]) {
   sigset_t none;
   sigemptyset(&none);
   sigprocmask(SIG_SETMASK, &none, nullptr);
-  for (const auto& [key, value] : s.env) setenv(key.c_str(), value.c_str(), 1);
   if (!s.cwd.empty() && chdir(s.cwd.c_str()) != 0) {
     const int e = errno;
     (void)!write(report, &e, sizeof e);
     _exit(127);
   }
-  std::vector<char*> argv;
-  for (const auto& a : s.argv) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  execvp(argv[0], argv.data());
+  environ = plan.envp.data();  // so that execvp looks argv[0] up on the candidate's PATH
+  execvp(plan.argv[0], plan.argv.data());
   const int e = errno;
   (void)!write(report, &e, sizeof e);
   _exit(127);
@@ -58,13 +82,14 @@ void make_pipe(int fds[2]) {
 
 CandidateProcess::CandidateProcess(const ProcessSetup& s) {
   if (s.argv.empty()) throw std::runtime_error("an empty command");
+  ExecPlan plan(s);
   int in[2], out[2], err[2], report[2];
   make_pipe(in);
   make_pipe(out);
   make_pipe(err);
   make_pipe(report);
   pid_ = fork();
-  if (pid_ == 0) exec_child(s, in[0], out[1], err[1], report[1]);
+  if (pid_ == 0) exec_child(s, plan, in[0], out[1], err[1], report[1]);
   const int fork_errno = errno;
   for (int fd : {in[0], out[1], err[1], report[1]}) close(fd);
   in_ = in[1];
