@@ -3,7 +3,7 @@
 #include <fmt/format.h>
 
 #include <stdexcept>
-#include <unordered_map>
+#include <unordered_set>
 
 #include "arcverify/results/jsonl.hpp"
 
@@ -20,18 +20,14 @@ ResultRow row_from_line(const Json& j) {
   return {j.at("case_id").get<std::string>(), case_from_json(j.at("case")), result_from_json(j)};
 }
 
+// scan_results's rows, kept; scan_results names a repeat and the line of its first.
 std::vector<ResultRow> read_results(const std::string& path) {
   std::vector<ResultRow> rows;
-  std::unordered_map<std::string, long long> first_line;  // case id and method -> line
-  scan_jsonl(path, [&](const std::string&, const Json& j, long long line) {
-    ResultRow row = row_from_line(j);
-    const auto [at, fresh] = first_line.emplace(row.case_id + '\x1f' + row.result.method, line);
-    if (!fresh) {
-      throw std::invalid_argument(
-          fmt::format("duplicate result for case {} method {} (first at line {})", row.case_id,
-                      row.result.method, at->second));
-    }
+  std::unordered_set<std::string> seen;  // case id and method
+  scan_results(path, [&](ResultRow&& row) {
+    if (!seen.insert(row.case_id + '\x1f' + row.result.method).second) return false;
     rows.push_back(std::move(row));
+    return true;
   });
   return rows;
 }
