@@ -240,27 +240,42 @@ void BM_grid_method(benchmark::State& state, const arcverify::Grid& grid, std::s
                  grid.source);
 }
 
+// What each method gave on a sample of the grid's cases (every k-th, at most 4,096), and a
+// replay of them: its i-th call returns the result of the sample's (i mod size)-th case. A worker
+// calls each method on the cases in order, so the lines it writes have the real ones' lengths
+// and digits, and the numbers a case's methods share, without their time.
+std::function<arcverify::MethodResult(const Problem&, const arcverify::Options&)> replay_of(
+    const arcverify::MethodSpec& spec, const arcverify::Grid& grid) {
+  const auto options = arcverify::merged_options(spec, grid.options);
+  const std::size_t step = std::max<std::size_t>(grid.cases.size() / 4096, 1);
+  auto results = std::make_shared<std::vector<arcverify::MethodResult>>();
+  for (std::size_t i = 0; i < grid.cases.size(); i += step) {
+    results->push_back(spec.run(grid.cases[i].problem, options));
+  }
+  auto calls = std::make_shared<std::size_t>(0);
+  return [results, calls](const Problem&, const arcverify::Options&) {
+    return (*results)[(*calls)++ % results->size()];
+  };
+}
+
 // The sweep's own cost per result, apart from its methods (issue 13, item 5): with
-// ARCVERIFY_BENCH_GRID=FILE, that grid swept by one worker with each method replaced by a replay,
-// which returns a copy of what the method gave on the grid's middle case (lines as long, and
-// numbers with as many digits, as the real ones). What is left is the worker's run_method, text
-// and writes and the parent's reads and results file: the time a real sweep adds to its methods'
-// own, per result, without their noise. Its results.jsonl goes to a scratch directory.
+// ARCVERIFY_BENCH_GRID=FILE, that grid swept by one worker with each method replaced by its
+// replay_of. What is left is the worker's run_method, text and writes and the parent's reads and
+// results file: the time a real sweep adds to its methods' own, per result, without their noise.
+// Its results.jsonl goes to a scratch directory.
 void BM_sweep_overhead(benchmark::State& state, const arcverify::Grid& grid) {
   arcverify::Grid replay = grid;
   std::vector<std::string> names;
-  const arcverify::Problem& middle = grid.cases[grid.cases.size() / 2].problem;
   for (const auto& method : grid.methods) {
     const auto* spec = arcverify::find_method(method);
     const std::string name = "replay_" + method;
     if (!arcverify::find_method(name)) {
-      const auto result = spec->run(middle, arcverify::merged_options(*spec, grid.options));
       arcverify::add_method({name,
                              "bench only: replays " + method,
                              arcverify::MethodRole::printed,
                              std::nullopt,
                              spec->defaults,
-                             [result](const Problem&, const arcverify::Options&) { return result; },
+                             replay_of(*spec, grid),
                              {},
                              std::nullopt});
     }
