@@ -183,7 +183,10 @@ void BM_method_text(benchmark::State& state, const char* name) {
   std::size_t i = 0;
   for (auto _ : state) {
     line.clear();
-    arcverify::append_method_text(line, results[i++ % results.size()], options_text);
+    // A line alone: its numbers found only where they repeat within it (BM_sweep_overhead sees
+    // the ones a sweep's neighbouring lines share). The slots' emptying is timed with it.
+    arcverify::NumberText numbers;
+    arcverify::append_method_text(line, results[i++ % results.size()], options_text, numbers);
     benchmark::DoNotOptimize(line.data());
   }
   state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * line.size()));

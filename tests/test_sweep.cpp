@@ -69,9 +69,11 @@ BOOST_AUTO_TEST_CASE(results_text_is_the_json_of_result_line) {
     }
   }
   // In two parts, as the worker writes them: the case's part kept for the case's methods, one
-  // OptionsText per method kept across cases, and one shared by methods whose options differ.
+  // OptionsText per method kept across cases, and one shared by methods whose options differ;
+  // one NumberText for all, as the worker keeps it.
   arcverify::OptionsText shared;
   std::vector<arcverify::OptionsText> per_method(3);
+  arcverify::NumberText numbers;
   for (const auto& p : cases) {
     std::string case_text;
     arcverify::append_case_text(case_text, "id", p);
@@ -80,7 +82,7 @@ BOOST_AUTO_TEST_CASE(results_text_is_the_json_of_result_line) {
       const auto r = arcverify::run_method(*arcverify::find_method(name), p, {});
       for (arcverify::OptionsText* options : {&shared, &per_method[m++]}) {
         std::string line = case_text;
-        arcverify::append_method_text(line, r, *options);
+        arcverify::append_method_text(line, r, *options, numbers);
         BOOST_TEST(line == text_of("id", p, r), name);
       }
     }
@@ -151,6 +153,52 @@ BOOST_AUTO_TEST_CASE(results_text_numbers_read_back_exactly_with_the_fewest_digi
     }
   }
   BOOST_TEST(checked > 70000);  // about 75,000: half the patterns round to 0
+}
+
+// NumberText keeps the text of the numbers written lately: a number it finds is written as it
+// would be made again, whatever was in its slot before. 100 numbers (random bit patterns, and
+// their neighbours one ulp up, which differ only in the last bits) drawn 20,000 times: most are
+// found, the rest take a slot another one held (64 slots). Each must read back to itself (none
+// is zero or NaN, so equal values are equal bits) and be its text made afresh, by a NumberText
+// that has seen nothing (whose digits are the shortest: the test above); and zeros, NaN and
+// infinities keep their texts.
+BOOST_AUTO_TEST_CASE(a_number_found_in_number_text_is_written_as_if_made_again) {
+  std::mt19937_64 bits(31);
+  std::vector<double> pool;
+  while (pool.size() < 100) {
+    const std::uint64_t b = bits();
+    double v;
+    std::memcpy(&v, &b, sizeof v);
+    if (!std::isfinite(v) || v == 0.0) continue;
+    pool.push_back(v);
+    pool.push_back(std::nextafter(v, INFINITY));
+  }
+  const auto afresh = [](double v) {
+    arcverify::NumberText empty;
+    std::string text;
+    empty.append(text, v);
+    return text;
+  };
+  arcverify::NumberText numbers;
+  int wrong = 0;
+  for (int i = 0; i < 20000 && wrong < 10; ++i) {
+    const double v = pool[bits() % pool.size()];
+    std::string text;
+    numbers.append(text, v);
+    const double back = arcverify::Json::parse(text).get<double>();
+    if (text != afresh(v) || back != v) {
+      BOOST_ERROR(text << " for " << afresh(v));
+      ++wrong;
+    }
+  }
+  const std::pair<double, const char*> specials[] = {
+      {0.0, "0.0"},        {-0.0, "-0.0"}, {NAN, "null"}, {INFINITY, "null"},
+      {-INFINITY, "null"}, {1.0, "1.0"},   {1.0, "1.0"},  {-0.0, "-0.0"}};
+  for (const auto& [v, expected] : specials) {
+    std::string text;
+    numbers.append(text, v);
+    BOOST_TEST(text == expected);
+  }
 }
 
 // An integer field given as a float out of range was converted anyway, undefined behaviour

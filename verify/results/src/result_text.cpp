@@ -15,25 +15,16 @@ namespace {
 
 using namespace std::string_view_literals;
 
-// A double as nlohmann's dump writes it: the shortest digits that round-trip, laid out as its
-// format_buffer does (plain with ".0" for 1e-4 < |v| < 1e15 integers and decimals, else
-// d.ddde+XX), null for NaN and infinities. The digits are std::to_chars's (Ryu) in scientific
-// form, "-d.ddde+XX", read off in one pass; the text is laid out in a buffer and appended once.
-void append_number(std::string& out, double v) {
-  if (!std::isfinite(v)) {
-    out += "null"sv;
-    return;
-  }
-  if (v == 0.0) {
-    out += std::signbit(v) ? "-0.0"sv : "0.0"sv;
-    return;
-  }
+// A finite, non-zero double as nlohmann's dump writes it: the shortest digits that round-trip,
+// laid out as its format_buffer does (plain with ".0" for 1e-4 < |v| < 1e15 integers and
+// decimals, else d.ddde+XX). The digits are std::to_chars's (Ryu) in scientific form,
+// "-d.ddde+XX", read off in one pass. Writes at most 24 characters to text and returns how many.
+std::size_t format_number(char* const text, double v) {
   char scientific[40];  // the longest is 24 characters ("-2.2250738585072014e-308")
   const char* const end =
       std::to_chars(scientific, scientific + sizeof scientific, v, std::chars_format::scientific)
           .ptr;
   const char* p = scientific;
-  char text[48];  // the longest is 24 characters again, laid out
   char* t = text;
   if (*p == '-') *t++ = *p++;
   // The digits d1..dk and the position n of the decimal point: v = 0.d1..dk x 10^n.
@@ -80,9 +71,24 @@ void append_number(std::string& out, double v) {
     *t++ = e < 0 ? '-' : '+';
     const long magnitude = e < 0 ? -e : e;
     if (magnitude < 10) *t++ = '0';
-    t = std::to_chars(t, text + sizeof text, magnitude).ptr;
+    t = std::to_chars(t, text + NumberText::longest, magnitude).ptr;
   }
-  out.append(text, static_cast<std::size_t>(t - text));
+  return static_cast<std::size_t>(t - text);
+}
+
+// Any double as nlohmann's dump writes it: null for NaN and infinities, signed zeros as "0.0"
+// and "-0.0", and the rest by format_number.
+void append_number(std::string& out, double v) {
+  if (!std::isfinite(v)) {
+    out += "null"sv;
+    return;
+  }
+  if (v == 0.0) {
+    out += std::signbit(v) ? "-0.0"sv : "0.0"sv;
+    return;
+  }
+  char text[NumberText::longest];
+  out.append(text, format_number(text, v));
 }
 
 void append_integer(std::string& out, long long v) {
@@ -150,11 +156,11 @@ void append_escaped(std::string& out, std::string_view s) {
   }
 }
 
-void append_pair(std::string& out, const std::pair<double, double>& p) {
+void append_pair(std::string& out, const std::pair<double, double>& p, NumberText& numbers) {
   out += '[';
-  append_number(out, p.first);
+  numbers.append(out, p.first);
   out += ',';
-  append_number(out, p.second);
+  numbers.append(out, p.second);
   out += ']';
 }
 
@@ -183,14 +189,14 @@ void append_options(std::string& out, const Options& options) {
 }
 
 // The optional fields, in result_to_json's order.
-void append_optional_fields(std::string& out, const MethodResult& r) {
+void append_optional_fields(std::string& out, const MethodResult& r, NumberText& numbers) {
   if (r.lambda2_interval) {
     out += R"(,"lambda2_interval":)"sv;
-    append_pair(out, *r.lambda2_interval);
+    append_pair(out, *r.lambda2_interval, numbers);
   }
   if (r.s_bracket) {
     out += R"(,"s_bracket":)"sv;
-    append_pair(out, *r.s_bracket);
+    append_pair(out, *r.s_bracket, numbers);
   }
   if (r.proved) {
     out += R"(,"proved":)"sv;
@@ -198,11 +204,11 @@ void append_optional_fields(std::string& out, const MethodResult& r) {
   }
   if (r.example_s_max) {
     out += R"(,"example_s_max":)"sv;
-    append_number(out, *r.example_s_max);
+    numbers.append(out, *r.example_s_max);
   }
   if (r.claimed_s_max) {
     out += R"(,"claimed_s_max":)"sv;
-    append_number(out, *r.claimed_s_max);
+    numbers.append(out, *r.claimed_s_max);
   }
   if (r.exchange_rounds) {
     out += R"(,"exchange_rounds":)"sv;
@@ -242,7 +248,23 @@ const std::string& OptionsText::of(const Options& options) {
   return text_;
 }
 
-void append_method_text(std::string& out, const MethodResult& r, OptionsText& options_text) {
+void NumberText::append(std::string& out, double v) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  if (v == 0.0 || !std::isfinite(v)) {  // their own texts, and +0.0 would be an empty slot
+    append_number(out, v);
+    return;
+  }
+  Slot& slot = slots_[(bits * 0x9E3779B97F4A7C15ULL) >> 58];
+  if (slot.bits != bits) {
+    slot.bits = bits;
+    slot.size = static_cast<std::uint8_t>(format_number(slot.text, v));
+  }
+  out.append(slot.text, slot.size);
+}
+
+void append_method_text(std::string& out, const MethodResult& r, OptionsText& options_text,
+                        NumberText& numbers) {
   out += ",\"method\":"sv;
   append_string(out, r.method);
   out += R"(,"status":)"sv;
@@ -253,7 +275,7 @@ void append_method_text(std::string& out, const MethodResult& r, OptionsText& op
                                    {R"(,"lambda2":)"sv, r.lambda2},
                                    {R"(,"s_max":)"sv, r.s_max}}) {
     out += key;
-    append_number(out, value);
+    numbers.append(out, value);
   }
   out += R"(,"active_bound":)"sv;
   if (r.active_bound == ActiveBound::unknown) {
@@ -265,25 +287,26 @@ void append_method_text(std::string& out, const MethodResult& r, OptionsText& op
                                    {R"(,"max_accel_at":)"sv, r.max_accel_at},
                                    {R"(,"end_velocity":)"sv, r.end_velocity}}) {
     out += key;
-    append_number(out, value);
+    numbers.append(out, value);
   }
   out += R"(,"iterations":)"sv;
   append_integer(out, r.iterations);
   out += R"(,"evaluations":)"sv;
   append_integer(out, r.evaluations);
   out += R"(,"wall_time_s":)"sv;
-  append_number(out, r.wall_time_s);
+  append_number(out, r.wall_time_s);  // never the same twice: not worth a slot
   out += R"(,"options":)"sv;
   out += options_text.of(r.options);
-  append_optional_fields(out, r);
+  append_optional_fields(out, r, numbers);
   out += '}';
 }
 
 void append_result_text(std::string& out, const std::string& case_id, const Problem& p,
                         const MethodResult& r) {
   OptionsText options;
+  NumberText numbers;
   append_case_text(out, case_id, p);
-  append_method_text(out, r, options);
+  append_method_text(out, r, options, numbers);
 }
 
 }  // namespace arcverify

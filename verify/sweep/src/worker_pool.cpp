@@ -66,6 +66,7 @@ int result_pipe_bytes(int jobs) {
     std::vector<const MethodSpec*> specs;
     for (const auto& name : grid.methods) specs.push_back(find_method(name));
     std::vector<OptionsText> options_texts(grid.methods.size());
+    NumberText numbers;  // one for all methods: a case's methods share many numbers
     while (true) {
       const std::size_t newline = buffer.find('\n');
       if (newline == std::string::npos) {
@@ -85,7 +86,7 @@ int result_pipe_bytes(int jobs) {
         const MethodResult r =
             run_method(*specs.at(t.method_index), grid.cases[t.case_index].problem, grid.options);
         lines += r.status == Status::ok ? '1' : '0';
-        append_method_text(lines, r, options_texts[t.method_index]);
+        append_method_text(lines, r, options_texts[t.method_index], numbers);
         lines += '\n';
         unwritten_s += r.wall_time_s;
         if (index + 1 == first + count || lines.size() >= flush_bytes ||
@@ -191,7 +192,8 @@ void WorkerPool::record_lost(std::size_t task, Status status, const std::string&
   std::string case_part, method_part;
   append_case_text(case_part, c.id(), c.problem);
   OptionsText options_text;
-  append_method_text(method_part, r, options_text);
+  NumberText numbers;
+  append_method_text(method_part, r, options_text, numbers);
   record_(case_part, method_part, false);
   flush_();
   ++finished_;

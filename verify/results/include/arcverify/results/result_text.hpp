@@ -2,6 +2,8 @@
 // One line of results.jsonl written straight to text, for the sweep's workers: the same JSON as
 // result_line(...).dump() (the same keys in the same order, the same values), without building
 // a Json document first, which cost the fastest methods more than the methods themselves.
+#include <array>
+#include <cstdint>
 #include <string>
 
 #include "arcverify/solver/problem.hpp"
@@ -28,6 +30,27 @@ class OptionsText {
   std::string text_;
   bool valid_ = false;
 };
-void append_method_text(std::string& out, const MethodResult& result, OptionsText& options_text);
+// The text of the numbers written lately, by their bits, for a writer of many lines: the
+// methods of one case give many of the same numbers (closed_form's and certified's lambda1,
+// lambda2 and s_max agree to the last bit; certified's interval ends at its lambda2; 1.0 is
+// everywhere), and a number's shortest digits (Ryu, 33 ns) were a third of a worker's own time.
+// 64 slots, each number in the one its bits hash to: 47 % of the numbers other than zeros in
+// the lines of bench.sh's fast sweep are found (256 slots would find 53 %, all 57 %).
+class NumberText {
+ public:
+  static constexpr std::size_t longest = 24;  // "-2.2250738585072014e-308"
+  // Appends v as append_result_text writes it.
+  void append(std::string& out, double v);
+
+ private:
+  struct Slot {
+    std::uint64_t bits = 0;  // 0 (the number +0.0, which has its own text) marks an empty slot
+    std::uint8_t size = 0;
+    char text[longest];
+  };
+  std::array<Slot, 64> slots_{};
+};
+void append_method_text(std::string& out, const MethodResult& result, OptionsText& options_text,
+                        NumberText& numbers);
 
 }  // namespace arcverify
