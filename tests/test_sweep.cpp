@@ -105,6 +105,12 @@ BOOST_AUTO_TEST_CASE(results_text_is_the_json_of_result_line) {
   BOOST_TEST(text == dumped);
   r.message = "ASCII only: quote \" backslash \\ tab \t newline \n bell \a delete \x7f";
   BOOST_TEST(text_of("id", p, r) == arcverify::result_line("id", p, r).dump());
+  // The longest texts their values can make (every byte escaped as \u00XX): the room the
+  // text is laid out in is made from those.
+  r.message = std::string(300, '\x01');
+  r.options = {{std::string(40, '\x02'), std::string(50, '\x1f')}, {"d", -2.2250738585072014e-308}};
+  BOOST_TEST(text_of(std::string(30, '\x03'), p, r) ==
+             arcverify::result_line(std::string(30, '\x03'), p, r).dump());
   r.message = "not UTF-8: \xff";
   BOOST_CHECK_THROW(arcverify::result_line("x", p, r).dump(), Json::type_error);
   BOOST_CHECK_THROW(text_of("x", p, r), Json::type_error);

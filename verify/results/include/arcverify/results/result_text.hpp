@@ -41,6 +41,8 @@ class NumberText {
   static constexpr std::size_t longest = 24;  // "-2.2250738585072014e-308"
   // Appends v as append_result_text writes it.
   void append(std::string& out, double v);
+  // Writes it at `to`, at most `longest` characters, and returns the end of what it wrote.
+  char* write(char* to, double v);
 
  private:
   struct Slot {
