@@ -98,15 +98,15 @@ verdict "  ipopt, Google Benchmark's 8 cases [ms]" "$bench_ms" "<=" 3
 echo
 
 echo "## 4. The sweep against its methods' own rate (closed_form + certified, prove = 0, 100,000 cases, one worker)"
-# Three rounds, each Google Benchmark's rate of the two methods over the sweep's own cases, in its
+# Five rounds, each Google Benchmark's rate of the two methods over the sweep's own cases, in its
 # order (BM_grid_method, ARCVERIFY_BENCH_GRID), on each vCPU in turn (taskset), then the sweep,
-# whose worker's vCPU is sampled while it runs: the two vCPUs of this machine can differ in speed
-# by 30-40 % for minutes at a time (the host's other load), so the sweep is held against the
-# benchmark on its worker's vCPU. Both sides of each ratio see the same cases and the machine in
-# the same minute (it swings by a third); the medians of the rounds are printed. Each round's
-# sweep is also held against the methods' own wall times in it, measured in the worker itself.
-# Last, the sweep's own cost per result without its methods (BM_sweep_overhead: the same sweep
-# with each method replaced by a replay of one of its results), which is what a change to the
+# whose worker's vCPU is sampled while it runs, then the benchmark again: the two vCPUs of this
+# machine can differ in speed by 30-40 % for minutes at a time (the host's other load), and each
+# drifts by a tenth within seconds, so the sweep is held against the mean of the benchmark just
+# before and just after it on its worker's vCPU. The medians of the rounds are printed. Each
+# round's sweep is also held against the methods' own wall times in it, measured in the worker
+# itself. Last, the sweep's own cost per result without its methods (BM_sweep_overhead: the same
+# sweep with each method replaced by a replay of their results), which is what a change to the
 # sweep moves.
 cat >"$scratch/fast.toml" <<'TOML'
 [grid]
@@ -120,33 +120,54 @@ methods = ["closed_form", "certified"]
 prove = 0
 TOML
 cpus=$(nproc)
-for round in 1 2 3; do
-  bench_rates=()
+# Results/s of the two methods run one after the other on each case, on each vCPU: 2 / (sum of
+# 1 / rate), one number per vCPU.
+bench_on_each_vcpu() {
   for ((cpu = 0; cpu < cpus; ++cpu)); do
     ARCVERIFY_BENCH_GRID="$scratch/fast.toml" taskset -c "$cpu" "$bench" \
       --benchmark_filter='BM_grid_method/' --benchmark_repetitions=3 \
       --benchmark_report_aggregates_only=true --benchmark_out="$scratch/round.json" \
       --benchmark_out_format=json >/dev/null 2>&1
-    # Results/s of the two methods run one after the other on each case: 2 / (sum of 1 / rate).
-    bench_rates+=("$(python3 -c 'import json, sys
+    python3 -c 'import json, sys
 rows = [b for b in json.load(open(sys.argv[1]))["benchmarks"] if b.get("aggregate_name") == "median"]
-print(round(len(rows) / sum(1 / b["items_per_second"] for b in rows)))' "$scratch/round.json")")
+print(round(len(rows) / sum(1 / b["items_per_second"] for b in rows)))' "$scratch/round.json"
   done
+}
+# The vCPU of each child of process $1, every 0.1 s until it ends, with shell builtins only:
+# a `ps` every 50 ms, as this script had, took a tenth of the sweep it watched (4 interleaved
+# pairs: 135,000-159,000 against 167,000-171,000 results/s).
+mkfifo "$scratch/tick"
+exec {tick}<>"$scratch/tick"
+watch_worker_vcpu() {
+  local children child stat fields
+  while kill -0 "$1" 2>/dev/null; do
+    children=
+    read -r children <"/proc/$1/task/$1/children" 2>/dev/null || true
+    for child in $children; do
+      if read -r stat <"/proc/$child/stat" 2>/dev/null; then
+        read -ra fields <<<"${stat##*) }"
+        echo "${fields[36]}"  # field 39 of stat: the CPU it last ran on
+      fi
+    done
+    read -rt 0.1 -u "$tick" || true
+  done
+}
+for round in 1 2 3 4 5; do
+  mapfile -t before < <(bench_on_each_vcpu)
   rm -rf "$scratch/fast" "$scratch/psr.txt"
   "$exe" sweep --grid "$scratch/fast.toml" --out "$scratch/fast" --jobs 1 2>"$scratch/fast.log" &
   sweep_pid=$!
-  while kill -0 "$sweep_pid" 2>/dev/null; do
-    ps -o psr= --ppid "$sweep_pid" >>"$scratch/psr.txt" || true
-    sleep 0.05
-  done
+  watch_worker_vcpu "$sweep_pid" >"$scratch/psr.txt"
   wait "$sweep_pid"
+  mapfile -t after < <(bench_on_each_vcpu)
   worker_cpu=$(sort "$scratch/psr.txt" | uniq -c | sort -rn | awk 'NR == 1 { print $2 }')
-  bench_rate=${bench_rates[${worker_cpu:-0}]}
+  worker_cpu=${worker_cpu:-0}
+  bench_rate=$(((before[worker_cpu] + after[worker_cpu]) / 2))
   sweep_rate=$(grep -oE '[0-9.]+ results/s' "$scratch/fast.log" | tail -1 | cut -d' ' -f1)
   digest "$scratch/fast/results.jsonl" >"$scratch/fast.txt"
   own_rate=$(awk '{ n += $2; s += $3 } END { printf "%.0f", n / s }' "$scratch/fast.txt")
   echo "$sweep_rate $own_rate $bench_rate" >>"$scratch/rounds.txt"
-  echo "  round $round: sweep $sweep_rate results/s, its worker on vCPU ${worker_cpu:-?}; the methods alone $own_rate by their wall times in the sweep, ${bench_rates[*]} by Google Benchmark on the same cases on vCPU 0..$((cpus - 1))"
+  echo "  round $round: sweep $sweep_rate results/s, its worker on vCPU $worker_cpu; the methods alone $own_rate by their wall times in the sweep, ${before[*]} before and ${after[*]} after it by Google Benchmark on the same cases on vCPU 0..$((cpus - 1))"
 done
 read -r sweep_rate own_ratio bench_ratio bench_rate < <(python3 - "$scratch/rounds.txt" <<'PY'
 import statistics, sys
@@ -156,8 +177,8 @@ print(statistics.median(r[0] for r in rounds), statistics.median(r[0] / r[1] for
 PY
 )
 echo "  median sweep ${sweep_rate} results/s"
-verdict "  sweep / methods, by their wall times in the sweep (median of 3)" "$own_ratio" ">=" 0.8
-verdict "  sweep / methods, by Google Benchmark on the same cases and vCPU (median of 3)" "$bench_ratio" ">=" 0.8
+verdict "  sweep / methods, by their wall times in the sweep (median of 5)" "$own_ratio" ">=" 0.8
+verdict "  sweep / methods, by Google Benchmark on the same cases and vCPU (median of 5)" "$bench_ratio" ">=" 0.8
 ARCVERIFY_BENCH_GRID="$scratch/fast.toml" "$bench" --benchmark_filter='BM_sweep_overhead' \
   --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
   --benchmark_out="$scratch/overhead.json" --benchmark_out_format=json >/dev/null 2>&1
