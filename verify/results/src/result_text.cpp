@@ -318,7 +318,7 @@ void append_method_text(std::string& out, const MethodResult& r, OptionsText& op
                         NumberText& numbers) {
   const std::string& options = options_text.of(r.options);
   const std::string_view status = to_string(r.status), bound = to_string(r.active_bound);
-  // 1,024 is more than the keys and punctuation (about 330 characters), 13 numbers, 4 integers
+  // 1,024 is more than the keys and punctuation (about 310 characters), 13 numbers, 4 integers
   // and "null" take.
   Cursor text(out, 1024 + string_room(r.method) + string_room(status) + string_room(r.message) +
                        string_room(bound) + options.size());
