@@ -79,6 +79,17 @@ add_test(NAME default_run
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/default_run -P ${CMAKE_CURRENT_SOURCE_DIR}/default_run.cmake)
 set_tests_properties(default_run PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS long)
 
+# docs/reference.md's generated tables are those of the built binary (scripts/doc-tables), and
+# that check can fail: a copy with one block edited must be caught, naming the block.
+# --allow-missing: the `checks` command is not in this binary yet (docs/reference.md says so).
+add_test(NAME docs_current
+         COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/doc-tables --check --allow-missing
+                 --binary $<TARGET_FILE:arcverify>)
+add_test(NAME docs_current_catches_an_edit
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs_stale.sh ${CMAKE_SOURCE_DIR}
+                 $<TARGET_FILE:arcverify>)
+set_tests_properties(docs_current docs_current_catches_an_edit PROPERTIES LABELS fast TIMEOUT 300)
+
 # Formatting is part of the test run: any diff against .clang-format fails it.
 find_program(ARCVERIFY_CLANG_FORMAT clang-format)
 if(ARCVERIFY_CLANG_FORMAT)
