@@ -88,7 +88,7 @@ add_test(NAME docs_current
 add_test(NAME docs_current_catches_an_edit
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs_stale.sh ${CMAKE_SOURCE_DIR}
                  $<TARGET_FILE:arcverify>)
-set_tests_properties(docs_current docs_current_catches_an_edit PROPERTIES LABELS fast TIMEOUT 300)
+set_tests_properties(docs_current docs_current_catches_an_edit PROPERTIES LABELS "fast;docs" TIMEOUT 300)
 
 # Formatting is part of the test run: any diff against .clang-format fails it.
 find_program(ARCVERIFY_CLANG_FORMAT clang-format)
