@@ -3,19 +3,23 @@
 # Its exit code is the night's verdict: 0 pass; 1 new flags, an incomplete run, or a regression
 # step that tonight starts; 2 bad input; 3 internal failure.
 #
-# Usage: scripts/nightly.sh [--grid FILE] [--root DIR] [--jobs N] [-- extra `arcverify run` args]
+# Usage: scripts/nightly.sh [--grid FILE] [--root DIR] [--jobs N] [--fuzz SECONDS]
+#                           [-- extra `arcverify run` args]
 #   --root DIR   where runs/<UTC stamp>/, history.sqlite and trend/ live (default: ./nightly)
+#   --fuzz S     also fuzz every reader S seconds with a fresh seed (CI replays a fixed one);
+#                a finding fails the night and says how to land its input in the seed corpus
 #   ARCVERIFY    the arcverify executable (default: arcverify on PATH, else ./build/arcverify)
 set -uo pipefail
 
-grid="" root="nightly" jobs=""
+grid="" root="nightly" jobs="" fuzz=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --grid) grid="$2"; shift 2 ;;
     --root) root="$2"; shift 2 ;;
     --jobs) jobs="$2"; shift 2 ;;
+    --fuzz) fuzz="$2"; shift 2 ;;
     --) shift; break ;;
-    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
     *) echo "nightly.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -47,5 +51,19 @@ echo "nightly.sh: run exit $verdict ($out)"
 trend=$?
 echo "nightly.sh: trend exit $trend ($root/trend/trend.html)"
 [ "$trend" -ge 2 ] && exit "$trend"
-[ "$verdict" -eq 0 ] && [ "$trend" -eq 0 ] && exit 0
+
+fuzzed=0
+if [ -n "$fuzz" ]; then
+  case "$fuzz" in ''|*[!0-9]*) echo "nightly.sh: --fuzz '$fuzz' is not a number of seconds" >&2; exit 2 ;; esac
+  src="$(cd "$(dirname "$0")/.." && pwd)"
+  seed=$(( $(od -An -N4 -tu4 /dev/urandom) % 2147483647 + 1 ))
+  echo "nightly.sh: fuzzing each reader $fuzz s, seed $seed"
+  if ! cmake -DSRC="$src" -DBIN="$root/fuzz" -DSECONDS="$fuzz" -DSEED="$seed" \
+      -P "$src/tests/fuzz/smoke.cmake"; then
+    fuzzed=1
+    echo "nightly.sh: fuzzing found an input (seed $seed): $(ls "$root"/fuzz/crash-* 2>/dev/null | tr '\n' ' ')"
+    echo "nightly.sh: land it as a test: copy it into tests/fuzz/corpus/NAME/ (the smoke replays every seed)"
+  fi
+fi
+[ "$verdict" -eq 0 ] && [ "$trend" -eq 0 ] && [ "$fuzzed" -eq 0 ] && exit 0
 exit 1

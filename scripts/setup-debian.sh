@@ -33,6 +33,8 @@ packages=(
   clang libfuzzer-14-dev libclang-rt-14-dev
   # the single-node Slurm cluster the job-array test starts itself
   slurm-wlm munge
+  # the nightly recipes' test: systemd-analyze verify on the units, the CI files parsed as YAML
+  systemd python3-yaml
 )
 
 missing=()

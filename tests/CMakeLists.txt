@@ -1,5 +1,14 @@
 find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
 
+# A tool a test needs and the machine lacks: a warning (the test is not defined) where a developer
+# builds, a configure error under CI=true, where no test may vanish or skip silently.
+function(arcverify_missing_tool message)
+  if("$ENV{CI}" STREQUAL "true")
+    message(FATAL_ERROR "CI=true: ${message}")
+  endif()
+  message(WARNING "${message}")
+endfunction()
+
 # One Boost.Test program per suite; CTest runs each with its small default family. Larger
 # families: build/tests/test_solver -- --count 100000 --seed 7
 function(arcverify_test name)
@@ -71,6 +80,12 @@ add_test(NAME nightly_three_nights
                  ${CMAKE_CURRENT_SOURCE_DIR}/nightly/grid.toml
                  ${CMAKE_CURRENT_BINARY_DIR}/nightly_three_nights)
 set_tests_properties(nightly_three_nights PROPERTIES TIMEOUT 300 LABELS long)
+# The nightly recipes (examples/nightly): the systemd units verified, the cron line and the CI
+# files parsed, each running scripts/nightly.sh as the test above does.
+add_test(NAME nightly_recipes
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/nightly/recipes.py ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/nightly_recipes)
+set_tests_properties(nightly_recipes PROPERTIES LABELS fast TIMEOUT 60)
 
 # The README's main job on the built-in default grid (2,160 cases x 12 methods, 15-18 s on
 # 2 cores): a clean run must exit 0 with every method and every erratum in the report.
@@ -91,6 +106,9 @@ if(ARCVERIFY_CLANG_FORMAT)
   add_test(NAME clang_format
            COMMAND ${ARCVERIFY_CLANG_FORMAT} --dry-run --Werror ${ARCVERIFY_SOURCES}
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+else()
+  arcverify_missing_tool("clang-format not found: the clang_format test is not defined "
+                         "(scripts/setup-debian.sh installs it)")
 endif()
 
 # clang-tidy (.clang-tidy: function size, bugprone and a few more) on every source of solver/,
@@ -114,8 +132,8 @@ if(ARCVERIFY_CLANG_TIDY AND ARCVERIFY_RUN_CLANG_TIDY)
     set_tests_properties(clang_tidy_function_of_${lines}_lines_${expect}s PROPERTIES LABELS lint)
   endforeach()
 else()
-  message(WARNING "clang-tidy or run-clang-tidy not found: the clang_tidy tests are not defined "
-                  "(scripts/setup-debian.sh installs them)")
+  arcverify_missing_tool("clang-tidy or run-clang-tidy not found: the clang_tidy tests are not "
+                         "defined (scripts/setup-debian.sh installs them)")
 endif()
 
 # The soak: built always (so it keeps compiling), run only where asked for, outside CI:
@@ -162,16 +180,26 @@ if(ARCVERIFY_CLANGXX)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/smoke.cmake)
   set_tests_properties(fuzz_smoke PROPERTIES LABELS fuzz TIMEOUT 1800 PROCESSORS 2)
 else()
-  message(WARNING "clang++ not found: the fuzz_smoke test is not defined "
-                  "(scripts/setup-debian.sh installs clang and libfuzzer-14-dev)")
+  arcverify_missing_tool("clang++ not found: the fuzz_smoke test is not defined "
+                         "(scripts/setup-debian.sh installs clang and libfuzzer-14-dev)")
 endif()
 
 # The README's job-array recipe (scripts/slurm-array.sbatch) on a single-node Slurm cluster the
-# test starts and stops itself; skipped (77) where it cannot run: not root, no Slurm.
+# test starts and stops itself; skipped (77) where it cannot run (not root, no Slurm), and failed
+# there under CI=true.
 add_test(NAME slurm_array
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_array.sh $<TARGET_FILE:arcverify>
                  ${CMAKE_SOURCE_DIR})
 set_tests_properties(slurm_array PROPERTIES LABELS slurm TIMEOUT 600 SKIP_RETURN_CODE 77)
+
+# The mutation list kept current (seconds): every mutant's `find` text occurs exactly once at the
+# tree as it is, or the test fails naming the stale ones; and on a list stale on purpose it fires.
+add_test(NAME mutants_apply COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/mutate --check)
+add_test(NAME mutants_apply_fires
+         COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/mutate --check
+                 --list ${CMAKE_CURRENT_SOURCE_DIR}/mutations/stale.toml)
+set_tests_properties(mutants_apply mutants_apply_fires PROPERTIES LABELS fast TIMEOUT 60)
+set_tests_properties(mutants_apply_fires PROPERTIES WILL_FAIL TRUE)
 
 # The mutation harness (label mutation, outside CI: about 1.5 minutes a mutant on 2 cores):
 #   cmake -B build -DARCVERIFY_MUTATE=ON && ctest --test-dir build -L mutation --output-on-failure

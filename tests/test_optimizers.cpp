@@ -23,9 +23,18 @@ namespace {
 const char* const optimizers[] = {"ipopt",     "nlopt_slsqp",  "nlopt_cobyla",
                                   "nlopt_mma", "nlopt_auglag", "nlopt_isres"};
 
-// Methods that must converge on every case (issue 3): the rest may fail, flagged by status.
-bool must_converge(const std::string& method) {
-  return method == "ipopt" || method == "nlopt_slsqp";
+// The share of a random family each optimizer must solve (status ok), as documented: every
+// one converges on every case of the family but AUGLAG, whose LBFGS line search fails on a
+// known share of cases; its floor is what the registry tolerates (reports/known_findings.toml,
+// auglag-lbfgs-line-search: max_share 0.35), so a surge fails here as it fails a night.
+double ok_rate_floor(const std::string& method) {
+  return method == "nlopt_auglag" ? 1.0 - 0.35 : 1.0;
+}
+
+void require_ok_rate(const std::string& name, int ok, int cases) {
+  BOOST_TEST(ok >= ok_rate_floor(name) * cases, name << ": " << ok << " of " << cases
+                                                     << " ok, below its floor "
+                                                     << ok_rate_floor(name));
 }
 
 struct Tally {
@@ -43,7 +52,6 @@ void check_against_certified(const Problem& p, std::map<std::string, Tally>& tal
     auto& t = tallies[name];
     ++t.cases;
     BOOST_TEST_CONTEXT(name << " " << describe(p) << ": " << r.message) {
-      if (must_converge(name)) BOOST_TEST(r.status == Status::ok);
       if (r.status != Status::ok) {
         ++t.failures[r.message];
         continue;
@@ -76,7 +84,7 @@ BOOST_AUTO_TEST_CASE(paper_example) {
   std::map<std::string, Tally> tallies;
   for (int n : {3, 4, 5}) check_against_certified({n, 5, 1, 1}, tallies);
   for (const auto& [name, t] : tallies) {
-    if (must_converge(name)) BOOST_TEST(t.ok == t.cases, name);
+    require_ok_rate(name, t.ok, t.cases);
   }
   report(tallies);
 }
@@ -96,6 +104,7 @@ BOOST_AUTO_TEST_CASE(random_family_against_certified) {
                             tallies);
   }
   report(tallies);
+  for (const auto& [name, t] : tallies) require_ok_rate(name, t.ok, t.cases);
 }
 
 BOOST_AUTO_TEST_CASE(failure_paths_give_a_status_never_an_exception) {

@@ -20,7 +20,7 @@ foreach(name grid results manifest registry candidate)
   set(scratch ${BIN}/corpus-${name})
   file(REMOVE_RECURSE ${scratch})
   file(MAKE_DIRECTORY ${scratch})
-  message("fuzz: fuzz_${name} for ${SECONDS} s")
+  message("fuzz: fuzz_${name} for ${SECONDS} s, seed ${SEED}")
   run_step(fuzz ${BIN}/tests/fuzz/fuzz_${name} ${scratch} ${SRC}/tests/fuzz/corpus/${name}
       -max_total_time=${SECONDS} -seed=${SEED} -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
       -artifact_prefix=${BIN}/crash-${name}-)

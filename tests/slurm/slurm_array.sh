@@ -4,13 +4,19 @@
 # directory, on ports of their own. `sbatch --array=1-4 --wait scripts/slurm-array.sbatch` sweeps
 # a grid in 4 shards, merge joins them, and the merged results must equal a single run, timings
 # aside. Every daemon it started is stopped by pid, whatever happens. Exit 77 (skipped) with one
-# line where it cannot run.
+# line where it cannot run; under CI=true a test may not skip, so the same line fails it (exit 1).
+# A daemon that dies while the cluster comes up fails the test at once, with its last log lines.
+# The host is given by address (127.0.0.1): a fresh Debian's /etc/hosts need not resolve its name.
 #   tests/slurm/slurm_array.sh ARCVERIFY SOURCE_DIR
 set -uo pipefail
 exe=$1
 src=$2
 
 skip() {
+  if [ "${CI:-}" = true ]; then
+    echo "slurm_array: FAILED: cannot run under CI=true: $*"
+    exit 1
+  fi
   echo "slurm_array: skipped: $*"
   exit 77
 }
@@ -53,7 +59,7 @@ port=$((20000 + ($$ % 5000) * 2))
 mkdir -p "$work/state" "$work/spool"
 cat >"$work/slurm.conf" <<CONF
 ClusterName=arcverify-test
-SlurmctldHost=$host
+SlurmctldHost=$host(127.0.0.1)
 SlurmctldPort=$port
 SlurmdPort=$((port + 1))
 SlurmUser=root
@@ -77,18 +83,29 @@ ReturnToService=2
 AccountingStorageType=accounting_storage/none
 JobCompType=jobcomp/none
 JobAcctGatherType=jobacct_gather/none
-NodeName=$host CPUs=$(nproc) State=UNKNOWN
+NodeName=$host NodeAddr=127.0.0.1 NodeHostname=$host CPUs=$(nproc) State=UNKNOWN
 PartitionName=test Nodes=$host Default=YES MaxTime=INFINITE State=UP
 CONF
 export SLURM_CONF=$work/slurm.conf
-for _ in $(seq 50); do [ -S "$socket" ] && break; sleep 0.1; done
+# Fails at once, naming the daemon, when one of the started ones has exited.
+daemons_alive() {
+  local i
+  for i in "${!pids[@]}"; do
+    kill -0 "${pids[$i]}" 2>/dev/null || fail "${names[$i]} (pid ${pids[$i]}) exited while starting"
+  done
+}
+names=(munged)
+for _ in $(seq 50); do [ -S "$socket" ] && break; daemons_alive; sleep 0.1; done
 [ -S "$socket" ] || fail "munged did not start"
 slurmctld -D -i -f "$SLURM_CONF" >>"$work/slurmctld.log" 2>&1 &
 pids+=($!)
+names+=(slurmctld)
 slurmd -D -f "$SLURM_CONF" -N "$host" >>"$work/slurmd.log" 2>&1 &
 pids+=($!)
+names+=(slurmd)
 for _ in $(seq 300); do
   sinfo -h -o %t 2>/dev/null | grep -q idle && break
+  daemons_alive
   sleep 0.1
 done
 sinfo -h -o %t 2>/dev/null | grep -q idle || fail "the node did not come up idle"
