@@ -6,6 +6,8 @@ arcverify_library(reports SOURCES
   src/report.cpp
   src/report_document.cpp
   src/best_possible_section.cpp
+  src/profiles.cpp
+  src/profiles_section.cpp
   src/summary_json.cpp
   src/candidate_verdicts.cpp
   src/baseline.cpp

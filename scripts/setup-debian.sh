@@ -35,6 +35,8 @@ packages=(
   slurm-wlm munge
   # the nightly recipes' test: systemd-analyze verify on the units, the CI files parsed as YAML
   systemd python3-yaml
+  # the pages' test: report.html, trend.html and paper.html laid out in headless Chromium
+  chromium
 )
 
 missing=()

@@ -61,6 +61,9 @@ arcverify_test(test_candidates arcverify::verify)
 add_dependencies(test_candidates arcverify closed_form_c)
 target_compile_definitions(test_candidates PRIVATE
                            ARCVERIFY_C_CANDIDATE="$<TARGET_FILE:closed_form_c>")
+arcverify_test(test_profiles arcverify::reports)
+# the report's profiles are internal to reports/src
+target_include_directories(test_profiles PRIVATE ${CMAKE_SOURCE_DIR}/reports/src)
 arcverify_test(test_history arcverify::reports SQLite::SQLite3)
 add_dependencies(test_history arcverify)
 
@@ -80,6 +83,13 @@ add_test(NAME nightly_three_nights
                  ${CMAKE_CURRENT_SOURCE_DIR}/nightly/grid.toml
                  ${CMAKE_CURRENT_BINARY_DIR}/nightly_three_nights)
 set_tests_properties(nightly_three_nights PROPERTIES TIMEOUT 300 LABELS long)
+# report.html, trend.html and paper.html (and the report of a 200,000-result run) opened in
+# headless Chromium: plots laid out, in-page links resolve, nothing fetched, loaded within 5 s.
+add_test(NAME browser_pages
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/browser/pages.py $<TARGET_FILE:arcverify>
+                 ${CMAKE_CURRENT_BINARY_DIR}/browser_pages)
+set_tests_properties(browser_pages PROPERTIES LABELS long TIMEOUT 900 RUN_SERIAL TRUE)
+
 # The nightly recipes (examples/nightly): the systemd units verified, the cron line and the CI
 # files parsed, each running scripts/nightly.sh as the test above does.
 add_test(NAME nightly_recipes

@@ -93,10 +93,27 @@ BOOST_AUTO_TEST_CASE(clean_run_exits_0_errata_known_html_well_formed_with_every_
   const std::string html = slurp(dir + "/report.html");
   BOOST_TEST(std::system(("xmllint --noout " + dir + "/report.html").c_str()) == 0,
              "report.html is not well-formed XML");
-  for (const char* id : {"id=\"fig2\"", "id=\"regime\"", "id=\"errors\"", "id=\"time\""}) {
+  for (const char* id : {"id=\"fig2\"", "id=\"regime\"", "id=\"errors\"", "id=\"time\"",
+                         "id=\"profile-performance\"", "id=\"profile-accuracy\"", "id=\"contents\"",
+                         "id=\"method-nlopt_cobyla\""}) {
     BOOST_TEST(html.find(id) != std::string::npos, id);
   }
-  BOOST_TEST(occurrences(html, "<svg") == 5u);  // figure 2, regime, errors, time, best possible
+  // figure 2, regime, errors, time, best possible, and the two profiles
+  BOOST_TEST(occurrences(html, "<svg") == 7u);
+  // Every in-page link names an element of the page (the contents, a flag to its method).
+  std::size_t links = 0;
+  for (std::size_t at = html.find("href=\"#"); at != std::string::npos;
+       at = html.find("href=\"#", at + 1), ++links) {
+    const std::size_t from = at + 7;
+    const std::string id = html.substr(from, html.find('"', from) - from);
+    BOOST_TEST(html.find("id=\"" + id + "\"") != std::string::npos, "#" << id << " names nothing");
+  }
+  BOOST_TEST(links > 10u);
+  const std::string profiles = slurp(dir + "/profiles.csv");
+  BOOST_TEST(profiles.rfind("method,profile,x,fraction,lo,hi\n", 0) == 0u);
+  for (const char* row : {"\nipopt,performance,1,", "\nnlopt_isres,accuracy,1e-16,"}) {
+    BOOST_TEST(profiles.find(row) != std::string::npos, row);
+  }
   BOOST_TEST(html.find("http://") == html.find("http://www.w3.org"), "external reference");
   const std::string md = slurp(dir + "/report.md");
   for (const char* method : {"closed_form", "paper_printed", "certified", "ipopt", "nlopt_slsqp",
@@ -239,7 +256,8 @@ BOOST_AUTO_TEST_CASE(without_gnuplot_the_report_is_written_without_plots) {
   BOOST_TEST(std::system(("xmllint --noout " + t.path + "/noplots/report.html").c_str()) == 0);
   BOOST_TEST(entries_in(scratch) == 0, "plot scratch directories left behind");
   std::size_t files = std::distance(fs::directory_iterator(t.path + "/noplots"), {});
-  BOOST_TEST(files == 5u);  // report.md, report.html, results.csv, summary.json, junit.xml
+  // report.md, report.html, results.csv, summary.json, junit.xml, profiles.csv
+  BOOST_TEST(files == 6u);
 }
 
 BOOST_AUTO_TEST_CASE(selftest_catches_every_planted_fault) {

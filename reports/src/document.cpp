@@ -1,8 +1,12 @@
 #include "document.hpp"
 
+#include <fmt/format.h>
+
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace arcverify::reports {
 namespace {
@@ -41,6 +45,74 @@ std::string inline_html(const std::string& text) {
   return out;
 }
 
+// Every heading's id, in order: "sec-" and its text as an anchor, "-2", "-3"... when repeated.
+std::vector<std::string> heading_ids(const Document& d) {
+  std::vector<std::string> ids;
+  std::map<std::string, int> seen;
+  for (const auto& b : d.blocks) {
+    if (b.kind != Block::Kind::heading) continue;
+    std::string id = anchor_id("sec-", b.text);
+    const int n = ++seen[id];
+    if (n > 1) id += "-" + std::to_string(n);
+    ids.push_back(id);
+  }
+  return ids;
+}
+
+std::string markdown_contents(const Document& d) {
+  std::ostringstream out;
+  out << "Contents:\n\n";
+  for (const auto& b : d.blocks) {
+    if (b.kind != Block::Kind::heading || b.level > 3) continue;
+    out << std::string(b.level == 3 ? 2 : 0, ' ') << "- " << md_cell(b.text) << '\n';
+  }
+  return out.str() + '\n';
+}
+
+std::string html_contents(const Document& d, const std::vector<std::string>& ids) {
+  std::ostringstream out;
+  out << "<nav id=\"contents\">\n<h2>Contents</h2>\n<ul>\n";
+  std::size_t i = 0;
+  bool nested = false;
+  for (const auto& b : d.blocks) {
+    if (b.kind != Block::Kind::heading) continue;
+    const std::string& id = ids[i++];
+    if (b.level > 3) continue;
+    if (b.level == 3 && !nested) out << "<ul>\n";
+    if (b.level == 2 && nested) out << "</ul>\n";
+    nested = b.level == 3;
+    out << "<li><a href=\"#" << id << "\">" << escape_xml(b.text) << "</a></li>\n";
+  }
+  if (nested) out << "</ul>\n";
+  return out.str() + "</ul>\n</nav>\n";
+}
+
+const std::string& entry(const std::vector<std::string>& v, std::size_t i) {
+  static const std::string none;
+  return i < v.size() ? v[i] : none;
+}
+
+void html_table(std::ostream& out, const Table& t) {
+  out << "<table>\n<tr>";
+  for (const auto& h : t.header) out << "<th>" << escape_xml(h) << "</th>";
+  out << "</tr>\n";
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    const std::string& id = entry(t.row_ids, r);
+    out << (id.empty() ? "<tr>" : "<tr id=\"" + escape_xml(id) + "\">");
+    static const std::vector<std::string> no_links;
+    const auto& links = r < t.links.size() ? t.links[r] : no_links;
+    for (std::size_t c = 0; c < t.rows[r].size(); ++c) {
+      const std::string& href = entry(links, c);
+      const std::string text = escape_xml(t.rows[r][c]);
+      out << "<td>"
+          << (href.empty() ? text : "<a href=\"" + escape_xml(href) + "\">" + text + "</a>")
+          << "</td>";
+    }
+    out << "</tr>\n";
+  }
+  out << "</table>\n";
+}
+
 const char* const kStyle = R"(
 body { font-family: Helvetica, Arial, sans-serif; margin: 2em auto; max-width: 1250px; color: #222; }
 h1 { border-bottom: 2px solid #444; } h2 { border-bottom: 1px solid #bbb; margin-top: 2em; }
@@ -53,6 +125,28 @@ pre { padding: 0.8em; overflow-x: auto; } figure { margin: 1em 0; } figcaption {
 )";
 
 }  // namespace
+
+std::string anchor_id(const std::string& prefix, const std::string& text) {
+  std::string id = prefix;
+  for (unsigned char ch : text) {
+    const bool plain = (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') ||
+                       (ch >= '0' && ch <= '9') || ch == '_' || ch == '.';
+    if (plain) {
+      id += static_cast<char>(ch);
+    } else if (ch == ' ') {
+      id += '_';
+    } else {
+      id += fmt::format("-{:02x}", ch);
+    }
+  }
+  return id;
+}
+
+std::string anchor_link(const std::string& prefix, const std::string& text) {
+  std::string link = "#";
+  link += anchor_id(prefix, text);
+  return link;
+}
 
 std::string escape_xml(const std::string& text) {
   std::string out;
@@ -80,9 +174,11 @@ std::string escape_xml(const std::string& text) {
 std::string to_markdown(const Document& d) {
   std::ostringstream out;
   out << "# " << d.title << "\n\n";
+  bool contents = false;
   for (const auto& b : d.blocks) {
     switch (b.kind) {
       case Block::Kind::heading:
+        if (!std::exchange(contents, true)) out << markdown_contents(d);
         out << std::string(b.level, '#') << ' ' << b.text << "\n\n";
         break;
       case Block::Kind::paragraph:
@@ -119,11 +215,15 @@ std::string to_html(const Document& d) {
          "<meta charset=\"utf-8\"/>\n<title>"
       << escape_xml(d.title) << "</title>\n<style>" << kStyle << "</style>\n</head>\n<body>\n<h1>"
       << escape_xml(d.title) << "</h1>\n";
+  const std::vector<std::string> ids = heading_ids(d);
   bool first_paragraph = true;
+  std::size_t heading = 0;
   for (const auto& b : d.blocks) {
     switch (b.kind) {
       case Block::Kind::heading:
-        out << "<h" << b.level << ">" << escape_xml(b.text) << "</h" << b.level << ">\n";
+        if (heading == 0) out << html_contents(d, ids);
+        out << "<h" << b.level << " id=\"" << ids[heading++] << "\">" << escape_xml(b.text) << "</h"
+            << b.level << ">\n";
         break;
       case Block::Kind::paragraph:
         out << (first_paragraph ? "<p class=\"verdict\">" : "<p>") << inline_html(b.text)
@@ -139,15 +239,7 @@ std::string to_html(const Document& d) {
             << escape_xml(b.plot.caption) << "</figcaption>\n</figure>\n";
         break;
       case Block::Kind::table:
-        out << "<table>\n<tr>";
-        for (const auto& h : b.table.header) out << "<th>" << escape_xml(h) << "</th>";
-        out << "</tr>\n";
-        for (const auto& row : b.table.rows) {
-          out << "<tr>";
-          for (const auto& c : row) out << "<td>" << escape_xml(c) << "</td>";
-          out << "</tr>\n";
-        }
-        out << "</table>\n";
+        html_table(out, b.table);
         break;
     }
   }

@@ -10,7 +10,17 @@ namespace arcverify::reports {
 struct Table {
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> rows;
+  // Optional, in HTML only: an anchor per row (its id; empty for none), and per row and cell an
+  // in-page target the cell links to ("#id"; empty for none). Missing entries mean none.
+  std::vector<std::string> row_ids = {};
+  std::vector<std::vector<std::string>> links = {};
 };
+
+// An anchor made from any text: letters, digits, '-', '_' and '.' kept, every other byte as
+// "-XX" (hex), so that two names never share one and the id is valid XML.
+std::string anchor_id(const std::string& prefix, const std::string& text);
+// "#" and that anchor: an in-page link to it.
+std::string anchor_link(const std::string& prefix, const std::string& text);
 
 struct Block {
   enum class Kind { heading, paragraph, table, plot, preformatted } kind;
@@ -38,6 +48,9 @@ struct Document {
   }
 };
 
+// Both have a table of contents, before the first heading, of the level-2 and level-3 headings;
+// in HTML every
+// heading has an id (from its text, made unique) that the contents link to.
 std::string to_markdown(const Document& d);
 std::string to_html(const Document& d);
 std::string escape_xml(const std::string& text);

@@ -17,6 +17,8 @@
 #include "candidate_verdicts.hpp"
 #include "junit.hpp"
 #include "plots.hpp"
+#include "profiles.hpp"
+#include "profiles_section.hpp"
 #include "report_document.hpp"
 #include "results_csv.hpp"
 #include "summary_json.hpp"
@@ -78,7 +80,8 @@ std::string verdict_line(const Comparison& cmp, long long missing) {
   return (cmp.new_flags == 0 ? "PASS: " : "FAIL: ") + flags;
 }
 
-std::vector<Plot> draw_plots(const Comparison& cmp, ReportOutcome& outcome) {
+std::vector<Plot> draw_plots(const Comparison& cmp, const std::vector<ProfileCurve>& profiles,
+                             ReportOutcome& outcome) {
   Plotter plotter;
   std::vector<Plot> plots;
   if (plotter.available()) {
@@ -88,6 +91,9 @@ std::vector<Plot> draw_plots(const Comparison& cmp, ReportOutcome& outcome) {
                       +[](Plotter&p, const Comparison&c) { return time_per_method(p, c); },
                       +[](Plotter&p, const Comparison&c) { return best_possible_plot(p, c); }}) {
       if (auto plot = make(plotter, cmp)) plots.push_back(std::move(*plot));
+    }
+    for (const char* profile : {"performance", "accuracy"}) {
+      if (auto plot = profile_plot(plotter, profiles, profile)) plots.push_back(std::move(*plot));
     }
   }
   // A plot with nothing to draw (no optimizer rows, no limit) is skipped, not a failure; a
@@ -141,17 +147,21 @@ ReportOutcome write_report(const ReportOptions& options) {
                            {"vanished_flags", baseline.vanished},
                            {"methods", baseline.methods}};
   }
-  const std::vector<Plot> plots = draw_plots(cmp, outcome);
+  const std::vector<ProfileCurve> curves = profiles(profile_input(cmp));
+  const std::vector<Plot> plots = draw_plots(cmp, curves, outcome);
   summary["plots"] = {{"written", plots.size()}, {"problem", outcome.plot_problem}};
 
-  const Document doc = report_document({cmp, manifest, outcome.verdict, registry_path, plots,
-                                        outcome.plot_problem, baseline, base.source, overrides});
+  const Document doc =
+      report_document({cmp, manifest, outcome.verdict, registry_path, plots, outcome.plot_problem,
+                       baseline, base.source, overrides, curves});
   write_text_atomically(out_dir + "/report.md", to_markdown(doc));
   write_text_atomically(out_dir + "/report.html", to_html(doc));
   write_json_atomically(out_dir + "/summary.json", summary);
   write_results_csv(out_dir + "/results.csv", cmp);
   write_text_atomically(out_dir + "/junit.xml", junit_xml(cmp));
-  for (const char* f : {"report.md", "report.html", "results.csv", "summary.json", "junit.xml"}) {
+  write_text_atomically(out_dir + "/profiles.csv", profiles_csv(curves));
+  for (const char* f :
+       {"report.md", "report.html", "results.csv", "summary.json", "junit.xml", "profiles.csv"}) {
     outcome.files.push_back(out_dir + "/" + f);
   }
   return outcome;

@@ -10,18 +10,21 @@
 #include "arcverify/solver/errata.hpp"
 #include "best_possible_section.hpp"
 #include "candidate_verdicts.hpp"
+#include "profiles_section.hpp"
 #include "text_format.hpp"
 
 namespace arcverify::reports {
 namespace {
 
 constexpr std::size_t kListedFlags = 200;  // in the documents; all of them in CSV and JSON
+constexpr const char* kPlotsHeading = "Plots";
 
 Table flag_table(const std::vector<const Flag*>& flags) {
   Table t{{"case", "method", "kind", "size", "tolerance", "detail"}, {}};
   for (std::size_t i = 0; i < flags.size() && i < kListedFlags; ++i) {
     const Flag& f = *flags[i];
     t.rows.push_back({f.case_id, f.method, f.kind, sci(f.size), sci(f.tolerance), f.detail});
+    t.links.push_back({"", anchor_link("method-", f.method)});
   }
   return t;
 }
@@ -74,6 +77,9 @@ void summary_section(Document& doc, const Comparison& cmp) {
          sci(s.worst_violation), seconds(s.median_time_s),
          has_tol ? sci(s.tolerance_s_max) + " / " + sci(s.tolerance_feasibility) : "-",
          std::to_string(s.new_flags), std::to_string(s.known_flags)});
+    // Its anchor, which every flag of it links to; its name links on to the plots.
+    table.row_ids.push_back(anchor_id("method-", m));
+    table.links.push_back({anchor_link("sec-", kPlotsHeading)});
   }
   doc.table(table);
   const auto& ref = cmp.methods.find(reference_method());
@@ -157,7 +163,7 @@ void errata_section(Document& doc, const Comparison& cmp) {
 }
 
 void plots_section(Document& doc, const ReportInputs& in) {
-  doc.heading("Plots");
+  doc.heading(kPlotsHeading);
   if (!in.plot_problem.empty()) {
     doc.paragraph("**Plots not written: " + in.plot_problem +
                   ".** The rest of the report is complete.");
@@ -267,6 +273,7 @@ Document report_document(const ReportInputs& in) {
   flags_sections(doc, in);
   errata_section(doc, in.comparison);
   best_possible_section(doc, in.comparison);
+  profiles_section(doc, in.profiles);
   plots_section(doc, in);
   baseline_section(doc, in.baseline, in.baseline_dir);
   tolerances_section(doc, in.overrides);

@@ -8,6 +8,7 @@
 #include "arcverify/results/result_json.hpp"
 #include "baseline.hpp"
 #include "document.hpp"
+#include "profiles.hpp"
 
 namespace arcverify::reports {
 
@@ -21,6 +22,7 @@ struct ReportInputs {
   const BaselineDiff& baseline;
   const std::string& baseline_dir;
   const ToleranceOverrides& overrides;
+  const std::vector<ProfileCurve>& profiles;
 };
 
 Document report_document(const ReportInputs& in);
