@@ -33,6 +33,10 @@ packages=(
   clang libfuzzer-14-dev libclang-rt-14-dev
   # the single-node Slurm cluster the job-array test starts itself
   slurm-wlm munge
+  # the nightly recipes' test: systemd-analyze verify on the units, the CI files parsed as YAML
+  systemd python3-yaml
+  # the pages' test: report.html, trend.html and paper.html laid out in headless Chromium
+  chromium
 )
 
 missing=()
