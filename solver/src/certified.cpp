@@ -1,5 +1,6 @@
 #include "arcverify/solver/certified.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -23,6 +24,59 @@ double sampled_upper_bound(int n, double kap, int samples) {
   return upper;
 }
 
+// q, p of DESIGN §1 for the exact at-rest form at unit theta2 (theta1 = -(n-1)/n theta2 in the
+// reals, not a rounded double): with m = n-1 and s = 1-tau, q = m tau^(m-1) s and
+// p = m tau^(m-2) (m s - 1). The expanded form n theta1 tau + (n-2) theta2 cancels terms of size
+// n theta2 near tau = 1, an error of about n ulps; here only m s - 1 cancels, where p is near 0.
+struct UnitAtRest {
+  double q = 0.0, p = 0.0;
+  double p_slack = 0.0;  // bound on the error of p from s and m s - 1, in roundoffs
+};
+UnitAtRest unit_at_rest(int n, double tau) {
+  const double m = n - 1.0;
+  const double s = 1.0 - tau;  // exact for tau in [1/2, 1]
+  const double w = std::pow(tau, n - 3);
+  return {m * w * tau * s, m * w * (m * s - 1.0), std::abs(m * w) * (3.0 * m * s + 1.0)};
+}
+
+// The certified maximum of |a|/Phi for the exact at-rest form at theta2, over the candidates of
+// certified_max (every critical point bracketed), each evaluated in the factored form above.
+// Rounding: q and the power of tau carry at most 6 roundoffs each (the power's own error, the
+// products), p as much plus its slack; through sqrt(P^2 + Q^4), first and second order, with
+// kappa's own three roundoffs.
+AccelMax at_rest_max_accel_ratio(int n, double kap, double theta2) {
+  const auto candidates = accel_candidates(n, at_rest_at_end(n, theta2));
+  const double u = std::numeric_limits<double>::epsilon();
+  AccelMax best;
+  best.candidates = static_cast<int>(candidates.size());
+  std::vector<double> ratios;
+  ratios.reserve(candidates.size());
+  std::size_t best_index = 0;
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    const UnitAtRest d = unit_at_rest(n, candidates[i]);
+    ratios.push_back(std::hypot(theta2 * d.p, theta2 * theta2 * d.q * d.q) / kap);
+    if (i == 0 || ratios[i] > ratios[best_index]) best_index = i;
+  }
+  const UnitAtRest d = unit_at_rest(n, candidates[best_index]);
+  const double big_p = std::abs(theta2 * d.p), big_q = std::abs(theta2 * d.q);
+  const double dp = 6 * u * big_p + u * std::abs(theta2) * d.p_slack, dq = 6 * u * big_q;
+  best.ratio = ratios[best_index];
+  best.tau = candidates[best_index];
+  double bound = 8 * u * best.ratio;
+  if (best.ratio > 0.0) {
+    bound += (big_p * dp + dp * dp + 2 * std::pow(big_q, 3) * dq + 3 * big_q * big_q * dq * dq) /
+             (kap * kap * best.ratio);
+  }
+  // A maximum inside a root bracket: charge the difference of the values at its neighbours.
+  for (const std::size_t j : {best_index - 1, best_index + 1}) {
+    if (j < candidates.size() && std::abs(candidates[j] - best.tau) <= tol::root_bracket_width) {
+      bound += std::abs(best.ratio - ratios[j]);
+    }
+  }
+  best.error_bound = bound;
+  return best;
+}
+
 // The outcome of the cutting rounds: [lower_lambda2, upper / t_f^(n-1)].
 struct Bracket {
   double upper = 0.0;          // theta2 upper end [rad]
@@ -44,7 +98,7 @@ Bracket cut_to_bracket(const Problem& problem, const CertifiedOptions& options, 
     ++r.iterations;
     const double trial_lambda2 = b.upper * (1.0 - widen * options.lower_step) / tf_power;
     const double trial = trial_lambda2 * tf_power;
-    const AccelMax at_lower = certified_max_accel_ratio(n, kap, at_rest_at_end(n, trial));
+    const AccelMax at_lower = at_rest_max_accel_ratio(n, kap, trial);
     r.evaluations += at_lower.candidates;
     const double cut = largest_feasible_theta2_at(n, kap, at_lower.tau);
     ++r.evaluations;
@@ -107,10 +161,11 @@ ActiveBound classify_binding(int n, double kap, double theta2, std::string& wher
 }  // namespace
 
 double largest_feasible_theta2_at(int n, double kap, double tau) {
-  // At rest at the end: Q = theta2 q, P = theta2 p with q, p of DESIGN §1. The largest theta2
-  // with theta2^2 p^2 + theta2^4 q^4 <= kappa^2 is sqrt(2 kappa^2 / (p^2 + sqrt(p^4 + 4 q^4
-  // kappa^2))): the stable root of the quadratic in theta2^2.
-  const auto d = normalized_derivatives(n, at_rest_at_end(n, 1.0), tau);
+  // At rest at the end: Q = theta2 q, P = theta2 p with q, p of DESIGN §1 (the factored form of
+  // unit_at_rest). The largest theta2 with theta2^2 p^2 + theta2^4 q^4 <= kappa^2 is
+  // sqrt(2 kappa^2 / (p^2 + sqrt(p^4 + 4 q^4 kappa^2))): the stable root of the quadratic in
+  // theta2^2.
+  const UnitAtRest d = unit_at_rest(n, tau);
   const double p2 = d.p * d.p;
   const double denominator = p2 + std::hypot(p2, 2.0 * d.q * d.q * kap);
   if (denominator == 0.0) return std::numeric_limits<double>::infinity();

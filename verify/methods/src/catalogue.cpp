@@ -33,6 +33,9 @@ void attach_proof(const Problem& p, MethodResult& r) {
   const IntervalProof proof = prove_interval(p, r.lambda2_interval->first,
                                              r.lambda2_interval->second, r.max_accel_at / p.tf);
   r.proved = proof.proved();
+  // The interval reported is the interval proved: its upper end is the one shown infeasible,
+  // which may lie a few ulps above the reference's (lambda2 stays the best estimate inside).
+  if (proof.upper_infeasible) r.lambda2_interval->second = proof.upper_lambda2;
   r.evaluations += proof.boxes;
   r.message += proof.proved() ? fmt::format("; interval proved in ball arithmetic ({} tau pieces)",
                                             proof.boxes)

@@ -117,17 +117,23 @@ IntervalProof prove_interval(const Problem& p, double lower_lambda2, double uppe
   const Trajectory lower = at_rest(p, lower_lambda2, k2);
   out.lower_feasible = prove_feasible(lower, out.boxes, out.failure);
 
+  // Strictly above kappa^2 at one tau of [0, 1]: the upper end itself is infeasible.
+  const bool tau_inside = upper_tau >= 0.0 && upper_tau <= 1.0;
   double candidate = upper_lambda2;
-  for (int nudge = 0; nudge <= upper_nudges && !out.upper_infeasible; ++nudge) {
-    if (certainly_ge(at_rest(p, candidate, k2).h(Ball(upper_tau)), k2)) {
+  for (int nudge = 0; tau_inside && nudge <= upper_nudges && !out.upper_infeasible; ++nudge) {
+    if (certainly_gt(at_rest(p, candidate, k2).h(Ball(upper_tau)), k2)) {
       out.upper_infeasible = true;
       out.upper_lambda2 = candidate;
     }
     candidate = std::nextafter(candidate, INFINITY);
   }
-  if (!out.upper_infeasible) {
+  const char* separator = out.failure.empty() ? "" : "; ";
+  if (!tau_inside) {
+    out.failure +=
+        fmt::format("{}upper end: tau = {:.17g} is outside [0, 1]", separator, upper_tau);
+  } else if (!out.upper_infeasible) {
     out.failure += fmt::format("{}upper end: not infeasible at tau = {:.17g} within {} ulps",
-                               out.failure.empty() ? "" : "; ", upper_tau, upper_nudges);
+                               separator, upper_tau, upper_nudges);
   }
   return out;
 }
