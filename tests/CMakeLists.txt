@@ -40,6 +40,8 @@ arcverify_test(test_compare arcverify::verify)
 # and the comparison's internal order statistics (verify/compare/src/order_statistics.hpp)
 target_include_directories(test_compare PRIVATE ${CMAKE_SOURCE_DIR}/verify/compare/src)
 arcverify_test(test_proof arcverify::proof)
+# the certified interval, as the catalogue runs it, against tests/data/lambda2_reference.csv
+arcverify_test(test_reference_interval arcverify::verify arcverify::proof)
 arcverify_test(test_bad_input arcverify::solver fmt::fmt)
 add_dependencies(test_bad_input arcverify)
 arcverify_test(test_failure_paths arcverify::verify)

@@ -77,3 +77,20 @@ BOOST_AUTO_TEST_CASE(a_trial_just_past_the_optimum_is_not_accepted) {
   const IntervalProof proof = prove(p, r, 1.0, 1.0);
   BOOST_TEST(proof.proved(), proof.failure);
 }
+
+// The upper end binds at a tau of [0, 1]; any other tau proves nothing.
+BOOST_AUTO_TEST_CASE(an_upper_tau_outside_the_unit_interval_is_not_proved) {
+  const Problem p{4, 5.0, 1.0, 1.0};
+  const MethodResult r = certified(p);
+  BOOST_TEST_REQUIRE(r.status == Status::ok);
+  for (double tau : {-1e-300, std::nextafter(1.0, 2.0), 2.0, std::nan("")}) {
+    const IntervalProof proof =
+        prove_interval(p, r.lambda2_interval->first, r.lambda2_interval->second * 2, tau);
+    BOOST_TEST(!proof.upper_infeasible, tau);
+    BOOST_TEST(proof.failure.find("outside [0, 1]") != std::string::npos, proof.failure);
+  }
+  // Inside, the same doubled upper end is proved at once.
+  BOOST_TEST(prove_interval(p, r.lambda2_interval->first, r.lambda2_interval->second * 2,
+                            r.max_accel_at / p.tf)
+                 .upper_infeasible);
+}

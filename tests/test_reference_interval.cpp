@@ -1,0 +1,166 @@
+// The certified reference's interval against independent 50-digit values of lambda2*
+// (tests/data/lambda2_reference.csv, written by scripts/reference-lambda2 from two methods that
+// agree): lo <= lambda2* <= hi exactly, as rationals, and proved, over the whole documented range
+// including its ends; and the proof at its boundary: an end moved just past lambda2* is not
+// proved.
+#define BOOST_TEST_MODULE reference_interval
+#include <boost/multiprecision/cpp_int.hpp>
+#include <boost/test/unit_test.hpp>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "arcverify/methods/catalogue.hpp"
+#include "arcverify/proof/interval_proof.hpp"
+#include "test_support.hpp"
+
+using namespace arcverify;
+using boost::multiprecision::cpp_int;
+
+namespace {
+
+struct Row {
+  Problem problem;
+  std::string lambda2;  // lambda2* as a decimal string [rad/s^(n-1)]
+};
+
+std::vector<Row> rows() {
+  std::ifstream in(ARCVERIFY_SOURCE_DIR "/tests/data/lambda2_reference.csv");
+  BOOST_TEST_REQUIRE(in.good());
+  std::vector<Row> out;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#' || line.rfind("n,", 0) == 0) continue;
+    std::istringstream fields(line);
+    std::vector<std::string> f;
+    for (std::string item; std::getline(fields, item, ',');) f.push_back(item);
+    BOOST_TEST_REQUIRE(f.size() == 6u, line);
+    out.push_back({{std::stoi(f[0]), std::strtod(f[1].c_str(), nullptr),
+                    std::strtod(f[2].c_str(), nullptr), std::strtod(f[3].c_str(), nullptr)},
+                   f[4]});
+  }
+  return out;
+}
+
+// A positive decimal d.ddd...e+-X as digits * 10^exponent, exactly.
+struct Decimal {
+  cpp_int digits;
+  long exponent = 0;
+};
+Decimal parse_decimal(const std::string& text) {
+  Decimal d;
+  std::size_t i = 0;
+  for (; i < text.size() && text[i] != 'e' && text[i] != 'E'; ++i) {
+    if (text[i] == '.') continue;
+    BOOST_TEST_REQUIRE((text[i] >= '0' && text[i] <= '9'), text);
+    d.digits = d.digits * 10 + (text[i] - '0');
+  }
+  const std::size_t point = text.find('.');
+  if (point != std::string::npos && point < i) d.exponent -= static_cast<long>(i - point - 1);
+  if (i < text.size()) d.exponent += std::stol(text.substr(i + 1));
+  return d;
+}
+
+// The sign of d - x for a positive double x, exactly: both sides scaled to integers.
+int compare(const Decimal& d, double x) {
+  int e2 = 0;
+  const double fraction = std::frexp(x, &e2);
+  cpp_int left = d.digits;
+  cpp_int right(static_cast<long long>(std::ldexp(fraction, 53)));  // x = right * 2^(e2 - 53)
+  const long power2 = e2 - 53;
+  if (d.exponent >= 0) {
+    left *= boost::multiprecision::pow(cpp_int(10), static_cast<unsigned>(d.exponent));
+  } else {
+    right *= boost::multiprecision::pow(cpp_int(10), static_cast<unsigned>(-d.exponent));
+  }
+  if (power2 >= 0) {
+    right <<= static_cast<unsigned>(power2);
+  } else {
+    left <<= static_cast<unsigned>(-power2);
+  }
+  return left < right ? -1 : left > right ? 1 : 0;
+}
+
+// The nearest doubles strictly below and strictly above the decimal.
+std::pair<double, double> neighbours(const Decimal& d, const std::string& text) {
+  double below = std::strtod(text.c_str(), nullptr);
+  while (compare(d, below) <= 0) below = std::nextafter(below, 0.0);
+  double above = below;
+  while (compare(d, above) >= 0) above = std::nextafter(above, INFINITY);
+  return {below, above};
+}
+
+MethodResult certified_run(const Problem& p) {
+  const MethodSpec* spec = find_method("certified");
+  BOOST_TEST_REQUIRE(spec != nullptr);
+  return run_method(*spec, p, {});
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(every_reference_value_lies_in_the_proved_interval) {
+  const auto data = rows();
+  BOOST_TEST_REQUIRE(data.size() >= 200u);
+  for (const auto& row : data) {
+    const Problem& p = row.problem;
+    const Decimal truth = parse_decimal(row.lambda2);
+    const MethodResult r = certified_run(p);
+    BOOST_TEST_CONTEXT(test::describe(p) << ", lambda2* = " << row.lambda2 << ": " << r.message) {
+      BOOST_TEST_REQUIRE(r.status == Status::ok);
+      BOOST_TEST_REQUIRE(r.lambda2_interval.has_value());
+      BOOST_TEST(r.proved.value_or(false));
+      const auto [lo, hi] = *r.lambda2_interval;
+      BOOST_TEST(compare(truth, lo) >= 0, "lo = " << lo << " lies above lambda2*");
+      BOOST_TEST(compare(truth, hi) <= 0, "hi = " << hi << " lies below lambda2*");
+      BOOST_TEST((lo <= r.lambda2 && r.lambda2 <= hi), "the estimate lies outside [lo, hi]");
+      BOOST_TEST((r.max_accel_at / p.tf >= 0.0 && r.max_accel_at / p.tf <= 1.0));
+    }
+  }
+}
+
+// n = 3 and n = 5000 with kappa at both ends of [1e-150, 1e150]: the data's first rows.
+BOOST_AUTO_TEST_CASE(the_ends_of_the_range_are_proved) {
+  int corners = 0;
+  for (const auto& row : rows()) {
+    const Problem& p = row.problem;
+    const double k = kappa(p);
+    if ((p.n != 3 && p.n != limits::n_max) || (k != limits::kappa_min && k != limits::kappa_max)) {
+      continue;
+    }
+    ++corners;
+    const MethodResult r = certified_run(p);
+    BOOST_TEST_CONTEXT(test::describe(p) << ": " << r.message) {
+      BOOST_TEST_REQUIRE(r.status == Status::ok);
+      BOOST_TEST(r.proved.value_or(false));
+      const Decimal truth = parse_decimal(row.lambda2);
+      BOOST_TEST(compare(truth, r.lambda2_interval->first) >= 0);
+      BOOST_TEST(compare(truth, r.lambda2_interval->second) <= 0);
+    }
+  }
+  BOOST_TEST(corners == 4);
+}
+
+// Just past lambda2* on either side (the nearest double beyond it) neither end is proved: a
+// lower end above lambda2* is not shown feasible, and an upper end below it is shown infeasible
+// only after nudges that carry it above lambda2*.
+BOOST_AUTO_TEST_CASE(an_end_just_past_the_reference_is_not_proved) {
+  const auto data = rows();
+  for (std::size_t i = 0; i < data.size(); i += 4) {
+    const Problem& p = data[i].problem;
+    const Decimal truth = parse_decimal(data[i].lambda2);
+    const auto [below, above] = neighbours(truth, data[i].lambda2);
+    const MethodResult r = certified_run(p);
+    BOOST_TEST_REQUIRE(r.status == Status::ok);
+    const double tau = r.max_accel_at / p.tf;
+    BOOST_TEST_CONTEXT(test::describe(p) << ", lambda2* = " << data[i].lambda2) {
+      const IntervalProof high = prove_interval(p, above, r.lambda2_interval->second, tau);
+      BOOST_TEST(!high.lower_feasible);
+      const IntervalProof low = prove_interval(p, r.lambda2_interval->first, below, tau);
+      BOOST_TEST(low.lower_feasible);
+      BOOST_TEST((!low.upper_infeasible || compare(truth, low.upper_lambda2) < 0));
+    }
+  }
+}
