@@ -17,6 +17,8 @@ packages=(
   coinor-libipopt-dev libnlopt-cxx-dev
   # ball arithmetic: the certified reference's interval proved (verify/proof)
   libflint-arb-dev
+  # scripts/reference-lambda2: the 50-digit values of lambda2* in tests/data/lambda2_reference.csv
+  python3-mpmath
   # ipopt.pc links -llapack -lblas, which coinor-libipopt-dev does not pull in
   liblapack-dev libblas-dev
   # command line, grid files, JSON, formatting

@@ -21,24 +21,28 @@ constexpr long long box_budget = 200000;
 // Ulps above the reported upper end tried for the upper proof (the reported end is rounded).
 constexpr int upper_nudges = 64;
 
-// theta(tau) = theta1 tau^n + theta2 tau^(n-1) in normalized time: Q = theta', P = theta'',
-// and P', each a ball for a ball of tau.
+// Q = theta', P = theta'' and P' in normalized time, each a ball for a ball of tau.
 struct Derivatives {
   Ball q, p, dp;
 };
 
-// c * tau^e, where a zero coefficient contributes nothing (tau^(n-4) for n = 3 never occurs).
-Ball term(const Ball& c, long k, const Ball& tau, long e) {
-  if (k == 0) return Ball(0.0);
-  return c * k * power(tau, static_cast<unsigned long>(e));
-}
-
-Derivatives derivatives(int n, const Ball& t1, const Ball& t2, const Ball& tau) {
-  const long m = n;
-  return {term(t1, m, tau, m - 1) + term(t2, m - 1, tau, m - 2),
-          term(t1, m * (m - 1), tau, m - 2) + term(t2, (m - 1) * (m - 2), tau, m - 3),
-          term(t1, m * (m - 1) * (m - 2), tau, m - 3) +
-              (m > 3 ? term(t2, (m - 1) * (m - 2) * (m - 3), tau, m - 4) : Ball(0.0))};
+// The at-rest form theta1 = -(n-1)/n theta2 (exactly, in the reals) factored, with m = n-1:
+// Q = m theta2 tau^(m-1) (1 - tau), P = m theta2 tau^(m-2) ((m-1) - m tau) and
+// P' = m (m-1) theta2 tau^(m-3) ((m-2) - m tau); for n = 3, P' = -4 theta2. The same
+// polynomials as theta1 tau^n + theta2 tau^(n-1) differentiated, without its cancelling terms
+// (each factor is monotone on a piece, so the enclosures stay tight), and one power of tau.
+Derivatives derivatives(int n, const Ball& theta2, const Ball& tau) {
+  const long m = n - 1;
+  const Ball one(1.0);
+  const Ball low = n == 3 ? one : power(tau, static_cast<unsigned long>(n - 4));  // tau^(m-3)
+  const Ball mid = n == 3 ? one : low * tau;                                      // tau^(m-2)
+  const Ball scaled = theta2 * m;
+  Derivatives d;
+  d.q = scaled * mid * tau * (one - tau);
+  d.p = scaled * mid * (Ball(static_cast<double>(m - 1)) - tau * m);
+  d.dp =
+      n == 3 ? theta2 * -4 : scaled * (m - 1) * low * (Ball(static_cast<double>(m - 2)) - tau * m);
+  return d;
 }
 
 // h = P^2 + Q^4 and h' = 2 P P' + 4 Q^3 P.
@@ -51,15 +55,15 @@ Ball h_prime_of(const Derivatives& d) {
 
 struct Trajectory {
   int n;
-  Ball theta1, theta2, kappa_squared;
-  Ball h(const Ball& tau) const { return h_of(derivatives(n, theta1, theta2, tau)); }
+  Ball theta2, kappa_squared;
+  Ball h(const Ball& tau) const { return h_of(derivatives(n, theta2, tau)); }
   // Two enclosures of h over [a, b]; the piece is proved when either lies below kappa^2.
   bool below_on(double a, double b) const {
     const Ball piece = detail::interval(a, b);
-    if (certainly_le(h(piece), kappa_squared)) return true;
+    const Derivatives on_piece = derivatives(n, theta2, piece);
+    if (certainly_le(h_of(on_piece), kappa_squared)) return true;
     const double m = a + (b - a) / 2;
-    const Ball mean_value =
-        h(Ball(m)) + h_prime_of(derivatives(n, theta1, theta2, piece)) * (piece - Ball(m));
+    const Ball mean_value = h(Ball(m)) + h_prime_of(on_piece) * (piece - Ball(m));
     return certainly_le(mean_value, kappa_squared);
   }
 };
@@ -101,7 +105,7 @@ bool prove_feasible(const Trajectory& t, long long& boxes, std::string& failure)
 // The at-rest form for lambda2: theta2 = lambda2 t_f^(n-1), theta1 = -(n-1)/n theta2, exactly.
 Trajectory at_rest(const Problem& p, double lambda2, const Ball& kappa2) {
   const Ball theta2 = Ball(lambda2) * power(Ball(p.tf), static_cast<unsigned long>(p.n - 1));
-  return {p.n, theta2 * (1 - p.n) / p.n, theta2, kappa2};
+  return {p.n, theta2, kappa2};
 }
 
 }  // namespace
