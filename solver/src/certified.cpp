@@ -24,10 +24,10 @@ double sampled_upper_bound(int n, double kap, int samples) {
   return upper;
 }
 
-// q, p of DESIGN §1 for the exact at-rest form at unit theta2 (theta1 = -(n-1)/n theta2 in the
-// reals, not a rounded double): with m = n-1 and s = 1-tau, q = m tau^(m-1) s and
-// p = m tau^(m-2) (m s - 1). The expanded form n theta1 tau + (n-2) theta2 cancels terms of size
-// n theta2 near tau = 1, an error of about n ulps; here only m s - 1 cancels, where p is near 0.
+// q, p of docs/design.md §1 for the exact at-rest form at unit theta2 (theta1 = -(n-1)/n theta2 in
+// the reals, not a rounded double): with m = n-1 and s = 1-tau, q = m tau^(m-1) s and p = m
+// tau^(m-2) (m s - 1). The expanded form n theta1 tau + (n-2) theta2 cancels terms of size n theta2
+// near tau = 1, an error of about n ulps; here only m s - 1 cancels, where p is near 0.
 struct UnitAtRest {
   double q = 0.0, p = 0.0;
   double p_slack = 0.0;  // bound on the error of p from s and m s - 1, in roundoffs
@@ -161,10 +161,9 @@ ActiveBound classify_binding(int n, double kap, double theta2, std::string& wher
 }  // namespace
 
 double largest_feasible_theta2_at(int n, double kap, double tau) {
-  // At rest at the end: Q = theta2 q, P = theta2 p with q, p of DESIGN §1 (the factored form of
-  // unit_at_rest). The largest theta2 with theta2^2 p^2 + theta2^4 q^4 <= kappa^2 is
-  // sqrt(2 kappa^2 / (p^2 + sqrt(p^4 + 4 q^4 kappa^2))): the stable root of the quadratic in
-  // theta2^2.
+  // At rest at the end: Q = theta2 q, P = theta2 p with q, p of docs/design.md §1 (the factored
+  // form of unit_at_rest). The largest theta2 with theta2^2 p^2 + theta2^4 q^4 <= kappa^2 is sqrt(2
+  // kappa^2 / (p^2 + sqrt(p^4 + 4 q^4 kappa^2))): the stable root of the quadratic in theta2^2.
   const UnitAtRest d = unit_at_rest(n, tau);
   const double p2 = d.p * d.p;
   const double denominator = p2 + std::hypot(p2, 2.0 * d.q * d.q * kap);
