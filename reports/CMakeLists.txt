@@ -12,6 +12,7 @@ arcverify_library(reports SOURCES
   src/results_csv.cpp
   src/junit.cpp
   src/paper.cpp
+  src/reproduce_report.cpp
   src/document.cpp
   src/plot_cells.cpp
   src/plots.cpp

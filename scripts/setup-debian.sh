@@ -23,6 +23,8 @@ packages=(
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev
   # the history store of nightly runs (verify/history)
   libsqlite3-dev
+  # bundles (verify/bundle): SHA-256 by OpenSSL's EVP, tar.gz read and written by libarchive
+  libssl-dev libarchive-dev
   # tests and benchmarks
   libboost-test-dev libbenchmark-dev parallel
   # plots

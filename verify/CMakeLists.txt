@@ -1,15 +1,16 @@
 # verify/: one folder per concern, each its own target (DESIGN §5). Includes flow one way:
-# solver <- proof <- {results, methods} <- {sweep, compare, history} <- reports <- cli.
+# solver <- proof <- {results, methods} <- {sweep, compare, history} <- bundle <- reports <- cli.
 add_subdirectory(proof)
 add_subdirectory(results)
 add_subdirectory(methods)
 add_subdirectory(sweep)
 add_subdirectory(compare)
 add_subdirectory(history)
+add_subdirectory(bundle)
 
 # The umbrella: everything below reports.
 add_library(arcverify_verify INTERFACE)
 add_library(arcverify::verify ALIAS arcverify_verify)
 target_link_libraries(arcverify_verify INTERFACE arcverify::results arcverify::methods
                                                  arcverify::sweep arcverify::compare
-                                                 arcverify::history)
+                                                 arcverify::history arcverify::bundle)

@@ -1,0 +1,220 @@
+#include "arcverify/bundle/bundle.hpp"
+
+#include <fmt/format.h>
+#include <stdlib.h>
+
+#include <ctime>
+#include <filesystem>
+
+#include "arcverify/bundle/archive.hpp"
+#include "arcverify/bundle/environment.hpp"
+#include "arcverify/bundle/sha256sums.hpp"
+#include "arcverify/results/atomic_file.hpp"
+#include "arcverify/sweep/manifest.hpp"
+
+namespace arcverify::bundle {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() > tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+// A directory beside OUT for the files the bundle makes itself, removed however it ends.
+class Staging {
+ public:
+  explicit Staging(const std::string& out) {
+    std::string pattern = out + ".staging-XXXXXX";
+    if (mkdtemp(pattern.data()) == nullptr) {
+      throw std::runtime_error("cannot make a directory beside " + out);
+    }
+    path_ = pattern;
+  }
+  ~Staging() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+  }
+  Staging(const Staging&) = delete;
+  Staging& operator=(const Staging&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+// The manifest's UTC time ("2026-12-15T01:02:03Z") in seconds: every member is stamped with
+// the run's end, so that one run bundles to the same bytes.
+long long epoch_of(const std::string& utc) {
+  std::tm tm{};
+  if (strptime(utc.c_str(), "%Y-%m-%dT%H:%M:%SZ", &tm) == nullptr) return 0;
+  return static_cast<long long>(timegm(&tm));
+}
+
+// Refuses a run that is not finished and reported; returns its manifest.
+Json check_run(const std::string& run_dir) {
+  if (!fs::is_directory(run_dir)) {
+    throw InvalidInput(run_dir + ": not a directory (give a run's --out directory)");
+  }
+  const Json manifest = read_manifest(run_dir + "/manifest.json");
+  const Json results = manifest.value("results", Json::object());
+  if (!manifest.value("complete", false) ||
+      results.value("lines", -1LL) != results.value("expected", -2LL)) {
+    throw InvalidInput(run_dir +
+                       ": the run is incomplete (--resume completes it); only a "
+                       "finished run can be bundled");
+  }
+  for (const char* f : {"results.jsonl", "summary.json", "report.md"}) {
+    if (!fs::is_regular_file(run_dir + "/" + f)) {
+      throw InvalidInput(
+          fmt::format("{}: no {} (run `arcverify report {}` first)", run_dir, f, run_dir));
+    }
+  }
+  const Json summary = read_json_file(run_dir + "/summary.json");
+  if (summary.value("verdict", "").rfind("INCOMPLETE", 0) == 0) {
+    throw InvalidInput(run_dir +
+                       ": its report says INCOMPLETE; only a finished run can be bundled");
+  }
+  const Json reported = summary.value("manifest", Json::object());
+  if (reported.value("start", "") != manifest.at("start").get<std::string>() ||
+      reported.value("grid", Json::object()).value("hash", "") != manifest["grid"]["hash"]) {
+    throw InvalidInput(run_dir +
+                       ": summary.json reports another run than manifest.json (run "
+                       "`arcverify report " +
+                       run_dir + "` again)");
+  }
+  return manifest;
+}
+
+std::string run_readme(const Json& m, const std::string& top) {
+  std::string candidates;
+  for (const auto& c : m.value("candidates", Json::array())) {
+    candidates += fmt::format("- `{}`: `{}`\n", c.value("name", "?"),
+                              c.value("command", Json::array()).dump());
+  }
+  return fmt::format(
+      "# arcverify bundle {top}\n\n"
+      "A finished run of arcverify {version} (revision {revision}): grid {source} ({hash}), "
+      "{cases} cases x {methods} methods, shard {k}/{n}, run on {host} from {start} to {end} by\n\n"
+      "    {command}\n\n"
+      "## Files\n\n"
+      "- `manifest.json`: what ran (the grid text, methods, options, seeds, candidates, versions)\n"
+      "- `results.jsonl`: one line per (case, method), as the sweep wrote them\n"
+      "- `summary.json`, `report.md`, `report.html`, `results.csv`, `junit.xml`: its report\n"
+      "- `environment.json`: the machine and the build (CPU, vector features, glibc, kernel, OS, "
+      "compiler flags)\n"
+      "- `SHA256SUMS`: every other file's SHA-256\n\n"
+      "## Check it\n\n"
+      "    cd {top} && sha256sum -c SHA256SUMS\n\n"
+      "## Reproduce it\n\n"
+      "Build arcverify (its README: `scripts/setup-debian.sh`, then CMake), ideally at revision "
+      "{revision}, then\n\n"
+      "    arcverify reproduce {top}.tar.gz --out {top}-reproduced [--jobs N] [--shard K/N]\n\n"
+      "It checks SHA256SUMS (exit 2 naming a changed or missing file, nothing run), re-runs "
+      "every recorded case with every recorded method, option and candidate, and compares the "
+      "results one by one: bit-identical, within the method's tolerance (named), or different "
+      "(the fields, recorded and now). `reproduce.md`, `reproduce.html` and `reproduce.json` say "
+      "which, beside the differences between environment.json and this machine. Exit 0: nothing "
+      "differs beyond tolerance; 1: something does (named on stdout). Wall times are never "
+      "compared.\n\n"
+      "{candidate_heading}{candidates}",
+      fmt::arg("top", top), fmt::arg("version", m["versions"].value("arcverify", "?")),
+      fmt::arg("revision", m["versions"].value("git_revision", "?")),
+      fmt::arg("source", m["grid"]["source"].get<std::string>()),
+      fmt::arg("hash", m["grid"]["hash"].get<std::string>()),
+      fmt::arg("cases", m["grid"].value("cases", 0)), fmt::arg("methods", m["methods"].size()),
+      fmt::arg("k", m["shard"]["k"].get<int>()), fmt::arg("n", m["shard"]["n"].get<int>()),
+      fmt::arg("host", m["host"].get<std::string>()),
+      fmt::arg("start", m["start"].get<std::string>()), fmt::arg("end", m.value("end", "?")),
+      fmt::arg("command", m.value("command", "?")),
+      fmt::arg(
+          "candidate_heading",
+          candidates.empty() ? "" : "External candidates run by command; each must run here:\n\n"),
+      fmt::arg("candidates", candidates));
+}
+
+std::string paper_readme(const std::string& top, const std::string& verdict, const Json& versions) {
+  return fmt::format(
+      "# arcverify paper bundle {top}\n\n"
+      "The paper's reproduction by arcverify {version} (revision {revision}): its example "
+      "against the printed values, Fig. 2 and each erratum where it bites. Its verdict:\n\n"
+      "    {verdict}\n\n"
+      "`environment.json` is the machine and the build that made it; `SHA256SUMS` every other "
+      "file's SHA-256 (`cd {top} && sha256sum -c SHA256SUMS`).\n\n"
+      "## Reproduce it\n\n"
+      "    arcverify paper --out {top}-reproduced\n\n"
+      "prints the verdict (exit 0: reproduced, 1: not) and writes the same files; compare them "
+      "with these.\n",
+      fmt::arg("top", top), fmt::arg("version", versions.value("arcverify", "?")),
+      fmt::arg("revision", versions.value("git_revision", "?")), fmt::arg("verdict", verdict));
+}
+
+// The members given, then environment.json, README.md and SHA256SUMS made in a staging
+// directory, packed as OUT.
+BundleOutcome pack(std::vector<ArchiveMember> members, const Json& environment,
+                   const std::string& readme, long long mtime, const std::string& out) {
+  const std::string top = bundle_top(out);
+  const Staging staging(out);
+  write_json_atomically(staging.path() + "/environment.json", environment);
+  write_text_atomically(staging.path() + "/README.md", readme);
+  members.push_back({staging.path() + "/environment.json", "environment.json"});
+  members.push_back({staging.path() + "/README.md", "README.md"});
+  std::string sums;
+  for (const auto& m : members) sums += sha256sum_line(m.source, m.name);
+  write_text_atomically(staging.path() + "/SHA256SUMS", sums);
+  members.push_back({staging.path() + "/SHA256SUMS", "SHA256SUMS"});
+  write_tar_gz(top, members, mtime, out);
+  BundleOutcome outcome{out, top, {}};
+  for (const auto& m : members) outcome.files.push_back(m.name);
+  return outcome;
+}
+
+}  // namespace
+
+const std::vector<std::string>& run_files() {
+  static const std::vector<std::string> files{"manifest.json", "results.jsonl", "summary.json",
+                                              "report.md",     "report.html",   "results.csv",
+                                              "junit.xml"};
+  return files;
+}
+
+std::string bundle_top(const std::string& out) {
+  const std::string name = fs::path(out).filename().string();
+  for (const char* tail : {".tar.gz", ".tgz"}) {
+    if (ends_with(name, tail)) return name.substr(0, name.size() - std::string(tail).size());
+  }
+  throw InvalidInput(out + ": must name a .tar.gz (or .tgz) file");
+}
+
+void check_bundle_out(const std::string& out) {
+  bundle_top(out);
+  if (fs::exists(out)) throw InvalidInput(out + ": exists; give a new file");
+  const fs::path parent = fs::absolute(out).parent_path();
+  if (!fs::is_directory(parent)) {
+    throw InvalidInput(out + ": its directory " + parent.string() + " does not exist");
+  }
+}
+
+BundleOutcome bundle_run(const std::string& run_dir, const std::string& out) {
+  check_bundle_out(out);
+  const Json manifest = check_run(run_dir);
+  std::vector<ArchiveMember> members;
+  for (const auto& f : run_files()) {
+    if (fs::is_regular_file(run_dir + "/" + f)) members.push_back({run_dir + "/" + f, f});
+  }
+  const std::string top = bundle_top(out);
+  return pack(members, environment_json(manifest["versions"]), run_readme(manifest, top),
+              epoch_of(manifest.value("end", "")), out);
+}
+
+BundleOutcome bundle_paper(const std::vector<std::string>& files, const std::string& verdict,
+                           const std::string& out) {
+  check_bundle_out(out);
+  std::vector<ArchiveMember> members;
+  for (const auto& f : files) members.push_back({f, fs::path(f).filename().string()});
+  const Json versions = tool_versions();
+  return pack(members, environment_json(versions), paper_readme(bundle_top(out), verdict, versions),
+              epoch_of(utc_now()), out);
+}
+
+}  // namespace arcverify::bundle
