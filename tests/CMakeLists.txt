@@ -54,6 +54,9 @@ target_compile_definitions(test_candidates PRIVATE
                            ARCVERIFY_C_CANDIDATE="$<TARGET_FILE:closed_form_c>")
 arcverify_test(test_history arcverify::reports SQLite::SQLite3)
 add_dependencies(test_history arcverify)
+# bundle and reproduce, checked with GNU tar and sha256sum
+arcverify_test(test_bundle arcverify::solver)
+add_dependencies(test_bundle arcverify)
 
 # cmake --install, then a consumer project's find_package(arcverify) calling the certified
 # reference on the paper's example.

@@ -47,6 +47,14 @@ double largest_change(const Json& a, const Json& b, double scale_of_a(double)) {
   return change == 0.0 ? 0.0 : change / scale_of_a(x);  // 0 and -0 differ in bits, not in value
 }
 
+// The same value written with its object keys in another order (a file rewritten by another
+// JSON writer) is the same value.
+bool same_value(const Json& a, const Json& b) {
+  if (a.dump() == b.dump()) return true;
+  if (!a.is_structured() || !b.is_structured()) return false;
+  return nlohmann::json::parse(a.dump()) == nlohmann::json::parse(b.dump());
+}
+
 std::string text_of(const Json& j) {
   return j.is_string() ? j.get<std::string>() : j.dump();
 }
@@ -110,7 +118,7 @@ ResultDifference match_results(const Json& recorded, const Json& now,
     if (field == "wall_time_s") continue;
     const auto it = now.find(field);
     const Json& other = it == now.end() ? absent : *it;
-    if (value.dump() != other.dump())
+    if (!same_value(value, other))
       out.fields.push_back(judge(field, value, other, tolerance, recorded));
   }
   for (const auto& [field, value] : now.items()) {

@@ -1,6 +1,7 @@
 #pragma once
 // Internal to reproduce: one recorded result line against the line made here for the same
-// (case, method). wall_time_s is never compared; every other field is judged by its rule:
+// (case, method). wall_time_s is never compared (nor the order of an object's keys); every other
+// field is judged by its rule:
 //   lambda1, lambda2, s_max, lambda2_interval, s_bracket, example_s_max, claimed_s_max:
 //       relative, by the method's s_max_rel (methods/method_tolerances.hpp)
 //   max_accel_ratio: absolute, by the method's feasibility
