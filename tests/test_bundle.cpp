@@ -3,7 +3,8 @@
 // refused naming the file; a changed result with its checksum updated is found, at the
 // tolerance's boundary (2x beyond, 0.5x within), naming the case and the method; another
 // machine's environment.json is listed without changing the verdict; bad input is refused with
-// one line and nothing written; the paper packs the same way. The archives are opened and
+// one line and nothing written; a candidate that cannot run here is reported, not fatal; the
+// paper packs the same way. The archives are opened and
 // checked with GNU tar and sha256sum, tools independent of the code under test.
 #define BOOST_TEST_MODULE bundle
 #include <boost/test/unit_test.hpp>
@@ -234,6 +235,29 @@ BOOST_AUTO_TEST_CASE(another_machines_environment_is_listed_and_the_verdict_unch
   BOOST_TEST(by_key["libc.glibc"]["recorded"] == "2.17");
   BOOST_TEST(by_key.count("build.vector_features.fma") == 1u);
   BOOST_TEST(slurp(t.path + "/again/reproduce.md").find("Elsewhere CPU") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(a_candidate_that_cannot_run_here_is_reported_not_fatal) {
+  TempDir t;
+  const std::string script = t.path + "/mine.py";
+  fs::copy(ARCVERIFY_SOURCE_DIR "/examples/candidates/closed_form.py", script);
+  std::ofstream(t.path + "/grid.toml") << grid_text;
+  const auto r = run_arcverify("run -q -j 2 --grid " + t.path + "/grid.toml --methods " +
+                               "closed_form --candidate 'mine=python3 " + script + "' --out " +
+                               t.path + "/run");
+  BOOST_TEST_REQUIRE(r.exit_code == 0, r.out << r.err);
+  BOOST_TEST_REQUIRE(
+      run_arcverify("bundle " + t.path + "/run --out " + t.path + "/c.tar.gz").exit_code == 0);
+  fs::remove(script);
+  const auto again = run_arcverify("reproduce -q " + t.path + "/c.tar.gz --out " + t.path + "/o");
+  BOOST_TEST(again.exit_code == 0, again.out << again.err);
+  BOOST_TEST(again.out.find("REPRODUCED IN PART") == 0, again.out);
+  BOOST_TEST(again.out.find("cannot run here: mine:") != std::string::npos, again.out);
+  const json j = reproduce_json(t.path + "/o");
+  BOOST_TEST(j["identical"] == 4);
+  BOOST_TEST(j["missing"] == 4);
+  BOOST_TEST(j["methods"]["mine"]["missing"] == 4);
+  BOOST_TEST(j["unavailable_candidates"].size() == 1u);
 }
 
 BOOST_AUTO_TEST_CASE(bad_input_is_refused_with_one_line_and_nothing_written) {

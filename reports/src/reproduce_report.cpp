@@ -129,7 +129,8 @@ std::string reproduce_verdict(const Reproduction& r) {
   const auto& c = r.counts;
   const std::string counts = fmt::format("{} identical, {} within tolerance, {} differ, {} missing",
                                          c.identical, c.within_tolerance, c.differ, c.missing);
-  return (r.reproduced() ? "REPRODUCED: " : "NOT REPRODUCED: ") + counts;
+  if (!r.reproduced()) return "NOT REPRODUCED: " + counts;
+  return (c.missing > 0 ? "REPRODUCED IN PART (results missing here): " : "REPRODUCED: ") + counts;
 }
 
 std::vector<std::string> write_reproduce_report(const Reproduction& r) {

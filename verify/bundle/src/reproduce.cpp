@@ -113,7 +113,7 @@ ResultDifference missing_difference(const std::string& case_id, const std::strin
                                     bool recorded, const std::string& why) {
   ResultDifference d{case_id, method, Agreement::missing, "", {}};
   d.fields.push_back({"result", recorded ? "present" : "none", recorded ? why : "present",
-                      "must be present", true});
+                      "counted missing, apart from the differences", false});
   return d;
 }
 

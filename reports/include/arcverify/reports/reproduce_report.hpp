@@ -8,7 +8,8 @@
 
 namespace arcverify::reports {
 
-// One line: REPRODUCED or NOT REPRODUCED with the counts.
+// One line with the counts: REPRODUCED, REPRODUCED IN PART (nothing differs, some results could
+// not be made here: a candidate that cannot run) or NOT REPRODUCED.
 std::string reproduce_verdict(const bundle::Reproduction& r);
 
 // Writes the three files into r.out_dir and returns their paths.
