@@ -68,6 +68,9 @@ arcverify_test(test_profiles arcverify::reports)
 target_include_directories(test_profiles PRIVATE ${CMAKE_SOURCE_DIR}/reports/src)
 arcverify_test(test_history arcverify::reports SQLite::SQLite3)
 add_dependencies(test_history arcverify)
+# bundle and reproduce, checked with GNU tar and sha256sum
+arcverify_test(test_bundle arcverify::solver)
+add_dependencies(test_bundle arcverify)
 
 # cmake --install, then a consumer project's find_package(arcverify) calling the certified
 # reference on the paper's example.
