@@ -78,7 +78,7 @@ std::map<std::string, Tally> tally(const Comparison& cmp) {
       ++t.known_flags;
     } else {
       ++t.new_flags;
-      ++t.new_by_kind[f.kind];
+      ++t.new_by_kind[std::string(check_name(f.kind))];
     }
   }
   for (const auto& row : cmp.rows) {

@@ -22,7 +22,7 @@ std::vector<CandidateVerdict> candidate_verdicts(const Comparison& cmp, const Js
     std::map<std::string, long long> by_kind;
     for (const auto& f : cmp.flags) {
       if (f.method != v.name || f.known()) continue;
-      ++by_kind[f.kind];
+      ++by_kind[std::string(check_name(f.kind))];
       ++v.new_flags;
     }
     if (v.new_flags == 0) {

@@ -8,7 +8,6 @@
 #include <set>
 #include <sstream>
 
-#include "arcverify/methods/best_possible.hpp"
 #include "arcverify/methods/catalogue.hpp"
 #include "document.hpp"
 #include "text_format.hpp"
@@ -22,34 +21,16 @@ struct SuiteCounts {
   long long tests = 0, failures = 0, skipped = 0;
 };
 
-// The checks the comparison applies to a method (comparison.cpp, bound_checks.cpp), in the
-// order the README's table of flag kinds gives them.
-std::vector<std::string> checks_of(const std::string& method) {
-  const auto role = role_of(method);
-  if (!role) return {"status"};
-  switch (*role) {
-    case MethodRole::reference:
-      return {"status", "reference", "unproved", "infeasible", "end_velocity", "consistency"};
-    case MethodRole::printed:
-      return {"erratum"};
-    case MethodRole::bound: {
-      const auto kind = bound_kind_of(method);
-      if (kind == BoundKind::polynomial) {
-        return {"status", "infeasible", "below_two_term", "above_limit", "brackets_apart"};
-      }
-      if (kind == BoundKind::transcription) {
-        return {"status", "infeasible", "above_limit", "transcription_gap"};
-      }
-      return {"status", "infeasible", "above_limit"};
-    }
-    case MethodRole::subject:
-    case MethodRole::optimizer:
-      break;
+// The checks of `table` that apply to a method, in the table's order; of a method the
+// catalogue does not know (results of another build), its status alone.
+std::vector<const CheckSpec*> checks_of(std::span<const CheckSpec> table, const std::string& method,
+                                        bool claims) {
+  std::vector<const CheckSpec*> out;
+  for (const auto& check : table) {
+    const bool unknown = !role_of(method) && check.kind == CheckKind::status;
+    if (unknown || applies_to(check, method, claims)) out.push_back(&check);
   }
-  std::vector<std::string> checks{"status",     "s_max_error",  "lambda1_error", "lambda2_error",
-                                  "infeasible", "end_velocity", "consistency"};
-  if (*role == MethodRole::subject) checks.emplace_back("active_bound");
-  return checks;
+  return out;
 }
 
 // The largest first; flags without a size (a status, an erratum's id) after them, in row order.
@@ -122,8 +103,8 @@ void test_case(std::ostream& out, const std::string& method, const std::string& 
 // A suite per method, a test case per (method, check): the size of junit.xml is bounded by the
 // number of methods, not of results (results.csv keeps every row). The top level's counts are
 // the sums of the suites'.
-std::string junit_xml(const Comparison& cmp) {
-  std::map<std::string, std::map<std::string, std::vector<const Flag*>>> by_method;
+std::string junit_xml(const Comparison& cmp, std::span<const CheckSpec> table) {
+  std::map<std::string, std::map<CheckKind, std::vector<const Flag*>>> by_method;
   for (const auto& f : cmp.flags) by_method[f.method][f.kind].push_back(&f);
   std::ostringstream suites;
   SuiteCounts all;
@@ -132,17 +113,20 @@ std::string junit_xml(const Comparison& cmp) {
     const long long results = summary == cmp.methods.end() ? 0 : summary->second.results;
     const double time = summary == cmp.methods.end() ? 0.0 : summary->second.total_time_s;
     auto& kinds = by_method[m];
-    std::vector<std::string> checks = checks_of(m);
     // A candidate that claims an s_max: the claim check applies.
-    if (summary != cmp.methods.end() && summary->second.claims > 0) checks.emplace_back("claim");
+    const bool claims = summary != cmp.methods.end() && summary->second.claims > 0;
+    std::vector<const CheckSpec*> checks = checks_of(table, m, claims);
     for (const auto& [kind, flags] : kinds) {
-      if (std::find(checks.begin(), checks.end(), kind) == checks.end()) checks.push_back(kind);
+      const CheckSpec* check = find_check(table, kind);
+      if (check && std::find(checks.begin(), checks.end(), check) == checks.end()) {
+        checks.push_back(check);
+      }
     }
     SuiteCounts counts;
     std::ostringstream cases;
-    for (const auto& check : checks) {
-      const auto it = kinds.find(check);
-      test_case(cases, m, check, results,
+    for (const CheckSpec* check : checks) {
+      const auto it = kinds.find(check->kind);
+      test_case(cases, m, std::string(check->name), results,
                 it == kinds.end() ? std::vector<const Flag*>{} : it->second, counts);
     }
     suites << "  <testsuite name=\"arcverify." << escape_xml(m) << "\" tests=\"" << counts.tests

@@ -125,7 +125,7 @@ ReportOutcome write_report(const ReportOptions& options) {
   ReportOutcome outcome;
   outcome.new_flags = cmp.new_flags;
   outcome.known_flags = cmp.known_flags;
-  for (const auto& k : cmp.registry) outcome.stale_findings += k.matched + k.exceeded == 0;
+  for (const auto& k : cmp.registry) outcome.stale_findings += k.stale;
   outcome.missing = missing;
   outcome.verdict = verdict_line(cmp, outcome.missing);
   for (const auto& v : candidate_verdicts(cmp, manifest))

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <map>
 
-#include "arcverify/compare/check_tolerances.hpp"
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/solver/errata.hpp"
 #include "best_possible_section.hpp"
@@ -21,7 +20,8 @@ Table flag_table(const std::vector<const Flag*>& flags) {
   Table t{{"case", "method", "kind", "size", "tolerance", "detail"}, {}};
   for (std::size_t i = 0; i < flags.size() && i < kListedFlags; ++i) {
     const Flag& f = *flags[i];
-    t.rows.push_back({f.case_id, f.method, f.kind, sci(f.size), sci(f.tolerance), f.detail});
+    t.rows.push_back({f.case_id, f.method, std::string(check_name(f.kind)), sci(f.size),
+                      sci(f.tolerance), f.detail});
   }
   return t;
 }
@@ -123,7 +123,7 @@ void flags_sections(Document& doc, const ReportInputs& in) {
     known.rows.push_back({k.id, std::to_string(k.matched), bound_text(k),
                           std::to_string(k.exceeded), example.count(k.id) ? example[k.id] : "-",
                           k.reason});
-    if (k.matched + k.exceeded == 0) stale += (stale.empty() ? "" : ", ") + k.id;
+    if (k.stale) stale += (stale.empty() ? "" : ", ") + k.id;
   }
   doc.table(known);
   doc.paragraph(stale.empty()
@@ -139,7 +139,7 @@ void errata_section(Document& doc, const Comparison& cmp) {
     if (has_role(method, MethodRole::printed)) printed_cases += s.results;
   }
   for (const auto& f : cmp.flags) {
-    if (f.kind != "erratum") continue;
+    if (f.kind != CheckKind::erratum) continue;
     auto& b = bites[f.detail];
     ++b.first;
     b.second = std::max(b.second, std::abs(f.size));
@@ -205,37 +205,44 @@ void baseline_section(Document& doc, const BaselineDiff& baseline, const std::st
   }
 }
 
-std::string methods_with_role(MethodRole a, MethodRole b) {
-  std::string names;
+// A per-method tolerance's rows: one per method the check applies to, with its value in force.
+void per_method_rows(Table& t, const CheckSpec& check, const ToleranceSpec& spec,
+                     const ToleranceOverrides& overrides) {
   for (const auto& m : all_methods()) {
-    if (m.role == a || m.role == b) names += (names.empty() ? "" : ", ") + m.name;
+    if (!m.tolerance || !applies_to(check, m.name, false)) continue;
+    const auto eff = effective_tolerance(m.name, overrides);
+    const double value = spec.name == ToleranceName::feasibility ? eff.feasibility : eff.s_max_rel;
+    t.rows.push_back({std::string(check.name), m.name, std::string(spec.key) + " = " + sci(value),
+                      std::string(spec.meaning)});
   }
-  return names;
 }
 
-void tolerances_section(Document& doc, const ToleranceOverrides& overrides) {
+// Every check of the table with every tolerance it is judged by (checks.hpp).
+void tolerances_section(Document& doc, const ReportInputs& in) {
   doc.heading("Tolerances");
-  Table t{{"check", "method", "tolerance", "meaning"}, {}};
-  for (const auto& m : all_methods()) {
-    if (!m.tolerance) continue;
-    const auto eff = effective_tolerance(m.name, overrides);
-    t.rows.push_back({"s_max_error, lambda1_error, lambda2_error", m.name, sci(eff.s_max_rel),
-                      "relative error against " + reference_method()});
-    t.rows.push_back({"infeasible", m.name, sci(eff.feasibility), "certified max |a|/phi - 1"});
+  Table t{{"check", "applies to", "tolerance", "meaning"}, {}};
+  for (const auto& check : in.checks) {
+    const std::string applies = targets_text(check.targets);
+    bool any = false;
+    for (const auto& name : check.tolerances) {
+      if (!name) continue;
+      any = true;
+      const ToleranceSpec& spec = tolerance_spec(*name);
+      if (spec.per_method) {
+        per_method_rows(t, check, spec, in.overrides);
+      } else {
+        t.rows.push_back({std::string(check.name), applies,
+                          std::string(spec.key) + " = " + sci(spec.value),
+                          std::string(spec.meaning)});
+      }
+    }
+    if (!any) {
+      t.rows.push_back({std::string(check.name), applies, "none", std::string(check.meaning)});
+    } else if (!check.tolerance_note.empty()) {
+      t.rows.push_back(
+          {std::string(check.name), applies, "(how)", std::string(check.tolerance_note)});
+    }
   }
-  t.rows.push_back(
-      {"end_velocity", "all", sci(check_tol::end_velocity_rel), "|v(t_f)| t_f / s_max(certified)"});
-  t.rows.push_back({"consistency", methods_with_role(MethodRole::subject, MethodRole::reference),
-                    sci(check_tol::consistency_exact),
-                    "equal (n, kappa): spread of lambda2 t_f^(n-1)"});
-  t.rows.push_back({"consistency", "optimizers",
-                    fmt::format("{} x s_max tolerance", check_tol::consistency_optimizer_factor),
-                    "equal (n, kappa): spread of lambda2 t_f^(n-1)"});
-  t.rows.push_back({"erratum", methods_with_role(MethodRole::printed, MethodRole::printed),
-                    sci(tol::closed_form_vs_certified), "printed against corrected value"});
-  t.rows.push_back({"status",
-                    "all but " + methods_with_role(MethodRole::printed, MethodRole::printed), "ok",
-                    "the method's own verdict"});
   doc.table(t);
 }
 
@@ -269,7 +276,7 @@ Document report_document(const ReportInputs& in) {
   best_possible_section(doc, in.comparison);
   plots_section(doc, in);
   baseline_section(doc, in.baseline, in.baseline_dir);
-  tolerances_section(doc, in.overrides);
+  tolerances_section(doc, in);
   manifest_section(doc, in.manifest);
   return doc;
 }

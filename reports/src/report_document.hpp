@@ -1,9 +1,11 @@
 #pragma once
 // The report as one document (rendered as report.md and report.html): verdict, run, summary per
 // method, flags, known findings, errata, plots, baseline changes, tolerances, manifest.
+#include <span>
 #include <string>
 #include <vector>
 
+#include "arcverify/compare/checks.hpp"
 #include "arcverify/compare/comparison.hpp"
 #include "arcverify/results/result_json.hpp"
 #include "baseline.hpp"
@@ -21,6 +23,7 @@ struct ReportInputs {
   const BaselineDiff& baseline;
   const std::string& baseline_dir;
   const ToleranceOverrides& overrides;
+  std::span<const CheckSpec> checks = check_table();  // the tolerance table's rows
 };
 
 Document report_document(const ReportInputs& in);

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "arcverify/compare/check_tolerances.hpp"
+#include "arcverify/compare/checks.hpp"
 #include "arcverify/methods/catalogue.hpp"
 
 namespace arcverify::reports {
@@ -27,26 +27,13 @@ Json method_figures(const MethodSummary& s) {
           {"tolerance_feasibility", num(s.tolerance_feasibility)}};
 }
 
-Json tolerances_json(const ToleranceOverrides& overrides) {
-  Json per_method = Json::object();
-  for (const auto& m : all_methods()) {
-    if (!m.tolerance) continue;
-    const auto t = effective_tolerance(m.name, overrides);
-    per_method[m.name] = {{"s_max_rel", t.s_max_rel}, {"feasibility", t.feasibility}};
-  }
-  return {{"methods", per_method},
-          {"end_velocity_rel", check_tol::end_velocity_rel},
-          {"consistency_exact", check_tol::consistency_exact},
-          {"certified_interval_width", tol::certified_interval_width}};
-}
-
 }  // namespace
 
 Json flag_json(const Flag& f) {
   return Json{{"case_id", f.case_id},
               {"case", case_to_json(f.problem)},
               {"method", f.method},
-              {"kind", f.kind},
+              {"kind", check_name(f.kind)},
               {"detail", f.detail},
               {"size", num(f.size)},
               {"tolerance", num(f.tolerance)},
@@ -76,7 +63,7 @@ Json summary_json(const Comparison& cmp, const Json& manifest, const std::string
                         {"bound", bound_text(k)},
                         {"allowed", k.allowed},
                         {"exceeded", k.exceeded},
-                        {"stale", k.matched + k.exceeded == 0}});
+                        {"stale", k.stale}});
   }
   summary["registry"] = registry;
   summary["tolerances"] = tolerances_json(overrides);

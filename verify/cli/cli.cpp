@@ -27,6 +27,7 @@ int run_cli(int argc, char** argv) {
   add_paper_command(app, run);
   add_selftest_command(app, run);
   add_history_command(app, run);
+  add_checks_command(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -46,7 +46,7 @@ void check_transcription(const IndexedRow& row, const ResultRow& limit_row,
   const double lower = row.second.result.s_max, limit = limit_row.result.s_max;
   if (!std::isfinite(lower)) return;
   if (!(lower <= limit * (1 + check_tol::bound_rounding))) {
-    out.push_back({i, &row.second, "above_limit",
+    out.push_back({i, &row.second, CheckKind::above_limit,
                    fmt::format("{:.12g} m > limit {:.12g} m", lower, limit),
                    (lower - limit) / limit, check_tol::bound_rounding});
     return;
@@ -56,7 +56,7 @@ void check_transcription(const IndexedRow& row, const ResultRow& limit_row,
   const double gap = (limit - lower) / limit;
   const double allowed = check_tol::transcription_gap_factor / static_cast<double>(intervals);
   if (!(gap <= allowed)) {
-    out.push_back({i, &row.second, "transcription_gap",
+    out.push_back({i, &row.second, CheckKind::transcription_gap,
                    fmt::format("{:.12g} m below the limit {:.12g} m with {} intervals", lower,
                                limit, intervals),
                    gap, allowed});
@@ -67,15 +67,15 @@ void check_transcription(const IndexedRow& row, const ResultRow& limit_row,
 void check_against_two_term(const IndexedRow& g, const MethodResult& two_term, double tolerance,
                             std::vector<BoundBreach>& out) {
   const auto [lower, upper] = *g.second.result.s_bracket;
-  const double two = two_term.s_max;
-  if (!(upper >= two * (1 - check_tol::bound_rounding))) {
-    out.push_back({g.first, &g.second, "below_two_term",
-                   fmt::format("upper end {:.12g} m < two-term {:.12g} m", upper, two),
-                   (two - upper) / two, check_tol::bound_rounding});
-  } else if (!(lower >= two * (1 - tolerance))) {
-    out.push_back({g.first, &g.second, "below_two_term",
-                   fmt::format("lower end {:.12g} m < two-term {:.12g} m", lower, two),
-                   (two - lower) / two, tolerance});
+  const double two_term_s_max = two_term.s_max;
+  if (!(upper >= two_term_s_max * (1 - check_tol::bound_rounding))) {
+    out.push_back({g.first, &g.second, CheckKind::below_two_term,
+                   fmt::format("upper end {:.12g} m < two-term {:.12g} m", upper, two_term_s_max),
+                   (two_term_s_max - upper) / two_term_s_max, check_tol::bound_rounding});
+  } else if (!(lower >= two_term_s_max * (1 - tolerance))) {
+    out.push_back({g.first, &g.second, CheckKind::below_two_term,
+                   fmt::format("lower end {:.12g} m < two-term {:.12g} m", lower, two_term_s_max),
+                   (two_term_s_max - lower) / two_term_s_max, tolerance});
   }
 }
 
@@ -89,7 +89,7 @@ void check_general(const CaseRows& c, const IndexedRow& g, const ToleranceOverri
   if (c.limit && usable(&c.limit->second.result) &&
       !(lower <= c.limit->second.result.s_max * (1 + check_tol::bound_rounding))) {
     const double limit = c.limit->second.result.s_max;
-    out.push_back({g.first, &g.second, "above_limit",
+    out.push_back({g.first, &g.second, CheckKind::above_limit,
                    fmt::format("lower end {:.12g} m > limit {:.12g} m", lower, limit),
                    (lower - limit) / limit, check_tol::bound_rounding});
   }
@@ -98,7 +98,7 @@ void check_general(const CaseRows& c, const IndexedRow& g, const ToleranceOverri
     const auto [other_lower, other_upper] = *other->second.result.s_bracket;
     const double gap = std::max(lower - other_upper, other_lower - upper);
     if (gap > check_tol::bound_rounding * lower) {
-      out.push_back({other->first, &other->second, "brackets_apart",
+      out.push_back({other->first, &other->second, CheckKind::brackets_apart,
                      fmt::format("[{:.12g}, {:.12g}] m vs {} [{:.12g}, {:.12g}] m", other_lower,
                                  other_upper, g.second.result.method, lower, upper),
                      gap / lower, check_tol::bound_rounding});
@@ -115,10 +115,10 @@ void check_case(const CaseRows& c, const ToleranceOverrides& overrides,
   }
   if (usable(c.two_term ? &*c.two_term : nullptr) && limit_usable &&
       !(c.two_term->s_max <= c.limit->second.result.s_max * (1 + check_tol::bound_rounding))) {
-    const double two = c.two_term->s_max, limit = c.limit->second.result.s_max;
-    out.push_back({c.limit->first, &c.limit->second, "above_limit",
-                   fmt::format("two-term {:.12g} m > limit {:.12g} m", two, limit),
-                   (two - limit) / limit, check_tol::bound_rounding});
+    const double two_term_s_max = c.two_term->s_max, limit = c.limit->second.result.s_max;
+    out.push_back({c.limit->first, &c.limit->second, CheckKind::above_limit,
+                   fmt::format("two-term {:.12g} m > limit {:.12g} m", two_term_s_max, limit),
+                   (two_term_s_max - limit) / limit, check_tol::bound_rounding});
   }
 }
 

@@ -23,7 +23,8 @@ namespace arcverify::detail {
 struct BoundBreach {
   std::size_t row;      // its place in Comparison::rows
   const ResultRow* of;  // the row itself
-  std::string kind, detail;
+  CheckKind kind;
+  std::string detail;
   double size, tolerance;
 };
 

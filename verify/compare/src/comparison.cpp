@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string_view>
 #include <unordered_map>
 
@@ -29,7 +30,7 @@ struct RowUnderTest {
   RowErrors& errors;
   std::vector<Flag>& flags;
 
-  void flag(const std::string& kind, const std::string& detail, double size, double tolerance) {
+  void flag(CheckKind kind, const std::string& detail, double size, double tolerance) {
     flags.push_back({row.case_id, row.problem, row.result.method, kind, detail, size, tolerance, "",
                      "", "", index});
     ++errors.flags;
@@ -42,25 +43,29 @@ void check_errata_row(RowUnderTest& t) {
     if (!erratum.bites) continue;
     const double size = erratum.id == "strict-inequality" ? erratum.printed - erratum.corrected
                                                           : rel(erratum.printed, erratum.corrected);
-    t.flag("erratum", erratum.id, size, tol::closed_form_vs_certified);
+    t.flag(CheckKind::erratum, erratum.id, size, tol::closed_form_vs_certified);
   }
 }
 
 void check_against_reference(RowUnderTest& t, const MethodResult& ref, const MethodTolerance& tol) {
   const auto& r = t.row.result;
   const auto& e = t.errors;
-  if (!(e.s_max_rel <= tol.s_max_rel)) t.flag("s_max_error", "", e.s_max_rel, tol.s_max_rel);
-  if (!(e.lambda1_rel <= tol.s_max_rel)) t.flag("lambda1_error", "", e.lambda1_rel, tol.s_max_rel);
-  if (!(e.lambda2_rel <= tol.s_max_rel)) t.flag("lambda2_error", "", e.lambda2_rel, tol.s_max_rel);
-  if (!(e.violation <= tol.feasibility)) t.flag("infeasible", "", e.violation, tol.feasibility);
+  if (!(e.s_max_rel <= tol.s_max_rel))
+    t.flag(CheckKind::s_max_error, "", e.s_max_rel, tol.s_max_rel);
+  if (!(e.lambda1_rel <= tol.s_max_rel))
+    t.flag(CheckKind::lambda1_error, "", e.lambda1_rel, tol.s_max_rel);
+  if (!(e.lambda2_rel <= tol.s_max_rel))
+    t.flag(CheckKind::lambda2_error, "", e.lambda2_rel, tol.s_max_rel);
+  if (!(e.violation <= tol.feasibility))
+    t.flag(CheckKind::infeasible, "", e.violation, tol.feasibility);
   if (!(e.end_velocity_rel <= check_tol::end_velocity_rel)) {
-    t.flag("end_velocity", "", e.end_velocity_rel, check_tol::end_velocity_rel);
+    t.flag(CheckKind::end_velocity, "", e.end_velocity_rel, check_tol::end_velocity_rel);
   }
   // A candidate does not say which bound binds (unknown): nothing to compare.
   if (has_role(r.method, MethodRole::subject) && r.active_bound != ActiveBound::unknown &&
       r.active_bound != ActiveBound::both && ref.active_bound != ActiveBound::both &&
       r.active_bound != ref.active_bound) {
-    t.flag("active_bound",
+    t.flag(CheckKind::active_bound,
            fmt::format("{} {} vs {} {}", r.method, to_string(r.active_bound), ref.method,
                        to_string(ref.active_bound)),
            NAN, NAN);
@@ -73,7 +78,7 @@ void check_claim(RowUnderTest& t) {
   if (!r.claimed_s_max) return;
   const double d = rel(*r.claimed_s_max, r.s_max);
   if (!(d <= check_tol::claim_rel)) {
-    t.flag("claim",
+    t.flag(CheckKind::claim,
            fmt::format("claimed s_max {:.17g}, its coefficients give {:.17g}", *r.claimed_s_max,
                        r.s_max),
            d, check_tol::claim_rel);
@@ -85,15 +90,15 @@ void check_claim(RowUnderTest& t) {
 bool check_reference_row(RowUnderTest& t, const MethodResult* ref) {
   const auto& r = t.row.result;
   if (!ref) {
-    t.flag("reference", std::string(to_string(r.status)) + ": " + r.message, NAN, NAN);
+    t.flag(CheckKind::reference, std::string(to_string(r.status)) + ": " + r.message, NAN, NAN);
     return false;
   }
   // The detail is the proof's reason: the message after the catalogue's "interval not proved: ".
   if (r.proved && !*r.proved) {
     constexpr std::string_view marker = "interval not proved: ";
     const auto why = r.message.find(marker);
-    t.flag("unproved", why == std::string::npos ? r.message : r.message.substr(why + marker.size()),
-           NAN, NAN);
+    t.flag(CheckKind::unproved,
+           why == std::string::npos ? r.message : r.message.substr(why + marker.size()), NAN, NAN);
   }
   return true;
 }
@@ -117,7 +122,7 @@ void check_row(RowUnderTest& t, const MethodResult* ref, const ToleranceOverride
     return;
   }
   if (r.status != Status::ok) {
-    t.flag("status", std::string(to_string(r.status)) + ": " + r.message, NAN, NAN);
+    t.flag(CheckKind::status, std::string(to_string(r.status)) + ": " + r.message, NAN, NAN);
     return;
   }
   // Another problem than the reference's: the bound checks judge it (bound_checks.hpp); its own
@@ -125,13 +130,48 @@ void check_row(RowUnderTest& t, const MethodResult* ref, const ToleranceOverride
   if (role == MethodRole::bound) {
     e.s_max_rel = e.lambda1_rel = e.lambda2_rel = e.end_velocity_rel = NAN;
     const double feasibility = effective_tolerance(r.method, overrides).feasibility;
-    if (!(e.violation <= feasibility)) t.flag("infeasible", "", e.violation, feasibility);
+    if (!(e.violation <= feasibility)) t.flag(CheckKind::infeasible, "", e.violation, feasibility);
     return;
   }
   check_claim(t);
   // Without a reference for this case, the reference's own flag says so.
   if (ref) check_against_reference(t, *ref, effective_tolerance(r.method, overrides));
 }
+
+// Where the comparison raises each check of the table: a kind added to the table without its
+// place here fails the build (-Wswitch under -Werror: no default).
+enum class RaisedIn : std::uint8_t { row, consistency_groups, bound_checks };
+constexpr RaisedIn raised_in(CheckKind kind) {
+  switch (kind) {
+    case CheckKind::status:
+    case CheckKind::reference:
+    case CheckKind::unproved:
+    case CheckKind::s_max_error:
+    case CheckKind::lambda1_error:
+    case CheckKind::lambda2_error:
+    case CheckKind::infeasible:
+    case CheckKind::end_velocity:
+    case CheckKind::active_bound:
+    case CheckKind::claim:
+    case CheckKind::erratum:
+      return RaisedIn::row;  // check_row
+    case CheckKind::consistency:
+      return RaisedIn::consistency_groups;  // consistency.hpp
+    case CheckKind::below_two_term:
+    case CheckKind::above_limit:
+    case CheckKind::brackets_apart:
+    case CheckKind::transcription_gap:
+      return RaisedIn::bound_checks;  // bound_checks.hpp
+  }
+  throw std::logic_error("a check kind outside the table");
+}
+constexpr bool every_kind_raised() {
+  for (std::size_t i = 0; i < check_kind_count; ++i) {
+    if (raised_in(static_cast<CheckKind>(i)) > RaisedIn::bound_checks) return false;
+  }
+  return true;
+}
+static_assert(every_kind_raised());
 
 // The methods in the catalogue's order, whatever order the results arrived in.
 std::vector<std::string> catalogue_order(std::vector<std::string> methods) {
@@ -176,9 +216,9 @@ struct Judgement {
 
   // Each row against its case's reference; its errors go into its record, in place.
   void judge_rows(MethodStatistics& statistics, ConsistencyGroups& consistency) {
-    RowSpill& spill = *intake.spill_;
-    spill.flush();
-    RowSpill::Reader reader(spill);
+    RowsOnDisk& stored = *intake.on_disk_;
+    stored.flush();
+    RowsOnDisk::Reader reader(stored);
     ComparedRow row;
     std::uint32_t c = 0;
     std::optional<MethodResult> ref;
@@ -192,9 +232,9 @@ struct Judgement {
       check_row(t, ref ? &*ref : nullptr, overrides);
       statistics.add(row.result, row.errors);
       consistency.add(row, i, method_of(row.result.method), c);
-      spill.rewrite_errors(reader.record_end(), row.errors);
+      stored.rewrite_errors(reader.record_end(), row.errors);
     }
-    out.rows.spill_ = std::move(intake.spill_);
+    out.rows.on_disk_ = std::move(intake.on_disk_);
   }
 
   void judge_groups(ConsistencyGroups& consistency) {
@@ -229,6 +269,7 @@ struct Judgement {
     std::map<std::string, long long> results;
     for (const auto& [method, s] : out.methods) results[method] = s.results;
     out.known_flags = mark_known(out.flags, out.registry, results);
+    mark_stale(out.registry, results, intake.problems_);
     out.new_flags = static_cast<long long>(out.flags.size()) - out.known_flags;
     for (const auto& f : out.flags) {
       auto& s = out.methods[f.method];
@@ -243,7 +284,7 @@ struct Judgement {
 }  // namespace detail
 
 ComparedRows::iterator::iterator(const ComparedRows& rows)
-    : rows_(&rows), reader_(std::make_shared<RowSpill::Reader>(*rows.spill_)) {
+    : rows_(&rows), reader_(std::make_shared<RowsOnDisk::Reader>(*rows.on_disk_)) {
   index_ = static_cast<std::size_t>(-1);
   ++*this;
 }
@@ -260,7 +301,7 @@ ComparedRows::iterator& ComparedRows::iterator::operator++() {
   return *this;
 }
 
-ResultIntake::ResultIntake() : spill_(std::make_shared<RowSpill>()) {}
+ResultIntake::ResultIntake() : on_disk_(std::make_shared<RowsOnDisk>()) {}
 
 std::uint32_t ResultIntake::method_index(const std::string& method) {
   const auto it = std::find(methods_.begin(), methods_.end(), method);
@@ -293,8 +334,8 @@ bool ResultIntake::add(const ResultRow& row) {
     references_[c] =
         Reference{r.s_max, r.lambda1, r.lambda2, r.active_bound, r.status == Status::ok, m};
   }
-  if (role == MethodRole::bound) bound_rows_.emplace_back(spill_->size(), row);
-  spill_->append(row);
+  if (role == MethodRole::bound) bound_rows_.emplace_back(on_disk_->size(), row);
+  on_disk_->append(row);
   return fresh;
 }
 
@@ -308,7 +349,7 @@ bool ResultIntake::has(const std::string& case_id, const std::string& method) co
 }
 
 std::size_t ResultIntake::size() const {
-  return spill_ ? spill_->size() : 0;
+  return on_disk_ ? on_disk_->size() : 0;
 }
 
 Comparison compare(ResultIntake intake, const ToleranceOverrides& overrides,

@@ -95,7 +95,7 @@ std::vector<Flag> ConsistencyGroups::flags(const ToleranceOverrides& overrides,
     if (spread <= tolerance) continue;
     const Entry& e = entries_[worst];
     const Problem& p = cases[e.case_index];
-    out.push_back({*case_ids[e.case_index], p, method, "consistency",
+    out.push_back({*case_ids[e.case_index], p, method, CheckKind::consistency,
                    fmt::format("{} cases with n = {}, kappa = {}", last - first, p.n, kappa(p)),
                    spread, tolerance, "", "", "", e.row});
   }

@@ -109,6 +109,13 @@ KnownFinding parse_finding(const std::string& path, const toml::table& t) {
   if (k.id.empty() || k.reason.empty() || k.kind.empty()) {
     finding_error(path, t, "a finding needs id, reason and kind");
   }
+  const auto& table = check_table();
+  if (std::none_of(table.begin(), table.end(),
+                   [&](const CheckSpec& c) { return c.name == k.kind; })) {
+    std::string allowed;
+    for (const auto& c : table) allowed += (allowed.empty() ? "" : ", ") + std::string(c.name);
+    finding_error(path, t, "finding.kind: unknown kind " + k.kind + "; allowed: " + allowed);
+  }
   return k;
 }
 
@@ -161,10 +168,22 @@ std::vector<KnownFinding> load_registry(const std::string& path) {
 }
 
 bool matches(const KnownFinding& k, const Flag& f) {
-  return (k.method.empty() || k.method == f.method) && (k.kind.empty() || k.kind == f.kind) &&
+  return (k.method.empty() || k.method == f.method) &&
+         (k.kind.empty() || k.kind == check_name(f.kind)) &&
          (k.detail.empty() || k.detail == f.detail) &&
          (k.detail_contains.empty() || f.detail.find(k.detail_contains) != std::string::npos) &&
          within(k.where, f.problem);
+}
+
+void mark_stale(std::vector<KnownFinding>& registry,
+                const std::map<std::string, long long>& results,
+                const std::vector<Problem>& cases) {
+  for (auto& k : registry) {
+    const auto ran = k.method.empty() ? !results.empty() : results.count(k.method) != 0;
+    const bool in_grid = std::any_of(cases.begin(), cases.end(),
+                                     [&](const Problem& p) { return within(k.where, p); });
+    k.stale = k.matched + k.exceeded == 0 && ran && in_grid;
+  }
 }
 
 std::string bound_text(const KnownFinding& k) {

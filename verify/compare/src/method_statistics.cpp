@@ -83,6 +83,8 @@ void MethodStatistics::summarize(std::map<std::string, MethodSummary>& methods,
                                  const ToleranceOverrides& overrides) {
   for (auto& [method, m] : by_method_) {
     auto& s = methods[method] = m.summary;
+    // A figure over no data is none, not 0 (summary.json writes null, the documents "-").
+    if (m.errors.size() == 0) s.worst_error = NAN;
     s.median_error = median(m.errors);
     s.median_time_s = median(m.times);
     if (m.times.size() > m.times.nonpositive()) {

@@ -157,7 +157,8 @@ SelftestOutcome run_selftest(const std::vector<KnownFinding>& registry) {
   out.clean_known_flags = c.known_flags;
   for (const auto& f : c.flags) {
     if (!f.known() && out.clean_flag_examples.size() < 10) {
-      out.clean_flag_examples.push_back(f.case_id + " " + f.method + " " + f.kind + " " + f.detail);
+      out.clean_flag_examples.push_back(f.case_id + " " + f.method + " " +
+                                        std::string(check_name(f.kind)) + " " + f.detail);
     }
   }
   auto plans = plant_faults(cases, clean);
@@ -166,7 +167,7 @@ SelftestOutcome run_selftest(const std::vector<KnownFinding>& registry) {
     std::set<std::string> kinds;
     for (const auto& f : judged.flags) {
       if (!f.known() && f.case_id == plan.fault.case_id && f.method == plan.fault.method) {
-        kinds.insert(f.kind);
+        kinds.insert(std::string(check_name(f.kind)));
       }
     }
     plan.fault.caught = !kinds.empty();

@@ -23,10 +23,12 @@ std::optional<double> figure_value(const MethodFigures& m, Figure f) {
     case Figure::ok_rate:
       if (m.results == 0) return std::nullopt;
       return static_cast<double>(m.ok) / static_cast<double>(m.results);
+    // Over no ok result a figure is none: a run stored before summary.json wrote null there
+    // may say 0.
     case Figure::worst_error:
-      return m.worst_error;
+      return m.ok > 0 ? m.worst_error : std::nullopt;
     case Figure::worst_violation:
-      return m.worst_violation;
+      return m.ok > 0 ? m.worst_violation : std::nullopt;
     case Figure::median_time:
       return m.median_time_s;
   }

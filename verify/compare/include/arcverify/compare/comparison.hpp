@@ -13,8 +13,9 @@
 #include <unordered_map>
 #include <vector>
 
+#include "arcverify/compare/checks.hpp"
 #include "arcverify/compare/known_findings.hpp"
-#include "arcverify/compare/row_spill.hpp"
+#include "arcverify/compare/rows_on_disk.hpp"
 #include "arcverify/methods/method_tolerances.hpp"
 #include "arcverify/results/result_line.hpp"
 #include "arcverify/solver/problem.hpp"
@@ -28,10 +29,9 @@ struct Flag {
   std::string case_id;
   Problem problem;
   std::string method;
-  std::string kind;    // status, s_max_error, lambda1_error, lambda2_error, infeasible,
-                       // end_velocity, active_bound, consistency, reference, unproved, erratum
-  std::string detail;  // erratum id, status text, ...
-  double size = 0.0;   // the measured value the tolerance applies to
+  CheckKind kind = CheckKind::status;  // its entry in the table of checks (checks.hpp)
+  std::string detail;                  // erratum id, status text, ...
+  double size = 0.0;                   // the measured value the tolerance applies to
   double tolerance = 0.0;
   std::string known_id;  // the registry entry that expects it; empty: a new flag
   std::string known_reason;
@@ -43,7 +43,7 @@ struct Flag {
 struct MethodSummary {
   long long results = 0;
   long long ok = 0;
-  double worst_error = 0.0;  // s_max, relative, over ok results
+  double worst_error = 0.0;  // s_max, relative, over ok results; NaN if none was judged
   double median_error = 0.0;
   double worst_violation = -INFINITY;  // over ok results; <= 0 is feasible
   double median_time_s = 0.0;
@@ -58,7 +58,7 @@ struct MethodSummary {
   std::vector<double> time_quantiles;
 };
 
-// Every compared row, on disk (row_spill.hpp), in the order the results arrived: a range to
+// Every compared row, on disk (rows_on_disk.hpp), in the order the results arrived: a range to
 // iterate as often as needed, each row with its errors and flag counts.
 class ComparedRows {
  public:
@@ -82,18 +82,18 @@ class ComparedRows {
     explicit iterator(const ComparedRows& rows);
     bool at_end() const { return !reader_; }
     const ComparedRows* rows_ = nullptr;
-    std::shared_ptr<RowSpill::Reader> reader_;
+    std::shared_ptr<RowsOnDisk::Reader> reader_;
     ComparedRow row_;
     std::size_t index_ = 0;
   };
 
   iterator begin() const { return size() == 0 ? iterator() : iterator(*this); }
   iterator end() const { return {}; }
-  std::size_t size() const { return spill_ ? spill_->size() : 0; }
+  std::size_t size() const { return on_disk_ ? on_disk_->size() : 0; }
 
  private:
   friend struct detail::Judgement;
-  std::shared_ptr<RowSpill> spill_;
+  std::shared_ptr<RowsOnDisk> on_disk_;
   std::unordered_map<std::size_t, std::pair<int, int>> flag_counts_;  // row -> (flags, new)
 };
 
@@ -134,7 +134,7 @@ class ResultIntake {
   };
   std::uint32_t method_index(const std::string& method);
 
-  std::shared_ptr<RowSpill> spill_;
+  std::shared_ptr<RowsOnDisk> on_disk_;
   std::unordered_map<std::string, std::uint32_t> case_index_;
   std::vector<const std::string*> case_ids_;  // per case: its id (case_index_'s key)
   std::vector<Problem> problems_;             // per case

@@ -11,6 +11,7 @@
 namespace arcverify {
 
 struct Flag;
+struct Problem;
 
 // Where a finding may occur (DESIGN §9): each given range narrows it, bounds inclusive. A flag
 // outside is not matched by the entry.
@@ -37,6 +38,9 @@ struct KnownFinding {
   long long matched = 0;   // flags it matched in this comparison, within its bound
   long long exceeded = 0;  // matching flags past its bound (new)
   long long allowed = -1;  // the bound for this comparison; -1: unbounded
+  // Matched nothing although it could have: its method ran and a case of the run lies in its
+  // where. An entry for a method the run did not run, or for cases it did not have, is not.
+  bool stale = false;
 };
 
 // The registry file (TOML, [[finding]] tables); throws InvalidInput naming file, line, key.
@@ -50,6 +54,10 @@ bool matches(const KnownFinding& finding, const Flag& flag);
 // results per method (the shares' denominators). Returns the number of flags that are known.
 long long mark_known(std::vector<Flag>& flags, std::vector<KnownFinding>& registry,
                      const std::map<std::string, long long>& results);
+
+// Sets each entry's `stale` from its counts, `results` (per method) and the run's cases.
+void mark_stale(std::vector<KnownFinding>& registry,
+                const std::map<std::string, long long>& results, const std::vector<Problem>& cases);
 
 // "at most 35 % of the method's results (at least 5)", for reports.
 std::string bound_text(const KnownFinding& finding);

@@ -1,4 +1,4 @@
-#include "arcverify/compare/row_spill.hpp"
+#include "arcverify/compare/rows_on_disk.hpp"
 
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -99,7 +99,7 @@ class Decoder {
  private:
   void take(std::size_t n) {
     if (static_cast<std::size_t>(end_ - at_) < n) {
-      throw std::logic_error("row spill: a record shorter than its fields");
+      throw std::logic_error("rows on disk: a record shorter than its fields");
     }
     at_ += n;
   }
@@ -137,7 +137,7 @@ constexpr std::size_t write_chunk = 1 << 20;
 
 }  // namespace
 
-RowSpill::RowSpill() {
+RowsOnDisk::RowsOnDisk() {
   std::error_code error;
   directory_ = std::filesystem::temp_directory_path(error).string();
   if (error) {
@@ -158,11 +158,11 @@ RowSpill::RowSpill() {
   unlink(name.c_str());
 }
 
-RowSpill::~RowSpill() {
+RowsOnDisk::~RowsOnDisk() {
   if (fd_ >= 0) close(fd_);
 }
 
-void RowSpill::append(const ResultRow& row, const RowErrors& errors) {
+void RowsOnDisk::append(const ResultRow& row, const RowErrors& errors) {
   const std::size_t start = pending_.size();
   pending_.append(sizeof(std::uint32_t), '\0');
   Encoder encoder(pending_);
@@ -174,11 +174,11 @@ void RowSpill::append(const ResultRow& row, const RowErrors& errors) {
   if (pending_.size() >= write_chunk) write_out();
 }
 
-void RowSpill::flush() {
+void RowsOnDisk::flush() {
   write_out();
 }
 
-void RowSpill::write_at(const char* data, std::size_t size, std::uint64_t offset) const {
+void RowsOnDisk::write_at(const char* data, std::size_t size, std::uint64_t offset) const {
   for (std::size_t done = 0; done < size;) {
     const ssize_t n = pwrite(fd_, data + done, size - done, static_cast<off_t>(offset + done));
     if (n < 0 && errno == EINTR) continue;
@@ -192,21 +192,21 @@ void RowSpill::write_at(const char* data, std::size_t size, std::uint64_t offset
   }
 }
 
-void RowSpill::write_out() {
+void RowsOnDisk::write_out() {
   write_at(pending_.data(), pending_.size(), written_);
   written_ += pending_.size();
   pending_.clear();
 }
 
-void RowSpill::rewrite_errors(std::uint64_t record_end, const RowErrors& errors) {
+void RowsOnDisk::rewrite_errors(std::uint64_t record_end, const RowErrors& errors) {
   // The errors are each record's last field (fields()), stored as their bytes.
   write_at(reinterpret_cast<const char*>(&errors), sizeof errors, record_end - sizeof errors);
 }
 
-RowSpill::Reader::Reader(const RowSpill& spill) : spill_(&spill) {}
+RowsOnDisk::Reader::Reader(const RowsOnDisk& rows) : on_disk_(&rows) {}
 
 // At least `need` bytes from at_ in the buffer, or false at the end of the written file.
-bool RowSpill::Reader::fill(std::size_t need) {
+bool RowsOnDisk::Reader::fill(std::size_t need) {
   if (buffer_.size() - at_ >= need) return true;
   buffer_.erase(0, at_);
   offset_ += at_;
@@ -216,7 +216,7 @@ bool RowSpill::Reader::fill(std::size_t need) {
   buffer_.resize(keep + want);
   std::size_t got = 0;
   while (got < want) {
-    const ssize_t n = pread(spill_->fd_, buffer_.data() + keep + got, want - got,
+    const ssize_t n = pread(on_disk_->fd_, buffer_.data() + keep + got, want - got,
                             static_cast<off_t>(offset_ + keep + got));
     if (n < 0 && errno == EINTR) continue;
     if (n < 0) {
@@ -230,12 +230,12 @@ bool RowSpill::Reader::fill(std::size_t need) {
   return buffer_.size() >= need;
 }
 
-bool RowSpill::Reader::next(ComparedRow& out) {
+bool RowsOnDisk::Reader::next(ComparedRow& out) {
   std::uint32_t length = 0;
   if (!fill(sizeof length)) return false;
   std::memcpy(&length, buffer_.data() + at_, sizeof length);
   if (!fill(sizeof length + length)) {
-    throw std::logic_error("row spill: a record cut short");
+    throw std::logic_error("rows on disk: a record cut short");
   }
   Decoder decoder(buffer_.data() + at_ + sizeof length, length);
   fields(decoder, static_cast<ResultRow&>(out), out.errors);

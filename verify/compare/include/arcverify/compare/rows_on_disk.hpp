@@ -1,6 +1,7 @@
 #pragma once
-// The rows of a comparison on disk: a temporary binary file written once and read as often as
-// the report needs, so that memory does not grow with the number of results (issue 13). Each
+// The comparison's rows, waiting on disk between its passes: a temporary binary file written
+// once, its errors rewritten in place by the judging pass, and read as often as the report
+// needs, so that memory does not grow with the number of results. Each
 // record is one row and its errors, every field exactly (doubles bit for bit), about 0.5 KB;
 // the file is unlinked as soon as it is made, so a killed report leaves nothing behind.
 #include <cstddef>
@@ -27,28 +28,28 @@ struct ComparedRow : ResultRow {
   RowErrors errors;
 };
 
-class RowSpill {
+class RowsOnDisk {
  public:
   // In std::filesystem::temp_directory_path() (TMPDIR); throws InvalidInput naming the
   // directory when it cannot be made there.
-  RowSpill();
-  ~RowSpill();
-  RowSpill(const RowSpill&) = delete;
-  RowSpill& operator=(const RowSpill&) = delete;
+  RowsOnDisk();
+  ~RowsOnDisk();
+  RowsOnDisk(const RowsOnDisk&) = delete;
+  RowsOnDisk& operator=(const RowsOnDisk&) = delete;
 
   // Throws std::runtime_error when the disk refuses the write (full, quota).
   void append(const ResultRow& row, const RowErrors& errors = {});
   // Everything appended becomes readable; readers made before see it too.
   void flush();
   // Replaces the errors of the record that ends at `record_end` (Reader::record_end), in place:
-  // the comparison judges the rows it spilled without writing them again.
+  // the comparison judges the rows it stored without writing them again.
   void rewrite_errors(std::uint64_t record_end, const RowErrors& errors);
   std::size_t size() const { return rows_; }
 
   // Reads the rows in the order they were appended, independently of other readers.
   class Reader {
    public:
-    explicit Reader(const RowSpill& spill);
+    explicit Reader(const RowsOnDisk& rows);
     // False at the end.
     bool next(ComparedRow& out);
     // Where the record last read ends in the file.
@@ -56,7 +57,7 @@ class RowSpill {
 
    private:
     bool fill(std::size_t need);
-    const RowSpill* spill_;
+    const RowsOnDisk* on_disk_;
     std::uint64_t offset_ = 0;  // of buffer_[0] in the file
     std::string buffer_;
     std::size_t at_ = 0;
