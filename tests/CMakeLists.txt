@@ -52,6 +52,9 @@ arcverify_test(test_candidates arcverify::verify)
 add_dependencies(test_candidates arcverify closed_form_c)
 target_compile_definitions(test_candidates PRIVATE
                            ARCVERIFY_C_CANDIDATE="$<TARGET_FILE:closed_form_c>")
+# The table of checks through JUnit, the report and summary.json (their headers in reports/src)
+arcverify_test(test_checks arcverify::reports)
+target_include_directories(test_checks PRIVATE ${CMAKE_SOURCE_DIR}/reports/src)
 arcverify_test(test_history arcverify::reports SQLite::SQLite3)
 add_dependencies(test_history arcverify)
 

@@ -13,15 +13,18 @@
 #include <map>
 #include <optional>
 #include <random>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "arcverify/compare/check_tolerances.hpp"
+#include "arcverify/compare/checks.hpp"
 #include "arcverify/compare/comparison.hpp"
-#include "arcverify/compare/row_spill.hpp"
+#include "arcverify/compare/rows_on_disk.hpp"
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/results/case_id.hpp"
 #include "arcverify/solver/closed_form.hpp"
+#include "arcverify/solver/errata.hpp"
 #include "order_statistics.hpp"
 
 using namespace arcverify;
@@ -52,11 +55,28 @@ std::vector<Flag> flags_of(std::vector<ResultRow> rows, const ToleranceOverrides
   return compare(std::move(rows), overrides, {}).flags;
 }
 
+// The kinds some test below saw raised: the last test requires every kind of the table.
+std::set<std::string>& raised_kinds() {
+  static std::set<std::string> kinds;
+  return kinds;
+}
+
 bool flagged(const std::vector<Flag>& flags, const std::string& method, const std::string& kind) {
   for (const auto& f : flags) {
-    if (f.method == method && f.kind == kind) return true;
+    if (f.method == method && check_name(f.kind) == kind) {
+      raised_kinds().insert(kind);
+      return true;
+    }
   }
   return false;
+}
+
+CheckKind kind_named(const std::string& name) {
+  for (const auto& c : check_table()) {
+    if (c.name == name) return c.kind;
+  }
+  BOOST_FAIL("no check named " + name);
+  return CheckKind::status;
 }
 
 struct Planted {
@@ -193,7 +213,7 @@ Flag flag(const std::string& method, const std::string& kind, const std::string&
           const Problem& problem = example) {
   Flag f;
   f.method = method;
-  f.kind = kind;
+  f.kind = kind_named(kind);
   f.detail = detail;
   f.problem = problem;
   return f;
@@ -417,9 +437,9 @@ BOOST_AUTO_TEST_CASE(a_flag_outside_a_findings_where_is_not_matched_by_it) {
   BOOST_TEST(flags[1].over_bound.empty());  // not matched at all, so not over a bound
 }
 
-// The report's rows live on disk (row_spill.hpp): what comes back must be what went in, every
+// The report's rows live on disk (rows_on_disk.hpp): what comes back must be what went in, every
 // field, doubles bit for bit, across the reader's buffer boundaries and with two readers at once.
-BOOST_AUTO_TEST_CASE(rows_come_back_from_the_spill_bit_for_bit) {
+BOOST_AUTO_TEST_CASE(rows_come_back_from_disk_bit_for_bit) {
   std::vector<ResultRow> rows;
   for (const auto& name : {"closed_form", "certified", "nlopt_slsqp", "general_poly_slsqp"}) {
     rows.push_back({case_id(example), example, run_method(*find_method(name), example, {})});
@@ -438,12 +458,12 @@ BOOST_AUTO_TEST_CASE(rows_come_back_from_the_spill_bit_for_bit) {
   r.exchange_rounds = 2, r.node_count = 17;
   rows.push_back({"n4_tf2_phi45.5625455625_c4", {4, 2, 45.5625455625, 4}, r});
   const RowErrors planted{-0.0, NAN, INFINITY, 1e-300, 5e-324, 3, 2};
-  RowSpill spill;
+  RowsOnDisk stored;
   const std::size_t count = 2000;  // about 7 MB: several of the reader's 1 MiB buffers
-  for (std::size_t i = 0; i < count; ++i) spill.append(rows[i % rows.size()], planted);
-  spill.flush();
-  BOOST_TEST(spill.size() == count);
-  RowSpill::Reader first(spill), second(spill);
+  for (std::size_t i = 0; i < count; ++i) stored.append(rows[i % rows.size()], planted);
+  stored.flush();
+  BOOST_TEST(stored.size() == count);
+  RowsOnDisk::Reader first(stored), second(stored);
   ComparedRow a, b;
   for (std::size_t i = 0; i < count; ++i) {
     BOOST_TEST_REQUIRE(first.next(a));
@@ -460,11 +480,11 @@ BOOST_AUTO_TEST_CASE(rows_come_back_from_the_spill_bit_for_bit) {
   BOOST_TEST(!first.next(a));
   // Errors rewritten in place, every 7th record: a fresh reader sees them, and nothing else moved.
   const RowErrors judged{1.0, 2.0, NAN, -1e-9, 0.0, 1, 0};
-  RowSpill::Reader rewriter(spill);
+  RowsOnDisk::Reader rewriter(stored);
   for (std::size_t i = 0; rewriter.next(a); ++i) {
-    if (i % 7 == 0) spill.rewrite_errors(rewriter.record_end(), judged);
+    if (i % 7 == 0) stored.rewrite_errors(rewriter.record_end(), judged);
   }
-  RowSpill::Reader again(spill);
+  RowsOnDisk::Reader again(stored);
   for (std::size_t i = 0; i < count; ++i) {
     BOOST_TEST_REQUIRE(again.next(a));
     const RowErrors& expected = i % 7 == 0 ? judged : planted;
@@ -502,7 +522,7 @@ BOOST_AUTO_TEST_CASE(the_comparison_rows_come_in_order_with_their_errors_and_fla
   }
   BOOST_TEST_REQUIRE(cmp.flags.size() == 1u);
   BOOST_TEST(cmp.flags[0].row == 3u);
-  BOOST_TEST(cmp.flags[0].kind == "s_max_error");
+  BOOST_TEST(check_name(cmp.flags[0].kind) == "s_max_error");
 }
 
 BOOST_AUTO_TEST_CASE(the_intake_knows_each_case_and_method_and_refuses_none_silently) {
@@ -525,13 +545,14 @@ BOOST_AUTO_TEST_CASE(the_intake_knows_each_case_and_method_and_refuses_none_sile
   BOOST_TEST(intake.size() == 2u + 140u);
 }
 
-BOOST_AUTO_TEST_CASE(a_spill_without_a_writable_temporary_directory_says_where_and_what_to_do) {
+BOOST_AUTO_TEST_CASE(
+    rows_on_disk_without_a_writable_temporary_directory_says_where_and_what_to_do) {
   const char* before = std::getenv("TMPDIR");
   const std::string saved = before ? before : "";
   setenv("TMPDIR", "/nonexistent/arcverify-tmp", 1);
   try {
-    RowSpill spill;
-    BOOST_ERROR("made a spill in a directory that does not exist");
+    RowsOnDisk stored;
+    BOOST_ERROR("made its file in a directory that does not exist");
   } catch (const InvalidInput& e) {
     const std::string what = e.what();
     BOOST_TEST(what.find("/nonexistent/arcverify-tmp") != std::string::npos, what);
@@ -599,4 +620,81 @@ BOOST_AUTO_TEST_CASE(order_statistics_narrow_past_the_collect_limit_and_collect_
   // 200,000 equal values: no class is ever small, so it narrows down to all 64 bits.
   const std::vector<double> same(200000, 3e-6);
   BOOST_TEST(passes_and_check(same, {0, 99999, 100000, 199999}) == 3);
+}
+
+BOOST_AUTO_TEST_CASE(a_claim_fires_at_2x_its_tolerance_and_not_at_half) {
+  for (const double factor : {2.0, 0.5}) {
+    ResultRow row = exact_row(example, "closed_form");
+    row.result.claimed_s_max = row.result.s_max * (1 + factor * check_tol::claim_rel);
+    const auto flags = flags_of({exact_row(example, reference_method()), row});
+    BOOST_TEST(flagged(flags, "closed_form", "claim") == (factor > 1), factor);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(the_printed_formula_is_flagged_with_the_erratum_that_bites) {
+  std::optional<Problem> bitten;
+  for (const int n : {3, 4, 5, 6, 8}) {
+    for (const double phi : {0.1, 1.0, 5.0, 50.0, 1000.0}) {
+      const Problem p{n, phi, 1.0, 1.0};
+      for (const auto& e : check_errata(p)) {
+        if (e.bites && !bitten) bitten = p;
+      }
+    }
+  }
+  BOOST_TEST_REQUIRE(bitten.has_value());
+  ResultRow printed{case_id(*bitten), *bitten,
+                    run_method(*find_method("paper_printed"), *bitten, {})};
+  ResultRow ref{case_id(*bitten), *bitten, reference_of(*bitten)};
+  BOOST_TEST(flagged(flags_of({ref, printed}), "paper_printed", "erratum"));
+}
+
+// A figure over no data is none: a method without an ok result has no worst error (not 0).
+BOOST_AUTO_TEST_CASE(a_method_without_ok_results_has_no_worst_error) {
+  ResultRow failed = exact_row(example, "ipopt");
+  failed.result.status = Status::failed;
+  const auto cmp = compare(
+      {exact_row(example, reference_method()), failed, exact_row(example, "nlopt_slsqp")}, {}, {});
+  BOOST_TEST(cmp.methods.at("ipopt").ok == 0);
+  BOOST_TEST(std::isnan(cmp.methods.at("ipopt").worst_error));
+  BOOST_TEST(std::isnan(cmp.methods.at("ipopt").median_error));
+  BOOST_TEST(cmp.methods.at("nlopt_slsqp").worst_error == 0.0);  // exact: a real 0
+}
+
+// Stale means "could have matched and did not": at the boundary, an entry whose method ran
+// and whose where just holds a case of the run is stale; one whose where ends just before the
+// run's cases, or whose method did not run, is not.
+BOOST_AUTO_TEST_CASE(an_entry_is_stale_only_if_its_method_ran_inside_its_where) {
+  auto entry = [](const std::string& id, const std::string& method, double n_low, double n_high) {
+    KnownFinding k;
+    k.id = id, k.reason = "test", k.kind = "status", k.method = method;
+    k.where.n = std::make_pair(n_low, n_high);
+    return k;
+  };
+  const std::vector<KnownFinding> registry{
+      entry("ran-inside", "ipopt", 4, 4), entry("ran-outside", "ipopt", 4.5, 9),
+      entry("ran-below", "ipopt", 1, 3.5), entry("did-not-run", "nlopt_mma", 4, 4),
+      entry("any-method", "", 4, 4)};
+  const auto cmp =
+      compare({exact_row(example, reference_method()), exact_row(example, "ipopt")}, {}, registry);
+  std::map<std::string, bool> stale;
+  for (const auto& k : cmp.registry) stale[k.id] = k.stale;
+  BOOST_TEST(stale.at("ran-inside"));
+  BOOST_TEST(stale.at("any-method"));
+  BOOST_TEST(!stale.at("ran-outside"));
+  BOOST_TEST(!stale.at("ran-below"));
+  BOOST_TEST(!stale.at("did-not-run"));
+  // Matched, it is not stale.
+  ResultRow failed = exact_row(example, "ipopt");
+  failed.result.status = Status::failed;
+  const auto matched = compare({exact_row(example, reference_method()), failed}, {}, registry);
+  BOOST_TEST(!matched.registry.at(0).stale);
+  BOOST_TEST(matched.registry.at(0).matched == 1);
+}
+
+// Last (Boost.Test runs a file's cases in order): every kind of the table was raised by the
+// comparison in some test above, so a kind added to the table needs a test that raises it.
+BOOST_AUTO_TEST_CASE(every_check_of_the_table_was_raised_by_a_test_above) {
+  for (const auto& c : check_table()) {
+    BOOST_TEST(raised_kinds().count(std::string(c.name)) == 1u, c.name);
+  }
 }
