@@ -514,3 +514,32 @@ BOOST_AUTO_TEST_CASE(what_a_manifest_says_never_reaches_gnuplot_as_a_command) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+// A figure over no data is none: a night whose nlopt_slsqp had no ok result has no worst error
+// or violation in the trend (no point, "–" in trend.md), whether its summary.json says null
+// (written since) or 0 (written before); the ok rate is a real 0.
+BOOST_AUTO_TEST_CASE(a_night_without_ok_results_has_no_error_figures) {
+  TempDir t;
+  HistoryStore store(t.path + "/h.sqlite", HistoryStore::Open::create);
+  for (int day = 1; day <= 3; ++day) {
+    Night n = night(day);
+    if (day >= 2) n.slsqp_ok = 0;
+    json summary = summary_of(n);
+    if (day == 3) summary["methods"]["nlopt_slsqp"]["worst_error"] = nullptr;
+    store.add_run(summary, t.path + "/run" + std::to_string(day));
+  }
+  const Trend trend = build_trend(store, "", 0);
+  std::size_t seen = 0;
+  for (const auto& s : trend.series) {
+    if (s.method != "nlopt_slsqp") continue;
+    BOOST_TEST_REQUIRE(s.values.size() == 3u);
+    if (s.figure == Figure::worst_error || s.figure == Figure::worst_violation) {
+      ++seen;
+      BOOST_TEST(s.values[0].has_value());
+      BOOST_TEST(!s.values[1].has_value());
+      BOOST_TEST(!s.values[2].has_value());
+    }
+    if (s.figure == Figure::ok_rate) BOOST_TEST(*s.values[1] == 0.0);
+  }
+  BOOST_TEST(seen == 2u);
+}
