@@ -96,6 +96,7 @@ BOOST_AUTO_TEST_CASE(command_line_values_are_refused_naming_them) {
   const std::string g = write_file(t.path + "/one.toml", one_case);
   const std::string sweep = "sweep -q --grid " + g + " --out {dir}/out ";
   const Bad cases[] = {
+      {"checks format", "checks --format xml", "--format: xml not in {markdown,json}"},
       {"degree", "solve --n 2 --tf 1 --phi 1 --c 1", "n must be an integer"},
       {"degree fraction", "solve --n 3.5 --tf 1 --phi 1 --c 1", "n must be an integer"},
       {"negative tf", "solve --n 3 --tf -1 --phi 1 --c 1", "tf"},
@@ -235,6 +236,9 @@ BOOST_AUTO_TEST_CASE(registries_and_results_of_the_wrong_shape_are_refused) {
        registry("share",
                 "[[finding]]\nid = \"x\"\nreason = \"r\"\nkind = \"status\"\nmax_share = 2.0\n"),
        "share.toml:5: finding.max_share must be a number in [0, 1]"},
+      {"registry unknown kind",
+       registry("kind", "[[finding]]\nid = \"x\"\nreason = \"r\"\nkind = \"stauts\"\n"),
+       "finding.kind: unknown kind stauts; allowed: status, reference"},
       {"registry negative count",
        registry("count",
                 "[[finding]]\nid = \"x\"\nreason = \"r\"\nkind = \"status\"\nmax_count = -1\n"),
