@@ -162,12 +162,13 @@ BOOST_AUTO_TEST_CASE(the_markdown_is_one_row_per_check_with_every_tolerance_name
 
 BOOST_AUTO_TEST_CASE(the_report_prints_every_tolerance) {
   const std::string report = report_markdown(example_comparison(), check_table());
-  for (const char* text : {"| above_limit | bound | bound_rounding = 1.00e-12 |",
-                           "| transcription_gap | bound (transcription) | "
-                           "transcription_gap_factor = 2.00e+00 |",
-                           "| claim | candidate (claims an s_max) | claim_rel = 1.00e-12 |",
-                           "| s_max_error | ipopt | s_max_rel = 1.00e-08 |",
-                           "| infeasible | nlopt_isres | feasibility = 1.00e-06 |"}) {
+  const std::vector<std::string> rows{
+      "| above_limit | bound | bound_rounding = 1.00e-12 |",
+      "| transcription_gap | bound (transcription) | transcription_gap_factor = 2.00e+00 |",
+      "| claim | candidate (claims an s_max) | claim_rel = 1.00e-12 |",
+      "| s_max_error | ipopt | s_max_rel = 1.00e-08 |",
+      "| infeasible | nlopt_isres | feasibility = 1.00e-06 |"};
+  for (const auto& text : rows) {
     BOOST_TEST(report.find(text) != std::string::npos, text);
   }
 }
