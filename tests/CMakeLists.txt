@@ -66,6 +66,9 @@ target_compile_definitions(test_candidates PRIVATE
 arcverify_test(test_profiles arcverify::reports)
 # the report's profiles are internal to reports/src
 target_include_directories(test_profiles PRIVATE ${CMAKE_SOURCE_DIR}/reports/src)
+# The table of checks through JUnit, the report and summary.json (their headers in reports/src)
+arcverify_test(test_checks arcverify::reports)
+target_include_directories(test_checks PRIVATE ${CMAKE_SOURCE_DIR}/reports/src)
 arcverify_test(test_history arcverify::reports SQLite::SQLite3)
 add_dependencies(test_history arcverify)
 # bundle and reproduce, checked with GNU tar and sha256sum

@@ -12,7 +12,8 @@ add_library(arcverify_cli
   selftest_command.cpp
   history_command.cpp
   bundle_command.cpp
-  reproduce_command.cpp)
+  reproduce_command.cpp
+  checks_command.cpp)
 add_library(arcverify::cli ALIAS arcverify_cli)
 target_include_directories(arcverify_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(arcverify_cli

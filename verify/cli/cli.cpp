@@ -29,6 +29,7 @@ int run_cli(int argc, char** argv) {
   add_history_command(app, run);
   add_bundle_command(app, run);
   add_reproduce_command(app, run);
+  add_checks_command(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
