@@ -16,7 +16,7 @@
 #include "arcverify/methods/candidate.hpp"
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/proof/interval_proof.hpp"
-#include "arcverify/results/result_text.hpp"
+#include "arcverify/results/result_line_writer.hpp"
 #include "arcverify/solver/certified.hpp"
 #include "arcverify/solver/certified_max.hpp"
 #include "arcverify/solver/closed_form.hpp"

@@ -34,6 +34,7 @@ json figures(long long results, long long ok, double worst_error, double time_s)
           {"total_time_s", time_s * static_cast<double>(results)},
           {"new_flags", 0},
           {"known_flags", 0},
+          {"proved", 0},
           {"tolerance_s_max", 1e-8},
           {"tolerance_feasibility", 1e-9}};
 }
@@ -48,22 +49,31 @@ struct Night {
 // A summary.json as `report` writes it, with the figures of the night: 40 cases, two methods
 // (the manifest lists nlopt_slsqp first), two known flags and two new, one of them past the
 // bound of the known finding that matched it.
-json summary_of(const Night& night) {
+json summary_json_of(const Night& night) {
   json flag = {{"case_id", "n4"},
+               {"case", {{"n", 4}, {"tf", 5.0}, {"phi", 1.0}, {"c", 1.0}}},
                {"method", "nlopt_slsqp"},
                {"kind", "s_max_error"},
+               {"detail", ""},
+               {"size", 2e-8},
+               {"tolerance", 1e-8},
+               {"known", true},
                {"finding", "slsqp-roundoff-at-switch"},
                {"over_bound", ""}};
   json new_flag = flag;
   new_flag["kind"] = "end_velocity";
+  new_flag["known"] = false;
   new_flag["finding"] = "";
   json over_bound = flag;  // the finding matched it, but past its bound: new
+  over_bound["known"] = false;
   over_bound["finding"] = "";
   over_bound["over_bound"] = "slsqp-roundoff-at-switch";
   json manifest = {
       {"versions",
        {{"arcverify", "0.1.0"}, {"git_revision", "abc1234def56"}, {"ipopt", night.ipopt}}},
-      {"grid", {{"hash", "g1"}, {"source", "g.toml"}, {"cases", 40}}},
+      {"grid", {{"hash", "g1"}, {"source", "g.toml"}, {"cases", 40}, {"text", "[grid]\n"}}},
+      {"shard", {{"k", 1}, {"n", 1}}},
+      {"jobs", 2},
       {"host", "h"},
       {"start", night.start},
       {"end", night.start},
@@ -79,8 +89,24 @@ json summary_of(const Night& night) {
             {"nlopt_slsqp", figures(40, night.slsqp_ok, 1e-12, night.slsqp_time_s)}}},
           {"flags", {flag, flag, new_flag, over_bound}},
           {"registry",
-           {{{"id", "slsqp-roundoff-at-switch"}, {"matched", 2}, {"allowed", 5}, {"exceeded", 0}}}},
+           {{{"id", "slsqp-roundoff-at-switch"},
+             {"reason", "SLSQP's round-off where the active bound switches"},
+             {"matched", 2},
+             {"bound", "at most 5"},
+             {"allowed", 5},
+             {"exceeded", 0},
+             {"stale", false}}}},
+          {"tolerances", json::object()},
           {"manifest", manifest}};
+}
+
+// A summary in JSON as the store takes it: read, as `history add` reads summary.json.
+Summary summary_from(const json& j) {
+  return summary_from_json(Json::parse(j.dump()), "summary.json");
+}
+
+Summary summary_of(const Night& night) {
+  return summary_from(summary_json_of(night));
 }
 
 std::string night_start(int day) {
@@ -147,7 +173,7 @@ BOOST_AUTO_TEST_CASE(a_run_round_trips_and_is_added_once) {
   TempDir t;
   const std::string db = t.path + "/h.sqlite";
   HistoryStore store(db, HistoryStore::Open::create);
-  const json summary = summary_of(night(1));
+  const Summary summary = summary_of(night(1));
   const auto added = store.add_run(summary, t.path + "/run1");
   BOOST_TEST(!added.already_present);
   const RunDetail d = store.detail(added.id);
@@ -179,7 +205,7 @@ BOOST_AUTO_TEST_CASE(a_run_round_trips_and_is_added_once) {
   BOOST_TEST(d.flags[2].count == 1);
   BOOST_TEST_REQUIRE(d.findings.size() == 1u);
   BOOST_TEST(d.findings[0].allowed == 5);
-  BOOST_TEST(store.summary(added.id) == summary);
+  BOOST_TEST(store.summary(added.id) == summary_json(summary));
   // The same directory and start time again: the stored run, not a second one.
   const auto again = store.add_run(summary, t.path + "/run1");
   BOOST_TEST(again.already_present);
@@ -190,18 +216,25 @@ BOOST_AUTO_TEST_CASE(a_run_round_trips_and_is_added_once) {
 BOOST_AUTO_TEST_CASE(a_summary_without_a_field_is_refused_naming_it_and_nothing_is_stored) {
   TempDir t;
   HistoryStore store(t.path + "/h.sqlite", HistoryStore::Open::create);
-  json summary = summary_of(night(1));
+  json summary = summary_json_of(night(1));
   summary["manifest"]["grid"].erase("hash");
   try {
-    store.add_run(summary, t.path);
+    store.add_run(summary_from(summary), t.path);
     BOOST_FAIL("a summary without manifest.grid.hash was stored");
   } catch (const InvalidInput& e) {
-    BOOST_TEST(std::string(e.what()) == "summary.json: manifest.grid has no \"hash\"");
+    BOOST_TEST(std::string(e.what()) ==
+               "summary.json: key 'manifest.grid.hash' missing: must be a string");
   }
-  summary = summary_of(night(1));
+  summary = summary_json_of(night(1));
   summary["methods"]["closed_form"]["ok"] = "forty";
-  BOOST_CHECK_THROW(store.add_run(summary, t.path), InvalidInput);
-  BOOST_TEST(run_count(store) == 0);  // the run row of the second try was rolled back
+  try {
+    store.add_run(summary_from(summary), t.path);
+    BOOST_FAIL("a summary with ok = \"forty\" was stored");
+  } catch (const InvalidInput& e) {
+    BOOST_TEST(std::string(e.what()) ==
+               "summary.json: key 'methods.closed_form.ok' of another type: must be an integer");
+  }
+  BOOST_TEST(run_count(store) == 0);
 }
 
 BOOST_AUTO_TEST_CASE(a_schema_1_store_is_migrated_and_keeps_its_runs) {
@@ -318,7 +351,7 @@ BOOST_AUTO_TEST_CASE(a_writer_waits_for_a_held_lock_instead_of_failing) {
   const std::string db = t.path + "/h.sqlite";
   { HistoryStore create(db, HistoryStore::Open::create); }
   fs::create_directories(t.path + "/run1");
-  std::ofstream(t.path + "/run1/summary.json") << summary_of(night(1)).dump();
+  std::ofstream(t.path + "/run1/summary.json") << summary_json_of(night(1)).dump();
   const std::string locked = t.path + "/locked";
   const pid_t holder = fork();
   if (holder == 0) {

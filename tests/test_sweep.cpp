@@ -21,7 +21,7 @@
 
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/results/result_line.hpp"
-#include "arcverify/results/result_text.hpp"
+#include "arcverify/results/result_line_writer.hpp"
 #include "test_support.hpp"
 
 using arcverify::test::result_set;
@@ -47,7 +47,7 @@ methods = ["closed_form", "certified", "ipopt", "nlopt_slsqp", "nlopt_isres"]
 
 }  // namespace
 
-// The workers write results lines straight to text (result_text.hpp): the same JSON as
+// The workers write results lines straight to text (result_line_writer.hpp): the same JSON as
 // result_line's document. Every method's result at three cases, and one result with every
 // optional field and the numbers and strings JSON treats specially, parse to the same document;
 // where both print the shortest digits the text is the same byte for byte. Text that is not
@@ -57,7 +57,7 @@ BOOST_AUTO_TEST_CASE(results_text_is_the_json_of_result_line) {
   auto text_of = [](const std::string& id, const arcverify::Problem& p,
                     const arcverify::MethodResult& r) {
     std::string out;
-    arcverify::append_result_text(out, id, p, r);
+    arcverify::append_result_line(out, id, p, r);
     return out;
   };
   const arcverify::Problem cases[] = {{5, 5, 1, 1}, {3, 0.5, 0.02, 0.5}, {12, 8, 1e4, 4}};
@@ -116,10 +116,10 @@ BOOST_AUTO_TEST_CASE(results_text_is_the_json_of_result_line) {
   BOOST_CHECK_THROW(text_of("x", p, r), Json::type_error);
 }
 
-// result_text's numbers, against std::to_chars (the C++ library's Ryu, not the digits
-// result_text reads): every double reads back to itself, bit for bit, with as many significant
-// digits as the shortest round trip has. 50,000 random bit patterns and their roundings to
-// integers, which take the plain layout.
+// result_line_writer's numbers, against std::to_chars (the C++ library's Ryu, not the digits
+// result_line_writer reads): every double reads back to itself, bit for bit, with as many
+// significant digits as the shortest round trip has. 50,000 random bit patterns and their roundings
+// to integers, which take the plain layout.
 BOOST_AUTO_TEST_CASE(results_text_numbers_read_back_exactly_with_the_fewest_digits) {
   const auto significant = [](std::string_view text) {  // digits of "-d.ddde+XX" or "0.00ddd"
     text = text.substr(0, text.find('e'));
@@ -143,7 +143,7 @@ BOOST_AUTO_TEST_CASE(results_text_numbers_read_back_exactly_with_the_fewest_digi
       if (x == 0.0) continue;
       r.lambda1 = x;
       std::string line;
-      arcverify::append_result_text(line, "id", {5, 5, 1, 1}, r);
+      arcverify::append_result_line(line, "id", {5, 5, 1, 1}, r);
       const std::size_t at = line.find("\"lambda1\":") + 10;
       const std::string text = line.substr(at, line.find(',', at) - at);
       char shortest[40];

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "arcverify/reports/report.hpp"
-#include "arcverify/results/result_json.hpp"
+#include "arcverify/results/result_fields.hpp"
 
 namespace arcverify::reports {
 

@@ -6,9 +6,9 @@
 
 namespace arcverify::reports {
 
-std::vector<CandidateVerdict> candidate_verdicts(const Comparison& cmp, const Json& manifest) {
+std::vector<CandidateVerdict> candidate_verdicts(const Comparison& cmp, const Manifest& manifest) {
   std::vector<CandidateVerdict> out;
-  for (const auto& c : manifest.value("candidates", Json::array())) {
+  for (const auto& c : manifest.candidates) {
     CandidateVerdict v;
     v.name = c.value("name", "");
     const Json hello = c.value("hello", Json::object());

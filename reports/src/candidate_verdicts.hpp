@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "arcverify/compare/comparison.hpp"
-#include "arcverify/results/result_json.hpp"
+#include "arcverify/results/manifest.hpp"
 
 namespace arcverify::reports {
 
@@ -19,6 +19,6 @@ struct CandidateVerdict {
 
 // In the manifest's order; empty when the run had no candidate.
 std::vector<CandidateVerdict> candidate_verdicts(const Comparison& comparison,
-                                                 const Json& manifest);
+                                                 const Manifest& manifest);
 
 }  // namespace arcverify::reports

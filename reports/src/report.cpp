@@ -24,20 +24,10 @@
 namespace arcverify::reports {
 namespace {
 
-// The grid's [tolerances], from the grid text the manifest carries (read_manifest checked it).
-ToleranceOverrides grid_tolerances(const Json& manifest) {
-  return parse_grid(manifest["grid"]["text"].get<std::string>(),
-                    manifest["grid"].value("source", "grid"))
-      .tolerances;
-}
-
-// A row for every (case, method) of the manifest's grid and shard that has no result on disk:
-// an unfinished sweep is not a pass, and each missing result is a flag of its own. Returns
-// their number.
-long long add_missing_rows(const Json& manifest, ResultIntake& intake, const std::string& where) {
-  const Grid grid = recorded_grid(manifest, where);
-  const Shard shard{manifest.at("shard").at("k").get<int>(),
-                    manifest.at("shard").at("n").get<int>()};
+// A row for every (case, method) of the run's grid and shard that has no result on disk: an
+// unfinished sweep is not a pass, and each missing result is a flag of its own. Returns their
+// number.
+long long add_missing_rows(const Grid& grid, const Shard& shard, ResultIntake& intake) {
   long long missing = 0;
   for (std::size_t i = 0; i < grid.cases.size(); ++i) {
     if (!in_shard(i, shard)) continue;
@@ -113,12 +103,15 @@ void check_baseline(const ReportOptions& options) {
 ReportOutcome write_report(const ReportOptions& options) {
   const std::string out_dir = options.out_dir.empty() ? options.results_dir : options.out_dir;
   const Baseline base = load_baseline(options);
-  const Json manifest = read_manifest(options.results_dir + "/manifest.json");
-  const ToleranceOverrides overrides = grid_tolerances(manifest);
+  const Manifest manifest = read_manifest(options.results_dir + "/manifest.json");
+  // Its candidates are methods of its results.
+  register_run_candidates(manifest, options.results_dir);
   const std::string registry_path =
       options.registry_path.empty() ? default_registry_path() : options.registry_path;
   ResultIntake intake = take_results(options.results_dir + "/results.jsonl");
-  const long long missing = add_missing_rows(manifest, intake, options.results_dir);
+  const Grid grid = recorded_grid(manifest, options.results_dir);
+  const ToleranceOverrides& overrides = grid.tolerances;
+  const long long missing = add_missing_rows(grid, {manifest.shard.k, manifest.shard.n}, intake);
   const Comparison cmp = compare(std::move(intake), overrides, load_registry(registry_path));
   make_output_directory(out_dir);
 
@@ -131,24 +124,24 @@ ReportOutcome write_report(const ReportOptions& options) {
   for (const auto& v : candidate_verdicts(cmp, manifest))
     outcome.candidate_verdicts.push_back("candidate " + v.name + ": " + v.verdict);
 
-  Json summary = summary_json(cmp, manifest, outcome.verdict, overrides);
-  const BaselineDiff baseline = diff_baseline(base, summary);
+  Summary summary = summary_of(cmp, manifest, outcome.verdict, overrides);
+  const BaselineDiff baseline = diff_baseline(base, summary_json(summary));
   if (baseline.present) {
-    summary["baseline"] = {{"source", base.source},
-                           {"appeared", baseline.appeared.size()},
-                           {"vanished", baseline.vanished.size()},
-                           {"appeared_flags", baseline.appeared},
-                           {"vanished_flags", baseline.vanished},
-                           {"methods", baseline.methods}};
+    summary.baseline = {{"source", base.source},
+                        {"appeared", baseline.appeared.size()},
+                        {"vanished", baseline.vanished.size()},
+                        {"appeared_flags", baseline.appeared},
+                        {"vanished_flags", baseline.vanished},
+                        {"methods", baseline.methods}};
   }
   const std::vector<Plot> plots = draw_plots(cmp, outcome);
-  summary["plots"] = {{"written", plots.size()}, {"problem", outcome.plot_problem}};
+  summary.plots = Summary::Plots{static_cast<long long>(plots.size()), outcome.plot_problem};
 
   const Document doc = report_document({cmp, manifest, outcome.verdict, registry_path, plots,
                                         outcome.plot_problem, baseline, base.source, overrides});
   write_text_atomically(out_dir + "/report.md", to_markdown(doc));
   write_text_atomically(out_dir + "/report.html", to_html(doc));
-  write_json_atomically(out_dir + "/summary.json", summary);
+  write_summary(out_dir + "/summary.json", summary);
   write_results_csv(out_dir + "/results.csv", cmp);
   write_text_atomically(out_dir + "/junit.xml", junit_xml(cmp));
   for (const char* f : {"report.md", "report.html", "results.csv", "summary.json", "junit.xml"}) {

@@ -36,20 +36,16 @@ void candidates_table(Document& doc, const ReportInputs& in) {
 }
 
 void run_section(Document& doc, const ReportInputs& in) {
-  const Json& manifest = in.manifest;
+  const Manifest& manifest = in.manifest;
   doc.paragraph("**" + in.verdict + "**");
   candidates_table(doc, in);
   doc.paragraph(fmt::format(
       "Run: grid `{}` (hash `{}`), {} results over {} methods; shard {}/{}; jobs {}; host `{}`; "
       "{} to {}. arcverify {} ({}).",
-      manifest["grid"].value("source", "?"), manifest["grid"].value("hash", "?"),
-      in.comparison.rows.size(), in.comparison.method_order.size(), manifest["shard"].value("k", 1),
-      manifest["shard"].value("n", 1), manifest.value("jobs", 0), manifest.value("host", "?"),
-      manifest.value("start", "?"),
-      manifest["end"].is_string() ? manifest["end"].get<std::string>()
-                                  : std::string("(not finished)"),
-      manifest["versions"].value("arcverify", "?"),
-      manifest["versions"].value("git_revision", "?")));
+      manifest.grid.source, manifest.grid.hash, in.comparison.rows.size(),
+      in.comparison.method_order.size(), manifest.shard.k, manifest.shard.n, manifest.jobs,
+      manifest.host, manifest.start, manifest.end.value_or("(not finished)"),
+      manifest.version("arcverify"), manifest.version("git_revision")));
   doc.paragraph(
       "Every result is compared with `" + reference_method() +
       "`, the certified optimum of the two-term problem "
@@ -239,22 +235,19 @@ void tolerances_section(Document& doc, const ToleranceOverrides& overrides) {
   doc.table(t);
 }
 
-void manifest_section(Document& doc, const Json& manifest) {
+// The manifest as written, its grid text and method options shown apart.
+void manifest_section(Document& doc, const Manifest& manifest) {
   doc.heading("Manifest");
-  Json shown = manifest;
+  Json shown = manifest_json(manifest);
   shown.erase("options");
-  std::string grid_text;
-  if (shown.contains("grid") && shown["grid"].contains("text")) {
-    grid_text = shown["grid"]["text"].get<std::string>();
-    shown["grid"].erase("text");
-  }
+  shown["grid"].erase("text");
   doc.preformatted(shown.dump(2));
-  if (!grid_text.empty()) {
+  if (!manifest.grid.text.empty()) {
     doc.heading("Grid", 3);
-    doc.preformatted(grid_text);
+    doc.preformatted(manifest.grid.text);
   }
   doc.heading("Method options", 3);
-  doc.preformatted(manifest.contains("options") ? manifest["options"].dump(2) : "{}");
+  doc.preformatted(manifest.options.dump(2));
 }
 
 }  // namespace

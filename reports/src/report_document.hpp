@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "arcverify/compare/comparison.hpp"
-#include "arcverify/results/result_json.hpp"
+#include "arcverify/results/manifest.hpp"
 #include "baseline.hpp"
 #include "document.hpp"
 
@@ -13,7 +13,7 @@ namespace arcverify::reports {
 
 struct ReportInputs {
   const Comparison& comparison;
-  const Json& manifest;
+  const Manifest& manifest;
   const std::string& verdict;
   const std::string& registry_path;
   const std::vector<Plot>& plots;

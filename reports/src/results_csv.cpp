@@ -4,7 +4,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "arcverify/results/result_json.hpp"
+#include "arcverify/results/result_fields.hpp"
 
 namespace arcverify::reports {
 namespace {

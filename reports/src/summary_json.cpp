@@ -8,24 +8,24 @@
 namespace arcverify::reports {
 namespace {
 
-Json num(double v) {
-  return std::isfinite(v) ? Json(v) : Json();
+Summary::MethodFigures method_figures(const MethodSummary& s) {
+  Summary::MethodFigures f;
+  f.results = s.results;
+  f.ok = s.ok;
+  f.worst_error = s.worst_error;
+  f.median_error = s.median_error;
+  f.worst_violation = s.worst_violation;
+  f.median_time_s = s.median_time_s;
+  f.total_time_s = s.total_time_s;
+  f.new_flags = s.new_flags;
+  f.known_flags = s.known_flags;
+  f.proved = s.proved;
+  f.tolerance_s_max = s.tolerance_s_max;
+  f.tolerance_feasibility = s.tolerance_feasibility;
+  return f;
 }
 
-Json method_figures(const MethodSummary& s) {
-  return {{"results", s.results},
-          {"ok", s.ok},
-          {"worst_error", num(s.worst_error)},
-          {"median_error", num(s.median_error)},
-          {"worst_violation", num(s.worst_violation)},
-          {"median_time_s", num(s.median_time_s)},
-          {"total_time_s", s.total_time_s},
-          {"new_flags", s.new_flags},
-          {"known_flags", s.known_flags},
-          {"proved", s.proved},
-          {"tolerance_s_max", num(s.tolerance_s_max)},
-          {"tolerance_feasibility", num(s.tolerance_feasibility)}};
-}
+}  // namespace
 
 Json tolerances_json(const ToleranceOverrides& overrides) {
   Json per_method = Json::object();
@@ -40,47 +40,28 @@ Json tolerances_json(const ToleranceOverrides& overrides) {
           {"certified_interval_width", tol::certified_interval_width}};
 }
 
-}  // namespace
-
-Json flag_json(const Flag& f) {
-  return Json{{"case_id", f.case_id},
-              {"case", case_to_json(f.problem)},
-              {"method", f.method},
-              {"kind", f.kind},
-              {"detail", f.detail},
-              {"size", num(f.size)},
-              {"tolerance", num(f.tolerance)},
-              {"known", f.known()},
-              {"finding", f.known_id},
-              {"over_bound", f.over_bound}};
+Summary::Flag flag_record(const Flag& f) {
+  return {f.case_id, f.problem,   f.method,  f.kind,     f.detail,
+          f.size,    f.tolerance, f.known(), f.known_id, f.over_bound};
 }
 
-Json summary_json(const Comparison& cmp, const Json& manifest, const std::string& verdict,
-                  const ToleranceOverrides& overrides) {
-  Json summary;
-  summary["verdict"] = verdict;
-  summary["new_flags"] = cmp.new_flags;
-  summary["known_flags"] = cmp.known_flags;
-  summary["results"] = cmp.rows.size();
-  Json methods = Json::object();
-  for (const auto& m : cmp.method_order) methods[m] = method_figures(cmp.methods.at(m));
-  summary["methods"] = methods;
-  Json flags = Json::array();
-  for (const auto& f : cmp.flags) flags.push_back(flag_json(f));
-  summary["flags"] = flags;
-  Json registry = Json::array();
-  for (const auto& k : cmp.registry) {
-    registry.push_back({{"id", k.id},
-                        {"reason", k.reason},
-                        {"matched", k.matched},
-                        {"bound", bound_text(k)},
-                        {"allowed", k.allowed},
-                        {"exceeded", k.exceeded},
-                        {"stale", k.matched + k.exceeded == 0}});
+Summary summary_of(const Comparison& cmp, const Manifest& manifest, const std::string& verdict,
+                   const ToleranceOverrides& overrides) {
+  Summary summary;
+  summary.verdict = verdict;
+  summary.new_flags = cmp.new_flags;
+  summary.known_flags = cmp.known_flags;
+  summary.results = static_cast<long long>(cmp.rows.size());
+  for (const auto& m : cmp.method_order) {
+    summary.methods.emplace_back(m, method_figures(cmp.methods.at(m)));
   }
-  summary["registry"] = registry;
-  summary["tolerances"] = tolerances_json(overrides);
-  summary["manifest"] = manifest;
+  for (const auto& f : cmp.flags) summary.flags.push_back(flag_record(f));
+  for (const auto& k : cmp.registry) {
+    summary.registry.push_back({k.id, k.reason, k.matched, bound_text(k), k.allowed, k.exceeded,
+                                k.matched + k.exceeded == 0});
+  }
+  summary.tolerances = tolerances_json(overrides);
+  summary.manifest = manifest;
   return summary;
 }
 

@@ -6,7 +6,7 @@
 
 #include "arcverify/history/history_store.hpp"
 #include "arcverify/reports/trend_report.hpp"
-#include "arcverify/results/atomic_file.hpp"
+#include "arcverify/results/summary.hpp"
 #include "commands.hpp"
 
 namespace arcverify::cli {
@@ -90,7 +90,7 @@ void add_store_option(CLI::App* cmd, HistoryArgs& a) {
 }  // namespace
 
 int add_to_history(const std::string& db, const std::string& run_dir) {
-  const Json summary = read_json_file(run_dir + "/summary.json");
+  const Summary summary = read_summary(run_dir + "/summary.json");
   history::HistoryStore store(db, history::HistoryStore::Open::create);
   const auto added = store.add_run(summary, run_dir);
   std::cout << (added.already_present ? "already in " : "added to ") << db << " as run " << added.id

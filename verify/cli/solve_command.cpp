@@ -6,7 +6,7 @@
 
 #include "arcverify/methods/candidate.hpp"
 #include "arcverify/methods/catalogue.hpp"
-#include "arcverify/results/result_json.hpp"
+#include "arcverify/results/result_fields.hpp"
 #include "arcverify/solver/problem.hpp"
 #include "commands.hpp"
 

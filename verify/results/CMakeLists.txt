@@ -1,10 +1,14 @@
-# The result and manifest formats: the JSON contract, case ids, the one JSON-lines reader,
-# atomic files, the build's git revision. Depends on solver only.
+# The run records: the result line (its fields, its document and reader, its writer as text),
+# the manifest and the summary, case ids, the one JSON-lines reader, atomic files, the build's
+# git revision. Depends on solver only.
 arcverify_library(results SOURCES
-  src/result_json.cpp
+  src/result_fields.cpp
   src/case_id.cpp
   src/result_line.cpp
-  src/result_text.cpp
+  src/result_line_writer.cpp
+  src/manifest.cpp
+  src/summary.cpp
+  src/record_fields.cpp
   src/jsonl.cpp
   src/atomic_file.cpp
   src/output_directory.cpp

@@ -1,6 +1,8 @@
 #include "arcverify/history/history_store.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <filesystem>
 #include <tuple>
@@ -16,27 +18,6 @@ namespace {
 // one run takes (milliseconds), short enough that a wedged store is reported.
 constexpr int busy_timeout_ms = 60'000;
 
-const Json& at(const Json& j, const std::string& key, const std::string& where) {
-  if (!j.is_object() || !j.contains(key))
-    throw InvalidInput("summary.json: " + where + " has no \"" + key + "\"");
-  return j.at(key);
-}
-
-template <class T>
-T get(const Json& j, const std::string& key, const std::string& where) {
-  try {
-    return at(j, key, where).get<T>();
-  } catch (const Json::exception&) {
-    throw InvalidInput("summary.json: " + where + "." + key +
-                       " has the wrong type: " + j.at(key).dump().substr(0, 80));
-  }
-}
-
-std::optional<double> number(const Json& j, const std::string& key) {
-  if (!j.contains(key) || !j.at(key).is_number()) return std::nullopt;
-  return j.at(key).get<double>();
-}
-
 std::string utc_now() {
   const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
   std::tm tm{};
@@ -46,10 +27,8 @@ std::string utc_now() {
   return buf;
 }
 
-long long insert_run(Database& db, const Json& summary, const std::string& run_dir) {
-  const Json& m = at(summary, "manifest", "the summary");
-  const Json& versions = at(m, "versions", "manifest");
-  const Json& grid = at(m, "grid", "manifest");
+long long insert_run(Database& db, const Summary& summary, const std::string& run_dir) {
+  const Manifest& m = summary.manifest;
   Statement s(db,
               "INSERT INTO runs(added_at, run_dir, started, finished, host, revision, "
               "arcverify_version, grid_hash, grid_source, command, cases, results, complete, "
@@ -57,76 +36,73 @@ long long insert_run(Database& db, const Json& summary, const std::string& run_d
               "VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
   s.bind(1, utc_now())
       .bind(2, run_dir)
-      .bind(3, get<std::string>(m, "start", "manifest"))
-      .bind(4, m.value("end", std::string()))
-      .bind(5, get<std::string>(m, "host", "manifest"))
-      .bind(6, get<std::string>(versions, "git_revision", "manifest.versions"))
-      .bind(7, get<std::string>(versions, "arcverify", "manifest.versions"))
-      .bind(8, get<std::string>(grid, "hash", "manifest.grid"))
-      .bind(9, grid.value("source", std::string()))
-      .bind(10, m.value("command", std::string()))
-      .bind(11, get<long long>(grid, "cases", "manifest.grid"))
-      .bind(12, get<long long>(summary, "results", "the summary"))
-      .bind(13, static_cast<long long>(m.value("complete", false)))
-      .bind(14, get<std::string>(summary, "verdict", "the summary"))
-      .bind(15, get<long long>(summary, "new_flags", "the summary"))
-      .bind(16, get<long long>(summary, "known_flags", "the summary"))
-      .bind(17, m.dump())
-      .bind(18, summary.dump());
+      .bind(3, m.start)
+      .bind(4, m.end.value_or(""))
+      .bind(5, m.host)
+      .bind(6, m.version("git_revision"))
+      .bind(7, m.version("arcverify"))
+      .bind(8, m.grid.hash)
+      .bind(9, m.grid.source)
+      .bind(10, m.command)
+      .bind(11, m.grid.cases)
+      .bind(12, summary.results)
+      .bind(13, static_cast<long long>(m.complete))
+      .bind(14, summary.verdict)
+      .bind(15, summary.new_flags)
+      .bind(16, summary.known_flags)
+      .bind(17, manifest_json(m).dump())
+      .bind(18, summary_json(summary).dump());
   s.run();
   const long long id = sqlite3_last_insert_rowid(db.handle());
-  for (const auto& [library, version] : versions.items()) {
+  for (const auto& [library, version] : m.versions) {
     Statement v(db, "INSERT INTO run_versions VALUES(?,?,?)");
-    v.bind(1, id)
-        .bind(2, library)
-        .bind(3, version.is_string() ? version.get<std::string>() : version.dump());
+    v.bind(1, id).bind(2, library).bind(3, version);
     v.run();
   }
   return id;
 }
 
-void insert_methods(Database& db, long long id, const Json& summary) {
-  const Json& methods = at(summary, "methods", "the summary");
-  // The manifest's order is the report's; a JSON object's is alphabetical.
-  std::vector<std::string> order;
-  for (const auto& m : summary["manifest"].value("methods", Json::array()))
-    if (m.is_string() && methods.contains(m.get<std::string>())) order.push_back(m);
-  for (const auto& [name, f] : methods.items())
-    if (std::find(order.begin(), order.end(), name) == order.end()) order.push_back(name);
+std::optional<double> number(double v) {
+  return std::isfinite(v) ? std::optional<double>(v) : std::nullopt;
+}
+
+void insert_methods(Database& db, long long id, const Summary& summary) {
+  // The manifest's order is the report's, and the summary's.
+  std::vector<const std::pair<std::string, Summary::MethodFigures>*> order;
+  for (const auto& name : summary.manifest.methods) {
+    for (const auto& entry : summary.methods)
+      if (entry.first == name) order.push_back(&entry);
+  }
+  for (const auto& entry : summary.methods)
+    if (std::find(order.begin(), order.end(), &entry) == order.end()) order.push_back(&entry);
   long long position = 0;
-  for (const auto& name : order) {
-    const Json& f = methods.at(name);
-    const std::string where = "methods." + name;
+  for (const auto* entry : order) {
+    const auto& [name, f] = *entry;
     Statement s(db, "INSERT INTO method_figures VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
     s.bind(1, id)
         .bind(2, position++)
         .bind(3, name)
-        .bind(4, get<long long>(f, "results", where))
-        .bind(5, get<long long>(f, "ok", where))
-        .bind(6, number(f, "worst_error"))
-        .bind(7, number(f, "median_error"))
-        .bind(8, number(f, "worst_violation"))
-        .bind(9, number(f, "median_time_s"))
-        .bind(10, number(f, "total_time_s"))
-        .bind(11, f.value("new_flags", 0LL))
-        .bind(12, f.value("known_flags", 0LL))
-        .bind(13, number(f, "tolerance_s_max"))
-        .bind(14, number(f, "tolerance_feasibility"));
+        .bind(4, f.results)
+        .bind(5, f.ok)
+        .bind(6, number(f.worst_error))
+        .bind(7, number(f.median_error))
+        .bind(8, number(f.worst_violation))
+        .bind(9, number(f.median_time_s))
+        .bind(10, number(f.total_time_s))
+        .bind(11, f.new_flags)
+        .bind(12, f.known_flags)
+        .bind(13, number(f.tolerance_s_max))
+        .bind(14, number(f.tolerance_feasibility));
     s.run();
   }
 }
 
-void insert_flags(Database& db, long long id, const Json& summary) {
+void insert_flags(Database& db, long long id, const Summary& summary) {
   std::map<std::tuple<std::string, std::string, std::string, bool>, long long> counts;
-  auto text = [](const Json& f, const char* key) {
-    return f.contains(key) && f[key].is_string() ? f[key].get<std::string>() : std::string();
-  };
-  for (const auto& f : at(summary, "flags", "the summary")) {
+  for (const auto& f : summary.flags) {
     // A flag past its finding's bound is new, and names that finding in over_bound.
-    const std::string over = text(f, "over_bound");
-    const std::string finding = over.empty() ? text(f, "finding") : over;
-    ++counts[{get<std::string>(f, "method", "a flag"), get<std::string>(f, "kind", "a flag"),
-              finding, !over.empty()}];
+    const std::string& finding = f.over_bound.empty() ? f.finding : f.over_bound;
+    ++counts[{f.method, f.kind, finding, !f.over_bound.empty()}];
   }
   for (const auto& [key, count] : counts) {
     const auto& [method, kind, finding, over_bound] = key;
@@ -135,11 +111,11 @@ void insert_flags(Database& db, long long id, const Json& summary) {
     s.bind(5, static_cast<long long>(over_bound)).bind(6, count);
     s.run();
   }
-  for (const auto& k : summary.value("registry", Json::array())) {
+  for (const auto& k : summary.registry) {
     Statement s(db, "INSERT INTO finding_counts VALUES(?,?,?,?,?)");
-    s.bind(1, id).bind(2, get<std::string>(k, "id", "a registry entry"));
-    s.bind(3, k.value("matched", 0LL)).bind(4, k.value("allowed", -1LL));
-    s.bind(5, k.value("exceeded", 0LL));
+    s.bind(1, id).bind(2, k.id);
+    s.bind(3, k.matched).bind(4, k.allowed);
+    s.bind(5, k.exceeded);
     s.run();
   }
 }
@@ -199,11 +175,10 @@ HistoryStore::HistoryStore(const std::string& path, Open mode) {
 
 HistoryStore::~HistoryStore() = default;
 
-HistoryStore::Added HistoryStore::add_run(const Json& summary, const std::string& run_dir,
+HistoryStore::Added HistoryStore::add_run(const Summary& summary, const std::string& run_dir,
                                           const std::function<void()>& inside_transaction) {
   const std::string dir = std::filesystem::absolute(run_dir).lexically_normal().string();
-  const std::string started =
-      get<std::string>(at(summary, "manifest", "the summary"), "start", "manifest");
+  const std::string& started = summary.manifest.start;
   WriteTransaction t(*db_);
   {
     Statement s(*db_, "SELECT id FROM runs WHERE run_dir = ? AND started = ?");

@@ -11,7 +11,7 @@
 
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/methods/variant.hpp"
-#include "arcverify/results/result_json.hpp"
+#include "arcverify/results/result_fields.hpp"
 #include "arcverify/solver/closed_form.hpp"
 #include "arcverify/sweep/grid_candidates.hpp"
 #include "candidate_table.hpp"

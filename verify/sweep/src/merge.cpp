@@ -15,29 +15,25 @@
 namespace arcverify {
 namespace {
 
-std::string grid_hash(const Json& manifest) {
-  return manifest.at("grid").at("hash").get<std::string>();
-}
-
 // Every shard of one grid, once, each complete: shard number -> directory.
 std::map<int, std::string> check_shards(const std::vector<std::string>& dirs,
-                                        const std::vector<Json>& manifests) {
-  const std::string hash = grid_hash(manifests[0]);
-  const int n = manifests[0].at("shard").at("n").get<int>();
+                                        const std::vector<Manifest>& manifests) {
+  const std::string hash = manifests[0].grid.hash;
+  const int n = manifests[0].shard.n;
   std::map<int, std::string> shard_dirs;
   for (std::size_t i = 0; i < dirs.size(); ++i) {
-    const Json& m = manifests[i];
-    if (grid_hash(m) != hash) {
+    const Manifest& m = manifests[i];
+    if (m.grid.hash != hash) {
       throw InvalidInput(fmt::format("mismatched grids: {} holds grid {}, {} holds grid {}",
-                                     dirs[0], hash, dirs[i], grid_hash(m)));
+                                     dirs[0], hash, dirs[i], m.grid.hash));
     }
-    const int k = m.at("shard").at("k").get<int>();
-    const int this_n = m.at("shard").at("n").get<int>();
+    const int k = m.shard.k;
+    const int this_n = m.shard.n;
     if (this_n != n) {
       throw InvalidInput(fmt::format("mismatched shard counts: {} is shard {}/{}, {} is of {}",
                                      dirs[i], k, this_n, dirs[0], n));
     }
-    if (!m.value("complete", false)) {
+    if (!m.complete) {
       throw InvalidInput(
           fmt::format("{} (shard {}/{}) is incomplete: run it again with --resume", dirs[i], k, n));
     }
@@ -54,10 +50,8 @@ std::map<int, std::string> check_shards(const std::vector<std::string>& dirs,
   return shard_dirs;
 }
 
-// (case id, method) -> position in expansion order, from the grid text every manifest carries.
-std::unordered_map<std::string, std::size_t> expected_results(const Json& manifest,
-                                                              const std::string& dir) {
-  const Grid grid = recorded_grid(manifest, dir);
+// (case id, method) -> position in expansion order, in the grid every manifest records.
+std::unordered_map<std::string, std::size_t> expected_results(const Grid& grid) {
   std::unordered_map<std::string, std::size_t> order;
   for (std::size_t c = 0; c < grid.cases.size(); ++c) {
     for (std::size_t m = 0; m < grid.methods.size(); ++m) {
@@ -101,25 +95,24 @@ std::vector<std::string> collect_lines(const std::vector<std::string>& dirs,
   return lines;
 }
 
-Json merged_manifest(const std::vector<std::string>& dirs, const std::vector<Json>& manifests,
-                     const std::map<int, std::string>& shard_dirs, std::size_t lines) {
-  const int n = manifests[0].at("shard").at("n").get<int>();
-  Json merged = manifests[0];
-  merged["shard"] = {{"k", 1}, {"n", 1}};
-  Json from = Json::array();
+Manifest merged_manifest(const std::vector<std::string>& dirs,
+                         const std::vector<Manifest>& manifests,
+                         const std::map<int, std::string>& shard_dirs, std::size_t lines) {
+  const int n = manifests[0].shard.n;
+  Manifest merged = manifests[0];
+  merged.shard = {1, 1};
+  std::vector<Manifest::MergedShard> from;
   for (const auto& [k, d] : shard_dirs) {
     for (std::size_t i = 0; i < dirs.size(); ++i) {
       if (dirs[i] != d) continue;
-      from.push_back({{"shard", fmt::format("{}/{}", k, n)},
-                      {"dir", d},
-                      {"host", manifests[i].at("host")},
-                      {"start", manifests[i].at("start")},
-                      {"end", manifests[i].at("end")}});
+      from.push_back(
+          {fmt::format("{}/{}", k, n), d, manifests[i].host, manifests[i].start, manifests[i].end});
       break;
     }
   }
-  merged["merged_from"] = from;
-  merged["results"] = {{"lines", lines}, {"expected", lines}};
+  merged.merged_from = from;
+  const auto count = static_cast<long long>(lines);
+  merged.results = Manifest::ResultCount{count, count};
   return merged;
 }
 
@@ -127,18 +120,18 @@ Json merged_manifest(const std::vector<std::string>& dirs, const std::vector<Jso
 
 MergeSummary merge_sweeps(const std::vector<std::string>& dirs, const std::string& out_dir) {
   if (dirs.empty()) throw InvalidInput("merge needs at least one sweep directory");
-  std::vector<Json> manifests;
+  std::vector<Manifest> manifests;
   for (const auto& d : dirs) manifests.push_back(read_manifest(d + "/manifest.json"));
   const auto shard_dirs = check_shards(dirs, manifests);
-  const auto lines = collect_lines(dirs, expected_results(manifests[0], dirs[0]));
+  const auto lines = collect_lines(dirs, expected_results(recorded_grid(manifests[0], dirs[0])));
 
   make_output_directory(out_dir);
   std::string text;
   for (const auto& l : lines) text += l + '\n';
   write_text_atomically(out_dir + "/results.jsonl", text);
-  write_json_atomically(out_dir + "/manifest.json",
-                        merged_manifest(dirs, manifests, shard_dirs, lines.size()));
-  return {manifests[0].at("shard").at("n").get<int>(), static_cast<long long>(lines.size())};
+  write_manifest(out_dir + "/manifest.json",
+                 merged_manifest(dirs, manifests, shard_dirs, lines.size()));
+  return {manifests[0].shard.n, static_cast<long long>(lines.size())};
 }
 
 }  // namespace arcverify

@@ -120,10 +120,10 @@ class ResultsFile {
 
 // The manifest of this run: a new one, or the one being resumed (checked to be the same grid
 // and shard), with the results already on disk in `done`.
-Json open_run(const Grid& grid, const SweepOptions& options, detail::DoneSet& done) {
+Manifest open_run(const Grid& grid, const SweepOptions& options, detail::DoneSet& done) {
   const std::string results_path = options.out_dir + "/results.jsonl";
   const std::string manifest_path = options.out_dir + "/manifest.json";
-  Json manifest;
+  Manifest manifest;
   if (fs::exists(manifest_path) || fs::exists(results_path)) {
     if (!options.resume) {
       throw InvalidInput(options.out_dir +
@@ -135,11 +135,11 @@ Json open_run(const Grid& grid, const SweepOptions& options, detail::DoneSet& do
     manifest = read_manifest(manifest_path);
     check_resumable(manifest, grid, options);
     done = detail::load_done(results_path);
-    manifest["resumed"].push_back(utc_now());
+    manifest.resumed.push_back(utc_now());
   } else {
     manifest = new_manifest(grid, options);
   }
-  manifest["jobs"] = options.jobs;
+  manifest.jobs = options.jobs;
   return manifest;
 }
 
@@ -186,10 +186,10 @@ SweepSummary run_sweep(const Grid& grid, const SweepOptions& options) {
   const detail::DirectoryLock lock(options.out_dir);
   const std::string manifest_path = options.out_dir + "/manifest.json";
   detail::DoneSet done;
-  Json manifest = open_run(grid, options, done);
+  Manifest manifest = open_run(grid, options, done);
   SweepSummary summary;
   const std::vector<Task> tasks = plan_tasks(grid, options.shard, done, summary);
-  write_json_atomically(manifest_path, manifest);
+  write_manifest(manifest_path, manifest);
 
   ResultsFile results(options.out_dir + "/results.jsonl");
   const int jobs = std::min<int>(options.jobs, std::max<std::size_t>(tasks.size(), 1));
@@ -219,10 +219,10 @@ SweepSummary run_sweep(const Grid& grid, const SweepOptions& options) {
     throw Interrupted(fmt::format("interrupted after {} of {} results; `--resume` completes {}",
                                   summary.written, tasks.size(), options.out_dir));
   }
-  manifest["end"] = utc_now();
-  manifest["complete"] = true;
-  manifest["results"] = {{"lines", done.lines + summary.written}, {"expected", summary.expected}};
-  write_json_atomically(manifest_path, manifest);
+  manifest.end = utc_now();
+  manifest.complete = true;
+  manifest.results = Manifest::ResultCount{done.lines + summary.written, summary.expected};
+  write_manifest(manifest_path, manifest);
   return summary;
 }
 

@@ -18,7 +18,7 @@
 #include <string_view>
 
 #include "arcverify/methods/catalogue.hpp"
-#include "arcverify/results/result_text.hpp"
+#include "arcverify/results/result_line_writer.hpp"
 
 namespace arcverify::detail {
 

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "arcverify/results/result_json.hpp"
+#include "arcverify/results/summary.hpp"
 
 namespace arcverify::history {
 
@@ -80,10 +80,10 @@ class HistoryStore {
     long long id = 0;
     bool already_present = false;  // the same run (directory and start time) was added before
   };
-  // `summary` is the run's summary.json (its manifest inside); `run_dir` is recorded. Throws
-  // InvalidInput naming the field when the summary lacks one. `inside_transaction`, when set,
-  // is called after the run's first row is written and before the commit (the kill test).
-  Added add_run(const Json& summary, const std::string& run_dir,
+  // `summary` is the run's summary.json (its manifest inside; read_summary checked its shape);
+  // `run_dir` is recorded. `inside_transaction`, when set, is called after the run's first row
+  // is written and before the commit (the kill test).
+  Added add_run(const Summary& summary, const std::string& run_dir,
                 const std::function<void()>& inside_transaction = {});
 
   // Oldest first. An empty grid_hash: every grid; last > 0: only the last that many.

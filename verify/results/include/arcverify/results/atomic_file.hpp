@@ -3,7 +3,7 @@
 // a full disk never leaves half a manifest or half a report. Every write is checked.
 #include <string>
 
-#include "arcverify/results/result_json.hpp"
+#include "arcverify/results/result_fields.hpp"
 
 namespace arcverify {
 

@@ -6,7 +6,7 @@
 #include <functional>
 #include <string>
 
-#include "arcverify/results/result_json.hpp"
+#include "arcverify/results/result_fields.hpp"
 
 namespace arcverify {
 

@@ -1,10 +1,12 @@
 #pragma once
-// One line of results.jsonl: the case's id, the case, and the fields of the method's result.
+// The result line: one line of results.jsonl, the case's id, the case, and the fields of the
+// method's result (result_fields.hpp). Built here as a JSON document and read back; the sweep's
+// workers write the same line straight to text (result_line_writer.hpp).
 #include <functional>
 #include <string>
 #include <vector>
 
-#include "arcverify/results/result_json.hpp"
+#include "arcverify/results/result_fields.hpp"
 #include "arcverify/solver/problem.hpp"
 #include "arcverify/solver/result.hpp"
 

@@ -8,7 +8,7 @@
 //   cwd = "examples/candidates"        # optional: where it runs
 // A grid file with [candidates] runs those commands, as a Makefile does.
 #include "arcverify/methods/candidate.hpp"
-#include "arcverify/results/result_json.hpp"
+#include "arcverify/results/result_fields.hpp"
 
 namespace arcverify {
 

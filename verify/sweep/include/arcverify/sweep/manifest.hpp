@@ -1,6 +1,8 @@
 #pragma once
-// DIR/manifest.json of a sweep: what ran, with what, where and when (DESIGN §3).
-#include "arcverify/results/result_json.hpp"
+// A sweep's side of DIR/manifest.json (the record itself: arcverify/results/manifest.hpp): the
+// manifest of a new run, the check that a resume continues the same run, and the grid a
+// manifest records, expanded again.
+#include "arcverify/results/manifest.hpp"
 #include "arcverify/sweep/grid.hpp"
 #include "arcverify/sweep/sweep.hpp"
 
@@ -10,22 +12,26 @@ namespace arcverify {
 std::string utc_now();
 
 // Versions of everything that computes: arcverify and its revision, the optimizers (asked of
-// methods/), the libraries, the compiler.
-Json tool_versions();
+// methods/), the libraries, the compiler; in the manifest's order.
+using ToolVersions = std::vector<std::pair<std::string, std::string>>;
+ToolVersions tool_versions();
 
 // The manifest of a sweep that starts now: end null, complete false.
-Json new_manifest(const Grid& grid, const SweepOptions& options);
+Manifest new_manifest(const Grid& grid, const SweepOptions& options);
 
-// DIR/manifest.json, checked for the shape every reader relies on (keys and their types, the
-// shard k/n with 1 <= k <= n): throws InvalidInput naming the file and the first key that is
-// missing or of another type. A manifest is input: it may be edited, truncated or from elsewhere.
-Json read_manifest(const std::string& path);
-
-// The grid a manifest records (its text, methods and option overrides), expanded again; throws
+// The grid a manifest records (its text, methods, option overrides and candidates), expanded
+// again: the one expansion of a recorded grid, made once by each command that needs it (report,
+// merge). Like parsing any grid that declares candidates, it adds them to the catalogue. Throws
 // InvalidInput naming `where` when they no longer expand to the recorded hash.
-Grid recorded_grid(const Json& manifest, const std::string& where);
+Grid recorded_grid(const Manifest& manifest, const std::string& where);
+
+// Adds the candidates the run declares to the method catalogue (the same spec again is a
+// no-op): for a command that reads the run's results, whose methods they are. Reading a
+// manifest never does this. Throws InvalidInput naming `where` for a record that is not a
+// candidate's, or a name the catalogue holds for something else.
+void register_run_candidates(const Manifest& manifest, const std::string& where);
 
 // Throws InvalidInput unless `manifest` holds this grid and shard (a resume may not mix runs).
-void check_resumable(const Json& manifest, const Grid& grid, const SweepOptions& options);
+void check_resumable(const Manifest& manifest, const Grid& grid, const SweepOptions& options);
 
 }  // namespace arcverify

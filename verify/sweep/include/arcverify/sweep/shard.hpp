@@ -3,11 +3,9 @@
 #include <cstddef>
 #include <string>
 
-namespace arcverify {
+#include "arcverify/results/manifest.hpp"  // limits::shards_max, which a manifest is checked by
 
-namespace limits {
-inline constexpr int shards_max = 1000000;  // slices of one grid (a job array's size)
-}  // namespace limits
+namespace arcverify {
 
 struct Shard {
   int k = 1;  // this slice, 1-based

@@ -1,7 +1,7 @@
 #pragma once
-// One line of results.jsonl written straight to text, for the sweep's workers: the same JSON as
-// result_line(...).dump() (the same keys in the same order, the same values), without building
-// a Json document first, which cost the fastest methods more than the methods themselves.
+// The result line (result_line.hpp) written straight to text, for the sweep's workers: the same
+// JSON as result_line(...).dump() (the same keys in the same order, the same values), without
+// building a Json document first, which cost the fastest methods more than the methods themselves.
 #include <array>
 #include <cstdint>
 #include <string>
@@ -12,7 +12,7 @@
 namespace arcverify {
 
 // Appends the line (no newline) to out.
-void append_result_text(std::string& out, const std::string& case_id, const Problem& problem,
+void append_result_line(std::string& out, const std::string& case_id, const Problem& problem,
                         const MethodResult& result);
 
 // The same line in two parts, for writers of several methods' lines of one case (the sweep's
@@ -39,7 +39,7 @@ class OptionsText {
 class NumberText {
  public:
   static constexpr std::size_t longest = 24;  // "-2.2250738585072014e-308"
-  // Appends v as append_result_text writes it.
+  // Appends v as append_result_line writes it.
   void append(std::string& out, double v);
   // Writes it at `to`, at most `longest` characters, and returns the end of what it wrote.
   char* write(char* to, double v);

@@ -1,4 +1,4 @@
-#include "arcverify/results/result_text.hpp"
+#include "arcverify/results/result_line_writer.hpp"
 
 #include <fmt/format.h>
 
@@ -8,7 +8,7 @@
 #include <string_view>
 #include <variant>
 
-#include "arcverify/results/result_json.hpp"
+#include "arcverify/results/result_fields.hpp"
 
 namespace arcverify {
 namespace {
@@ -358,7 +358,7 @@ void append_method_text(std::string& out, const MethodResult& r, OptionsText& op
   text.put('}');
 }
 
-void append_result_text(std::string& out, const std::string& case_id, const Problem& p,
+void append_result_line(std::string& out, const std::string& case_id, const Problem& p,
                         const MethodResult& r) {
   OptionsText options;
   NumberText numbers;

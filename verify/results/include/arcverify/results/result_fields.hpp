@@ -1,6 +1,7 @@
 #pragma once
-// The JSON contract of `arcverify solve --format json` and of the fields of results.jsonl lines:
-// every number with round-trip precision, NaN and infinities as null.
+// The fields of a result line (result_line.hpp) as JSON, which `arcverify solve --format json`
+// prints too: a case, a method's result and its options, every number with round-trip precision,
+// NaN and infinities as null. And `Json`, the document type of every record.
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>

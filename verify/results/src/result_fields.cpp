@@ -1,4 +1,4 @@
-#include "arcverify/results/result_json.hpp"
+#include "arcverify/results/result_fields.hpp"
 
 #include <climits>
 #include <cmath>

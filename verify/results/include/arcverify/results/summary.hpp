@@ -1,0 +1,88 @@
+#pragma once
+// OUT/summary.json of a report, typed: the verdict, per-method figures, every flag, the known
+// findings' matches, the tolerances, the run's manifest (docs/design.md §4.6). Written by the
+// report, read back by the history store and as a later report's baseline. One reader and one
+// writer; the JSON is key for key the one earlier versions wrote.
+#include <limits>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "arcverify/results/manifest.hpp"
+#include "arcverify/results/result_fields.hpp"
+
+namespace arcverify {
+
+struct Summary {
+  static constexpr double nan = std::numeric_limits<double>::quiet_NaN();  // written as null
+
+  struct MethodFigures {
+    long long results = 0;
+    long long ok = 0;
+    double worst_error = nan;      // relative s_max error against the reference, over ok results
+    double median_error = nan;     // the same, median
+    double worst_violation = nan;  // max |a|/Phi - 1 over ok results; <= 0 is feasible
+    double median_time_s = nan;    // [s]
+    double total_time_s = 0.0;     // [s]
+    long long new_flags = 0;
+    long long known_flags = 0;
+    long long proved = 0;                // the reference: results proved in ball arithmetic
+    double tolerance_s_max = nan;        // relative
+    double tolerance_feasibility = nan;  // on |a|/Phi - 1
+  };
+  struct Flag {
+    std::string case_id;
+    Problem problem;
+    std::string method;
+    std::string kind;
+    std::string detail;
+    double size = nan;  // the measured value the tolerance applies to
+    double tolerance = nan;
+    bool known = false;      // a known finding expects it
+    std::string finding;     // that finding's id; empty: a new flag
+    std::string over_bound;  // a finding matched it past its bound (then new); else empty
+  };
+  struct Finding {  // a known finding of the registry and its matches in this run
+    std::string id;
+    std::string reason;
+    long long matched = 0;
+    std::string bound;       // as the registry states it ("at most 5", "unbounded")
+    long long allowed = -1;  // -1: unbounded
+    long long exceeded = 0;
+    bool stale = false;  // matched nothing
+  };
+  struct Plots {
+    long long written = 0;
+    std::string problem;  // why some are missing; empty when all were drawn
+  };
+
+  std::string verdict;  // one line: PASS: / FAIL: / INCOMPLETE: ...
+  long long new_flags = 0;
+  long long known_flags = 0;
+  long long results = 0;                                       // compared rows
+  std::vector<std::pair<std::string, MethodFigures>> methods;  // in the report's order
+  std::vector<Flag> flags;
+  std::vector<Finding> registry;
+  // The tolerances the comparison used: made by the report (verify/compare's checks), kept
+  // here as the JSON object it wrote.
+  Json tolerances = Json::object();
+  Manifest manifest;
+  // The change since a baseline, as the report's baseline diff wrote it; null: no baseline.
+  Json baseline = nullptr;
+  std::optional<Plots> plots;
+};
+
+// The summary in `j`: throws InvalidInput "WHERE: key 'KEY' missing: must be ..." (or "of
+// another type") for the first key that is wrong, the manifest inside checked as
+// manifest_from_json checks one ("manifest.grid.hash").
+Summary summary_from_json(const Json& j, const std::string& where);
+// OUT/summary.json by summary_from_json; InvalidInput naming the file when it cannot be read
+// or is not JSON.
+Summary read_summary(const std::string& path);
+
+Json summary_json(const Summary& summary);
+// Atomically (atomic_file.hpp).
+void write_summary(const std::string& path, const Summary& summary);
+
+}  // namespace arcverify

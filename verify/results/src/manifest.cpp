@@ -1,0 +1,183 @@
+#include "arcverify/results/manifest.hpp"
+
+#include <fmt/format.h>
+
+#include "arcverify/results/atomic_file.hpp"
+#include "record_fields.hpp"
+
+namespace arcverify {
+namespace {
+
+using record::Fields;
+using record::Kind;
+
+Manifest::RecordedGrid grid_from(const Fields& m) {
+  const Fields g = m.object("grid");
+  Manifest::RecordedGrid grid;
+  grid.source = g.text("source");
+  grid.hash = g.text("hash");
+  grid.text = g.text("text");
+  grid.cases = g.integer_or("cases", 0);
+  return grid;
+}
+
+Manifest::RecordedShard shard_from(const Fields& m) {
+  const Fields s = m.object("shard");
+  const long long k = s.integer("k"), n = s.integer("n");
+  if (!(n >= 1 && n <= limits::shards_max && k >= 1 && k <= n)) {
+    throw InvalidInput(fmt::format("{}: shard {}/{}: must be K/N with 1 <= K <= N <= {}", m.where(),
+                                   k, n, limits::shards_max));
+  }
+  return {static_cast<int>(k), static_cast<int>(n)};
+}
+
+std::vector<std::string> strings_of(const Fields& m, const std::string& key, bool required) {
+  const Json* list = required ? &m.at(key, Kind::array) : m.find(key, Kind::array);
+  std::vector<std::string> out;
+  if (!list) return out;
+  for (const auto& s : *list) {
+    if (!s.is_string()) m.refuse(key, "must hold strings");
+    out.push_back(s.get<std::string>());
+  }
+  return out;
+}
+
+void read_versions(const Fields& m, Manifest& out) {
+  const Fields v = m.object("versions");
+  for (const auto& [library, version] : v.json().items()) {
+    out.versions.emplace_back(library, v.text(library));
+  }
+}
+
+// Each value of `key` (when present) an object: method -> its options.
+Json options_of(const Fields& m, const std::string& key) {
+  const Json* all = m.find(key, Kind::object);
+  if (!all) return Json::object();
+  const Fields f(*all, m.where(), m.path(key));
+  for (const auto& [method, options] : all->items()) f.at(method, Kind::object);
+  return *all;
+}
+
+std::optional<std::vector<Manifest::MergedShard>> merged_from(const Fields& m) {
+  const Json* list = m.find("merged_from", Kind::array);
+  if (!list) return std::nullopt;
+  std::vector<Manifest::MergedShard> out;
+  for (const auto& entry : *list) {
+    const Fields f(entry, m.where(), m.path("merged_from[]"));
+    if (!entry.is_object()) m.refuse("merged_from", "must hold objects");
+    out.push_back(
+        {f.text("shard"), f.text("dir"), f.text("host"), f.text("start"), f.text_or_null("end")});
+  }
+  return out;
+}
+
+// Keys no reader requires: absent in hand-made or older manifests, then their defaults.
+void read_optional_keys(const Fields& m, Manifest& out) {
+  out.tool = m.text_or("tool", out.tool);
+  out.command = m.text_or("command", "");
+  out.options = options_of(m, "options");
+  out.overrides = options_of(m, "overrides");
+  if (const Json* t = m.find("case_timeout_s", Kind::number)) out.case_timeout_s = t->get<double>();
+  if (const Json* c = m.find("complete", Kind::boolean)) out.complete = c->get<bool>();
+  out.resumed = strings_of(m, "resumed", false);
+  if (const auto it = m.json().find("candidates"); it != m.json().end()) {
+    if (!it->is_array()) throw InvalidInput(m.where() + ": candidates: must be an array");
+    out.candidates = *it;
+  }
+  if (m.find("results", Kind::object)) {
+    const Fields r = m.object("results");
+    out.results = Manifest::ResultCount{r.integer("lines"), r.integer("expected")};
+  }
+  out.merged_from = merged_from(m);
+}
+
+}  // namespace
+
+std::string Manifest::version(const std::string& library) const {
+  for (const auto& [name, text] : versions)
+    if (name == library) return text;
+  return "?";
+}
+
+Manifest manifest_from_json(const Json& j, const std::string& where, const std::string& prefix) {
+  if (!j.is_object()) {
+    throw InvalidInput(where + ": " + (prefix.empty() ? "" : "key '" + prefix + "' ") +
+                       "must be a JSON object (a sweep's manifest)");
+  }
+  const Fields m(j, where, prefix);
+  Manifest out;
+  out.grid = grid_from(m);
+  out.methods = strings_of(m, "methods", true);
+  out.shard = shard_from(m);
+  read_versions(m, out);
+  out.start = m.text("start");
+  out.host = m.text("host");
+  out.jobs = static_cast<int>(m.integer("jobs"));
+  read_optional_keys(m, out);
+  if (!j.contains("end") || !(j["end"].is_null() || j["end"].is_string())) {
+    throw InvalidInput(where + ": key '" + prefix +
+                       "end' missing or of another type: must be null or a string");
+  }
+  out.end = m.text_or_null("end");
+  return out;
+}
+
+Manifest read_manifest(const std::string& path) {
+  return manifest_from_json(read_json_file(path), path);
+}
+
+namespace {
+
+Json or_null(const std::optional<std::string>& text) {
+  return text ? Json(*text) : Json(nullptr);
+}
+
+Json merged_json(const std::vector<Manifest::MergedShard>& shards) {
+  Json out = Json::array();
+  for (const auto& s : shards) {
+    out.push_back({{"shard", s.shard},
+                   {"dir", s.dir},
+                   {"host", s.host},
+                   {"start", s.start},
+                   {"end", or_null(s.end)}});
+  }
+  return out;
+}
+
+}  // namespace
+
+// The keys in the order the manifest has always had them; results and merged_from are added
+// at the end of a run and by a merge.
+Json manifest_json(const Manifest& m) {
+  Json versions = Json::object();
+  for (const auto& [library, version] : m.versions) versions[library] = version;
+  Json j{{"tool", m.tool},
+         {"versions", versions},
+         {"command", m.command},
+         {"grid",
+          {{"source", m.grid.source},
+           {"hash", m.grid.hash},
+           {"cases", m.grid.cases},
+           {"text", m.grid.text}}},
+         {"methods", m.methods},
+         {"options", m.options},
+         {"overrides", m.overrides},
+         {"case_timeout_s", m.case_timeout_s},
+         {"shard", {{"k", m.shard.k}, {"n", m.shard.n}}},
+         {"jobs", m.jobs},
+         {"host", m.host},
+         {"start", m.start},
+         {"end", or_null(m.end)},
+         {"complete", m.complete},
+         {"resumed", m.resumed},
+         {"candidates", m.candidates}};
+  if (m.results) j["results"] = {{"lines", m.results->lines}, {"expected", m.results->expected}};
+  if (m.merged_from) j["merged_from"] = merged_json(*m.merged_from);
+  return j;
+}
+
+void write_manifest(const std::string& path, const Manifest& manifest) {
+  write_json_atomically(path, manifest_json(manifest));
+}
+
+}  // namespace arcverify

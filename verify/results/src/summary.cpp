@@ -1,0 +1,166 @@
+#include "arcverify/results/summary.hpp"
+
+#include "arcverify/results/atomic_file.hpp"
+#include "record_fields.hpp"
+
+namespace arcverify {
+namespace {
+
+using record::Fields;
+using record::Kind;
+using record::number;
+
+Summary::MethodFigures figures_from(const Fields& f) {
+  Summary::MethodFigures m;
+  m.results = f.integer("results");
+  m.ok = f.integer("ok");
+  m.worst_error = f.number("worst_error");
+  m.median_error = f.number("median_error");
+  m.worst_violation = f.number("worst_violation");
+  m.median_time_s = f.number("median_time_s");
+  m.total_time_s = f.number("total_time_s");
+  m.new_flags = f.integer("new_flags");
+  m.known_flags = f.integer("known_flags");
+  m.proved = f.integer("proved");
+  m.tolerance_s_max = f.number("tolerance_s_max");
+  m.tolerance_feasibility = f.number("tolerance_feasibility");
+  return m;
+}
+
+Summary::Flag flag_from(const Fields& f) {
+  Summary::Flag flag;
+  flag.case_id = f.text("case_id");
+  try {
+    flag.problem = case_from_json(f.at("case", Kind::object));
+  } catch (const Json::exception& e) {
+    f.refuse("case", std::string("is not a case: ") + e.what());
+  } catch (const std::invalid_argument& e) {
+    f.refuse("case", std::string("is not a case: ") + e.what());
+  }
+  flag.method = f.text("method");
+  flag.kind = f.text("kind");
+  flag.detail = f.text("detail");
+  flag.size = f.number("size");
+  flag.tolerance = f.number("tolerance");
+  flag.known = f.at("known", Kind::boolean).get<bool>();
+  flag.finding = f.text("finding");
+  flag.over_bound = f.text("over_bound");
+  return flag;
+}
+
+Summary::Finding finding_from(const Fields& f) {
+  return {f.text("id"),
+          f.text("reason"),
+          f.integer("matched"),
+          f.text("bound"),
+          f.integer("allowed"),
+          f.integer("exceeded"),
+          f.at("stale", Kind::boolean).get<bool>()};
+}
+
+// Each element of the array at `key` an object, read by `read`.
+template <class Read>
+auto objects_of(const Fields& s, const std::string& key, Read read) {
+  std::vector<decltype(read(s))> out;
+  for (const auto& entry : s.at(key, Kind::array)) {
+    if (!entry.is_object()) s.refuse(key, "must hold objects");
+    out.push_back(read(Fields(entry, s.where(), s.path(key + "[]"))));
+  }
+  return out;
+}
+
+}  // namespace
+
+Summary summary_from_json(const Json& j, const std::string& where) {
+  if (!j.is_object()) throw InvalidInput(where + ": must be a JSON object (a report's summary)");
+  const Fields s(j, where);
+  Summary out;
+  out.verdict = s.text("verdict");
+  out.new_flags = s.integer("new_flags");
+  out.known_flags = s.integer("known_flags");
+  out.results = s.integer("results");
+  const Fields methods = s.object("methods");
+  for (const auto& [name, figures] : methods.json().items()) {
+    out.methods.emplace_back(name, figures_from(methods.object(name)));
+  }
+  out.flags = objects_of(s, "flags", flag_from);
+  out.registry = objects_of(s, "registry", finding_from);
+  out.tolerances = s.at("tolerances", Kind::object);
+  out.manifest = manifest_from_json(s.at("manifest", Kind::object), where, "manifest.");
+  if (const auto it = j.find("baseline"); it != j.end()) out.baseline = *it;
+  if (s.find("plots", Kind::object)) {
+    const Fields p = s.object("plots");
+    out.plots = Summary::Plots{p.integer("written"), p.text("problem")};
+  }
+  return out;
+}
+
+Summary read_summary(const std::string& path) {
+  return summary_from_json(read_json_file(path), path);
+}
+
+namespace {
+
+Json figures_json(const Summary::MethodFigures& s) {
+  return {{"results", s.results},
+          {"ok", s.ok},
+          {"worst_error", number(s.worst_error)},
+          {"median_error", number(s.median_error)},
+          {"worst_violation", number(s.worst_violation)},
+          {"median_time_s", number(s.median_time_s)},
+          {"total_time_s", number(s.total_time_s)},
+          {"new_flags", s.new_flags},
+          {"known_flags", s.known_flags},
+          {"proved", s.proved},
+          {"tolerance_s_max", number(s.tolerance_s_max)},
+          {"tolerance_feasibility", number(s.tolerance_feasibility)}};
+}
+
+Json flag_json(const Summary::Flag& f) {
+  return Json{{"case_id", f.case_id},
+              {"case", case_to_json(f.problem)},
+              {"method", f.method},
+              {"kind", f.kind},
+              {"detail", f.detail},
+              {"size", number(f.size)},
+              {"tolerance", number(f.tolerance)},
+              {"known", f.known},
+              {"finding", f.finding},
+              {"over_bound", f.over_bound}};
+}
+
+Json finding_json(const Summary::Finding& k) {
+  return {{"id", k.id},       {"reason", k.reason},   {"matched", k.matched},
+          {"bound", k.bound}, {"allowed", k.allowed}, {"exceeded", k.exceeded},
+          {"stale", k.stale}};
+}
+
+}  // namespace
+
+Json summary_json(const Summary& s) {
+  Json j;
+  j["verdict"] = s.verdict;
+  j["new_flags"] = s.new_flags;
+  j["known_flags"] = s.known_flags;
+  j["results"] = s.results;
+  Json methods = Json::object();
+  for (const auto& [name, figures] : s.methods) methods[name] = figures_json(figures);
+  j["methods"] = methods;
+  Json flags = Json::array();
+  for (const auto& f : s.flags) flags.push_back(flag_json(f));
+  j["flags"] = flags;
+  Json registry = Json::array();
+  for (const auto& k : s.registry) registry.push_back(finding_json(k));
+  j["registry"] = registry;
+  j["tolerances"] = s.tolerances;
+  j["manifest"] = manifest_json(s.manifest);
+  if (!s.baseline.is_null()) j["baseline"] = s.baseline;
+  if (s.plots) j["plots"] = {{"written", s.plots->written}, {"problem", s.plots->problem}};
+  return j;
+}
+
+void write_summary(const std::string& path, const Summary& summary) {
+  write_json_atomically(path, summary_json(summary));
+}
+
+}  // namespace arcverify
