@@ -54,6 +54,9 @@ target_compile_definitions(test_candidates PRIVATE
                            ARCVERIFY_C_CANDIDATE="$<TARGET_FILE:closed_form_c>")
 arcverify_test(test_history arcverify::reports SQLite::SQLite3)
 add_dependencies(test_history arcverify)
+# The typed run records against a run directory an earlier version wrote (tests/data/main_run).
+arcverify_test(test_run_records arcverify::verify)
+add_dependencies(test_run_records arcverify)
 
 # cmake --install, then a consumer project's find_package(arcverify) calling the certified
 # reference on the paper's example.

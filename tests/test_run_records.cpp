@@ -1,0 +1,308 @@
+// The run records, typed (docs/design.md §4.3): a run directory that arcverify 0.1.0 wrote before
+// they were typed (tests/data/main_run) reads into Manifest and Summary, field for field as its
+// JSON says, is written back byte for byte, and still reports; every part of both records
+// round-trips writer -> reader -> writer; reading a manifest leaves the method catalogue as it
+// was, and the run's candidates join it only by register_run_candidates.
+#define BOOST_TEST_MODULE run_records
+#include <cmath>
+#include <filesystem>
+
+#include "arcverify/methods/candidate.hpp"
+#include "arcverify/methods/catalogue.hpp"
+#include "arcverify/results/manifest.hpp"
+#include "arcverify/results/summary.hpp"
+#include "arcverify/sweep/manifest.hpp"
+#include "test_support.hpp"
+
+using namespace arcverify;
+using namespace arcverify::test;
+
+namespace {
+
+const std::string main_run = std::string(ARCVERIFY_SOURCE_DIR) + "/tests/data/main_run";
+
+// The file's JSON, read independently of the structs.
+Json raw(const std::string& name) {
+  return Json::parse(slurp(main_run + "/" + name));
+}
+
+// What the writers put in a file (atomic_file.hpp): two-space indentation, one newline.
+std::string file_text(const Json& j) {
+  return j.dump(2) + "\n";
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(main_run_directory)
+
+// First in this program: no other case has registered the fixture's candidate yet.
+BOOST_AUTO_TEST_CASE(reading_its_manifest_leaves_the_catalogue_unchanged) {
+  const std::size_t methods = all_methods().size();
+  BOOST_TEST_REQUIRE(!is_candidate("closed_form_py"));
+  const Manifest m = read_manifest(main_run + "/manifest.json");
+  BOOST_TEST_REQUIRE(m.candidates.size() == 1u);
+  BOOST_TEST(!is_candidate("closed_form_py"));
+  BOOST_TEST(!find_method("closed_form_py"));
+  BOOST_TEST(all_methods().size() == methods);
+  // The named call is what adds them; a second time is a no-op.
+  register_run_candidates(m, main_run);
+  BOOST_TEST(is_candidate("closed_form_py"));
+  BOOST_TEST(all_methods().size() == methods + 1);
+  register_run_candidates(m, main_run);
+  BOOST_TEST(all_methods().size() == methods + 1);
+  // The recorded grid expands to the recorded hash and cases, the candidate among its methods.
+  const Grid grid = recorded_grid(m, main_run);
+  BOOST_TEST(grid.hash == m.grid.hash);
+  BOOST_TEST(static_cast<long long>(grid.cases.size()) == m.grid.cases);
+  BOOST_TEST(grid.methods == m.methods);
+  BOOST_TEST(grid.tolerances.count("nlopt_slsqp") == 1u);
+}
+
+BOOST_AUTO_TEST_CASE(its_manifest_reads_field_for_field) {
+  const Json j = raw("manifest.json");
+  const Manifest m = read_manifest(main_run + "/manifest.json");
+  BOOST_TEST(m.tool == j["tool"].get<std::string>());
+  BOOST_TEST_REQUIRE(m.versions.size() == j["versions"].size());
+  BOOST_TEST(m.versions.front().first == "arcverify");
+  BOOST_TEST(m.version("arcverify") == j["versions"]["arcverify"].get<std::string>());
+  BOOST_TEST(m.version("git_revision") == "b32f1fd0338b");
+  BOOST_TEST(m.version("no such library") == "?");
+  BOOST_TEST(m.command == j["command"].get<std::string>());
+  BOOST_TEST(m.grid.source == "tests/data/main_run/grid.toml");
+  BOOST_TEST(m.grid.hash == j["grid"]["hash"].get<std::string>());
+  BOOST_TEST(m.grid.cases == 2);
+  BOOST_TEST(m.grid.text == slurp(main_run + "/grid.toml"));
+  BOOST_TEST(m.methods == j["methods"].get<std::vector<std::string>>());
+  BOOST_TEST(m.methods.back() == "closed_form_py");
+  BOOST_TEST(m.options == j["options"]);
+  BOOST_TEST(m.overrides["nlopt_slsqp"]["xtol_rel"].get<double>() == 1e-10);
+  BOOST_TEST(m.case_timeout_s == 30.0);
+  BOOST_TEST(m.shard.k == 1);
+  BOOST_TEST(m.shard.n == 1);
+  BOOST_TEST(m.jobs == j["jobs"].get<int>());
+  BOOST_TEST(m.host == j["host"].get<std::string>());
+  BOOST_TEST(m.start == j["start"].get<std::string>());
+  BOOST_TEST_REQUIRE(m.end.has_value());
+  BOOST_TEST(*m.end == j["end"].get<std::string>());
+  BOOST_TEST(m.complete);
+  BOOST_TEST(m.resumed.empty());
+  BOOST_TEST(m.candidates[0]["hello"]["name"].get<std::string>() == "closed_form.py");
+  BOOST_TEST_REQUIRE(m.results.has_value());
+  BOOST_TEST(m.results->lines == 10);
+  BOOST_TEST(m.results->expected == 10);
+  BOOST_TEST(!m.merged_from.has_value());
+}
+
+BOOST_AUTO_TEST_CASE(its_summary_reads_field_for_field) {
+  const Json j = raw("summary.json");
+  const Summary s = read_summary(main_run + "/summary.json");
+  BOOST_TEST(s.verdict == "FAIL: 5 new flags (4 known)");
+  BOOST_TEST(s.new_flags == 5);
+  BOOST_TEST(s.known_flags == 4);
+  BOOST_TEST(s.results == 10);
+  BOOST_TEST_REQUIRE(s.methods.size() == 5u);
+  BOOST_TEST(s.methods[1].first == "paper_printed");  // the report's order, not alphabetical
+  const auto& slsqp = s.methods[3];
+  BOOST_TEST(slsqp.first == "nlopt_slsqp");
+  BOOST_TEST(slsqp.second.results == 2);
+  BOOST_TEST(slsqp.second.new_flags == j["methods"]["nlopt_slsqp"]["new_flags"].get<long long>());
+  BOOST_TEST(slsqp.second.tolerance_s_max == 1e-17);
+  BOOST_TEST(slsqp.second.worst_error == j["methods"]["nlopt_slsqp"]["worst_error"].get<double>());
+  BOOST_TEST(s.methods[2].second.proved == 2);  // certified: both intervals proved
+  BOOST_TEST_REQUIRE(s.flags.size() == 9u);
+  const Summary::Flag& erratum = s.flags[0];
+  BOOST_TEST(erratum.method == "paper_printed");
+  BOOST_TEST(erratum.kind == "erratum");
+  BOOST_TEST(erratum.known);
+  BOOST_TEST(erratum.finding == "erratum-second-term-sign");
+  BOOST_TEST(erratum.problem.n == j["flags"][0]["case"]["n"].get<int>());
+  const Summary::Flag& error = s.flags[2];
+  BOOST_TEST(error.kind == "s_max_error");
+  BOOST_TEST(!error.known);
+  BOOST_TEST(error.finding.empty());
+  BOOST_TEST(error.tolerance == 1e-17);
+  BOOST_TEST(error.size == j["flags"][2]["size"].get<double>());
+  BOOST_TEST(s.registry.size() == j["registry"].size());
+  BOOST_TEST(s.tolerances == j["tolerances"]);
+  BOOST_TEST(s.manifest.grid.hash == j["manifest"]["grid"]["hash"].get<std::string>());
+  BOOST_TEST(s.baseline.is_null());
+  BOOST_TEST_REQUIRE(s.plots.has_value());
+  BOOST_TEST(s.plots->written == j["plots"]["written"].get<long long>());
+}
+
+BOOST_AUTO_TEST_CASE(the_writers_give_back_its_bytes) {
+  BOOST_TEST(file_text(manifest_json(read_manifest(main_run + "/manifest.json"))) ==
+             slurp(main_run + "/manifest.json"));
+  BOOST_TEST(file_text(summary_json(read_summary(main_run + "/summary.json"))) ==
+             slurp(main_run + "/summary.json"));
+}
+
+// `report` on it: exit 1 (the new flags of the tolerance too tight to pass), the same verdict
+// and flags as the report of 0.1.0, and a summary that reads.
+BOOST_AUTO_TEST_CASE(it_still_reports) {
+  TempDir t;
+  const Run r = run_arcverify("report " + main_run + " --out " + t.path + "/report");
+  BOOST_TEST(r.exit_code == 1, r.err);
+  const Summary now = read_summary(t.path + "/report/summary.json");
+  const Summary then = read_summary(main_run + "/summary.json");
+  BOOST_TEST(now.verdict == then.verdict);
+  BOOST_TEST(now.new_flags == then.new_flags);
+  BOOST_TEST(now.known_flags == then.known_flags);
+  BOOST_TEST_REQUIRE(now.flags.size() == then.flags.size());
+  for (std::size_t i = 0; i < now.flags.size(); ++i) {
+    BOOST_TEST(now.flags[i].kind == then.flags[i].kind);
+    BOOST_TEST(now.flags[i].finding == then.flags[i].finding);
+  }
+  BOOST_TEST(manifest_json(now.manifest) == manifest_json(then.manifest));
+  const std::string md = slurp(t.path + "/report/report.md");
+  BOOST_TEST(md.find("candidate") != std::string::npos);
+  BOOST_TEST(md.find("closed_form_py") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(round_trips)
+
+// Writer -> reader -> writer gives the same bytes, with every optional part present.
+BOOST_AUTO_TEST_CASE(a_merged_resumed_manifest_with_a_candidate) {
+  Manifest m;
+  m.versions = {{"arcverify", "9.9.9"}, {"git_revision", "0123456789ab"}, {"zlib", "1"}};
+  m.command = "arcverify merge a b --out c";
+  m.grid = {"g.toml", "00ff00ff00ff00ff", 7, "[grid]\nn = [3]\n\"quoted\" = \"\\u00e9\"\n"};
+  m.methods = {"certified", "closed_form", "mine"};
+  m.options = {{"certified", {{"samples", 32}, {"prove", 1}}}, {"closed_form", Json::object()}};
+  m.overrides = {{"ipopt", {{"tol", 1e-11}, {"mu_strategy", "adaptive"}}}};
+  m.case_timeout_s = 0.25;
+  m.shard = {1, 1};
+  m.jobs = 3;
+  m.host = "node-7";
+  m.start = "2026-12-17T23:00:00Z";
+  m.end = std::nullopt;  // killed
+  m.complete = false;
+  m.resumed = {"2026-12-17T23:10:00Z", "2026-12-17T23:20:00Z"};
+  m.candidates = Json::array({{{"name", "mine"}, {"command", {"python3", "m.py"}}}});
+  m.results = Manifest::ResultCount{5, 21};
+  m.merged_from = std::vector<Manifest::MergedShard>{
+      {"1/2", "a", "h1", "2026-12-17T22:00:00Z", "2026-12-17T22:30:00Z"},
+      {"2/2", "b", "h2", "2026-12-17T22:01:00Z", std::nullopt}};
+  const std::string text = file_text(manifest_json(m));
+  const Manifest back = manifest_from_json(Json::parse(text), "round trip");
+  BOOST_TEST(file_text(manifest_json(back)) == text);
+  BOOST_TEST(back.versions == m.versions);
+  BOOST_TEST(back.grid.text == m.grid.text);
+  BOOST_TEST(!back.end.has_value());
+  BOOST_TEST(back.resumed == m.resumed);
+  BOOST_TEST_REQUIRE(back.merged_from.has_value());
+  BOOST_TEST(back.merged_from->at(0).end.value_or("") == "2026-12-17T22:30:00Z");
+  BOOST_TEST(!back.merged_from->at(1).end.has_value());
+  BOOST_TEST(back.results->expected == 21);
+  // Without the parts a run adds at its end, none is written.
+  m.results.reset();
+  m.merged_from.reset();
+  const Json bare = manifest_json(m);
+  BOOST_TEST(!bare.contains("results"));
+  BOOST_TEST(!bare.contains("merged_from"));
+  BOOST_TEST(file_text(manifest_json(manifest_from_json(bare, "bare"))) == file_text(bare));
+}
+
+BOOST_AUTO_TEST_CASE(a_summary_with_a_baseline_and_numbers_json_has_no_words_for) {
+  Summary s;
+  s.verdict = "FAIL: 1 new flags (1 known)";
+  s.new_flags = 1;
+  s.known_flags = 1;
+  s.results = 4;
+  Summary::MethodFigures f;
+  f.results = 2;
+  f.ok = 1;
+  f.worst_error = 1.0000000000000002;
+  f.median_error = 5e-324;  // the smallest subnormal
+  f.total_time_s = 0.1 + 0.2;
+  f.proved = 2;
+  s.methods = {{"zeta", f}, {"alpha", Summary::MethodFigures{}}};  // not alphabetical
+  s.flags = {{"n4_tf5_phi1_c1",
+              {4, 5.0, 1.0, 1.0},
+              "zeta",
+              "s_max_error",
+              "",
+              2e-8,
+              1e-8,
+              false,
+              "",
+              "a-finding"},
+             {"n3_tf5_phi1_c1",
+              {3, 5.0, 1.0, 1.0},
+              "alpha",
+              "erratum",
+              "e1",
+              Summary::nan,
+              0.0,
+              true,
+              "a-finding",
+              ""}};
+  s.registry = {{"a-finding", "why", 1, "at most 1", 1, 1, false}};
+  s.tolerances = {{"methods", {{"zeta", {{"s_max_rel", 1e-8}}}}}, {"end_velocity_rel", 1e-9}};
+  s.manifest.grid = {"default", "h", 2, "[grid]\n"};
+  s.manifest.methods = {"zeta", "alpha"};
+  s.manifest.start = "2026-12-17T23:00:00Z";
+  s.baseline = {{"source", "old"}, {"appeared", 1}, {"appeared_flags", Json::array()}};
+  s.plots = Summary::Plots{0, "gnuplot not found"};
+  const std::string text = file_text(summary_json(s));
+  const Summary back = summary_from_json(Json::parse(text), "round trip");
+  BOOST_TEST(file_text(summary_json(back)) == text);
+  BOOST_TEST(back.methods[0].first == "zeta");
+  BOOST_TEST(back.methods[0].second.median_error == 5e-324);
+  BOOST_TEST(std::isnan(back.methods[1].second.worst_error));  // NaN: null, and back
+  BOOST_TEST(std::isnan(back.flags[1].size));
+  BOOST_TEST(back.flags[0].over_bound == "a-finding");
+  BOOST_TEST(back.flags[0].problem.n == 4);
+  BOOST_TEST(back.baseline == s.baseline);
+  BOOST_TEST(back.plots->problem == "gnuplot not found");
+  // Without baseline and plots (a summary before the report adds them), neither is written.
+  s.baseline = nullptr;
+  s.plots.reset();
+  const Json bare = summary_json(s);
+  BOOST_TEST(!bare.contains("baseline"));
+  BOOST_TEST(!bare.contains("plots"));
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(bad_records)
+
+// The first bad key, by its path in the file.
+BOOST_AUTO_TEST_CASE(are_refused_naming_the_file_and_the_first_bad_key) {
+  const auto refusal = [](const auto& read) -> std::string {
+    try {
+      read();
+    } catch (const InvalidInput& e) {
+      return e.what();
+    }
+    return "(accepted)";
+  };
+  Json summary = raw("summary.json");
+  summary["flags"][3].erase("kind");
+  BOOST_TEST(refusal([&] { summary_from_json(summary, "S"); }) ==
+             "S: key 'flags[].kind' missing: must be a string");
+  summary = raw("summary.json");
+  summary["manifest"]["shard"]["n"] = 0;
+  BOOST_TEST(refusal([&] { summary_from_json(summary, "S"); }) ==
+             "S: shard 1/0: must be K/N with 1 <= K <= N <= 1000000");
+  summary = raw("summary.json");
+  summary["methods"]["certified"]["worst_error"] = "small";
+  BOOST_TEST(refusal([&] { summary_from_json(summary, "S"); }) ==
+             "S: key 'methods.certified.worst_error' of another type: must be a number or null");
+  Json manifest = raw("manifest.json");
+  manifest["resumed"] = Json::array({1});
+  BOOST_TEST(refusal([&] { manifest_from_json(manifest, "M"); }) ==
+             "M: key 'resumed' must hold strings");
+  manifest = raw("manifest.json");
+  manifest["merged_from"] = Json::array({{{"shard", "1/1"}}});
+  BOOST_TEST(refusal([&] { manifest_from_json(manifest, "M"); }) ==
+             "M: key 'merged_from[].dir' missing: must be a string");
+  manifest = raw("manifest.json");
+  manifest["results"] = {{"lines", 1.5}, {"expected", 2}};
+  BOOST_TEST(refusal([&] { manifest_from_json(manifest, "M"); }) ==
+             "M: key 'results.lines' of another type: must be an integer");
+}
+
+BOOST_AUTO_TEST_SUITE_END()
