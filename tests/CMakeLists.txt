@@ -74,6 +74,9 @@ add_dependencies(test_history arcverify)
 # bundle and reproduce, checked with GNU tar and sha256sum
 arcverify_test(test_bundle arcverify::solver)
 add_dependencies(test_bundle arcverify)
+# The typed run records against a run directory an earlier version wrote (tests/data/main_run).
+arcverify_test(test_run_records arcverify::verify)
+add_dependencies(test_run_records arcverify)
 
 # cmake --install, then a consumer project's find_package(arcverify) calling the certified
 # reference on the paper's example.

@@ -50,16 +50,19 @@ Comparison example_comparison() {
 }
 
 std::string report_markdown(const Comparison& cmp, std::span<const CheckSpec> checks) {
-  const Json manifest = {{"grid", {{"source", "test"}, {"hash", "0"}}},
-                         {"shard", {{"k", 1}, {"n", 1}}},
-                         {"versions", {{"arcverify", "test"}, {"git_revision", "test"}}},
-                         {"end", "now"}};
+  Manifest manifest;
+  manifest.grid.source = "test";
+  manifest.grid.hash = "0";
+  manifest.versions = {{"arcverify", "test"}, {"git_revision", "test"}};
+  manifest.end = "now";
   const std::string verdict = "PASS", registry = "none", none;
   const std::vector<reports::Plot> plots;
   const reports::BaselineDiff baseline;
   const ToleranceOverrides overrides;
-  return reports::to_markdown(reports::report_document(
-      {cmp, manifest, verdict, registry, plots, none, baseline, none, overrides, checks}));
+  const std::vector<reports::ProfileCurve> profiles;
+  return reports::to_markdown(
+      reports::report_document({cmp, manifest, verdict, registry, plots, none, baseline, none,
+                                overrides, profiles, checks}));
 }
 
 }  // namespace
@@ -184,7 +187,7 @@ BOOST_AUTO_TEST_CASE(summary_json_has_no_worst_error_over_no_ok_result) {
   const Comparison cmp = compare(
       std::vector<ResultRow>{{case_id(example), example, ref}, {case_id(example), example, failed}},
       {}, {});
-  const Json summary = reports::summary_json(cmp, Json::object(), "FAIL", {});
+  const Json summary = summary_json(reports::summary_of(cmp, Manifest{}, "FAIL", {}));
   BOOST_TEST(summary["methods"]["ipopt"]["worst_error"].is_null());
   BOOST_TEST(summary["methods"]["ipopt"]["worst_violation"].is_null());
   BOOST_TEST(summary["methods"]["certified"]["worst_error"].is_number());

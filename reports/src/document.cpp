@@ -53,7 +53,10 @@ std::vector<std::string> heading_ids(const Document& d) {
     if (b.kind != Block::Kind::heading) continue;
     std::string id = anchor_id("sec-", b.text);
     const int n = ++seen[id];
-    if (n > 1) id += "-" + std::to_string(n);
+    if (n > 1) {
+      id += '-';
+      id += std::to_string(n);
+    }
     ids.push_back(id);
   }
   return ids;

@@ -93,10 +93,11 @@ std::pair<double, double> band(std::vector<double>& resampled, double confidence
   return {low, resampled[hi]};
 }
 
-// An index in [0, n) from 64 random bits, without the modulo's bias or a library's
-// distribution (whose algorithm the standard leaves open): the same draws everywhere.
+// An index in [0, n) from 53 random bits scaled exactly, without a library's distribution
+// (whose algorithm the standard leaves open): the same draws everywhere.
 std::uint32_t draw(std::mt19937_64& rng, std::size_t n) {
-  return static_cast<std::uint32_t>((static_cast<unsigned __int128>(rng()) * n) >> 64);
+  const double unit = static_cast<double>(rng() >> 11) * 0x1.0p-53;  // in [0, 1)
+  return static_cast<std::uint32_t>(unit * static_cast<double>(n));
 }
 
 void add_bands(std::vector<ProfileCurve>& curves, const std::vector<SortedValues>& values,

@@ -52,14 +52,13 @@ long long epoch_of(const std::string& utc) {
 }
 
 // Refuses a run that is not finished and reported; returns its manifest.
-Json check_run(const std::string& run_dir) {
+Manifest check_run(const std::string& run_dir) {
   if (!fs::is_directory(run_dir)) {
     throw InvalidInput(run_dir + ": not a directory (give a run's --out directory)");
   }
-  const Json manifest = read_manifest(run_dir + "/manifest.json");
-  const Json results = manifest.value("results", Json::object());
-  if (!manifest.value("complete", false) ||
-      results.value("lines", -1LL) != results.value("expected", -2LL)) {
+  const Manifest manifest = read_manifest(run_dir + "/manifest.json");
+  if (!manifest.complete || !manifest.results ||
+      manifest.results->lines != manifest.results->expected) {
     throw InvalidInput(run_dir +
                        ": the run is incomplete (--resume completes it); only a "
                        "finished run can be bundled");
@@ -76,8 +75,8 @@ Json check_run(const std::string& run_dir) {
                        ": its report says INCOMPLETE; only a finished run can be bundled");
   }
   const Json reported = summary.value("manifest", Json::object());
-  if (reported.value("start", "") != manifest.at("start").get<std::string>() ||
-      reported.value("grid", Json::object()).value("hash", "") != manifest["grid"]["hash"]) {
+  if (reported.value("start", "") != manifest.start ||
+      reported.value("grid", Json::object()).value("hash", "") != manifest.grid.hash) {
     throw InvalidInput(run_dir +
                        ": summary.json reports another run than manifest.json (run "
                        "`arcverify report " +
@@ -86,9 +85,9 @@ Json check_run(const std::string& run_dir) {
   return manifest;
 }
 
-std::string run_readme(const Json& m, const std::string& top) {
+std::string run_readme(const Manifest& m, const std::string& top) {
   std::string candidates;
-  for (const auto& c : m.value("candidates", Json::array())) {
+  for (const auto& c : m.candidates) {
     candidates += fmt::format("- `{}`: `{}`\n", c.value("name", "?"),
                               c.value("command", Json::array()).dump());
   }
@@ -118,22 +117,27 @@ std::string run_readme(const Json& m, const std::string& top) {
       "differs beyond tolerance; 1: something does (named on stdout). Wall times are never "
       "compared.\n\n"
       "{candidate_heading}{candidates}",
-      fmt::arg("top", top), fmt::arg("version", m["versions"].value("arcverify", "?")),
-      fmt::arg("revision", m["versions"].value("git_revision", "?")),
-      fmt::arg("source", m["grid"]["source"].get<std::string>()),
-      fmt::arg("hash", m["grid"]["hash"].get<std::string>()),
-      fmt::arg("cases", m["grid"].value("cases", 0)), fmt::arg("methods", m["methods"].size()),
-      fmt::arg("k", m["shard"]["k"].get<int>()), fmt::arg("n", m["shard"]["n"].get<int>()),
-      fmt::arg("host", m["host"].get<std::string>()),
-      fmt::arg("start", m["start"].get<std::string>()), fmt::arg("end", m.value("end", "?")),
-      fmt::arg("command", m.value("command", "?")),
+      fmt::arg("top", top), fmt::arg("version", m.version("arcverify")),
+      fmt::arg("revision", m.version("git_revision")), fmt::arg("source", m.grid.source),
+      fmt::arg("hash", m.grid.hash), fmt::arg("cases", m.grid.cases),
+      fmt::arg("methods", m.methods.size()), fmt::arg("k", m.shard.k), fmt::arg("n", m.shard.n),
+      fmt::arg("host", m.host), fmt::arg("start", m.start), fmt::arg("end", m.end.value_or("?")),
+      fmt::arg("command", m.command),
       fmt::arg(
           "candidate_heading",
           candidates.empty() ? "" : "External candidates run by command; each must run here:\n\n"),
       fmt::arg("candidates", candidates));
 }
 
-std::string paper_readme(const std::string& top, const std::string& verdict, const Json& versions) {
+std::string version_of(const ToolVersions& versions, const std::string& library) {
+  for (const auto& [name, version] : versions) {
+    if (name == library) return version;
+  }
+  return "?";
+}
+
+std::string paper_readme(const std::string& top, const std::string& verdict,
+                         const ToolVersions& versions) {
   return fmt::format(
       "# arcverify paper bundle {top}\n\n"
       "The paper's reproduction by arcverify {version} (revision {revision}): its example "
@@ -145,8 +149,8 @@ std::string paper_readme(const std::string& top, const std::string& verdict, con
       "    arcverify paper --out {top}-reproduced\n\n"
       "prints the verdict (exit 0: reproduced, 1: not) and writes the same files; compare them "
       "with these.\n",
-      fmt::arg("top", top), fmt::arg("version", versions.value("arcverify", "?")),
-      fmt::arg("revision", versions.value("git_revision", "?")), fmt::arg("verdict", verdict));
+      fmt::arg("top", top), fmt::arg("version", version_of(versions, "arcverify")),
+      fmt::arg("revision", version_of(versions, "git_revision")), fmt::arg("verdict", verdict));
 }
 
 // The members given, then environment.json, README.md and SHA256SUMS made in a staging
@@ -197,14 +201,14 @@ void check_bundle_out(const std::string& out) {
 
 BundleOutcome bundle_run(const std::string& run_dir, const std::string& out) {
   check_bundle_out(out);
-  const Json manifest = check_run(run_dir);
+  const Manifest manifest = check_run(run_dir);
   std::vector<ArchiveMember> members;
   for (const auto& f : run_files()) {
     if (fs::is_regular_file(run_dir + "/" + f)) members.push_back({run_dir + "/" + f, f});
   }
   const std::string top = bundle_top(out);
-  return pack(members, environment_json(manifest["versions"]), run_readme(manifest, top),
-              epoch_of(manifest.value("end", "")), out);
+  return pack(members, environment_json(manifest.versions), run_readme(manifest, top),
+              epoch_of(manifest.end.value_or("")), out);
 }
 
 BundleOutcome bundle_paper(const std::vector<std::string>& files, const std::string& verdict,
@@ -212,7 +216,7 @@ BundleOutcome bundle_paper(const std::vector<std::string>& files, const std::str
   check_bundle_out(out);
   std::vector<ArchiveMember> members;
   for (const auto& f : files) members.push_back({f, fs::path(f).filename().string()});
-  const Json versions = tool_versions();
+  const ToolVersions versions = tool_versions();
   return pack(members, environment_json(versions), paper_readme(bundle_top(out), verdict, versions),
               epoch_of(utc_now()), out);
 }

@@ -186,8 +186,10 @@ std::pair<std::string, std::string> flag_difference(const std::string& recorded,
 
 }  // namespace
 
-Json environment_json(const Json& versions) {
-  return {{"host", host_name()},   {"versions", versions}, {"cpu", cpu_json()},
+Json environment_json(const std::vector<std::pair<std::string, std::string>>& versions) {
+  Json recorded = Json::object();
+  for (const auto& [library, version] : versions) recorded[library] = version;
+  return {{"host", host_name()},   {"versions", recorded}, {"cpu", cpu_json()},
           {"build", build_json()}, {"libc", libc_json()},  {"kernel", kernel_json()},
           {"os", os_json()}};
 }

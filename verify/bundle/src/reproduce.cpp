@@ -84,8 +84,8 @@ Grid grid_here(const Grid& recorded, std::vector<std::string>& unavailable) {
   return grid;
 }
 
-Shard shard_of(const Json& manifest, const ReproduceOptions& o, const std::string& where) {
-  const Shard recorded{manifest["shard"]["k"].get<int>(), manifest["shard"]["n"].get<int>()};
+Shard shard_of(const Manifest& manifest, const ReproduceOptions& o, const std::string& where) {
+  const Shard recorded{manifest.shard.k, manifest.shard.n};
   if (!o.shard_given) return recorded;
   if (recorded.n != 1) {
     throw InvalidInput(
@@ -231,7 +231,8 @@ Reproduction reproduce_bundle(const ReproduceOptions& o) {
   Partial partial(o.out_dir);
   const std::string relative = checked_bundle(o, partial);
   const std::string where = o.archive + ": " + relative.substr(9) + "/manifest.json";
-  const Json manifest = read_manifest(partial.path() + "/" + relative + "/manifest.json");
+  const Manifest manifest = read_manifest(partial.path() + "/" + relative + "/manifest.json");
+  register_run_candidates(manifest, where);  // the run's candidates are re-run here
   const Grid recorded = recorded_grid(manifest, where);
   Reproduction r;
   r.archive = o.archive;
@@ -240,8 +241,8 @@ Reproduction reproduce_bundle(const ReproduceOptions& o) {
   r.shard = shard_of(manifest, o, where);
   r.grid_source = recorded.source;
   r.grid_hash = recorded.hash;
-  r.recorded_host = manifest["host"].get<std::string>();
-  r.recorded_end = manifest.value("end", "");
+  r.recorded_host = manifest.host;
+  r.recorded_end = manifest.end.value_or("");
   r.methods = recorded.methods;
   const Grid here = grid_here(recorded, r.unavailable);
   const Json environment = read_json_file(partial.path() + "/" + relative + "/environment.json");

@@ -4,15 +4,16 @@
 // (compile time: -ffp-contract=off and the __FMA__/__AVX__... macros), glibc and libm, the
 // kernel, the OS, the compiler with the flags and build type configured.
 #include <string>
+#include <utility>
 #include <vector>
 
-#include "arcverify/results/result_json.hpp"
+#include "arcverify/results/result_fields.hpp"
 
 namespace arcverify::bundle {
 
 // This machine and this build, with `versions` (a manifest's, or tool_versions()) under
-// "versions".
-Json environment_json(const Json& versions);
+// "versions", in their order.
+Json environment_json(const std::vector<std::pair<std::string, std::string>>& versions);
 
 // A key whose value differs between two environments, side by side ("-" where absent).
 struct EnvironmentDifference {

@@ -15,7 +15,7 @@
 
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/methods/method_tolerances.hpp"
-#include "arcverify/results/result_json.hpp"
+#include "arcverify/results/result_fields.hpp"
 
 namespace arcverify {
 
