@@ -13,7 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "arcverify/methods/candidate.hpp"
+#include "arcverify/candidates/candidate_session.hpp"
+#include "arcverify/candidates/candidate_spec.hpp"
+#include "arcverify/candidates/candidate_table.hpp"
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/proof/interval_proof.hpp"
 #include "arcverify/results/result_text.hpp"

@@ -3,14 +3,20 @@
 // at its tolerance; what a candidate says stays text in every output; bad --candidate input is
 // refused with exit 2 and nothing written.
 #define BOOST_TEST_MODULE candidates
+#include <unistd.h>
+
+#include <chrono>
 #include <csignal>
 #include <cstdlib>
 #include <map>
+#include <thread>
 #include <tuple>
 
+#include "arcverify/candidates/candidate_protocol.hpp"
+#include "arcverify/candidates/candidate_session.hpp"
+#include "arcverify/candidates/candidate_spec.hpp"
+#include "arcverify/candidates/candidate_table.hpp"
 #include "arcverify/compare/check_tolerances.hpp"
-#include "arcverify/methods/candidate.hpp"
-#include "arcverify/methods/candidate_protocol.hpp"
 #include "test_support.hpp"
 
 using namespace arcverify;
@@ -73,6 +79,56 @@ std::string grid_with_bad(const std::string& mode) {
   return "[candidates.bad]\ncommand = [\"python3\", \"" + misbehave + "\", \"" + mode + "\"]\n" +
          (mode == "hang" ? "case_timeout_s = 2.0\n" : "") +
          (mode == "slow_hello" ? "hello_timeout_s = 2.0\n" : "");
+}
+
+// A sleep time no other process uses: the command line `sleep SECONDS` then names the one
+// misbehave.py's orphan mode started.
+std::string unique_seconds(int k) {
+  return "1000." + std::to_string(getpid()) + std::to_string(k);
+}
+
+// Alive, not a zombie: its /proc/PID/stat state (after the command's closing parenthesis).
+bool alive(const fs::path& proc_dir, std::string* stat_out = nullptr) {
+  const std::string stat = slurp((proc_dir / "stat").string());
+  const std::size_t close = stat.rfind(')');
+  if (close == std::string::npos || close + 2 >= stat.size()) return false;
+  if (stat_out) *stat_out = stat.substr(close + 2);
+  return stat[close + 2] != 'Z';
+}
+
+// The living processes whose command line is `sleep SECONDS`, or (pgid > 0) whose process
+// group is pgid.
+std::vector<std::string> living(const std::string& seconds, pid_t pgid = 0) {
+  std::vector<std::string> out;
+  const std::string cmdline = std::string("sleep") + '\0' + seconds + '\0';
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator("/proc", ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::string rest;
+    if (!alive(entry.path(), &rest)) continue;
+    int ppid = 0, group = 0;
+    char state = 0;
+    const bool in_group = pgid > 0 &&
+                          std::sscanf(rest.c_str(), "%c %d %d", &state, &ppid, &group) == 3 &&
+                          group == pgid;
+    if (in_group || slurp((entry.path() / "cmdline").string()) == cmdline) out.push_back(name);
+  }
+  return out;
+}
+
+// Waits (up to 10 s) for a SIGKILL already sent to be delivered and the killed to be reaped
+// by whoever inherited them; returns who is still alive.
+std::vector<std::string> still_living(const std::string& seconds, pid_t pgid = 0) {
+  for (int i = 0; i < 1000 && !living(seconds, pgid).empty(); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  return living(seconds, pgid);
+}
+
+std::string joined(const std::vector<std::string>& list) {
+  std::string out;
+  for (const auto& x : list) out += x + " ";
+  return out;
 }
 
 }  // namespace
@@ -176,6 +232,60 @@ BOOST_AUTO_TEST_CASE(a_candidate_that_fails_its_hello_is_refused_before_anything
                  std::string::npos,
              r.err);
   BOOST_TEST(!fs::exists(t.path + "/run"));
+}
+
+// A candidate that starts a child (which inherits its stdout, so that no EOF comes) and exits at
+// a request is said to have exited, at once: with a case timeout of 60 s, a wait for the EOF
+// would be "no response within 60 s". And its process group, the child with it, is gone.
+BOOST_AUTO_TEST_CASE(a_candidate_that_exits_without_answering_is_said_so_and_its_group_ends) {
+  const std::string seconds = unique_seconds(1);
+  CandidateSpec spec;
+  spec.name = "orphan_in_process";
+  spec.command = {"python3", misbehave, "orphan=" + seconds};
+  spec.case_timeout_s = 60.0;
+  const MethodResult r = run_candidate(spec, Problem{4, 5.0, 1.0, 1.0});
+  BOOST_TEST((r.status == Status::crashed), r.message);
+  BOOST_TEST(
+      r.message.find("it exited with code 0 before its response; stderr: misbehave: group ") !=
+          std::string::npos,
+      r.message);
+  const std::size_t at = r.message.find("group ");
+  const pid_t group = at == std::string::npos ? 0 : std::atoi(r.message.c_str() + at + 6);
+  BOOST_TEST_REQUIRE(group > 1, r.message);
+  // By /proc, not kill(-group, 0): a killed child whose reaper (here init) has not yet reaped it
+  // is a zombie, which kill still finds.
+  BOOST_TEST(still_living(seconds, group).empty(), joined(living(seconds, group)));
+}
+
+// Nothing a candidate started outlives arcverify: `solve` (the hello, then the case) and a
+// sweep's workers (a restart on each of the 4 cases with n = 4) each leave no `sleep` behind,
+// and the sweep's messages say what the candidate did.
+BOOST_AUTO_TEST_CASE(nothing_a_candidate_started_outlives_arcverify) {
+  const std::string solve_seconds = unique_seconds(2);
+  const auto solved = run_arcverify(
+      "solve --n 4 --tf 5 --phi 1 --c 1 --method closed_form "
+      "--candidate 'bad=python3 " +
+      misbehave + " orphan=" + solve_seconds + "'");
+  BOOST_TEST(solved.out.find("it exited with code 0 before its response") != std::string::npos,
+             solved.out << solved.err);
+  BOOST_TEST(still_living(solve_seconds).empty(), joined(living(solve_seconds)));
+
+  const std::string run_seconds = unique_seconds(3);
+  TempDir t;
+  const auto r =
+      run_arcverify("run -q --grid " + grid_file(t, grid_with_bad("orphan=" + run_seconds)) +
+                    " --out " + t.path + "/run");
+  BOOST_TEST(r.exit_code == 1, r.err);
+  const auto results = results_of(t.path + "/run", "bad");
+  BOOST_TEST_REQUIRE(results.size() == 12u);
+  for (const auto& [id, j] : results) {
+    if (id.rfind("n4_", 0) != 0) continue;
+    BOOST_TEST(j["status"] == "crashed", id);
+    BOOST_TEST(j["message"].get<std::string>().find("it exited with code 0 before its response") !=
+                   std::string::npos,
+               id << ": " << j["message"]);
+  }
+  BOOST_TEST(still_living(run_seconds).empty(), joined(living(run_seconds)));
 }
 
 // A candidate starts in its cwd, with its env set over the inherited environment: a variable

@@ -10,11 +10,16 @@ with n = 4, where it misbehaves as MODE says (the tests check that it costs thos
   claim=R    claims s_max (1 + R) times what its coefficients give
   slow_hello sleeps 30 s before its hello (every case), so the hello times out
   hostile    a hello and messages full of markup, quotes, gnuplot's system(), | and newlines
+  orphan=S   starts `sleep S` at once (it inherits stdout and stderr), and on n = 4 says its
+             process group on stderr and exits with code 0 without answering: the sleep holds
+             its stdout open, so no EOF tells arcverify it has gone
 
 Usage: misbehave.py MODE
 """
 import json
 import math
+import os
+import subprocess
 import sys
 import time
 
@@ -45,6 +50,10 @@ def answer(request):
         sys.stderr.write("misbehave: crashing on purpose\n")
         sys.stderr.flush()
         sys.exit(3)
+    if MODE.startswith("orphan="):
+        sys.stderr.write("misbehave: group %d\n" % os.getpgrp())
+        sys.stderr.flush()
+        sys.exit(0)
     if MODE == "hang":
         time.sleep(3600)
     if MODE == "garbage":
@@ -60,6 +69,9 @@ def answer(request):
         reply["status"] = "failed"
     return reply
 
+
+if MODE.startswith("orphan="):
+    subprocess.Popen(["sleep", MODE.split("=")[1]])
 
 for line in sys.stdin:
     a = answer(json.loads(line))

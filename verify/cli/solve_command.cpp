@@ -4,7 +4,9 @@
 #include <iostream>
 #include <memory>
 
-#include "arcverify/methods/candidate.hpp"
+#include "arcverify/candidates/candidate_session.hpp"
+#include "arcverify/candidates/candidate_spec.hpp"
+#include "arcverify/candidates/candidate_table.hpp"
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/results/result_json.hpp"
 #include "arcverify/solver/problem.hpp"

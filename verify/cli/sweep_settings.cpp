@@ -5,7 +5,8 @@
 
 #include <iostream>
 
-#include "arcverify/methods/candidate.hpp"
+#include "arcverify/candidates/candidate_session.hpp"
+#include "arcverify/candidates/candidate_spec.hpp"
 #include "arcverify/methods/catalogue.hpp"
 #include "commands.hpp"
 

@@ -1,6 +1,6 @@
 # The method catalogue, the shared formulation, the exchange method, and the Ipopt and NLopt
-# adapters, external candidates: the only target that includes Ipopt or NLopt headers or starts
-# a candidate process.
+# adapters: the only target that includes Ipopt or NLopt headers. External candidates are
+# verify/candidates, above it.
 arcverify_library(methods SOURCES
   src/catalogue.cpp
   src/method_options.cpp
@@ -21,11 +21,7 @@ arcverify_library(methods SOURCES
   src/nlopt_adapter.cpp
   src/nlopt_algorithms.cpp
   src/library_versions.cpp
-  src/candidate.cpp
-  src/candidate_process.cpp
-  src/candidate_protocol.cpp
-  src/candidate_session.cpp
-  src/variant.cpp
+  src/named_variant.cpp
   PUBLIC arcverify::solver
   PRIVATE PkgConfig::IPOPT LAPACK::LAPACK NLopt::nlopt fmt::fmt arcverify::proof
           nlohmann_json::nlohmann_json)

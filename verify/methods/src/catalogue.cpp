@@ -1,6 +1,7 @@
 #include "arcverify/methods/catalogue.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <climits>
 #include <exception>
@@ -159,6 +160,17 @@ void add_method(MethodSpec spec) {
     throw std::logic_error("method '" + spec.name + "' is defined twice");
   }
   catalogue().push_back(std::move(spec));
+}
+
+void check_user_method_name(const std::string& name, std::string_view kind) {
+  constexpr std::size_t max_length = 64;
+  const bool allowed_chars = std::all_of(name.begin(), name.end(), [](char ch) {
+    return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '.' || ch == '-';
+  });
+  if (name.empty() || name.size() > max_length || !allowed_chars) {
+    throw InvalidInput(std::string(kind) + " name '" + name.substr(0, 80) +
+                       "': must be 1 to 64 letters, digits, '_', '.' or '-'");
+  }
 }
 
 std::vector<std::string> nlopt_algorithm_methods() {

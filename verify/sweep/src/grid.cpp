@@ -9,13 +9,14 @@
 #include <set>
 #include <sstream>
 
+#include "arcverify/candidates/candidate_table.hpp"
 #include "arcverify/methods/catalogue.hpp"
-#include "arcverify/methods/variant.hpp"
+#include "arcverify/methods/named_variant.hpp"
 #include "arcverify/results/result_json.hpp"
 #include "arcverify/solver/closed_form.hpp"
 #include "arcverify/sweep/grid_candidates.hpp"
-#include "candidate_table.hpp"
 #include "grid_axis.hpp"
+#include "grid_candidates_toml.hpp"
 
 namespace arcverify {
 namespace {
@@ -236,6 +237,9 @@ std::vector<VariantSpec> parse_variants(const std::string& source, const toml::t
     }
     if (v.base.empty()) grid_error(source, node, prefix, "needs method = \"...\"");
     try {
+      if (is_candidate(v.base))  // a candidate takes no options: a variant of it is a second name
+        throw InvalidInput("variant '" + v.name + "': method '" + v.base +
+                           "' is not a method of the catalogue");
       add_variant(v);
     } catch (const InvalidInput& e) {
       grid_error(source, node, prefix, e.what());

@@ -2,8 +2,9 @@
 
 #include <cmath>
 
-#include "candidate_table.hpp"
+#include "arcverify/candidates/candidate_protocol.hpp"
 #include "grid_axis.hpp"
+#include "grid_candidates_toml.hpp"
 
 namespace arcverify {
 namespace {

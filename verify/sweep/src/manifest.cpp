@@ -8,6 +8,7 @@
 #include <boost/version.hpp>
 #include <ctime>
 
+#include "arcverify/candidates/candidate_table.hpp"
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/methods/library_versions.hpp"
 #include "arcverify/proof/interval_proof.hpp"

@@ -17,6 +17,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "arcverify/candidates/candidate_session.hpp"
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/results/result_text.hpp"
 
@@ -40,6 +41,12 @@ namespace {
 // default pipe-user-pages-soft).
 int result_pipe_bytes(int jobs) {
   return std::clamp((32 << 20) / std::max(jobs, 1), 64 << 10, 1 << 20);
+}
+
+// Leaves the worker: its candidates' processes (and what they started) end with it.
+[[noreturn]] void leave(int code) {
+  stop_candidates();
+  _exit(code);
 }
 
 // A worker: reads batches of tasks, "first count" a line, and answers each task with one line,
@@ -72,7 +79,7 @@ int result_pipe_bytes(int jobs) {
       if (newline == std::string::npos) {
         const ssize_t r = ::read(task_fd, chunk, sizeof chunk);
         if (r < 0 && errno == EINTR) continue;
-        if (r <= 0) _exit(0);
+        if (r <= 0) leave(0);
         buffer.append(chunk, static_cast<std::size_t>(r));
         continue;
       }
@@ -91,14 +98,14 @@ int result_pipe_bytes(int jobs) {
         unwritten_s += r.wall_time_s;
         if (index + 1 == first + count || lines.size() >= flush_bytes ||
             unwritten_s >= flush_after_s) {
-          if (write_all(result_fd, lines) != 0) _exit(1);
+          if (write_all(result_fd, lines) != 0) leave(1);
           lines.clear();
           unwritten_s = 0.0;
         }
       }
     }
   } catch (...) {
-    _exit(3);
+    leave(3);
   }
 }
 

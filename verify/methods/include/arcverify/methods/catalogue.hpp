@@ -60,6 +60,10 @@ const std::string& reference_method();
 // from input check them first.
 void add_method(MethodSpec spec);
 
+// The rule for every name a user gives a method (a candidate, a named variant): 1 to 64 letters,
+// digits, '_', '.' or '-'. Throws InvalidInput "KIND name '...': must be ...".
+void check_user_method_name(const std::string& name, std::string_view kind);
+
 // Besides the catalogue: "nlopt:NAME" for every NLopt algorithm of this build that can take the
 // problem (a method once named: find_method adds it), formulation chosen from what it takes.
 std::vector<std::string> nlopt_algorithm_methods();

@@ -16,17 +16,17 @@
 //   s_max_rel = 5e-2
 //   [candidates.mine]           # an external candidate (grid_candidates.hpp): runs a command
 //   command = ["python3", "impl.py"]
-//   [variants.ipopt_adaptive]   # a method under a name of its own, other defaults (variant.hpp)
+//   [variants.ipopt_adaptive]   # a method under another name and defaults (named_variant.hpp)
 //   method = "ipopt"
 //   options = { mu_strategy = "adaptive" }
 #include <map>
 #include <string>
 #include <vector>
 
-#include "arcverify/methods/candidate.hpp"
+#include "arcverify/candidates/candidate_spec.hpp"
 #include "arcverify/methods/method_options.hpp"
 #include "arcverify/methods/method_tolerances.hpp"
-#include "arcverify/methods/variant.hpp"
+#include "arcverify/methods/named_variant.hpp"
 #include "arcverify/results/case_id.hpp"
 #include "arcverify/solver/problem.hpp"
 

@@ -7,7 +7,7 @@
 //   env = { PYTHONHASHSEED = "0" }     # optional: added to the environment
 //   cwd = "examples/candidates"        # optional: where it runs
 // A grid file with [candidates] runs those commands, as a Makefile does.
-#include "arcverify/methods/candidate.hpp"
+#include "arcverify/candidates/candidate_spec.hpp"
 #include "arcverify/results/result_json.hpp"
 
 namespace arcverify {

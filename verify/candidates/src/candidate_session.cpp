@@ -1,13 +1,13 @@
 // A candidate's conversation: the hello, one request and response per case, and what each way
-// of failing costs (DESIGN §8). The messages themselves are candidate_protocol.hpp's.
+// of failing costs (docs/design.md §6). The messages themselves are candidate_protocol.hpp's.
 #include <fmt/format.h>
 #include <unistd.h>
 
 #include <map>
 #include <memory>
 
-#include "arcverify/methods/candidate.hpp"
-#include "arcverify/methods/candidate_protocol.hpp"
+#include "arcverify/candidates/candidate_protocol.hpp"
+#include "arcverify/candidates/candidate_session.hpp"
 #include "candidate_process.hpp"
 
 namespace arcverify {
@@ -72,9 +72,14 @@ std::map<std::string, Session>& sessions() {
   return s;
 }
 
+// Drops the entry of a process the parent of this forked process started, without touching it.
+void drop_if_inherited(Session& s) {
+  if (s.process && s.owner != getpid()) (void)s.process.release()->abandon();
+}
+
 CandidateProcess& running(const CandidateSpec& spec) {
   Session& s = sessions()[spec.name];
-  if (s.process && s.owner != getpid()) (void)s.process.release()->abandon();
+  drop_if_inherited(s);
   if (!s.process) {
     auto p = std::make_unique<CandidateProcess>(setup_of(spec));
     hello(*p, spec);
@@ -135,6 +140,11 @@ MethodResult run_candidate(const CandidateSpec& spec, const Problem& problem) {
     restart_next_time(spec);
   }
   return judged.result;
+}
+
+void stop_candidates() {
+  for (auto& [name, s] : sessions()) drop_if_inherited(s);
+  sessions().clear();  // each stopped: stdin closed, a short grace, its group killed
 }
 
 }  // namespace arcverify

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "arcverify/methods/candidate.hpp"
+#include "arcverify/candidates/candidate_spec.hpp"
 
 namespace arcverify::detail {
 

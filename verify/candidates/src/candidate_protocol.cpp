@@ -1,11 +1,10 @@
-#include "arcverify/methods/candidate_protocol.hpp"
+#include "arcverify/candidates/candidate_protocol.hpp"
 
 #include <fmt/format.h>
 
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "arcverify/methods/candidate.hpp"
 #include "arcverify/solver/derived.hpp"
 
 namespace arcverify {

@@ -15,7 +15,7 @@ namespace arcverify {
 
 struct VariantSpec {
   std::string name;  // letters, digits, _ . - (<= 64)
-  std::string base;  // a method of the catalogue (not itself a variant of a candidate)
+  std::string base;  // a method of the catalogue (grid files refuse a candidate: it has no options)
   std::vector<std::string> assignments;  // "key=value", as after "base." in -o base.key=value
 };
 

@@ -1,11 +1,12 @@
 #include "candidate_process.hpp"
 
-#include "arcverify/methods/candidate_protocol.hpp"
+#include "arcverify/candidates/candidate_protocol.hpp"
 
 #include <fcntl.h>
 #include <poll.h>
 #include <pthread.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -57,8 +58,13 @@ struct ExecPlan {
   std::vector<char*> envp;
 };
 
-[[noreturn]] void exec_child(const ProcessSetup& s, ExecPlan& plan, int in, int out, int err,
-                             int report) {
+[[noreturn]] void exec_child(const ProcessSetup& s, ExecPlan& plan, pid_t parent, int in, int out,
+                             int err, int report) {
+  // A group of its own, so that stop() ends whatever it starts with it; and killed if the
+  // process that started it dies first (a worker killed past its case timeout).
+  setpgid(0, 0);
+  prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (getppid() != parent) _exit(127);
   dup2(in, 0);
   dup2(out, 1);
   dup2(err, 2);
@@ -88,9 +94,11 @@ CandidateProcess::CandidateProcess(const ProcessSetup& s) {
   make_pipe(out);
   make_pipe(err);
   make_pipe(report);
+  const pid_t parent = getpid();
   pid_ = fork();
-  if (pid_ == 0) exec_child(s, plan, in[0], out[1], err[1], report[1]);
+  if (pid_ == 0) exec_child(s, plan, parent, in[0], out[1], err[1], report[1]);
   const int fork_errno = errno;
+  if (pid_ > 0) setpgid(pid_, pid_);  // as the child does: whichever runs first, before any kill
   for (int fd : {in[0], out[1], err[1], report[1]}) close(fd);
   in_ = in[1];
   out_ = out[0];
@@ -157,6 +165,9 @@ void CandidateProcess::drain_stderr() {
 }
 
 CandidateProcess::Read CandidateProcess::read_line(std::string& line, double timeout_s) {
+  // Past a slice with nothing to read, it asks whether the process has exited: one that started
+  // a child which inherited its stdout (so that no EOF comes) is then "exited", not a timeout.
+  constexpr int exit_check_ms = 50;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   for (;;) {
     if (const std::size_t nl = out_buffer_.find('\n'); nl != std::string::npos) {
@@ -173,47 +184,85 @@ CandidateProcess::Read CandidateProcess::read_line(std::string& line, double tim
         deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0) return Read::timeout;
     pollfd fds[2] = {{out_, POLLIN, 0}, {err_, POLLIN, 0}};
-    const int ready = poll(fds, 2, static_cast<int>(left.count()) + 1);
+    const int wait_ms = static_cast<int>(std::min<long long>(left.count() + 1, exit_check_ms));
+    const int ready = poll(fds, 2, wait_ms);
     if (ready < 0 && errno == EINTR) continue;
+    if (ready == 0 && has_exited()) {
+      if (read_available() == Chunk::data) continue;  // what it wrote before it exited
+      drain_stderr();
+      line = out_buffer_;
+      return Read::eof;
+    }
     if (fds[1].revents) drain_stderr();
     if (fds[0].revents & (POLLIN | POLLHUP)) {
-      char buf[65536];
-      const ssize_t n = read(out_, buf, sizeof buf);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) {
+      const Chunk chunk = read_chunk();
+      if (chunk == Chunk::interrupted) continue;
+      if (chunk == Chunk::closed) {
         drain_stderr();
         line = out_buffer_;
         return Read::eof;
       }
-      out_buffer_.append(buf, static_cast<std::size_t>(n));
     }
   }
 }
 
-void CandidateProcess::reap(bool block) {
+CandidateProcess::Chunk CandidateProcess::read_chunk() {
+  char buf[65536];
+  const ssize_t n = read(out_, buf, sizeof buf);
+  if (n < 0 && errno == EINTR) return Chunk::interrupted;
+  if (n <= 0) return Chunk::closed;
+  out_buffer_.append(buf, static_cast<std::size_t>(n));
+  return Chunk::data;
+}
+
+CandidateProcess::Chunk CandidateProcess::read_available() {
+  Chunk last = Chunk::closed;
+  for (;;) {
+    pollfd fd{out_, POLLIN, 0};
+    if (poll(&fd, 1, 0) <= 0 || !(fd.revents & (POLLIN | POLLHUP))) return last;
+    const Chunk chunk = read_chunk();
+    if (chunk == Chunk::closed) return last;
+    if (chunk == Chunk::data) last = Chunk::data;
+  }
+}
+
+bool CandidateProcess::has_exited() {
+  if (exited_ || pid_ <= 0) return exited_;
+  // WNOWAIT: it stays a zombie, unreaped, so that its process group keeps its id until stop()
+  // has killed the group.
+  siginfo_t info{};
+  for (;;) {
+    const int r = waitid(P_PID, static_cast<id_t>(pid_), &info, WEXITED | WNOHANG | WNOWAIT);
+    if (r < 0 && errno == EINTR) continue;
+    if (r == 0 && info.si_pid == pid_) {
+      exited_ = true;
+      exit_info_ = info;
+    }
+    return exited_;
+  }
+}
+
+void CandidateProcess::reap() {
   if (reaped_ || pid_ <= 0) return;
   for (;;) {
-    const pid_t r = waitpid(pid_, &wait_status_, block ? 0 : WNOHANG);
+    int status = 0;
+    const pid_t r = waitpid(pid_, &status, 0);
     if (r < 0 && errno == EINTR) continue;
-    reaped_ = r == pid_ || r < 0;
+    reaped_ = true;
     return;
   }
 }
 
 std::string CandidateProcess::exit_description() {
-  reap(false);
-  if (!reaped_) {
-    // Its stdout is closed; give it a moment to exit before calling it running.
-    for (int i = 0; i < 50 && !reaped_; ++i) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
-      reap(false);
-    }
-  }
-  if (!reaped_) return "running, with its stdout closed";
-  if (WIFEXITED(wait_status_))
-    return "exited with code " + std::to_string(WEXITSTATUS(wait_status_));
-  if (WIFSIGNALED(wait_status_)) {
-    const int sig = WTERMSIG(wait_status_);
+  // Its stdout is closed or it wrote nothing more; give it a moment to exit before calling it
+  // running.
+  for (int i = 0; i < 50 && !has_exited(); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  if (!exited_) return "running, with its stdout closed";
+  if (exit_info_.si_code == CLD_EXITED)
+    return "exited with code " + std::to_string(exit_info_.si_status);
+  if (exit_info_.si_code == CLD_KILLED || exit_info_.si_code == CLD_DUMPED) {
+    const int sig = exit_info_.si_status;
     return "killed by signal " + std::to_string(sig) + " (" + strsignal(sig) + ")";
   }
   return "ended";
@@ -239,15 +288,13 @@ void CandidateProcess::stop(double grace_s) {
   close_fd(in_);
   if (pid_ > 0 && !reaped_) {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(grace_s);
-    reap(false);
-    while (!reaped_ && std::chrono::steady_clock::now() < deadline) {
+    while (!has_exited() && std::chrono::steady_clock::now() < deadline)
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
-      reap(false);
-    }
-    if (!reaped_) {
-      kill(pid_, SIGKILL);
-      reap(true);
-    }
+    // The whole group, whether or not it has exited: what it started ends with it. Its zombie,
+    // not yet reaped, keeps the group's id from being reused until then.
+    kill(-pid_, SIGKILL);
+    kill(pid_, SIGKILL);  // in case it left its group
+    reap();
   }
   close_fd(out_);
   close_fd(err_);

@@ -1,8 +1,7 @@
-#include "arcverify/methods/variant.hpp"
+#include "arcverify/methods/named_variant.hpp"
 
 #include <map>
 
-#include "arcverify/methods/candidate.hpp"
 #include "arcverify/methods/catalogue.hpp"
 
 namespace arcverify {
@@ -24,16 +23,11 @@ void add_variant(const VariantSpec& spec) {
     if (same(it->second, spec)) return;
     throw InvalidInput("variant '" + spec.name + "' is declared twice, differently");
   }
-  try {
-    check_candidate_name(spec.name);  // the same rule for every name a user gives a method
-  } catch (const InvalidInput&) {
-    throw InvalidInput("variant name '" + spec.name.substr(0, 80) +
-                       "': must be 1 to 64 letters, digits, '_', '.' or '-'");
-  }
+  check_user_method_name(spec.name, "variant");
   if (find_method(spec.name))
     throw InvalidInput("variant '" + spec.name + "': the name of a method already; choose another");
   const MethodSpec* base = find_method(spec.base);
-  if (!base || is_candidate(spec.base))
+  if (!base)
     throw InvalidInput("variant '" + spec.name + "': method '" + spec.base +
                        "' is not a method of the catalogue");
   if (base->role == MethodRole::reference)

@@ -1,14 +1,24 @@
 #pragma once
-// The candidate protocol's messages (DESIGN §8, version 1), with no process: the request for a
-// case, and a line a candidate printed judged as a hello or as the response to a request. Pure
-// functions of their input, so that every line a candidate can print is fuzzed
-// (tests/fuzz/fuzz_candidate) without starting one.
+// The candidate protocol (docs/design.md §6), version 1: JSON lines on stdin and stdout,
+//   arcverify -> {"hello": 1}                 candidate -> {"name": "...", "version": "..."}
+//   arcverify -> {"id": "n4_tf5_phi1_c1", "n": 4, "tf": 5, "phi": 1, "c": 1}
+//   candidate -> {"id": "...", "lambda1": ..., "lambda2": ...}  optional "s_max", "status"
+//                ("ok" or "failed") and "message"
+//   EOF on its stdin: it exits.
+// A candidate is a method (role subject, closed_form's tolerance): arcverify judges its
+// coefficients itself (certified max |a|/Phi, v(t_f), s_max recomputed; a claimed s_max that
+// disagrees is a `claim` flag).
+// Here its messages, with no process: the request for a case, and a line a candidate printed
+// judged as a hello or as the response to a request. Pure functions of their input, so that every
+// line a candidate can print is fuzzed (tests/fuzz/fuzz_candidate) without starting one.
 #include <string>
 
 #include "arcverify/solver/problem.hpp"
 #include "arcverify/solver/result.hpp"
 
 namespace arcverify {
+
+inline constexpr int candidate_protocol_version = 1;
 
 // "n4_tf5_phi1_c1": the request's id, from the case's values (shortest round-trip digits).
 std::string candidate_request_id(const Problem& problem);
