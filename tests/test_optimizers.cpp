@@ -357,16 +357,16 @@ BOOST_AUTO_TEST_CASE(a_seed_that_fails_leaves_the_whole_exchange_to_the_solver) 
   GeneralOptions options;
   options.degree = 7;
   const Options slsqp_options = general_slsqp_solver_defaults();
-  const GeneralSolve slsqp = [&](const GeneralFormulation& f, const Eigen::VectorXd& start,
-                                 const Eigen::VectorXd&) {
+  const GeneralInnerSolve slsqp = [&](const GeneralFormulation& f, const Eigen::VectorXd& start,
+                                      const Eigen::VectorXd&) {
     return general_slsqp_solve(slsqp_options, f, start);
   };
   const MethodResult alone = solve_general(example, options, slsqp);
   BOOST_TEST_REQUIRE(alone.status == Status::ok, alone.message);
   for (const bool usable : {false, true}) {
-    const GeneralSolve planted = [&](const GeneralFormulation& f, const Eigen::VectorXd& start,
-                                     const Eigen::VectorXd&) {
-      GeneralInner out;
+    const GeneralInnerSolve planted = [&](const GeneralFormulation& f, const Eigen::VectorXd& start,
+                                          const Eigen::VectorXd&) {
+      GeneralInnerOutcome out;
       out.message = "planted failure";
       out.y = start;
       out.point_usable = usable;  // status failed either way

@@ -18,7 +18,9 @@ arcverify_library(methods SOURCES
   src/general_slsqp.cpp
   src/best_possible_methods.cpp
   src/limit_transcription.cpp
-  src/nlopt_adapter.cpp
+  src/nlopt_callbacks.cpp
+  src/nlopt_driver.cpp
+  src/nlopt_methods.cpp
   src/nlopt_algorithms.cpp
   src/library_versions.cpp
   src/named_variant.cpp

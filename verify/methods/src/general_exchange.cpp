@@ -89,9 +89,9 @@ class SampledViolations {
 // The bracket of the last point: below, the point scaled into certified feasibility; above,
 // the dual with the solver's multipliers (or estimated ones). Fills every number of r, its
 // message and status.
-void finish_bracket(const Problem& problem, const GeneralFormulation& f, const GeneralInner& last,
-                    const GeneralMax& worst, double max_tolerance, double bracket_tol,
-                    const std::string& exchange_note, MethodResult& r) {
+void finish_bracket(const Problem& problem, const GeneralFormulation& f,
+                    const GeneralInnerOutcome& last, const GeneralMax& worst, double max_tolerance,
+                    double bracket_tol, const std::string& exchange_note, MethodResult& r) {
   const double kappa = f.kappa();
   const double s = feasibility_scale(worst);
   const Eigen::VectorXd y = s * last.y;
@@ -121,7 +121,7 @@ void finish_bracket(const Problem& problem, const GeneralFormulation& f, const G
 // is within the feasibility tolerance, the worst point is already a node, the solver gives no
 // usable point or the rounds run out. f keeps the nodes it ends with.
 struct ExchangeRun {
-  GeneralInner last;
+  GeneralInnerOutcome last;
   GeneralMax worst;
   long long rounds = 0, pieces = 0, iterations = 0, evaluations = 0;
   bool have_point = false;
@@ -129,7 +129,7 @@ struct ExchangeRun {
 };
 
 ExchangeRun run_exchange(GeneralFormulation& f, Eigen::VectorXd start, Eigen::VectorXd start_mu,
-                         const GeneralSolve& solve, const GeneralOptions& options,
+                         const GeneralInnerSolve& solve, const GeneralOptions& options,
                          double max_tolerance, SampledViolations& sampled) {
   ExchangeRun run;
   while (run.rounds < options.max_rounds) {
@@ -159,7 +159,7 @@ ExchangeRun run_exchange(GeneralFormulation& f, Eigen::VectorXd start, Eigen::Ve
 }  // namespace
 
 MethodResult solve_general(const Problem& problem, const GeneralOptions& options,
-                           const GeneralSolve& solve, const GeneralSolve* seed) {
+                           const GeneralInnerSolve& solve, const GeneralInnerSolve* seed) {
   try {
     validate(problem);
   } catch (const InvalidInput& e) {

@@ -15,7 +15,8 @@
 
 namespace arcverify::detail {
 
-struct GeneralInner {
+// What one solve on a fixed node set reports (the general problem's InnerOutcome).
+struct GeneralInnerOutcome {
   Status status = Status::failed;
   std::string message;
   Eigen::VectorXd y;
@@ -27,7 +28,7 @@ struct GeneralInner {
 
 // start_mu: the last round's node multipliers, zeros for the nodes added since; empty on the
 // first round. A solver that can warm-start its duals uses it.
-using GeneralSolve = std::function<GeneralInner(
+using GeneralInnerSolve = std::function<GeneralInnerOutcome(
     const GeneralFormulation&, const Eigen::VectorXd& start, const Eigen::VectorXd& start_mu)>;
 
 struct GeneralOptions {
@@ -52,6 +53,6 @@ void check_general_options(const Options& o);
 // and estimated multipliers (or from the uniform nodes, where the seed gives no point); the
 // bracket is solve's.
 MethodResult solve_general(const Problem& problem, const GeneralOptions& options,
-                           const GeneralSolve& solve, const GeneralSolve* seed = nullptr);
+                           const GeneralInnerSolve& solve, const GeneralInnerSolve* seed = nullptr);
 
 }  // namespace arcverify::detail

@@ -127,61 +127,50 @@ class GeneralTnlp final : public Ipopt::TNLP {
   bool finalized_ = false;
 };
 
-GeneralInner solve_once(const Options& o, const GeneralFormulation& f, const Eigen::VectorXd& start,
-                        const Eigen::VectorXd& start_mu) {
-  GeneralInner out;
-  std::lock_guard<std::mutex> serialized(ipopt_lock());
-  try {
-    std::string error;
-    const auto app = ipopt_application(error);
-    if (!Ipopt::IsValid(app)) {
-      out.message = error;
-      return out;
-    }
-    auto& opts = baseline_options(*app);
-    opts.SetNumericValue("tol", option_double(o, "tol"));
-    opts.SetNumericValue("constr_viol_tol", option_double(o, "tol"));
-    opts.SetNumericValue("acceptable_tol", 1e-8);
-    opts.SetNumericValue("bound_relax_factor", 0.0);
-    opts.SetIntegerValue("max_iter", static_cast<int>(option_int(o, "max_iter")));
-    opts.SetNumericValue("max_cpu_time", option_double(o, "max_time_s"));
-    // Warm: each exchange round starts at the last optimum, where a small barrier suffices.
-    opts.SetStringValue("mu_strategy", "monotone");
-    opts.SetNumericValue("mu_init", option_double(o, "mu_init"));
-    opts.SetStringValue("nlp_scaling_method", "none");
-    opts.SetIntegerValue("mumps_mem_percent", 1000);
-    // The variables are O(1) by construction (general_formulation), so MUMPS's own scaling of
-    // the KKT matrix buys nothing here and costs a fifth of each iteration; one refinement step
-    // less per solve too (Ipopt still refines when the residual asks). Degree 7 and 10 at the
-    // bench's two cases: 97 -> 53 and 120 -> 71 ms, with the mirrored nodes.
-    opts.SetIntegerValue("mumps_scaling", 0);
-    opts.SetIntegerValue("mumps_permuting_scaling", 0);
-    opts.SetIntegerValue("min_refinement_steps", 0);
-    choose_kkt_solver(opts, kkt_dimension(f.size(), 0, f.node_count()),
-                      option_string(o, "linear_solver"));
-    // From the second round: the last optimum and its multipliers, pushed off the bounds only
-    // a little (warm_start_*), with a small barrier.
-    const bool warm = start_mu.size() == f.node_count() && option_int(o, "warm_start") != 0;
-    opts.SetStringValue("warm_start_init_point", warm ? "yes" : "no");
-    if (warm) {
-      opts.SetNumericValue("mu_init", option_double(o, "warm_mu_init"));
-      opts.SetNumericValue("warm_start_bound_push", 1e-9);
-      opts.SetNumericValue("warm_start_slack_bound_push", 1e-9);
-      opts.SetNumericValue("warm_start_mult_bound_push", 1e-9);
-    }
-    Ipopt::SmartPtr<GeneralTnlp> tnlp = new GeneralTnlp(f, start, start_mu);
-    const auto status = optimize(*app, tnlp);
-    out.status = to_status(status);
-    out.message = std::string("Ipopt: ") + status_text(status);
+// general_poly's options: warm from the second round of the exchange.
+void configure(Ipopt::OptionsList& opts, const Options& o, const GeneralFormulation& f,
+               const Eigen::VectorXd& start_mu) {
+  opts.SetNumericValue("tol", option_double(o, "tol"));
+  opts.SetNumericValue("constr_viol_tol", option_double(o, "tol"));
+  opts.SetNumericValue("acceptable_tol", 1e-8);
+  opts.SetNumericValue("bound_relax_factor", 0.0);
+  opts.SetIntegerValue("max_iter", static_cast<int>(option_int(o, "max_iter")));
+  opts.SetNumericValue("max_cpu_time", option_double(o, "max_time_s"));
+  // Warm: each exchange round starts at the last optimum, where a small barrier suffices.
+  opts.SetStringValue("mu_strategy", "monotone");
+  opts.SetNumericValue("mu_init", option_double(o, "mu_init"));
+  opts.SetStringValue("nlp_scaling_method", "none");
+  opts.SetIntegerValue("mumps_mem_percent", 1000);
+  // The variables are O(1) by construction (general_formulation), so MUMPS's own scaling of
+  // the KKT matrix buys nothing here and costs a fifth of each iteration; one refinement step
+  // less per solve too (Ipopt still refines when the residual asks). Degree 7 and 10 at the
+  // bench's two cases: 97 -> 53 and 120 -> 71 ms, with the mirrored nodes.
+  opts.SetIntegerValue("mumps_scaling", 0);
+  opts.SetIntegerValue("mumps_permuting_scaling", 0);
+  opts.SetIntegerValue("min_refinement_steps", 0);
+  choose_kkt_solver(opts, kkt_dimension(f.size(), 0, f.node_count()),
+                    option_string(o, "linear_solver"));
+  // From the second round: the last optimum and its multipliers, pushed off the bounds only
+  // a little (warm_start_*), with a small barrier.
+  const bool warm = start_mu.size() == f.node_count() && option_int(o, "warm_start") != 0;
+  opts.SetStringValue("warm_start_init_point", warm ? "yes" : "no");
+  if (warm) {
+    opts.SetNumericValue("mu_init", option_double(o, "warm_mu_init"));
+    opts.SetNumericValue("warm_start_bound_push", 1e-9);
+    opts.SetNumericValue("warm_start_slack_bound_push", 1e-9);
+    opts.SetNumericValue("warm_start_mult_bound_push", 1e-9);
+  }
+}
+
+GeneralInnerOutcome solve_once(const Options& o, const GeneralFormulation& f,
+                               const Eigen::VectorXd& start, const Eigen::VectorXd& start_mu) {
+  Ipopt::SmartPtr<GeneralTnlp> tnlp;
+  const IpoptRun run = run_ipopt_on(
+      tnlp, [&](Ipopt::OptionsList& opts) { configure(opts, o, f, start_mu); }, f, start, start_mu);
+  GeneralInnerOutcome out;
+  if (take_run(out, run, tnlp)) {
     out.y = tnlp->solution();
     out.mu = tnlp->multipliers();
-    out.point_usable = tnlp->finalized() && point_usable(status);
-    const IpoptCounts counts = last_solve_counts(*app);
-    out.iterations = counts.iterations;
-    out.evaluations = counts.evaluations;
-  } catch (const std::exception& e) {
-    out.status = Status::failed;
-    out.message = std::string("Ipopt threw: ") + e.what();
   }
   return out;
 }
@@ -202,15 +191,16 @@ MethodSpec general_poly_method() {
           tol::method::general_poly,
           defaults,
           [](const Problem& p, const Options& o) {
-            const GeneralSolve ipopt =
+            const GeneralInnerSolve ipopt =
                 [&](const GeneralFormulation& f, const Eigen::VectorXd& start,
                     const Eigen::VectorXd& start_mu) { return solve_once(o, f, start, start_mu); };
             // Ipopt pays 6 to 20 interior-point iterations a round however close its start,
             // SLSQP a few evaluations: SLSQP's exchange finds the nodes, Ipopt solves on them
             // from its point and gives the multipliers of the bracket's dual end.
             const Options slsqp_options = general_slsqp_solver_defaults();
-            const GeneralSolve slsqp = [&](const GeneralFormulation& f,
-                                           const Eigen::VectorXd& start, const Eigen::VectorXd&) {
+            const GeneralInnerSolve slsqp = [&](const GeneralFormulation& f,
+                                                const Eigen::VectorXd& start,
+                                                const Eigen::VectorXd&) {
               return general_slsqp_solve(slsqp_options, f, start);
             };
             return solve_general(p, general_options_from(o), ipopt,

@@ -39,9 +39,9 @@ Options general_slsqp_solver_defaults() {
       {"ftol_rel", 1e-14}, {"constraint_tol", 1e-12}, {"maxeval", 2000LL}, {"max_time_s", 10.0}};
 }
 
-GeneralInner general_slsqp_solve(const Options& o, const GeneralFormulation& f,
-                                 const Eigen::VectorXd& start) {
-  GeneralInner out;
+GeneralInnerOutcome general_slsqp_solve(const Options& o, const GeneralFormulation& f,
+                                        const Eigen::VectorXd& start) {
+  GeneralInnerOutcome out;
   const auto n = static_cast<unsigned>(f.size());
   std::vector<double> x(start.data(), start.data() + start.size());
   try {

@@ -13,7 +13,7 @@ namespace arcverify::detail {
 Options general_slsqp_solver_defaults();
 // SLSQP on f's nodes from start, with o's values of those options. SLSQP has no multipliers:
 // the result's mu is empty.
-GeneralInner general_slsqp_solve(const Options& o, const GeneralFormulation& f,
-                                 const Eigen::VectorXd& start);
+GeneralInnerOutcome general_slsqp_solve(const Options& o, const GeneralFormulation& f,
+                                        const Eigen::VectorXd& start);
 
 }  // namespace arcverify::detail

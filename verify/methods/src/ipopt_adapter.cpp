@@ -132,47 +132,29 @@ class ArcTnlp final : public Ipopt::TNLP {
   bool finalized_ = false;
 };
 
+// The ipopt method's options, each from its option of the same name.
+void configure(Ipopt::OptionsList& opts, const Options& o, const Formulation& formulation) {
+  opts.SetNumericValue("tol", option_double(o, "tol"));
+  opts.SetNumericValue("constr_viol_tol", option_double(o, "constr_viol_tol"));
+  opts.SetNumericValue("acceptable_tol", option_double(o, "acceptable_tol"));
+  opts.SetNumericValue("bound_relax_factor", option_double(o, "bound_relax_factor"));
+  opts.SetIntegerValue("max_iter", static_cast<int>(option_int(o, "max_iter")));
+  opts.SetNumericValue("max_cpu_time", option_double(o, "max_time_s"));
+  opts.SetStringValue("mu_strategy", option_string(o, "mu_strategy"));
+  opts.SetNumericValue("mu_init", option_double(o, "mu_init"));
+  opts.SetStringValue("nlp_scaling_method", option_string(o, "nlp_scaling_method"));
+  opts.SetIntegerValue("mumps_mem_percent", static_cast<int>(option_int(o, "mumps_mem_percent")));
+  choose_kkt_solver(opts, kkt_dimension(2, 1, formulation.node_count()),
+                    option_string(o, "linear_solver"));
+}
+
 InnerOutcome solve_once(const Options& o, const Formulation& formulation,
                         const std::array<double, 2>& start) {
+  Ipopt::SmartPtr<ArcTnlp> tnlp;
+  const IpoptRun run = run_ipopt_on(
+      tnlp, [&](Ipopt::OptionsList& opts) { configure(opts, o, formulation); }, formulation, start);
   InnerOutcome out;
-  std::lock_guard<std::mutex> serialized(ipopt_lock());
-  try {
-    std::string error;
-    const auto app = ipopt_application(error);
-    if (!Ipopt::IsValid(app)) {
-      out.status = Status::failed;
-      out.message = error;
-      return out;
-    }
-    auto& opts = baseline_options(*app);
-    opts.SetNumericValue("tol", option_double(o, "tol"));
-    opts.SetNumericValue("constr_viol_tol", option_double(o, "constr_viol_tol"));
-    opts.SetNumericValue("acceptable_tol", option_double(o, "acceptable_tol"));
-    opts.SetNumericValue("bound_relax_factor", option_double(o, "bound_relax_factor"));
-    opts.SetIntegerValue("max_iter", static_cast<int>(option_int(o, "max_iter")));
-    opts.SetNumericValue("max_cpu_time", option_double(o, "max_time_s"));
-    opts.SetStringValue("mu_strategy", option_string(o, "mu_strategy"));
-    opts.SetNumericValue("mu_init", option_double(o, "mu_init"));
-    opts.SetStringValue("nlp_scaling_method", option_string(o, "nlp_scaling_method"));
-    opts.SetIntegerValue("mumps_mem_percent", static_cast<int>(option_int(o, "mumps_mem_percent")));
-    choose_kkt_solver(opts, kkt_dimension(2, 1, formulation.node_count()),
-                      option_string(o, "linear_solver"));
-    Ipopt::SmartPtr<ArcTnlp> tnlp = new ArcTnlp(formulation, start);
-    const auto status = optimize(*app, tnlp);
-    out.status = to_status(status);
-    out.message = std::string("Ipopt: ") + status_text(status);
-    out.y = tnlp->solution();
-    out.point_usable = tnlp->finalized() && point_usable(status);
-    const IpoptCounts counts = last_solve_counts(*app);
-    out.iterations = counts.iterations;
-    out.evaluations = counts.evaluations;
-  } catch (const std::exception& e) {
-    out.status = Status::failed;
-    out.message = std::string("Ipopt threw: ") + e.what();
-  } catch (...) {
-    out.status = Status::failed;
-    out.message = "Ipopt threw a non-standard exception";
-  }
+  if (take_run(out, run, tnlp)) out.y = tnlp->solution();
   return out;
 }
 

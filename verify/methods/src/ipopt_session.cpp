@@ -3,9 +3,13 @@
 #include "coarse_cpu_clock.hpp"
 
 #include <malloc.h>
+
 #include <IpSolveStatistics.hpp>
+#include <exception>
+#include <mutex>
 
 namespace arcverify::detail {
+namespace {
 
 // Ipopt 3.11 with Debian's sequential MUMPS is not thread-safe: two solves at once in one
 // process crash inside dmumps or return a wrong answer (DESIGN §3). Every solve in this process
@@ -14,6 +18,8 @@ std::mutex& ipopt_lock() {
   static std::mutex lock;
   return lock;
 }
+
+}  // namespace
 
 const char* status_text(Ipopt::ApplicationReturnStatus s) {
   switch (s) {
@@ -58,6 +64,8 @@ const char* status_text(Ipopt::ApplicationReturnStatus s) {
   }
   return "unknown Ipopt status";
 }
+
+namespace {
 
 Status to_status(Ipopt::ApplicationReturnStatus s) {
   switch (s) {
@@ -132,6 +140,38 @@ IpoptCounts last_solve_counts(Ipopt::IpoptApplication& app) {
     counts.evaluations = f;
   }
   return counts;
+}
+
+}  // namespace
+
+Status IpoptRun::mapped_status() const {
+  return ran ? to_status(status) : Status::failed;
+}
+
+bool IpoptRun::point_usable() const {
+  return ran && detail::point_usable(status);
+}
+
+IpoptRun run_ipopt(const IpoptConfigure& configure, const IpoptProblem& make) noexcept {
+  IpoptRun run;
+  try {
+    std::lock_guard<std::mutex> serialized(ipopt_lock());
+    const auto app = ipopt_application(run.message);
+    if (!Ipopt::IsValid(app)) return run;
+    configure(baseline_options(*app));
+    const Ipopt::SmartPtr<Ipopt::TNLP> tnlp = make();
+    run.status = optimize(*app, tnlp);
+    run.counts = last_solve_counts(*app);
+    run.message = std::string("Ipopt: ") + status_text(run.status);
+    run.ran = true;
+  } catch (const std::exception& e) {
+    run = {};
+    run.message = std::string("Ipopt threw: ") + e.what();
+  } catch (...) {
+    run = {};
+    run.message = "Ipopt threw a non-standard exception";
+  }
+  return run;
 }
 
 }  // namespace arcverify::detail

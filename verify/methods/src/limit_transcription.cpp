@@ -189,6 +189,18 @@ double max_ratio(const Transcription& t, const std::vector<double>& y) {
   return std::sqrt(worst) / t.kappa() * (1.0 + 8 * std::numeric_limits<double>::epsilon());
 }
 
+// limit_transcription's options, each from its option of the same name.
+void configure(Ipopt::OptionsList& opts, const Options& o) {
+  opts.SetNumericValue("tol", option_double(o, "tol"));
+  opts.SetNumericValue("constr_viol_tol", option_double(o, "tol"));
+  opts.SetNumericValue("bound_relax_factor", 0.0);
+  opts.SetIntegerValue("max_iter", static_cast<int>(option_int(o, "max_iter")));
+  opts.SetNumericValue("max_cpu_time", option_double(o, "max_time_s"));
+  opts.SetStringValue("mu_strategy", option_string(o, "mu_strategy"));
+  opts.SetNumericValue("mu_init", option_double(o, "mu_init"));
+  opts.SetStringValue("nlp_scaling_method", "none");
+}
+
 MethodResult transcribe(const Problem& problem, const Options& o) {
   try {
     validate(problem);
@@ -198,42 +210,25 @@ MethodResult transcribe(const Problem& problem, const Options& o) {
   MethodResult r;
   const int intervals = static_cast<int>(option_int(o, "intervals"));
   const Transcription t(kappa(problem), intervals);
-  std::lock_guard<std::mutex> serialized(ipopt_lock());
-  std::string error;
-  const auto app = ipopt_application(error);
-  if (!Ipopt::IsValid(app)) {
-    r.message = error;
+  Ipopt::SmartPtr<TranscriptionTnlp> tnlp;
+  const IpoptRun run = run_ipopt_on(
+      tnlp, [&](Ipopt::OptionsList& opts) { configure(opts, o); }, t);
+  r.iterations = run.counts.iterations;
+  r.evaluations = run.counts.evaluations;
+  if (!run.point_usable() || tnlp->solution().size() != static_cast<std::size_t>(t.variables())) {
+    r.status = run.mapped_status() == Status::ok ? Status::failed : run.mapped_status();
+    r.message = run.message;
     clear_numbers(r);
     return r;
   }
-  auto& opts = baseline_options(*app);
-  opts.SetNumericValue("tol", option_double(o, "tol"));
-  opts.SetNumericValue("constr_viol_tol", option_double(o, "tol"));
-  opts.SetNumericValue("bound_relax_factor", 0.0);
-  opts.SetIntegerValue("max_iter", static_cast<int>(option_int(o, "max_iter")));
-  opts.SetNumericValue("max_cpu_time", option_double(o, "max_time_s"));
-  opts.SetStringValue("mu_strategy", option_string(o, "mu_strategy"));
-  opts.SetNumericValue("mu_init", option_double(o, "mu_init"));
-  opts.SetStringValue("nlp_scaling_method", "none");
-  Ipopt::SmartPtr<TranscriptionTnlp> tnlp = new TranscriptionTnlp(t);
-  const auto status = optimize(*app, tnlp);
-  const IpoptCounts counts = last_solve_counts(*app);
-  r.iterations = counts.iterations;
-  r.evaluations = counts.evaluations;
   const std::vector<double>& y = tnlp->solution();
-  if (y.size() != static_cast<std::size_t>(t.variables()) || !point_usable(status)) {
-    r.status = to_status(status) == Status::ok ? Status::failed : to_status(status);
-    r.message = std::string("Ipopt: ") + status_text(status);
-    clear_numbers(r);
-    return r;
-  }
   const double ratio = max_ratio(t, y);
   const double s =
       ratio > 1.0 ? (1.0 / ratio) * (1.0 - 8 * std::numeric_limits<double>::epsilon()) : 1.0;
   double sum = 0.0;
   for (double v : y) sum += v;
   const double distance = s * sum * t.scale() / intervals;  // int of w, trapezoids, ends 0
-  r.status = to_status(status);
+  r.status = run.mapped_status();
   r.lambda1 = r.lambda2 = std::numeric_limits<double>::quiet_NaN();
   r.s_max = distance * problem.c;
   r.max_accel_ratio = ratio > 1.0 ? s * ratio : ratio;  // s^2 u^2 + s^4 w^4 <= s^2 (u^2 + w^4)
@@ -241,7 +236,7 @@ MethodResult transcribe(const Problem& problem, const Options& o) {
   r.message = fmt::format(
       "{} intervals: certified lower bound {:.12g} m (scaled by 1 - {:.2e}); "
       "Ipopt: {}",
-      intervals, r.s_max, 1.0 - s, status_text(status));
+      intervals, r.s_max, 1.0 - s, status_text(run.status));
   return r;
 }
 

@@ -1,0 +1,295 @@
+// NLopt's methods: the named ones (nlopt_slsqp, nlopt_cobyla, nlopt_mma, nlopt_auglag,
+// nlopt_isres) and nlopt:NAME for any algorithm that takes the problem, each with its
+// formulation, its options with their defaults and checks, its tolerance and exchange tests.
+// The solve itself is nlopt_driver.hpp's.
+#include <algorithm>
+#include <cfloat>
+#include <string>
+#include <vector>
+
+#include "adapters.hpp"
+#include "arcverify/methods/exchange.hpp"
+#include "nlopt_algorithms.hpp"
+#include "nlopt_driver.hpp"
+
+namespace arcverify::detail {
+namespace {
+
+// The algorithms a method may be switched to: those whose own options (set_algorithm_options)
+// the method carries, and that take the constraints of its form (MMA and CCSA: no equality).
+struct AlgorithmNeeds {
+  const char* name;
+  std::vector<const char*> keys;
+  bool takes_equality;
+};
+const std::vector<AlgorithmNeeds>& algorithm_needs() {
+  static const std::vector<AlgorithmNeeds> table{
+      {"LD_SLSQP", {}, true},
+      {"LN_COBYLA", {"initial_step"}, true},
+      {"LD_MMA", {"inner_maxeval", "dual_maxeval", "node_constraints"}, false},
+      {"LD_CCSAQ", {"inner_maxeval", "dual_maxeval", "node_constraints"}, false},
+      {"AUGLAG", {"local_algorithm", "local_ftol_rel", "local_xtol_rel"}, true},
+      {"GN_ISRES", {"seed", "population"}, true}};
+  return table;
+}
+
+// Every NLopt method's options but the algorithm's name.
+void check_common_options(const Options& o) {
+  check_exchange_options(o);
+  for (const char* key : {"constraint_tol", "ftol_rel", "xtol_rel", "local_ftol_rel",
+                          "local_xtol_rel", "restart_inactive"}) {
+    if (has_option(o, key)) require_between(o, key, 0.0, 1.0);
+  }
+  for (const char* key : {"max_time_s", "box", "initial_step"}) {
+    if (has_option(o, key)) require_between(o, key, DBL_MIN, 1e20);
+  }
+  require_int_at_least(o, "maxeval", 1);
+  require_between(o, "restarts", 0, 1000);
+  for (const char* key :
+       {"inner_maxeval", "dual_maxeval", "population", "seed", "population_up_to_degree"}) {
+    if (has_option(o, key)) require_int_at_least(o, key, 0);
+  }
+  if (has_option(o, "node_constraints")) require_one_of(o, "node_constraints", {"max", "each"});
+}
+
+std::function<void(const Options&)> options_check(NloptForm form) {
+  return [form](const Options& o) {
+    std::vector<std::string> allowed;
+    for (const auto& a : algorithm_needs()) {
+      const bool carried = std::all_of(a.keys.begin(), a.keys.end(),
+                                       [&](const char* key) { return has_option(o, key); });
+      if (carried && (a.takes_equality || form == NloptForm::one_variable))
+        allowed.emplace_back(a.name);
+    }
+    require_one_of(o, "algorithm", allowed);
+    if (has_option(o, "local_algorithm")) {
+      require_one_of(o, "local_algorithm", {"LD_LBFGS", "LD_SLSQP", "LD_MMA", "LD_CCSAQ"});
+    }
+    check_common_options(o);
+  };
+}
+
+// ISRES's population of 25 (not NLopt's 20 (n + 1) = 40) spends the same evaluations in more
+// generations: 30 % faster on the default grid and as accurate. At high degree it ends more
+// often with every node slack: on n = 24, 28, ..., 60 at 19 kappa each, 25 failed 28 of 95 cases
+// from n = 40 up and none below, NLopt's 10. So above population_up_to_degree (36, the last
+// degree measured clean) the population is NLopt's.
+Options population_for_degree(const Options& o, int n) {
+  if (!has_option(o, "population_up_to_degree") || n <= option_int(o, "population_up_to_degree")) {
+    return o;
+  }
+  Options wider = o;
+  for (auto& [key, value] : wider) {
+    if (key == "population") value = 0LL;
+  }
+  return wider;
+}
+
+// One NLopt method: its exchange options (the shared defaults with its departures), then the
+// restart options, then the algorithm's own.
+MethodSpec make_method(const NloptShape& shape, MethodTolerance tolerance,
+                       const ExchangeOptions& exchange, Options algorithm_options) {
+  // A stochastic global method is not restarted: its budget is its stop.
+  const long long restarts = shape.maxeval_is_normal_stop ? 0 : 3;
+  Options defaults = exchange_option_list(exchange);
+  defaults.emplace_back("restarts", restarts);
+  defaults.emplace_back("restart_inactive", 1e-6);
+  for (auto& option : algorithm_options) defaults.push_back(std::move(option));
+  return {shape.method,
+          shape.description,
+          MethodRole::optimizer,
+          tolerance,
+          defaults,
+          [shape](const Problem& p, const Options& given) {
+            const Options o = population_for_degree(given, p.n);
+            return solve_with_exchange(p, exchange_options_from(o),
+                                       [&](const Formulation& f, const auto& start) {
+                                         return nlopt_inner_solve(shape, o, f, start);
+                                       });
+          },
+          options_check(shape.form),
+          std::nullopt};
+}
+
+// The shared exchange defaults with a method's own feasibility and activity tests: each stops
+// on its own criterion, so each certifies against what it can reach.
+ExchangeOptions exchange_with_tolerances(double feasibility_tol, double active_tol) {
+  ExchangeOptions e;
+  e.feasibility_tol = feasibility_tol;
+  e.active_tol = active_tol;
+  return e;
+}
+
+// The family an nlopt:NAME method is judged like: the named method of the same kind.
+struct Family {
+  MethodTolerance tolerance;
+  ExchangeOptions exchange;
+};
+
+Family family_of(const NloptAlgorithm& a) {
+  if (a.global) return {tol::method::nlopt_isres, exchange_with_tolerances(1e-6, 1e-2)};
+  if (a.needs_local) return {tol::method::nlopt_auglag, exchange_with_tolerances(1e-8, 1e-8)};
+  if (a.id == nlopt::LD_SLSQP)
+    return {tol::method::nlopt_slsqp, exchange_with_tolerances(1e-10, 1e-9)};
+  if (!a.gradient) return {tol::method::nlopt_cobyla, exchange_with_tolerances(1e-8, 1e-8)};
+  return {tol::method::nlopt_mma, exchange_with_tolerances(1e-7, 1e-7)};
+}
+
+// The options an algorithm of this kind needs (set_algorithm_options reads them).
+Options algorithm_defaults(const NloptAlgorithm& a) {
+  Options o = {{"algorithm", std::string(a.name)},
+               {"constraint_tol", a.gradient ? 1e-14 : 0.0},
+               {"ftol_rel", 1e-15},
+               {"xtol_rel", 1e-14},
+               {"maxeval", a.global        ? 4000LL
+                           : a.needs_local ? 20000LL
+                                           : 2000LL},
+               {"max_time_s", 10.0},
+               {"box", 2.0}};
+  if (!a.gradient && !a.global && !a.needs_local) o.emplace_back("initial_step", 0.1);
+  if (a.id == nlopt::LD_MMA || a.id == nlopt::LD_CCSAQ) {
+    o.emplace_back("inner_maxeval", 0LL);
+    o.emplace_back("dual_maxeval", 100000LL);
+    o.emplace_back("node_constraints", std::string("max"));
+  }
+  if (a.needs_local) {
+    const char* local = a.local_needs_inequality ? (a.gradient ? "LD_SLSQP" : "LN_COBYLA")
+                                                 : (a.gradient ? "LD_SLSQP" : "LN_BOBYQA");
+    o.emplace_back("local_algorithm", std::string(local));
+    o.emplace_back("local_ftol_rel", 1e-14);
+    o.emplace_back("local_xtol_rel", 1e-13);
+  }
+  if (a.global) o.emplace_back("seed", 20261214LL);
+  if (a.id == nlopt::GN_ISRES) o.emplace_back("population", 0LL);
+  return o;
+}
+
+}  // namespace
+
+std::vector<std::string> nlopt_algorithm_method_names() {
+  std::vector<std::string> out;
+  for (const auto& a : nlopt_algorithms())
+    if (takes_this_problem(a)) out.push_back(std::string("nlopt:") + a.name);
+  return out;
+}
+
+bool is_nlopt_algorithm_method(std::string_view method) {
+  return method.rfind("nlopt:", 0) == 0;
+}
+
+MethodSpec nlopt_algorithm_method(const std::string& method) {
+  const std::string name = method.substr(6);
+  const NloptAlgorithm* a = find_nlopt_algorithm(name);
+  if (!a) {
+    throw InvalidInput("method " + method + ": NLopt has no algorithm '" + name +
+                       "'; those that take this problem: " + algorithms_that_fit());
+  }
+  if (!compiled_in(*a)) {
+    throw InvalidInput("method " + method + ": this NLopt (" + nlopt_version() +
+                       ") was built without " + name +
+                       "; those that take this problem: " + algorithms_that_fit());
+  }
+  if (!takes_this_problem(*a)) {
+    throw InvalidInput(
+        "method " + method + ": NLopt's " + name +
+        " takes no nonlinear inequality constraint, and this problem's |a| <= Phi "
+        "is one; those that can: " +
+        algorithms_that_fit() +
+        " (or inside AUGLAG: --method nlopt:AUGLAG -o nlopt:AUGLAG.local_algorithm=" + name + ")");
+  }
+  // Two variables with the equality only where a gradient method takes equalities itself
+  // (SLSQP); elsewhere the equality is eliminated exactly, which every other algorithm handles
+  // better than a penalized (AUGLAG) or sampled (ISRES, COBYLA) equality: measured, README.
+  const NloptForm form = a->equality && a->gradient && !a->needs_local ? NloptForm::two_variables
+                                                                       : NloptForm::one_variable;
+  const Family family = family_of(*a);
+  MethodSpec spec = make_method({"", "", form, a->global}, family.tolerance, family.exchange,
+                                algorithm_defaults(*a));
+  spec.name = method;
+  spec.description = std::string("NLopt ") + name + ", " +
+                     (form == NloptForm::two_variables ? "two variables with the equality"
+                                                       : "one variable after eliminating lambda1") +
+                     (a->needs_local ? ", local optimizer by option local_algorithm" : "");
+  const bool local_inequality = a->local_needs_inequality;
+  spec.check = [local_inequality, name](const Options& o) {
+    require_one_of(o, "algorithm", {name});  // the method is its algorithm
+    if (has_option(o, "local_algorithm"))
+      require_one_of(o, "local_algorithm", local_algorithms(local_inequality));
+    check_common_options(o);
+  };
+  return spec;
+}
+
+std::vector<MethodSpec> nlopt_methods() {
+  std::vector<MethodSpec> methods;
+  methods.push_back(make_method({"nlopt_slsqp", "NLopt LD_SLSQP, two variables with the equality",
+                                 NloptForm::two_variables, false},
+                                tol::method::nlopt_slsqp, exchange_with_tolerances(1e-10, 1e-9),
+                                {{"algorithm", std::string("LD_SLSQP")},
+                                 {"constraint_tol", 1e-14},
+                                 {"ftol_rel", 1e-15},
+                                 {"xtol_rel", 1e-14},
+                                 {"maxeval", 1000LL},
+                                 {"max_time_s", 10.0},
+                                 {"box", 2.0}}));
+  methods.push_back(make_method(
+      {"nlopt_cobyla", "NLopt LN_COBYLA (derivative-free), one variable after eliminating lambda1",
+       NloptForm::one_variable, false},
+      tol::method::nlopt_cobyla, exchange_with_tolerances(1e-8, 1e-8),
+      {{"algorithm", std::string("LN_COBYLA")},
+       {"constraint_tol", 0.0},
+       {"ftol_rel", 1e-15},
+       {"xtol_rel", 1e-13},
+       {"maxeval", 2000LL},
+       {"max_time_s", 10.0},
+       {"box", 2.0},
+       {"initial_step", 0.1}}));
+  methods.push_back(
+      make_method({"nlopt_mma", "NLopt LD_MMA, one variable after eliminating lambda1",
+                   NloptForm::one_variable, false},
+                  tol::method::nlopt_mma, exchange_with_tolerances(1e-7, 1e-7),
+                  {{"algorithm", std::string("LD_MMA")},
+                   {"constraint_tol", 1e-14},
+                   {"ftol_rel", 1e-15},
+                   {"xtol_rel", 1e-14},
+                   {"maxeval", 2000LL},
+                   {"max_time_s", 10.0},
+                   {"box", 2.0},
+                   {"inner_maxeval", 0LL},
+                   {"dual_maxeval", 100000LL},
+                   {"node_constraints", std::string("max")}}));
+  methods.push_back(make_method(
+      {"nlopt_auglag", "NLopt AUGLAG with LD_LBFGS, one variable after eliminating lambda1",
+       NloptForm::one_variable, false},
+      tol::method::nlopt_auglag, exchange_with_tolerances(1e-8, 1e-8),
+      {{"algorithm", std::string("AUGLAG")},
+       {"local_algorithm", std::string("LD_LBFGS")},
+       {"constraint_tol", 1e-12},
+       {"ftol_rel", 1e-14},
+       {"xtol_rel", 1e-13},
+       {"local_ftol_rel", 1e-14},
+       {"local_xtol_rel", 1e-13},
+       {"maxeval", 20000LL},
+       {"max_time_s", 10.0},
+       {"box", 2.0}}));
+  methods.push_back(
+      make_method({"nlopt_isres", "NLopt GN_ISRES (global, stochastic, seeded), one variable",
+                   NloptForm::one_variable, true},
+                  tol::method::nlopt_isres, exchange_with_tolerances(1e-6, 1e-2),
+                  {{"algorithm", std::string("GN_ISRES")},
+                   {"constraint_tol", 0.0},
+                   {"ftol_rel", 1e-14},
+                   {"xtol_rel", 1e-12},
+                   {"maxeval", 4000LL},
+                   {"max_time_s", 10.0},
+                   {"box", 2.0},
+                   {"seed", 20261214LL},
+                   // Not NLopt's 20 (n + 1) = 40: the same evaluations in more generations,
+                   // 30 % less time and a smaller worst error (README, measured); NLopt's
+                   // above degree 36 (population_for_degree).
+                   {"population", 25LL},
+                   {"population_up_to_degree", 36LL}}));
+  return methods;
+}
+
+}  // namespace arcverify::detail
