@@ -7,7 +7,8 @@
 #include <cmath>
 #include <filesystem>
 
-#include "arcverify/methods/candidate.hpp"
+#include "arcverify/candidates/candidate_spec.hpp"
+#include "arcverify/candidates/candidate_table.hpp"
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/results/manifest.hpp"
 #include "arcverify/results/summary.hpp"

@@ -8,7 +8,7 @@
 #include <random>
 #include <unordered_map>
 
-#include "arcverify/methods/candidate.hpp"
+#include "arcverify/candidates/candidate_table.hpp"
 #include "arcverify/methods/catalogue.hpp"
 
 namespace arcverify::reports {

@@ -8,7 +8,9 @@
 
 #include "arcverify/bundle/archive.hpp"
 #include "arcverify/bundle/sha256sums.hpp"
-#include "arcverify/methods/candidate.hpp"
+#include "arcverify/candidates/candidate_session.hpp"
+#include "arcverify/candidates/candidate_spec.hpp"
+#include "arcverify/candidates/candidate_table.hpp"
 #include "arcverify/results/atomic_file.hpp"
 #include "arcverify/sweep/manifest.hpp"
 #include "arcverify/sweep/sweep.hpp"
