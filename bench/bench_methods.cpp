@@ -103,14 +103,15 @@ void BM_closed_form_formula(benchmark::State& state) {
 // the reference; option certified.prove=0 leaves it out).
 void BM_prove_interval(benchmark::State& state) {
   const auto& list = cases();
-  std::vector<arcverify::MethodResult> refs;
+  std::vector<arcverify::CertifiedOptimum> refs;
   for (const auto& p : list) refs.push_back(arcverify::certified(p));
   std::size_t i = 0;
   for (auto _ : state) {
     const std::size_t k = i++ % list.size();
     const auto& r = refs[k];
-    auto proof = arcverify::prove_interval(list[k], r.lambda2_interval->first,
-                                           r.lambda2_interval->second, r.max_accel_at / list[k].tf);
+    auto proof =
+        arcverify::prove_interval(list[k], r.lambda2_interval.first, r.lambda2_interval.second,
+                                  r.derived.max_accel_at / list[k].tf);
     benchmark::DoNotOptimize(proof);
   }
 }

@@ -4,6 +4,7 @@
 arcverify_library(solver SOURCES
   src/problem.cpp
   src/result.cpp
+  src/active_bound.cpp
   src/trajectory.cpp
   src/derived.cpp
   src/certified_max.cpp

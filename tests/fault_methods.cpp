@@ -32,7 +32,7 @@ MethodSpec faulty(const char* name, const char* description, const char* key, lo
           {{key, n}},
           [key = std::string(key), fault](const Problem& p, const Options& o) {
             if (p.n == option_int(o, key)) fault(o);
-            return closed_form(p);
+            return find_method("closed_form")->run(p, {});
           },
           {},
           std::nullopt};
@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
               tol::method::closed_form,
               {},
               [](const Problem& p, const Options&) {
-                MethodResult r = closed_form(p);
+                MethodResult r = find_method("closed_form")->run(p, {});
                 r.message = inheritable_descriptors();
                 return r;
               },
@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
               [](const Problem& p, const Options&) {
                 if (const char* ms = std::getenv("ARCVERIFY_FAULT_SLOW_MS"))
                   std::this_thread::sleep_for(std::chrono::milliseconds(std::atoi(ms)));
-                return closed_form(p);
+                return find_method("closed_form")->run(p, {});
               },
               {},
               std::nullopt});

@@ -150,7 +150,7 @@ BOOST_AUTO_TEST_CASE(the_two_term_optimum_embedded_keeps_its_distance_max_and_co
   for (int n : {3, 4, 5, 8, 12}) {
     for (double kappa : {0.1, 25.0, 1e3, 1e5}) {
       const Problem problem{n, 2.0, kappa / 4.0, 1.0};  // kappa = phi tf^2 / c
-      const MethodResult closed = closed_form(problem);
+      const TwoTermPoint closed = closed_form(problem);
       const ScaledCoefficients theta = scale(problem, {closed.lambda1, closed.lambda2});
       for (int m : {n, n + 3}) {
         const GeneralBasis basis(m);

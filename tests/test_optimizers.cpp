@@ -36,7 +36,7 @@ struct Tally {
 
 void check_against_certified(const Problem& p, std::map<std::string, Tally>& tallies) {
   const auto reference = certified(p);
-  BOOST_TEST_REQUIRE(reference.status == Status::ok, describe(p));
+  BOOST_TEST_REQUIRE(!reference.failure, describe(p));
   for (const char* name : optimizers) {
     const auto r = run_method(*find_method(name), p, {});
     const auto& tolerance = find_method(name)->tolerance;
@@ -218,7 +218,7 @@ BOOST_AUTO_TEST_CASE(ipopts_time_limit_holds_on_its_coarse_clock) {
 // infeasible result: the solver never claimed the point), with the judgement in the message.
 BOOST_AUTO_TEST_CASE(a_judged_point_is_ok_only_when_feasible_and_active) {
   const Problem p{4, 5.0, 1.0, 1.0};
-  const MethodResult ref = certified(p);
+  const CertifiedOptimum ref = certified(p);
   for (const double share : {1.0, 0.5, 1.001}) {
     const InnerSolve stalls_at = [&](const Formulation& f, const std::array<double, 2>&) {
       InnerOutcome out;
@@ -228,7 +228,7 @@ BOOST_AUTO_TEST_CASE(a_judged_point_is_ok_only_when_feasible_and_active) {
       out.judge_point = true;
       // The optimum's lower end (certified feasible), half of it (feasible, inactive), or just
       // past it (infeasible).
-      const double theta2 = ref.lambda2_interval->first * std::pow(p.tf, p.n - 1) * share;
+      const double theta2 = ref.lambda2_interval.first * std::pow(p.tf, p.n - 1) * share;
       const auto scaled = at_rest_at_end(p.n, theta2);
       const double one[2] = {1.0, 1.0};
       const double unit = f.to_scaled(one).theta1;  // the formulation's scale U

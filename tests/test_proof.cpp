@@ -24,32 +24,32 @@ std::vector<Problem> cases() {
   return out;
 }
 
-IntervalProof prove(const Problem& p, const MethodResult& r, double lower_factor,
+IntervalProof prove(const Problem& p, const CertifiedOptimum& r, double lower_factor,
                     double upper_factor) {
-  return prove_interval(p, r.lambda2_interval->first * lower_factor,
-                        r.lambda2_interval->second * upper_factor, r.max_accel_at / p.tf);
+  return prove_interval(p, r.lambda2_interval.first * lower_factor,
+                        r.lambda2_interval.second * upper_factor, r.derived.max_accel_at / p.tf);
 }
 
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(every_certified_interval_is_proved) {
   for (const auto& p : cases()) {
-    const MethodResult r = certified(p);
-    BOOST_TEST_REQUIRE(r.status == Status::ok);
+    const CertifiedOptimum r = certified(p);
+    BOOST_TEST_REQUIRE(!r.failure);
     const IntervalProof proof = prove(p, r, 1.0, 1.0);
     BOOST_TEST_CONTEXT(test::describe(p)
                        << ": " << proof.failure << " (" << proof.boxes << " pieces)") {
       BOOST_TEST(proof.proved());
       // Proved at most a few ulps above the reported upper end.
-      BOOST_TEST(proof.upper_lambda2 >= r.lambda2_interval->second);
-      BOOST_TEST(proof.upper_lambda2 <= r.lambda2_interval->second * (1 + 64 * 2.3e-16));
+      BOOST_TEST(proof.upper_lambda2 >= r.lambda2_interval.second);
+      BOOST_TEST(proof.upper_lambda2 <= r.lambda2_interval.second * (1 + 64 * 2.3e-16));
     }
   }
 }
 
 BOOST_AUTO_TEST_CASE(an_interval_moved_past_the_optimum_is_not_proved) {
   for (const auto& p : cases()) {
-    const MethodResult r = certified(p);
+    const CertifiedOptimum r = certified(p);
     BOOST_TEST_CONTEXT(test::describe(p)) {
       // The lower end 1e-10 above the optimum: infeasible somewhere.
       const IntervalProof high = prove(p, r, 1 + 1e-10, 1.0);
@@ -71,9 +71,9 @@ BOOST_AUTO_TEST_CASE(a_trial_just_past_the_optimum_is_not_accepted) {
   const Problem p{3, 1.0, 5000.0, 1.0};
   CertifiedOptions options = default_certified_options();
   options.samples = 99999;
-  const MethodResult r = certified(p, options);
-  BOOST_TEST_REQUIRE(r.status == Status::ok);
-  BOOST_TEST(r.iterations >= 2);  // the first trial was cut
+  const CertifiedOptimum r = certified(p, options);
+  BOOST_TEST_REQUIRE(!r.failure);
+  BOOST_TEST(r.rounds >= 2);  // the first trial was cut
   const IntervalProof proof = prove(p, r, 1.0, 1.0);
   BOOST_TEST(proof.proved(), proof.failure);
 }

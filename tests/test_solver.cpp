@@ -2,6 +2,7 @@
 // certified reference, and dense sampling of |a(t)|.
 #define BOOST_TEST_MODULE solver
 #include <algorithm>
+#include <array>
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <boost/math/tools/roots.hpp>
 #include <boost/test/unit_test.hpp>
@@ -37,6 +38,12 @@ double sampled_max_ratio(int n, double k, ScaledCoefficients s, int samples) {
   return best;
 }
 
+// The two two-term methods' points, named, for the checks they share.
+std::array<std::pair<const char*, TwoTermPoint>, 2> two_term_points(const TwoTermPoint& closed,
+                                                                    const TwoTermPoint& cert) {
+  return {{{"closed_form", closed}, {"certified", cert}}};
+}
+
 struct Known {
   int n;
   double tf, phi, c;
@@ -55,15 +62,16 @@ BOOST_AUTO_TEST_CASE(lambda2_and_s_max_for_n_3_4_5) {
                          {5, 5, 1, 1, 0.01, 1.25, ActiveBound::end_deceleration}};
   for (const auto& k : cases) {
     const Problem p{k.n, k.tf, k.phi, k.c};
-    for (const auto& r : {closed_form(p), certified(p)}) {
-      BOOST_TEST_CONTEXT(r.method << " " << describe(p)) {
-        BOOST_TEST(r.status == Status::ok);
+    const CertifiedOptimum cert = certified(p);
+    BOOST_TEST(!cert.failure);
+    for (const auto& [method, r] : two_term_points(closed_form(p), cert)) {
+      BOOST_TEST_CONTEXT(method << " " << describe(p)) {
         BOOST_TEST(rel_diff(r.lambda2, k.lambda2) <= exact_fraction);
         BOOST_TEST(rel_diff(r.s_max, k.s_max) <= exact_fraction);
         BOOST_TEST(rel_diff(r.lambda1, -(k.n - 1.0) / (k.n * k.tf) * k.lambda2) <=
                    4 * exact_fraction);
-        BOOST_TEST(r.max_accel_ratio <= 1.0 + tol::closed_form_feasibility);
-        BOOST_TEST(std::abs(r.end_velocity) <= 1e-14);
+        BOOST_TEST(r.derived.max_accel.ratio <= 1.0 + tol::closed_form_feasibility);
+        BOOST_TEST(std::abs(r.derived.end_velocity) <= 1e-14);
         BOOST_TEST(to_string(r.active_bound) == to_string(k.bound));
       }
     }
@@ -96,8 +104,8 @@ BOOST_AUTO_TEST_CASE(both_regimes_and_the_switch) {
   };
   for (const auto& k : cases) {
     const Problem p{k.n, k.tf, k.phi, k.c};
-    for (const auto& r : {closed_form(p), certified(p)}) {
-      BOOST_TEST_CONTEXT(r.method << " " << describe(p)) {
+    for (const auto& [method, r] : two_term_points(closed_form(p), certified(p))) {
+      BOOST_TEST_CONTEXT(method << " " << describe(p)) {
         BOOST_TEST(rel_diff(r.lambda2, k.lambda2) <= 4 * exact_fraction);
         BOOST_TEST(rel_diff(r.s_max, k.s_max) <= 4 * exact_fraction);
         BOOST_TEST(to_string(r.active_bound) == to_string(k.bound));
@@ -143,15 +151,15 @@ BOOST_AUTO_TEST_CASE(closed_form_agrees_with_certified) {
     const auto closed = closed_form(p);
     const auto cert = certified(p);
     BOOST_TEST_CONTEXT(describe(p)) {
-      BOOST_TEST_REQUIRE(cert.status == Status::ok);
+      BOOST_TEST_REQUIRE(!cert.failure);
       const double e =
           std::max(rel_diff(closed.lambda2, cert.lambda2), rel_diff(closed.s_max, cert.s_max));
       worst = std::max(worst, e);
       BOOST_TEST(e <= tol::closed_form_vs_certified,
                  "closed_form " << closed.s_max << " vs certified " << cert.s_max);
-      worst_violation = std::max(worst_violation, closed.max_accel_ratio - 1.0);
-      BOOST_TEST(closed.max_accel_ratio <= 1.0 + tol::closed_form_feasibility);
-      const auto [lo, hi] = *cert.lambda2_interval;
+      worst_violation = std::max(worst_violation, closed.derived.max_accel.ratio - 1.0);
+      BOOST_TEST(closed.derived.max_accel.ratio <= 1.0 + tol::closed_form_feasibility);
+      const auto [lo, hi] = cert.lambda2_interval;
       worst_width = std::max(worst_width, (hi - lo) / hi);
       BOOST_TEST((hi - lo) / hi <= tol::certified_interval_width);
       // The lower end is feasible on the whole interval.
@@ -181,7 +189,7 @@ BOOST_AUTO_TEST_CASE(closed_form_agrees_with_certified_near_the_switch) {
     const auto cert = certified(p);
     BOOST_TEST_CONTEXT(describe(p)) {
       BOOST_TEST(rel_diff(closed.s_max, cert.s_max) <= tol::closed_form_vs_certified);
-      BOOST_TEST(closed.max_accel_ratio <= 1.0 + tol::closed_form_feasibility);
+      BOOST_TEST(closed.derived.max_accel.ratio <= 1.0 + tol::closed_form_feasibility);
     }
   }
 }
@@ -195,11 +203,14 @@ BOOST_AUTO_TEST_CASE(equal_kappa_equal_normalized_answers) {
     b.tf = a.tf * test::log_uniform(rng, 0.5, 2.0);
     b.c = a.c * test::log_uniform(rng, 0.5, 2.0);
     b.phi = kappa(a) * b.c / (b.tf * b.tf);
-    for (const auto& [ra, rb] :
-         {std::pair{certified(a), certified(b)}, std::pair{closed_form(a), closed_form(b)}}) {
+    const auto at_a = two_term_points(closed_form(a), certified(a));
+    const auto at_b = two_term_points(closed_form(b), certified(b));
+    for (std::size_t m = 0; m < at_a.size(); ++m) {
+      const TwoTermPoint& ra = at_a[m].second;
+      const TwoTermPoint& rb = at_b[m].second;
       const double theta_a = ra.lambda2 * std::pow(a.tf, a.n - 1);
       const double theta_b = rb.lambda2 * std::pow(b.tf, b.n - 1);
-      BOOST_TEST_CONTEXT(ra.method << " " << describe(a) << " vs " << describe(b)) {
+      BOOST_TEST_CONTEXT(at_a[m].first << " " << describe(a) << " vs " << describe(b)) {
         BOOST_TEST(rel_diff(theta_a, theta_b) <= 1e-13);
         BOOST_TEST(rel_diff(ra.s_max / a.c, rb.s_max / b.c) <= 1e-13);
       }
@@ -361,7 +372,9 @@ BOOST_AUTO_TEST_CASE(bad_input_rejected_naming_the_value) {
   BOOST_CHECK_THROW(validate({4, 1, 1e200, 1}), InvalidInput);
   BOOST_CHECK_THROW(validate({60, 1e6, 1e-6, 1e6}), InvalidInput);
   BOOST_CHECK_NO_THROW(validate({40, 100, 1, 1}));
-  BOOST_TEST(to_string(closed_form({2, 1, 1, 1}).status) == "invalid");
+  BOOST_CHECK_THROW(closed_form({2, 1, 1, 1}), InvalidInput);
+  BOOST_CHECK_THROW(paper_printed({4, -1, 1, 1}), InvalidInput);
+  BOOST_CHECK_THROW(certified({4, 1, 1, 0}), InvalidInput);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -89,10 +89,11 @@ PaperOutcome write_paper(const std::string& out_dir) {
                                std::abs(closed.s_max - e.s_max) / e.s_max,
                                std::abs(cert.s_max - e.s_max) / e.s_max});
     worst = std::max(worst, d);
-    feasible = feasible && closed.max_accel_ratio <= 1.0 + tol::closed_form_feasibility;
+    feasible = feasible && closed.derived.max_accel.ratio <= 1.0 + tol::closed_form_feasibility;
     t.rows.push_back({std::to_string(e.n), e.lambda2_text, num(closed.lambda2), num(cert.lambda2),
                       e.s_max_text, num(closed.s_max), num(cert.s_max), sci(d),
-                      num(closed.max_accel_ratio), std::string(to_string(closed.active_bound))});
+                      num(closed.derived.max_accel.ratio),
+                      std::string(to_string(closed.active_bound))});
   }
   outcome.reproduced = worst <= tol::closed_form_vs_certified && feasible;
 

@@ -1,6 +1,5 @@
 #include "arcverify/solver/certified.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -34,14 +33,14 @@ struct Bracket {
 // 1, the point where it does gives a smaller upper bound. The lower end is certified as it is
 // reported: in lambda2, converted back to theta2.
 Bracket cut_to_bracket(const Problem& problem, const CertifiedOptions& options, double upper,
-                       MethodResult& r) {
+                       CertifiedOptimum& r) {
   const int n = problem.n;
   const double kap = kappa(problem);
   const double tf_power = std::pow(problem.tf, n - 1);
   Bracket b{upper, 0.0, false};
   int widen = 1;
-  while (r.iterations < options.max_rounds) {
-    ++r.iterations;
+  while (r.rounds < options.max_rounds) {
+    ++r.rounds;
     const double trial_lambda2 = b.upper * (1.0 - widen * options.lower_step) / tf_power;
     const double trial = trial_lambda2 * tf_power;
     const AccelMax at_lower = certified_max_accel_ratio(n, kap, at_rest_at_end(n, trial));
@@ -68,8 +67,8 @@ Bracket cut_to_bracket(const Problem& problem, const CertifiedOptions& options, 
 
 // Which points bind at the optimum, found from the candidates, not assumed. Near a flat maximum
 // several candidates bind; points closer than tol::binding_cluster form one cluster, named by
-// the special point it contains. `where` lists the first point of each cluster.
-ActiveBound classify_binding(int n, double kap, double theta2, std::string& where) {
+// the special point it contains. `where` gets the first point of each cluster.
+ActiveBound classify_binding(int n, double kap, double theta2, std::vector<double>& where) {
   const double tau_peak = (n - 2.0) / (n - 1.0);
   const auto optimum = at_rest_at_end(n, theta2);
   std::vector<double> binding_points;
@@ -91,7 +90,7 @@ ActiveBound classify_binding(int n, double kap, double theta2, std::string& wher
       // exactly, so t = 0 binds with t = t_f: the same bound, not a new one.
       end = end || tau >= 1.0 - tol::binding_tau || (n == 3 && tau <= tol::binding_tau);
     }
-    where += (where.empty() ? "" : ", ") + std::to_string(binding_points[i]);
+    where.push_back(binding_points[i]);
     at_peak = at_peak || peak;
     at_end = at_end || end;
     elsewhere = elsewhere || (!peak && !end);
@@ -136,32 +135,17 @@ CertifiedOptions default_certified_options() {
   return {tol::certified_lower_step, 100, 32};
 }
 
-MethodResult certified(const Problem& problem, const CertifiedOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  try {
-    validate(problem);
-    validate_options(options);
-  } catch (const InvalidInput& e) {
-    return invalid_result("certified", e);
-  }
+CertifiedOptimum certified(const Problem& problem, const CertifiedOptions& options) {
+  validate(problem);
+  validate_options(options);
   const int n = problem.n;
   const double kap = kappa(problem);
-  MethodResult r;
-  r.method = "certified";
-  r.options = {{"lower_step", options.lower_step},
-               {"max_rounds", static_cast<long long>(options.max_rounds)},
-               {"samples", static_cast<long long>(options.samples)}};
+  CertifiedOptimum r;
   r.evaluations = options.samples;
   const Bracket b =
       cut_to_bracket(problem, options, sampled_upper_bound(n, kap, options.samples), r);
   if (!b.certified_lower) {
-    r.status = Status::failed;
-    r.message =
-        "no certified-feasible lower end within " + std::to_string(r.iterations) + " rounds";
-  } else {
-    r.status = Status::ok;
-    r.message = "theta2* in [lo, hi] after " + std::to_string(r.iterations) +
-                " rounds; lo certified feasible, lambda2 = hi (the binding point's bound)";
+    r.failure = "no certified-feasible lower end within " + std::to_string(r.rounds) + " rounds";
   }
   // The point estimate is the upper end: it is the largest feasible theta2 at the binding
   // point, accurate to a few ulps, while the lower end sits a deliberate step below.
@@ -169,12 +153,9 @@ MethodResult certified(const Problem& problem, const CertifiedOptions& options) 
   r.lambda2 = b.upper / tf_power;
   r.lambda1 = -(n - 1.0) / (n * problem.tf) * r.lambda2;
   r.lambda2_interval = std::make_pair(b.lower_lambda2, b.upper / tf_power);
-  fill_derived(problem, at_rest_at_end(n, b.upper), r);
+  r.derived = derive(problem, at_rest_at_end(n, b.upper));
   r.s_max = problem.c * b.upper / n;
-  std::string where;
-  r.active_bound = classify_binding(n, kap, b.upper, where);
-  r.message += "; binding at tau = " + where;
-  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.active_bound = classify_binding(n, kap, b.upper, r.binding_tau);
   return r;
 }
 

@@ -1,8 +1,6 @@
 #include "arcverify/solver/closed_form.hpp"
 
-#include <chrono>
 #include <cmath>
-#include <string>
 
 #include "arcverify/solver/derived.hpp"
 #include "arcverify/solver/tolerances.hpp"
@@ -18,29 +16,20 @@ double switch_kappa(int n) {
   return root * root;
 }
 
-MethodResult closed_form(const Problem& problem) {
-  const auto start = std::chrono::steady_clock::now();
-  try {
-    validate(problem);
-  } catch (const InvalidInput& e) {
-    return invalid_result("closed_form", e);
-  }
+TwoTermPoint closed_form(const Problem& problem) {
+  validate(problem);
   const int n = problem.n;
   const auto bounds = closed_form_bounds(n, kappa(problem));
-  MethodResult r;
-  r.method = "closed_form";
-  r.status = Status::ok;
+  TwoTermPoint r;
   const double theta2 = std::min(bounds.velocity_peak, bounds.end_deceleration);  // eq. (8a)
   const double gap = std::abs(bounds.velocity_peak - bounds.end_deceleration) / theta2;
   r.active_bound = gap <= tol::active_bound_tie                     ? ActiveBound::both
                    : bounds.velocity_peak < bounds.end_deceleration ? ActiveBound::velocity_peak
                                                                     : ActiveBound::end_deceleration;
-  r.message = "corrected eqs. (8a), (8b), (10); active: " + std::string(to_string(r.active_bound));
   r.lambda2 = theta2 / std::pow(problem.tf, n - 1);
   r.lambda1 = -(n - 1.0) / (n * problem.tf) * r.lambda2;  // eq. (8b)
-  fill_derived(problem, at_rest_at_end(n, theta2), r);
+  r.derived = derive(problem, at_rest_at_end(n, theta2));
   r.s_max = problem.c * theta2 / n;  // eq. (10): c lambda2 t_f^(n-1) / n
-  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }
 

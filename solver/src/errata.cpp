@@ -71,9 +71,9 @@ std::vector<ErratumCheck> check_errata(const Problem& problem) {
         "the constraint is written |a| < phi; the optimum reaches |a| = phi, so with '<' the "
         "supremum is not attained and the problem has no maximum";
     e.quantity = "certified max |a|/phi of the optimum [-]";
-    e.printed = corrected.max_accel_ratio;
+    e.printed = corrected.derived.max_accel.ratio;
     e.corrected = 1.0;
-    e.bites = corrected.max_accel_ratio >= 1.0 - tol::closed_form_feasibility;
+    e.bites = corrected.derived.max_accel.ratio >= 1.0 - tol::closed_form_feasibility;
     out.push_back(e);
   }
   return out;

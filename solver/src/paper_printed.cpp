@@ -1,6 +1,5 @@
 #include "arcverify/solver/paper_printed.hpp"
 
-#include <chrono>
 #include <cmath>
 
 #include "arcverify/solver/derived.hpp"
@@ -32,32 +31,21 @@ std::optional<double> printed_example_s_max(const Problem& problem) {
 
 }  // namespace
 
-MethodResult paper_printed(const Problem& problem) {
-  const auto start = std::chrono::steady_clock::now();
-  try {
-    validate(problem);
-  } catch (const InvalidInput& e) {
-    return invalid_result("paper_printed", e);
-  }
+PrintedForm paper_printed(const Problem& problem) {
+  validate(problem);
   const int n = problem.n;
   const double tf = problem.tf;
   const double root = std::sqrt(problem.phi / problem.c);  // Phi^(1/2) c^(-1/2)
   // Eq. (8a) as printed.
   const double first = root / std::pow(tf, n - 2) * std::pow((n - 1.0) / (n - 2.0), n - 2);
   const double second = root * (-1.0 / (n - 1.0)) / std::pow(tf, n - 3);
-  MethodResult r;
-  r.method = "paper_printed";
-  r.status = Status::ok;
+  PrintedForm r;
   r.lambda2 = std::min(first, second);
   r.lambda1 = -(n - 1.0) / (n * tf) * r.lambda2;  // eq. (8b) as printed
   r.active_bound = second < first ? ActiveBound::end_deceleration : ActiveBound::velocity_peak;
-  fill_derived(problem, r);
+  r.derived = derive(problem, Coefficients{r.lambda1, r.lambda2});
   r.s_max = problem.c * std::pow(tf, n - 1) * r.lambda2 / n;  // eq. (10) as printed
-  r.message =
-      "eqs. (8a)-(10) as printed: second bound sqrt(phi/c)(-1/(n-1))/tf^(n-3) is negative, so "
-      "min() picks it";
   r.example_s_max = printed_example_s_max(problem);
-  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }
 

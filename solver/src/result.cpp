@@ -30,28 +30,24 @@ std::optional<Status> status_from_string(std::string_view text) {
   return std::nullopt;
 }
 
-std::string_view to_string(ActiveBound bound) {
-  switch (bound) {
-    case ActiveBound::unknown:
-      return "unknown";
-    case ActiveBound::velocity_peak:
-      return "velocity_peak";
-    case ActiveBound::end_deceleration:
-      return "end_deceleration";
-    case ActiveBound::both:
-      return "both";
-    case ActiveBound::interior:
-      return "interior";
-  }
-  return "unknown";
+void set_derived(MethodResult& r, const Derived& d) {
+  r.max_accel_ratio = d.max_accel.ratio;
+  r.max_accel_at = d.max_accel_at;
+  r.end_velocity = d.end_velocity;
+  r.s_max = d.distance;
 }
 
-std::optional<ActiveBound> active_bound_from_string(std::string_view text) {
-  for (ActiveBound b : {ActiveBound::unknown, ActiveBound::velocity_peak,
-                        ActiveBound::end_deceleration, ActiveBound::both, ActiveBound::interior}) {
-    if (to_string(b) == text) return b;
-  }
-  return std::nullopt;
+void fill_derived(const Problem& problem, MethodResult& result) {
+  set_derived(result, derive(problem, Coefficients{result.lambda1, result.lambda2}));
+}
+
+MethodResult invalid_result(const std::string& method, const InvalidInput& error) {
+  MethodResult r;
+  r.method = method;
+  r.status = Status::invalid;
+  r.message = error.what();
+  clear_numbers(r);
+  return r;
 }
 
 }  // namespace arcverify

@@ -9,7 +9,7 @@
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/results/case_id.hpp"
 #include "arcverify/solver/closed_form.hpp"
-#include "arcverify/solver/derived.hpp"
+#include "arcverify/solver/result.hpp"
 
 namespace arcverify {
 namespace {

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "arcverify/methods/candidate.hpp"
-#include "arcverify/solver/derived.hpp"
+#include "arcverify/solver/result.hpp"
 
 namespace arcverify {
 namespace {

@@ -39,6 +39,72 @@ void attach_proof(const Problem& p, MethodResult& r) {
                               : "; interval not proved: " + proof.failure;
 }
 
+// The run record of a two-term point: status ok, the point's numbers, its derived fields.
+MethodResult from_point(const TwoTermPoint& point) {
+  MethodResult r;
+  r.status = Status::ok;
+  r.lambda1 = point.lambda1;
+  r.lambda2 = point.lambda2;
+  set_derived(r, point.derived);
+  r.s_max = point.s_max;
+  r.active_bound = point.active_bound;
+  return r;
+}
+
+MethodResult run_closed_form(const Problem& p) {
+  TwoTermPoint point;
+  try {
+    point = closed_form(p);
+  } catch (const InvalidInput& e) {
+    return invalid_result("", e);  // run_method names the method
+  }
+  MethodResult r = from_point(point);
+  r.message = "corrected eqs. (8a), (8b), (10); active: " + std::string(to_string(r.active_bound));
+  return r;
+}
+
+MethodResult run_paper_printed(const Problem& p) {
+  PrintedForm printed;
+  try {
+    printed = paper_printed(p);
+  } catch (const InvalidInput& e) {
+    return invalid_result("", e);
+  }
+  MethodResult r = from_point(printed);
+  r.message =
+      "eqs. (8a)-(10) as printed: second bound sqrt(phi/c)(-1/(n-1))/tf^(n-3) is negative, so "
+      "min() picks it";
+  r.example_s_max = printed.example_s_max;
+  return r;
+}
+
+// The bracket as the reference's run record: failed (with the reason) when no lower end was
+// certified, the binding points in the message, then the proof when option prove is 1.
+MethodResult run_certified(const Problem& p, const Options& o) {
+  CertifiedOptimum optimum;
+  try {
+    optimum = certified(p, certified_options_from(o));
+  } catch (const InvalidInput& e) {
+    return invalid_result("", e);
+  }
+  MethodResult r = from_point(optimum);
+  r.status = optimum.failure ? Status::failed : Status::ok;
+  r.message = optimum.failure ? *optimum.failure
+                              : "theta2* in [lo, hi] after " + std::to_string(optimum.rounds) +
+                                    " rounds; lo certified feasible, lambda2 = hi (the binding "
+                                    "point's bound)";
+  r.iterations = optimum.rounds;
+  r.evaluations = optimum.evaluations;
+  r.lambda2_interval = optimum.lambda2_interval;
+  std::string where;
+  for (double tau : optimum.binding_tau) {
+    where += (where.empty() ? "" : ", ") + std::to_string(tau);
+  }
+  r.message += "; binding at tau = " + where;
+  if (option_int(o, "prove") != 0) attach_proof(p, r);
+  return r;
+}
+
 std::vector<MethodSpec> closed_methods() {
   std::vector<MethodSpec> methods;
   methods.push_back({"closed_form",
@@ -46,7 +112,7 @@ std::vector<MethodSpec> closed_methods() {
                      MethodRole::subject,
                      tol::method::closed_form,
                      {},
-                     [](const Problem& p, const Options&) { return closed_form(p); },
+                     [](const Problem& p, const Options&) { return run_closed_form(p); },
                      {},
                      std::nullopt});
   methods.push_back({"paper_printed",
@@ -54,7 +120,7 @@ std::vector<MethodSpec> closed_methods() {
                      MethodRole::printed,
                      std::nullopt,
                      {},
-                     [](const Problem& p, const Options&) { return paper_printed(p); },
+                     [](const Problem& p, const Options&) { return run_paper_printed(p); },
                      {},
                      std::nullopt});
   const auto certified_defaults = default_certified_options();
@@ -66,11 +132,7 @@ std::vector<MethodSpec> closed_methods() {
                       {"max_rounds", static_cast<long long>(certified_defaults.max_rounds)},
                       {"samples", static_cast<long long>(certified_defaults.samples)},
                       {"prove", 1LL}},
-                     [](const Problem& p, const Options& o) {
-                       MethodResult r = certified(p, certified_options_from(o));
-                       if (option_int(o, "prove") != 0) attach_proof(p, r);
-                       return r;
-                     },
+                     run_certified,
                      [](const Options& o) {
                        validate_options(certified_options_from(o));
                        require_between(o, "prove", 0, 1);

@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "arcverify/solver/certified_max.hpp"
-#include "arcverify/solver/derived.hpp"
+#include "arcverify/solver/result.hpp"
 
 namespace arcverify {
 

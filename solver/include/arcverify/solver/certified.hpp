@@ -2,8 +2,13 @@
 // The certified reference: the true optimum of the two-term problem, without the paper's
 // reasoning (DESIGN §1). theta2* = min over tau of the largest feasible theta2 at tau, bracketed
 // as [lo, hi] with lo certified feasible on the whole interval.
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "arcverify/solver/derived.hpp"
 #include "arcverify/solver/problem.hpp"
-#include "arcverify/solver/result.hpp"
 
 namespace arcverify {
 
@@ -21,8 +26,25 @@ inline constexpr int certified_samples = 10000000;
 // Throws InvalidInput naming the option and its allowed range.
 void validate_options(const CertifiedOptions& options);
 
-MethodResult certified(const Problem& problem, const CertifiedOptions& options);
-inline MethodResult certified(const Problem& problem) {
+// The bracket and the point: lambda2 = hi, the largest feasible theta2 at the binding point
+// (accurate to a few ulps), s_max = c theta2 / n, the active bound classified from the points
+// that bind, derived from the at-rest-at-end coefficients of hi.
+struct CertifiedOptimum : TwoTermPoint {
+  // [lo, hi] of lambda2* [rad/s^(n-1)]: lo certified feasible on the whole interval (unless
+  // `failure`), hi the binding point's bound.
+  std::pair<double, double> lambda2_interval;
+  std::vector<double> binding_tau;  // the first tau of each cluster of binding points
+  long long rounds = 0;             // cutting rounds
+  long long evaluations = 0;        // samples, certified-maximum candidates and bounds evaluated
+  // Set when no lower end was certified feasible within the rounds: the numbers are then the
+  // last bracket, its lower end not certified.
+  std::optional<std::string> failure;
+};
+
+// Throws InvalidInput for a problem outside the domain (validate) or bad options
+// (validate_options); "not found" is `failure`, never an exception.
+CertifiedOptimum certified(const Problem& problem, const CertifiedOptions& options);
+inline CertifiedOptimum certified(const Problem& problem) {
   return certified(problem, default_certified_options());
 }
 

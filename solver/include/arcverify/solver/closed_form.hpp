@@ -1,7 +1,7 @@
 #pragma once
 // The paper's closed form with its errata corrected (eqs. 8a, 8b, 10; DESIGN §1).
+#include "arcverify/solver/derived.hpp"
 #include "arcverify/solver/problem.hpp"
-#include "arcverify/solver/result.hpp"
 
 namespace arcverify {
 
@@ -16,7 +16,9 @@ ClosedFormBounds closed_form_bounds(int n, double kappa);
 // [-]. Below it the end deceleration binds, above it the velocity peak.
 double switch_kappa(int n);
 
-// Eqs. (8a), (8b), (10) with the errata corrected. Never throws: bad input is Status::invalid.
-MethodResult closed_form(const Problem& problem);
+// Eqs. (8a), (8b), (10) with the errata corrected: s_max = c theta2 / n (eq. 10), the active
+// bound the smaller of the two (both within tol::active_bound_tie), derived from the scaled
+// coefficients. Throws InvalidInput for a problem outside the domain (validate).
+TwoTermPoint closed_form(const Problem& problem);
 
 }  // namespace arcverify

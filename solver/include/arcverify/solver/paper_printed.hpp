@@ -1,13 +1,21 @@
 #pragma once
 // The paper's formula exactly as printed, errata included (DESIGN §1), so that a report can show
 // per erratum where the printed formula departs from the corrected one.
+#include <optional>
+
+#include "arcverify/solver/derived.hpp"
 #include "arcverify/solver/problem.hpp"
-#include "arcverify/solver/result.hpp"
 
 namespace arcverify {
 
-// Eqs. (8a)-(10) exactly as printed: the second bound is sqrt(Phi/c) (-1/(n-1)) / t_f^(n-3).
-// For n = 3, 4, 5 example_s_max holds the printed examples (12), (16), (19).
-MethodResult paper_printed(const Problem& problem);
+struct PrintedForm : TwoTermPoint {
+  // n = 3, 4, 5 only: the printed example's s(t_f), eqs. (12), (16), (19) [m].
+  std::optional<double> example_s_max;
+};
+
+// Eqs. (8a)-(10) exactly as printed: the second bound is sqrt(Phi/c) (-1/(n-1)) / t_f^(n-3),
+// negative, so min() picks it; derived from (lambda1, lambda2). Throws InvalidInput for a
+// problem outside the domain (validate).
+PrintedForm paper_printed(const Problem& problem);
 
 }  // namespace arcverify

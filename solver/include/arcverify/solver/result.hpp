@@ -1,5 +1,7 @@
 #pragma once
-// The one result struct every method returns (house rule 3).
+// The run record of one method on one case (docs/design.md §4.3): what the method found, built from
+// the solver's mathematics by the method's runner, and how the run went (status, message,
+// options, wall time, a candidate's claim). Only the methods' runners and run_method fill it.
 #include <limits>
 #include <optional>
 #include <ostream>
@@ -8,6 +10,10 @@
 #include <utility>
 #include <variant>
 #include <vector>
+
+#include "arcverify/solver/active_bound.hpp"
+#include "arcverify/solver/derived.hpp"
+#include "arcverify/solver/problem.hpp"
 
 namespace arcverify {
 
@@ -23,22 +29,8 @@ enum class Status {
 std::string_view to_string(Status status);
 std::optional<Status> status_from_string(std::string_view text);
 
-// Which constraint of the closed form binds (DESIGN §1).
-enum class ActiveBound {
-  unknown,           // the method does not know (JSON null)
-  velocity_peak,     // |a| = Phi at the velocity peak t* = (n-2)/(n-1) t_f
-  end_deceleration,  // |a| = Phi at t = t_f
-  both,              // both, at an exact tie
-  interior,          // |a| = Phi somewhere else: a finding about the paper's reasoning
-};
-std::string_view to_string(ActiveBound bound);
-std::optional<ActiveBound> active_bound_from_string(std::string_view text);
-
 inline std::ostream& operator<<(std::ostream& out, Status s) {
   return out << to_string(s);
-}
-inline std::ostream& operator<<(std::ostream& out, ActiveBound b) {
-  return out << to_string(b);
 }
 
 // An option a method used, echoed in every result.
@@ -80,5 +72,14 @@ inline void clear_numbers(MethodResult& r) {
   r.lambda1 = r.lambda2 = r.s_max = std::numeric_limits<double>::quiet_NaN();
   r.max_accel_ratio = r.max_accel_at = r.end_velocity = std::numeric_limits<double>::quiet_NaN();
 }
+
+// The derived fields (s_max, the certified max |a|/Phi and where, v(t_f)) from `derived`.
+void set_derived(MethodResult& result, const Derived& derived);
+// From result.lambda1 and result.lambda2: what every method derives the same way, so that no
+// method judges itself.
+void fill_derived(const Problem& problem, MethodResult& result);
+
+// A result for input outside the domain: status invalid, the message, every number absent.
+MethodResult invalid_result(const std::string& method, const InvalidInput& error);
 
 }  // namespace arcverify
