@@ -3,7 +3,6 @@
 # (DESIGN §7). Boost and Eigen headers only; no optimizer, no file, no report.
 arcverify_library(solver SOURCES
   src/problem.cpp
-  src/result.cpp
   src/active_bound.cpp
   src/trajectory.cpp
   src/derived.cpp

@@ -26,6 +26,6 @@ arcverify_library(methods SOURCES
   src/candidate_protocol.cpp
   src/candidate_session.cpp
   src/variant.cpp
-  PUBLIC arcverify::solver
+  PUBLIC arcverify::solver arcverify::results
   PRIVATE PkgConfig::IPOPT LAPACK::LAPACK NLopt::nlopt fmt::fmt arcverify::proof
           nlohmann_json::nlohmann_json)

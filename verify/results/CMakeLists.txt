@@ -1,6 +1,8 @@
-# The result and manifest formats: the JSON contract, case ids, the one JSON-lines reader,
+# The run record of a method (MethodResult: status, options, timing, claims) and the result and
+# manifest formats: the JSON contract, case ids, the one JSON-lines reader,
 # atomic files, the build's git revision. Depends on solver only.
 arcverify_library(results SOURCES
+  src/method_result.cpp
   src/result_json.cpp
   src/case_id.cpp
   src/result_line.cpp

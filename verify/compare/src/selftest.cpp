@@ -8,8 +8,8 @@
 
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/results/case_id.hpp"
+#include "arcverify/results/method_result.hpp"
 #include "arcverify/solver/closed_form.hpp"
-#include "arcverify/solver/result.hpp"
 
 namespace arcverify {
 namespace {

@@ -7,7 +7,7 @@
 #include <variant>
 
 #include "adapters.hpp"
-#include "arcverify/solver/result.hpp"
+#include "arcverify/results/method_result.hpp"
 #include "arcverify/solver/physical_limit.hpp"
 
 namespace arcverify::detail {

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "arcverify/methods/candidate.hpp"
-#include "arcverify/solver/result.hpp"
+#include "arcverify/results/method_result.hpp"
 
 namespace arcverify {
 namespace {

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "arcverify/results/method_result.hpp"
 #include "arcverify/solver/certified_max.hpp"
-#include "arcverify/solver/result.hpp"
 
 namespace arcverify {
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "arcverify/results/method_result.hpp"
 #include "arcverify/solver/general_max.hpp"
-#include "arcverify/solver/result.hpp"
 
 namespace arcverify::detail {
 

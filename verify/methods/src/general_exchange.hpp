@@ -9,8 +9,8 @@
 #include <string>
 
 #include "arcverify/methods/method_options.hpp"
+#include "arcverify/results/method_result.hpp"
 #include "arcverify/solver/problem.hpp"
-#include "arcverify/solver/result.hpp"
 #include "general_formulation.hpp"
 
 namespace arcverify::detail {

@@ -5,7 +5,7 @@
 #include <mutex>
 #include <string>
 
-#include "arcverify/solver/result.hpp"
+#include "arcverify/results/method_result.hpp"
 
 namespace arcverify::detail {
 

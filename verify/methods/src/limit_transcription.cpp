@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "adapters.hpp"
-#include "arcverify/solver/result.hpp"
+#include "arcverify/results/method_result.hpp"
 #include "ipopt_session.hpp"
 
 namespace arcverify::detail {

@@ -13,7 +13,7 @@
 #include <string_view>
 #include <vector>
 
-#include "arcverify/solver/result.hpp"
+#include "arcverify/results/method_result.hpp"
 #include "arcverify/sweep/grid.hpp"
 
 namespace arcverify::detail {

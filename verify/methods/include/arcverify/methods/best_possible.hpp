@@ -4,8 +4,8 @@
 #include <optional>
 #include <string_view>
 
+#include "arcverify/results/method_result.hpp"
 #include "arcverify/solver/problem.hpp"
-#include "arcverify/solver/result.hpp"
 
 namespace arcverify {
 

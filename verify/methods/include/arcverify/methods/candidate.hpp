@@ -16,8 +16,8 @@
 #include <utility>
 #include <vector>
 
+#include "arcverify/results/method_result.hpp"
 #include "arcverify/solver/problem.hpp"
-#include "arcverify/solver/result.hpp"
 
 namespace arcverify {
 

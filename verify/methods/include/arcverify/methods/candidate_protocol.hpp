@@ -5,8 +5,8 @@
 // (tests/fuzz/fuzz_candidate) without starting one.
 #include <string>
 
+#include "arcverify/results/method_result.hpp"
 #include "arcverify/solver/problem.hpp"
-#include "arcverify/solver/result.hpp"
 
 namespace arcverify {
 

@@ -11,8 +11,8 @@
 #include "arcverify/methods/best_possible.hpp"
 #include "arcverify/methods/method_options.hpp"
 #include "arcverify/methods/method_tolerances.hpp"
+#include "arcverify/results/method_result.hpp"
 #include "arcverify/solver/problem.hpp"
-#include "arcverify/solver/result.hpp"
 
 namespace arcverify {
 

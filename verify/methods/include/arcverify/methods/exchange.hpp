@@ -8,7 +8,7 @@
 
 #include "arcverify/methods/exchange_options.hpp"
 #include "arcverify/methods/formulation.hpp"
-#include "arcverify/solver/result.hpp"
+#include "arcverify/results/method_result.hpp"
 
 namespace arcverify {
 

@@ -1,7 +1,7 @@
 #pragma once
 // The options of the exchange method (DESIGN §2), defined once: every optimizer starts from
 // these defaults, states its own departures from them by name, and echoes all of them.
-#include "arcverify/solver/result.hpp"
+#include "arcverify/results/method_result.hpp"
 
 namespace arcverify {
 

@@ -6,7 +6,7 @@
 #include <string_view>
 #include <vector>
 
-#include "arcverify/solver/result.hpp"
+#include "arcverify/results/method_result.hpp"
 
 namespace arcverify {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "arcverify/solver/result.hpp"
+#include "arcverify/results/method_result.hpp"
 
 namespace arcverify {
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "arcverify/results/method_result.hpp"
 #include "arcverify/solver/problem.hpp"
-#include "arcverify/solver/result.hpp"
 
 namespace arcverify {
 

@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
+#include "arcverify/results/method_result.hpp"
 #include "arcverify/results/result_json.hpp"
 #include "arcverify/solver/problem.hpp"
-#include "arcverify/solver/result.hpp"
 
 namespace arcverify {
 

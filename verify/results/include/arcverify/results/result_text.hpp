@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <string>
 
+#include "arcverify/results/method_result.hpp"
 #include "arcverify/solver/problem.hpp"
-#include "arcverify/solver/result.hpp"
 
 namespace arcverify {
 
