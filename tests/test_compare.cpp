@@ -22,6 +22,7 @@
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/results/case_id.hpp"
 #include "arcverify/solver/closed_form.hpp"
+#include "arcverify/solver/physical_limit.hpp"
 #include "order_statistics.hpp"
 
 using namespace arcverify;
@@ -312,6 +313,31 @@ std::vector<ResultRow> bound_rows(double general_lower, double general_upper) {
 }
 
 }  // namespace
+
+// The limit's feasibility comes from its own trajectory (limit_max_accel_ratio): the shipped
+// record has |a|/Phi = 1 exactly, and the same trajectory with w and u scaled by 1 + 4 eps
+// (|a|/Phi = 1 + 4 eps at tau = 0, where w = 0 and u = s kappa) is flagged infeasible at the
+// limit's feasibility tolerance, 0.
+BOOST_AUTO_TEST_CASE(the_limit_is_judged_by_its_own_trajectory) {
+  const MethodResult shipped = run_method(*find_method("physical_limit"), example, {});
+  BOOST_TEST(shipped.max_accel_ratio == 1.0);
+  const double k = kappa(example);
+  const LimitTrajectory trajectory(k);
+  for (const double scale : {1.0, 1.0 + 4 * DBL_EPSILON}) {
+    const auto scaled = [&](double tau) {
+      LimitState s = trajectory.at(tau);
+      s.w *= scale;
+      s.u *= scale;
+      return s;
+    };
+    ResultRow row = bound_row("physical_limit", shipped.s_max, shipped.s_max);
+    row.result.max_accel_ratio = limit_max_accel_ratio(scaled, k, trajectory.accel_end()).ratio;
+    BOOST_TEST_CONTEXT("trajectory scaled by " << scale) {
+      BOOST_TEST(flagged(flags_of({exact_row(example, reference_method()), row}), "physical_limit",
+                         "infeasible") == (scale > 1.0));
+    }
+  }
+}
 
 BOOST_AUTO_TEST_CASE(a_general_result_above_the_limit_is_caught_at_its_tolerance) {
   const double limit = run_method(*find_method("physical_limit"), example, {}).s_max;

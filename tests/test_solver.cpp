@@ -300,7 +300,7 @@ constexpr double limit_vs_quadrature = 1e-12;
 // integral_0^w_p dw / sqrt(kappa^2 - w^4) = 1/2 (half the time accelerating), and each half
 // covers (1/2) asin(w_p^2 / kappa). With w = sqrt(kappa) sin(phi) the integrand is the smooth
 // 1 / (sqrt(kappa) sqrt(1 + sin^2 phi)); solved for phi_p in [0, pi/2].
-double limit_by_quadrature(double kappa) {
+double peak_phi_by_quadrature(double kappa) {
   const auto excess = [kappa](double phi_p) {
     return boost::math::quadrature::gauss_kronrod<double, 61>::integrate(
                [](double phi) { return 1.0 / std::sqrt(1.0 + std::sin(phi) * std::sin(phi)); }, 0.0,
@@ -310,8 +310,12 @@ double limit_by_quadrature(double kappa) {
   std::uintmax_t iterations = 200;
   const auto [lo, hi] = boost::math::tools::toms748_solve(
       excess, 0.0, std::acos(-1.0) / 2, boost::math::tools::eps_tolerance<double>(52), iterations);
+  return (lo + hi) / 2;
+}
+
+double limit_by_quadrature(double kappa) {
   // asin(sin^2) as atan2(sin^2, cos sqrt(1 + sin^2)): asin loses digits next to the switch.
-  const double phi_p = (lo + hi) / 2, sin_p = std::sin(phi_p);
+  const double phi_p = peak_phi_by_quadrature(kappa), sin_p = std::sin(phi_p);
   return std::atan2(sin_p * sin_p, std::cos(phi_p) * std::sqrt(1 + sin_p * sin_p));
 }
 
@@ -342,6 +346,85 @@ BOOST_AUTO_TEST_CASE(continuous_at_the_switch_and_kappa_over_4_for_small_kappa) 
   // Small kappa: w stays small, w' ~ kappa, a triangle of height kappa/2: s/c -> kappa/4, with a
   // relative correction of order kappa^2.
   BOOST_TEST(rel_diff(physical_limit_normalized(1e-6), 0.25e-6) <= 1e-11);
+}
+
+// The limit's own trajectory: hand-derived values of w and u at its phase ends, its distance
+// against physical_limit_normalized, and |a|/Phi = 1 exactly at every sample, at kappa from
+// the domain's ends through the switch.
+BOOST_AUTO_TEST_CASE(the_trajectory_is_the_optimum_and_on_the_friction_circle) {
+  const double switch_kappa = lemniscate_constant * lemniscate_constant;
+  for (double kappa : {1e-150, 1e-3, 4.0, switch_kappa, 25.0, 1e4, 1e150}) {
+    BOOST_TEST_CONTEXT("kappa " << kappa) {
+      const LimitTrajectory trajectory(kappa);
+      const PhysicalLimit limit = arcverify::physical_limit(kappa);
+      BOOST_TEST(limit.max_accel.ratio == 1.0);
+      BOOST_TEST(limit.max_accel.tau == 0.0);
+      BOOST_TEST(limit.cruises == (kappa >= switch_kappa));
+      // At rest, full tangential acceleration: w = 0, u = kappa.
+      BOOST_TEST(static_cast<double>(trajectory.at(0.0).w) == 0.0);
+      BOOST_TEST(rel_diff(static_cast<double>(trajectory.at(0.0).u), kappa) <= limit_ulps);
+      BOOST_TEST(std::abs(static_cast<double>(trajectory.at(1.0).w)) <= 1e-15 * std::sqrt(kappa));
+      BOOST_TEST(rel_diff(static_cast<double>(trajectory.at(1.0).u), -kappa) <= limit_ulps);
+      if (limit.cruises) {
+        // Cruise speed sqrt(kappa), reached at varpi / (2 sqrt(kappa)) with u = 0.
+        BOOST_TEST(rel_diff(trajectory.accel_end(), lemniscate_constant / (2 * std::sqrt(kappa))) <=
+                   limit_ulps);
+        const LimitState end = trajectory.at(trajectory.accel_end());
+        BOOST_TEST(rel_diff(static_cast<double>(end.w), std::sqrt(kappa)) <= limit_ulps);
+        BOOST_TEST(std::abs(static_cast<double>(end.u)) <= 1e-7 * kappa);
+      } else if (kappa >= 1e-3) {
+        // The peak speed sqrt(kappa) sin(phi_p), phi_p from quadrature (no Jacobi functions).
+        const double w_p = std::sqrt(kappa) * std::sin(peak_phi_by_quadrature(kappa));
+        BOOST_TEST(rel_diff(static_cast<double>(trajectory.at(0.5).w), w_p) <= limit_vs_quadrature);
+      }
+      if (kappa >= 1e-3 && kappa <= 1e4) {
+        // Its distance is the limit's: the integral of w over the three phases.
+        double distance = 0.0;
+        const double ends[] = {0.0, trajectory.accel_end(), 1.0 - trajectory.accel_end(), 1.0};
+        for (int i = 0; i < 3; ++i) {
+          if (ends[i + 1] <= ends[i]) continue;
+          distance += boost::math::quadrature::gauss_kronrod<double, 61>::integrate(
+              [&](double tau) { return static_cast<double>(trajectory.at(tau).w); }, ends[i],
+              ends[i + 1], 15, 1e-15);
+        }
+        BOOST_TEST(rel_diff(distance, limit.distance) <= limit_vs_quadrature);
+      }
+    }
+  }
+  BOOST_CHECK_THROW(arcverify::physical_limit(0.0), InvalidInput);
+  BOOST_CHECK_THROW(LimitTrajectory(std::nan("")), InvalidInput);
+}
+
+// A wrong trajectory shows. Scaled by s (w -> s w, u -> s u), at kappa = 25 (cruising): at rest
+// |a|/Phi = s, on the friction circle sqrt(s^2 cn^2 + s^4 sn^4 / 4) / dn^2 <= s^2, in the cruise
+// s^2 sqrt(kappa)^2 / kappa = s^2: the maximum is s^2, in the cruise (hand-derived). Scaled by
+// just over 1, it is just over 1.
+BOOST_AUTO_TEST_CASE(a_scaled_trajectory_exceeds_the_limit_by_the_scale_squared) {
+  const double kappa = 25.0;
+  const LimitTrajectory trajectory(kappa);
+  for (const double s : {1.01, 1.0 + 4 * std::numeric_limits<double>::epsilon()}) {
+    const auto scaled = [&](double tau) {
+      LimitState state = trajectory.at(tau);
+      state.w *= s;
+      state.u *= s;
+      return state;
+    };
+    const LimitAccelMax max = limit_max_accel_ratio(scaled, kappa, trajectory.accel_end());
+    BOOST_TEST_CONTEXT("scale " << s) {
+      BOOST_TEST(rel_diff(max.ratio, s * s) <= limit_ulps);
+      BOOST_TEST(max.ratio > 1.0);
+      BOOST_TEST(max.tau >= trajectory.accel_end());
+      BOOST_TEST(max.tau <= 1.0 - trajectory.accel_end());
+    }
+  }
+  // A cruise 0.1 % too fast: (1.001)^2 in the cruise.
+  const auto too_fast = [&](double tau) {
+    LimitState state = trajectory.at(tau);
+    if (state.u == 0.0L) state.w *= 1.001L;
+    return state;
+  };
+  BOOST_TEST(rel_diff(limit_max_accel_ratio(too_fast, kappa, trajectory.accel_end()).ratio,
+                      1.001 * 1.001) <= limit_ulps);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -13,28 +13,30 @@
 namespace arcverify::detail {
 namespace {
 
-MethodResult physical_limit(const Problem& p) {
+// The limit's run record: its distance as s_max and as a one-point bracket, and its own
+// trajectory's |a|/Phi (limit_max_accel_ratio), which the feasibility check judges.
+MethodResult run_physical_limit(const Problem& p) {
+  PhysicalLimit limit;
   try {
     validate(p);
+    limit = physical_limit(kappa(p));
   } catch (const InvalidInput& e) {
     return invalid_result("", e);  // run_method names the method
   }
   MethodResult r;
-  const double k = kappa(p);
-  const double s = physical_limit_normalized(k);
+  const double s = limit.distance;
   r.status = Status::ok;
   r.lambda1 = r.lambda2 = std::numeric_limits<double>::quiet_NaN();
   r.s_max = s * p.c;
   r.s_bracket = std::make_pair(r.s_max, r.s_max);
-  r.max_accel_ratio = 1.0;  // on the friction circle while accelerating and braking
-  r.max_accel_at = 0.0;
+  r.max_accel_ratio = limit.max_accel.ratio;
+  r.max_accel_at = limit.max_accel.tau * p.tf;
   r.end_velocity = 0.0;
-  r.message = k >= lemniscate_constant * lemniscate_constant
-                  ? fmt::format("cruises: sqrt(kappa) + pi/2 - varpi = {:.15g}", s)
-                  : fmt::format(
-                        "no cruise (kappa < varpi^2): asin(sd(sqrt(kappa/2))^2 / 2) "
-                        "= {:.15g}",
-                        s);
+  r.message = limit.cruises ? fmt::format("cruises: sqrt(kappa) + pi/2 - varpi = {:.15g}", s)
+                            : fmt::format(
+                                  "no cruise (kappa < varpi^2): asin(sd(sqrt(kappa/2))^2 / 2) "
+                                  "= {:.15g}",
+                                  s);
   return r;
 }
 
@@ -47,7 +49,7 @@ std::vector<MethodSpec> best_possible_methods() {
                      MethodRole::bound,
                      tol::method::physical_limit,
                      {},
-                     [](const Problem& p, const Options&) { return physical_limit(p); },
+                     [](const Problem& p, const Options&) { return run_physical_limit(p); },
                      {},
                      BoundKind::limit});
   methods.push_back(general_poly_method());
