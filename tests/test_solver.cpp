@@ -2,6 +2,7 @@
 // certified reference, and dense sampling of |a(t)|.
 #define BOOST_TEST_MODULE solver
 #include <algorithm>
+#include <array>
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <boost/math/tools/roots.hpp>
 #include <boost/test/unit_test.hpp>
@@ -37,6 +38,12 @@ double sampled_max_ratio(int n, double k, ScaledCoefficients s, int samples) {
   return best;
 }
 
+// The two two-term methods' points, named, for the checks they share.
+std::array<std::pair<const char*, TwoTermPoint>, 2> two_term_points(const TwoTermPoint& closed,
+                                                                    const TwoTermPoint& cert) {
+  return {{{"closed_form", closed}, {"certified", cert}}};
+}
+
 struct Known {
   int n;
   double tf, phi, c;
@@ -55,15 +62,16 @@ BOOST_AUTO_TEST_CASE(lambda2_and_s_max_for_n_3_4_5) {
                          {5, 5, 1, 1, 0.01, 1.25, ActiveBound::end_deceleration}};
   for (const auto& k : cases) {
     const Problem p{k.n, k.tf, k.phi, k.c};
-    for (const auto& r : {closed_form(p), certified(p)}) {
-      BOOST_TEST_CONTEXT(r.method << " " << describe(p)) {
-        BOOST_TEST(r.status == Status::ok);
+    const CertifiedOptimum cert = certified(p);
+    BOOST_TEST(!cert.failure);
+    for (const auto& [method, r] : two_term_points(closed_form(p), cert)) {
+      BOOST_TEST_CONTEXT(method << " " << describe(p)) {
         BOOST_TEST(rel_diff(r.lambda2, k.lambda2) <= exact_fraction);
         BOOST_TEST(rel_diff(r.s_max, k.s_max) <= exact_fraction);
         BOOST_TEST(rel_diff(r.lambda1, -(k.n - 1.0) / (k.n * k.tf) * k.lambda2) <=
                    4 * exact_fraction);
-        BOOST_TEST(r.max_accel_ratio <= 1.0 + tol::closed_form_feasibility);
-        BOOST_TEST(std::abs(r.end_velocity) <= 1e-14);
+        BOOST_TEST(r.derived.max_accel.ratio <= 1.0 + tol::closed_form_feasibility);
+        BOOST_TEST(std::abs(r.derived.end_velocity) <= 1e-14);
         BOOST_TEST(to_string(r.active_bound) == to_string(k.bound));
       }
     }
@@ -96,8 +104,8 @@ BOOST_AUTO_TEST_CASE(both_regimes_and_the_switch) {
   };
   for (const auto& k : cases) {
     const Problem p{k.n, k.tf, k.phi, k.c};
-    for (const auto& r : {closed_form(p), certified(p)}) {
-      BOOST_TEST_CONTEXT(r.method << " " << describe(p)) {
+    for (const auto& [method, r] : two_term_points(closed_form(p), certified(p))) {
+      BOOST_TEST_CONTEXT(method << " " << describe(p)) {
         BOOST_TEST(rel_diff(r.lambda2, k.lambda2) <= 4 * exact_fraction);
         BOOST_TEST(rel_diff(r.s_max, k.s_max) <= 4 * exact_fraction);
         BOOST_TEST(to_string(r.active_bound) == to_string(k.bound));
@@ -143,15 +151,15 @@ BOOST_AUTO_TEST_CASE(closed_form_agrees_with_certified) {
     const auto closed = closed_form(p);
     const auto cert = certified(p);
     BOOST_TEST_CONTEXT(describe(p)) {
-      BOOST_TEST_REQUIRE(cert.status == Status::ok);
+      BOOST_TEST_REQUIRE(!cert.failure);
       const double e =
           std::max(rel_diff(closed.lambda2, cert.lambda2), rel_diff(closed.s_max, cert.s_max));
       worst = std::max(worst, e);
       BOOST_TEST(e <= tol::closed_form_vs_certified,
                  "closed_form " << closed.s_max << " vs certified " << cert.s_max);
-      worst_violation = std::max(worst_violation, closed.max_accel_ratio - 1.0);
-      BOOST_TEST(closed.max_accel_ratio <= 1.0 + tol::closed_form_feasibility);
-      const auto [lo, hi] = *cert.lambda2_interval;
+      worst_violation = std::max(worst_violation, closed.derived.max_accel.ratio - 1.0);
+      BOOST_TEST(closed.derived.max_accel.ratio <= 1.0 + tol::closed_form_feasibility);
+      const auto [lo, hi] = cert.lambda2_interval;
       worst_width = std::max(worst_width, (hi - lo) / hi);
       BOOST_TEST((hi - lo) / hi <= tol::certified_interval_width);
       // The lower end is feasible on the whole interval.
@@ -181,7 +189,7 @@ BOOST_AUTO_TEST_CASE(closed_form_agrees_with_certified_near_the_switch) {
     const auto cert = certified(p);
     BOOST_TEST_CONTEXT(describe(p)) {
       BOOST_TEST(rel_diff(closed.s_max, cert.s_max) <= tol::closed_form_vs_certified);
-      BOOST_TEST(closed.max_accel_ratio <= 1.0 + tol::closed_form_feasibility);
+      BOOST_TEST(closed.derived.max_accel.ratio <= 1.0 + tol::closed_form_feasibility);
     }
   }
 }
@@ -195,11 +203,14 @@ BOOST_AUTO_TEST_CASE(equal_kappa_equal_normalized_answers) {
     b.tf = a.tf * test::log_uniform(rng, 0.5, 2.0);
     b.c = a.c * test::log_uniform(rng, 0.5, 2.0);
     b.phi = kappa(a) * b.c / (b.tf * b.tf);
-    for (const auto& [ra, rb] :
-         {std::pair{certified(a), certified(b)}, std::pair{closed_form(a), closed_form(b)}}) {
+    const auto at_a = two_term_points(closed_form(a), certified(a));
+    const auto at_b = two_term_points(closed_form(b), certified(b));
+    for (std::size_t m = 0; m < at_a.size(); ++m) {
+      const TwoTermPoint& ra = at_a[m].second;
+      const TwoTermPoint& rb = at_b[m].second;
       const double theta_a = ra.lambda2 * std::pow(a.tf, a.n - 1);
       const double theta_b = rb.lambda2 * std::pow(b.tf, b.n - 1);
-      BOOST_TEST_CONTEXT(ra.method << " " << describe(a) << " vs " << describe(b)) {
+      BOOST_TEST_CONTEXT(at_a[m].first << " " << describe(a) << " vs " << describe(b)) {
         BOOST_TEST(rel_diff(theta_a, theta_b) <= 1e-13);
         BOOST_TEST(rel_diff(ra.s_max / a.c, rb.s_max / b.c) <= 1e-13);
       }
@@ -289,7 +300,7 @@ constexpr double limit_vs_quadrature = 1e-12;
 // integral_0^w_p dw / sqrt(kappa^2 - w^4) = 1/2 (half the time accelerating), and each half
 // covers (1/2) asin(w_p^2 / kappa). With w = sqrt(kappa) sin(phi) the integrand is the smooth
 // 1 / (sqrt(kappa) sqrt(1 + sin^2 phi)); solved for phi_p in [0, pi/2].
-double limit_by_quadrature(double kappa) {
+double peak_phi_by_quadrature(double kappa) {
   const auto excess = [kappa](double phi_p) {
     return boost::math::quadrature::gauss_kronrod<double, 61>::integrate(
                [](double phi) { return 1.0 / std::sqrt(1.0 + std::sin(phi) * std::sin(phi)); }, 0.0,
@@ -299,8 +310,12 @@ double limit_by_quadrature(double kappa) {
   std::uintmax_t iterations = 200;
   const auto [lo, hi] = boost::math::tools::toms748_solve(
       excess, 0.0, std::acos(-1.0) / 2, boost::math::tools::eps_tolerance<double>(52), iterations);
+  return (lo + hi) / 2;
+}
+
+double limit_by_quadrature(double kappa) {
   // asin(sin^2) as atan2(sin^2, cos sqrt(1 + sin^2)): asin loses digits next to the switch.
-  const double phi_p = (lo + hi) / 2, sin_p = std::sin(phi_p);
+  const double phi_p = peak_phi_by_quadrature(kappa), sin_p = std::sin(phi_p);
   return std::atan2(sin_p * sin_p, std::cos(phi_p) * std::sqrt(1 + sin_p * sin_p));
 }
 
@@ -333,6 +348,85 @@ BOOST_AUTO_TEST_CASE(continuous_at_the_switch_and_kappa_over_4_for_small_kappa) 
   BOOST_TEST(rel_diff(physical_limit_normalized(1e-6), 0.25e-6) <= 1e-11);
 }
 
+// The limit's own trajectory: hand-derived values of w and u at its phase ends, its distance
+// against physical_limit_normalized, and |a|/Phi = 1 exactly at every sample, at kappa from
+// the domain's ends through the switch.
+BOOST_AUTO_TEST_CASE(the_trajectory_is_the_optimum_and_on_the_friction_circle) {
+  const double switch_kappa = lemniscate_constant * lemniscate_constant;
+  for (double kappa : {1e-150, 1e-3, 4.0, switch_kappa, 25.0, 1e4, 1e150}) {
+    BOOST_TEST_CONTEXT("kappa " << kappa) {
+      const LimitTrajectory trajectory(kappa);
+      const PhysicalLimit limit = arcverify::physical_limit(kappa);
+      BOOST_TEST(limit.max_accel.ratio == 1.0);
+      BOOST_TEST(limit.max_accel.tau == 0.0);
+      BOOST_TEST(limit.cruises == (kappa >= switch_kappa));
+      // At rest, full tangential acceleration: w = 0, u = kappa.
+      BOOST_TEST(static_cast<double>(trajectory.at(0.0).w) == 0.0);
+      BOOST_TEST(rel_diff(static_cast<double>(trajectory.at(0.0).u), kappa) <= limit_ulps);
+      BOOST_TEST(std::abs(static_cast<double>(trajectory.at(1.0).w)) <= 1e-15 * std::sqrt(kappa));
+      BOOST_TEST(rel_diff(static_cast<double>(trajectory.at(1.0).u), -kappa) <= limit_ulps);
+      if (limit.cruises) {
+        // Cruise speed sqrt(kappa), reached at varpi / (2 sqrt(kappa)) with u = 0.
+        BOOST_TEST(rel_diff(trajectory.accel_end(), lemniscate_constant / (2 * std::sqrt(kappa))) <=
+                   limit_ulps);
+        const LimitState end = trajectory.at(trajectory.accel_end());
+        BOOST_TEST(rel_diff(static_cast<double>(end.w), std::sqrt(kappa)) <= limit_ulps);
+        BOOST_TEST(std::abs(static_cast<double>(end.u)) <= 1e-7 * kappa);
+      } else if (kappa >= 1e-3) {
+        // The peak speed sqrt(kappa) sin(phi_p), phi_p from quadrature (no Jacobi functions).
+        const double w_p = std::sqrt(kappa) * std::sin(peak_phi_by_quadrature(kappa));
+        BOOST_TEST(rel_diff(static_cast<double>(trajectory.at(0.5).w), w_p) <= limit_vs_quadrature);
+      }
+      if (kappa >= 1e-3 && kappa <= 1e4) {
+        // Its distance is the limit's: the integral of w over the three phases.
+        double distance = 0.0;
+        const double ends[] = {0.0, trajectory.accel_end(), 1.0 - trajectory.accel_end(), 1.0};
+        for (int i = 0; i < 3; ++i) {
+          if (ends[i + 1] <= ends[i]) continue;
+          distance += boost::math::quadrature::gauss_kronrod<double, 61>::integrate(
+              [&](double tau) { return static_cast<double>(trajectory.at(tau).w); }, ends[i],
+              ends[i + 1], 15, 1e-15);
+        }
+        BOOST_TEST(rel_diff(distance, limit.distance) <= limit_vs_quadrature);
+      }
+    }
+  }
+  BOOST_CHECK_THROW(arcverify::physical_limit(0.0), InvalidInput);
+  BOOST_CHECK_THROW(LimitTrajectory(std::nan("")), InvalidInput);
+}
+
+// A wrong trajectory shows. Scaled by s (w -> s w, u -> s u), at kappa = 25 (cruising): at rest
+// |a|/Phi = s, on the friction circle sqrt(s^2 cn^2 + s^4 sn^4 / 4) / dn^2 <= s^2, in the cruise
+// s^2 sqrt(kappa)^2 / kappa = s^2: the maximum is s^2, in the cruise (hand-derived). Scaled by
+// just over 1, it is just over 1.
+BOOST_AUTO_TEST_CASE(a_scaled_trajectory_exceeds_the_limit_by_the_scale_squared) {
+  const double kappa = 25.0;
+  const LimitTrajectory trajectory(kappa);
+  for (const double s : {1.01, 1.0 + 4 * std::numeric_limits<double>::epsilon()}) {
+    const auto scaled = [&](double tau) {
+      LimitState state = trajectory.at(tau);
+      state.w *= s;
+      state.u *= s;
+      return state;
+    };
+    const LimitAccelMax max = limit_max_accel_ratio(scaled, kappa, trajectory.accel_end());
+    BOOST_TEST_CONTEXT("scale " << s) {
+      BOOST_TEST(rel_diff(max.ratio, s * s) <= limit_ulps);
+      BOOST_TEST(max.ratio > 1.0);
+      BOOST_TEST(max.tau >= trajectory.accel_end());
+      BOOST_TEST(max.tau <= 1.0 - trajectory.accel_end());
+    }
+  }
+  // A cruise 0.1 % too fast: (1.001)^2 in the cruise.
+  const auto too_fast = [&](double tau) {
+    LimitState state = trajectory.at(tau);
+    if (state.u == 0.0L) state.w *= 1.001L;
+    return state;
+  };
+  BOOST_TEST(rel_diff(limit_max_accel_ratio(too_fast, kappa, trajectory.accel_end()).ratio,
+                      1.001 * 1.001) <= limit_ulps);
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(validation)
@@ -361,7 +455,9 @@ BOOST_AUTO_TEST_CASE(bad_input_rejected_naming_the_value) {
   BOOST_CHECK_THROW(validate({4, 1, 1e200, 1}), InvalidInput);
   BOOST_CHECK_THROW(validate({60, 1e6, 1e-6, 1e6}), InvalidInput);
   BOOST_CHECK_NO_THROW(validate({40, 100, 1, 1}));
-  BOOST_TEST(to_string(closed_form({2, 1, 1, 1}).status) == "invalid");
+  BOOST_CHECK_THROW(closed_form({2, 1, 1, 1}), InvalidInput);
+  BOOST_CHECK_THROW(paper_printed({4, -1, 1, 1}), InvalidInput);
+  BOOST_CHECK_THROW(certified({4, 1, 1, 0}), InvalidInput);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

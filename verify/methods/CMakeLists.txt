@@ -24,6 +24,6 @@ arcverify_library(methods SOURCES
   src/nlopt_algorithms.cpp
   src/library_versions.cpp
   src/named_variant.cpp
-  PUBLIC arcverify::solver
+  PUBLIC arcverify::solver arcverify::results
   PRIVATE PkgConfig::IPOPT LAPACK::LAPACK NLopt::nlopt fmt::fmt arcverify::proof
           nlohmann_json::nlohmann_json)

@@ -1,7 +1,9 @@
-# The run records: the result line (its fields, its document and reader, its writer as text),
-# the manifest and the summary, case ids, the one JSON-lines reader, atomic files, the build's
-# git revision. Depends on solver only.
+# The run records: a method's run (MethodResult: status, options, timing, claims), the result
+# line (its fields, its document and reader, its writer as text), the manifest and the summary,
+# case ids, the one JSON-lines reader, atomic files, the build's git revision. Depends on solver
+# only.
 arcverify_library(results SOURCES
+  src/method_result.cpp
   src/result_fields.cpp
   src/case_id.cpp
   src/result_line.cpp

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "arcverify/solver/derived.hpp"
+#include "arcverify/results/method_result.hpp"
 
 namespace arcverify {
 namespace {

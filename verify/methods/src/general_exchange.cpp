@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "arcverify/solver/derived.hpp"
+#include "arcverify/results/method_result.hpp"
 #include "arcverify/solver/general_max.hpp"
 
 namespace arcverify::detail {

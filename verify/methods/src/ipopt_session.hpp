@@ -9,7 +9,7 @@
 #include <functional>
 #include <string>
 
-#include "arcverify/solver/result.hpp"
+#include "arcverify/results/method_result.hpp"
 
 namespace arcverify::detail {
 

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "adapters.hpp"
-#include "arcverify/solver/derived.hpp"
+#include "arcverify/results/method_result.hpp"
 #include "ipopt_session.hpp"
 
 namespace arcverify::detail {

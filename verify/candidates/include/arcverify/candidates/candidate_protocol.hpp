@@ -13,8 +13,8 @@
 // line a candidate can print is fuzzed (tests/fuzz/fuzz_candidate) without starting one.
 #include <string>
 
+#include "arcverify/results/method_result.hpp"
 #include "arcverify/solver/problem.hpp"
-#include "arcverify/solver/result.hpp"
 
 namespace arcverify {
 

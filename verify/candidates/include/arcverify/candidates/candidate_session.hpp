@@ -8,7 +8,7 @@
 // outlives it.
 #include "arcverify/candidates/candidate_spec.hpp"
 #include "arcverify/solver/problem.hpp"
-#include "arcverify/solver/result.hpp"
+#include "arcverify/results/method_result.hpp"
 
 namespace arcverify {
 

@@ -1,34 +1,6 @@
-#include "arcverify/solver/result.hpp"
+#include "arcverify/solver/active_bound.hpp"
 
 namespace arcverify {
-
-std::string_view to_string(Status status) {
-  switch (status) {
-    case Status::ok:
-      return "ok";
-    case Status::failed:
-      return "failed";
-    case Status::infeasible:
-      return "infeasible";
-    case Status::timeout:
-      return "timeout";
-    case Status::crashed:
-      return "crashed";
-    case Status::invalid:
-      return "invalid";
-    case Status::missing:
-      return "missing";
-  }
-  return "failed";
-}
-
-std::optional<Status> status_from_string(std::string_view text) {
-  for (Status s : {Status::ok, Status::failed, Status::infeasible, Status::timeout, Status::crashed,
-                   Status::invalid, Status::missing}) {
-    if (to_string(s) == text) return s;
-  }
-  return std::nullopt;
-}
 
 std::string_view to_string(ActiveBound bound) {
   switch (bound) {
