@@ -10,7 +10,10 @@ add_library(arcverify_cli
   run_command.cpp
   paper_command.cpp
   selftest_command.cpp
-  history_command.cpp)
+  history_command.cpp
+  solve_case.cpp
+  bash_completion.cpp
+  completion_command.cpp)
 add_library(arcverify::cli ALIAS arcverify_cli)
 target_include_directories(arcverify_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(arcverify_cli

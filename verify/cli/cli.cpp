@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
+#include <memory>
 
 #include "arcverify/results/git_revision.hpp"
 #include "arcverify/solver/problem.hpp"
@@ -11,22 +12,31 @@
 
 namespace arcverify::cli {
 
-int run_cli(int argc, char** argv) {
-  CLI::App app{
+std::unique_ptr<CLI::App> make_app(std::function<int()>& run) {
+  auto app = std::make_unique<CLI::App>(
       "arcverify: checks the closed-form optimal arc trajectory against a certified "
-      "reference, Ipopt and NLopt"};
-  app.set_version_flag("--version",
-                       std::string("arcverify ") + ARCVERIFY_VERSION + " (" + git_revision() + ")");
-  app.require_subcommand(1);
+      "reference, Ipopt and NLopt",
+      "arcverify");
+  app->set_version_flag(
+      "--version", std::string("arcverify ") + ARCVERIFY_VERSION + " (" + git_revision() + ")");
+  app->require_subcommand(1);
+  // One call a line, in the order of `arcverify --help`.
+  add_solve_command(*app, run);
+  add_sweep_command(*app, run);
+  add_merge_command(*app, run);
+  add_report_command(*app, run);
+  add_run_command(*app, run);
+  add_paper_command(*app, run);
+  add_selftest_command(*app, run);
+  add_history_command(*app, run);
+  add_completion_command(*app, run);
+  return app;
+}
+
+int run_cli(int argc, char** argv) {
   std::function<int()> run;
-  add_solve_command(app, run);
-  add_sweep_command(app, run);
-  add_merge_command(app, run);
-  add_report_command(app, run);
-  add_run_command(app, run);
-  add_paper_command(app, run);
-  add_selftest_command(app, run);
-  add_history_command(app, run);
+  const auto app_owner = make_app(run);
+  CLI::App& app = *app_owner;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -30,6 +30,7 @@ void add_run_command(CLI::App& app, std::function<int()>& run);
 void add_paper_command(CLI::App& app, std::function<int()>& run);
 void add_selftest_command(CLI::App& app, std::function<int()>& run);
 void add_history_command(CLI::App& app, std::function<int()>& run);
+void add_completion_command(CLI::App& app, std::function<int()>& run);
 
 // Shared by sweep and run (sweep_settings.cpp).
 int default_jobs();

@@ -4,23 +4,17 @@
 #include <iostream>
 #include <memory>
 
-#include "arcverify/methods/candidate.hpp"
 #include "arcverify/methods/catalogue.hpp"
-#include "arcverify/results/result_json.hpp"
 #include "arcverify/solver/problem.hpp"
 #include "commands.hpp"
+#include "solve_case.hpp"
 
 namespace arcverify::cli {
 namespace {
 
 struct SolveArgs {
-  double n = 0;
-  double tf = 0;
-  double phi = 0;
-  double c = 0;
-  std::string methods = "all";
+  SolveRequest request;
   std::string format = "table";
-  std::vector<std::string> options, candidates;
 };
 
 std::string show(double v) {
@@ -96,32 +90,11 @@ void print_table(const Problem& problem, const std::vector<MethodResult>& result
 }
 
 int solve(const SolveArgs& args) {
-  Problem problem;
-  problem.n = checked_degree(args.n);
-  problem.tf = args.tf;
-  problem.phi = args.phi;
-  problem.c = args.c;
-  validate(problem);
-  for (const auto& c : args.candidates) {
-    const CandidateSpec spec = parse_candidate_argument(c);
-    add_candidate(spec);
-    greet_candidate(spec);
-  }
-  auto names = parse_method_list(args.methods);
-  for (const auto& c : args.candidates) {
-    const std::string name = c.substr(0, c.find('='));
-    if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
-  }
-  OptionOverrides overrides;
-  for (const auto& o : args.options) add_override(overrides, o);
-  std::vector<MethodResult> results;
-  for (const auto& name : names) {
-    results.push_back(run_method(*find_method(name), problem, overrides));
-  }
   if (args.format == "json") {
-    std::cout << solve_to_json(problem, results).dump(2) << "\n";
+    std::cout << solve_json(args.request).dump(2) << "\n";
   } else {
-    print_table(problem, results);
+    const SolvedCase solved = solve_case(args.request);
+    print_table(solved.problem, solved.results);
   }
   return exit_code::ok;
 }
@@ -132,18 +105,18 @@ void add_solve_command(CLI::App& app, std::function<int()>& run) {
   auto args = std::make_shared<SolveArgs>();
   CLI::App* cmd = app.add_subcommand(
       "solve", "Solve one case with every chosen method and print them side by side");
-  cmd->add_option("--n", args->n, "polynomial degree, integer >= 3")->required();
-  cmd->add_option("--tf", args->tf, "final time t_f [s], > 0")->required();
-  cmd->add_option("--phi", args->phi, "acceleration limit Phi [m/s^2], > 0")->required();
-  cmd->add_option("--c", args->c, "arc radius c [m], > 0")->required();
+  cmd->add_option("--n", args->request.n, "polynomial degree, integer >= 3")->required();
+  cmd->add_option("--tf", args->request.tf, "final time t_f [s], > 0")->required();
+  cmd->add_option("--phi", args->request.phi, "acceleration limit Phi [m/s^2], > 0")->required();
+  cmd->add_option("--c", args->request.c, "arc radius c [m], > 0")->required();
   std::string known;
   for (const auto& name : method_names()) known += (known.empty() ? "" : ",") + name;
-  cmd->add_option("--method,--methods", args->methods,
+  cmd->add_option("--method,--methods", args->request.methods,
                   "comma-separated methods, or all (default): " + known);
   cmd->add_option("--format", args->format, "table (for people) or json (the contract)")
       ->check(CLI::IsMember({"table", "json"}));
-  add_candidate_option(cmd, args->candidates);
-  cmd->add_option("--option,-o", args->options,
+  add_candidate_option(cmd, args->request.candidates);
+  cmd->add_option("--option,-o", args->request.options,
                   "method option override method.key=value (repeatable)");
   std::string methods_help = "\nMethods:\n";
   for (const auto& m : all_methods())
