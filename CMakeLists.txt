@@ -27,6 +27,36 @@ if(ARCVERIFY_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
+# The Python module (python/): built by default where pybind11 is (Debian's pybind11-dev);
+# under CI=true a missing pybind11 is an error, not a silent skip. Not in sanitized or fuzz
+# trees: python3 cannot load a module built with ASan's runtime.
+option(ARCVERIFY_PYTHON "Build the arcverify Python module (needs pybind11)" ON)
+if(ARCVERIFY_SANITIZE OR ARCVERIFY_FUZZ)
+  set(ARCVERIFY_PYTHON OFF)
+endif()
+if(ARCVERIFY_PYTHON)
+  # Debian's python3 (its pandas, pytest, matplotlib), not the first python3 on PATH: a pyenv
+  # shim there may name an interpreter without them. -DPYTHON_EXECUTABLE=... chooses another.
+  if(NOT PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python of the arcverify module")
+  endif()
+  find_package(pybind11 2.6 CONFIG)
+  if(NOT pybind11_FOUND)
+    if("$ENV{CI}" STREQUAL "true")
+      message(FATAL_ERROR "pybind11 not found (CI=true): install pybind11-dev python3-pybind11 "
+                          "(scripts/setup-debian.sh), or configure with -DARCVERIFY_PYTHON=OFF")
+    endif()
+    message(STATUS "pybind11 not found: the Python module is not built")
+    set(ARCVERIFY_PYTHON OFF)
+  endif()
+endif()
+if(ARCVERIFY_PYTHON)
+  # The module is a shared object holding the static libraries; without semantic interposition
+  # the code of -fPIC is the code of -fPIE (calls inside a library stay direct and inlinable).
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+endif()
+
 include(GNUInstallDirs)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -74,6 +104,11 @@ add_subdirectory(verify)
 add_subdirectory(reports)
 # The command line sits on top of everything (it lives in verify/cli, as the layout asks).
 add_subdirectory(verify/cli)
+if(ARCVERIFY_PYTHON)
+  add_subdirectory(python)
+endif()
+# The man page (help2man, from the command's own --help) and the bash completion.
+include(cmake/man_page.cmake)
 include(cmake/install.cmake)
 
 # The example candidates of DESIGN §8 (the C one is built; the Python ones run as they are).

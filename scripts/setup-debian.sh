@@ -31,6 +31,11 @@ packages=(
   libxml2-utils
   # sanitized build (ARCVERIFY_SANITIZE) and fuzz targets (libFuzzer, clang's runtime)
   clang libfuzzer-14-dev libclang-rt-14-dev
+  # the Python module (python/): pybind11 to build it, Python.h (python3-dev), pandas for its
+  # DataFrames, pytest for its tests, matplotlib for examples/python/explore.py
+  pybind11-dev python3-pybind11 python3-dev python3-pandas python3-pytest python3-matplotlib
+  # the man page, generated at build time from the command's own --help
+  help2man
   # the single-node Slurm cluster the job-array test starts itself
   slurm-wlm munge
 )
