@@ -55,11 +55,38 @@ target_compile_definitions(test_candidates PRIVATE
 arcverify_test(test_history arcverify::reports SQLite::SQLite3)
 add_dependencies(test_history arcverify)
 
+# The Python module (python/), by pytest: bit-identity with the command, its refusals, the
+# DataFrames, a served candidate, examples/python/explore.py. Under CI=true a python3 without
+# pytest or pandas is an error, not a skip.
+if(ARCVERIFY_PYTHON)
+  execute_process(COMMAND ${PYTHON_EXECUTABLE} -c "import pytest, pandas, matplotlib"
+                  RESULT_VARIABLE python_test_modules OUTPUT_QUIET ERROR_QUIET)
+  if(python_test_modules EQUAL 0)
+    add_test(NAME python_module
+             COMMAND ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                     ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python_module PROPERTIES LABELS fast TIMEOUT 600 ENVIRONMENT
+      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;ARCVERIFY_EXE=$<TARGET_FILE:arcverify>;ARCVERIFY_SOURCE_DIR=${CMAKE_SOURCE_DIR};MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
+  elseif("$ENV{CI}" STREQUAL "true")
+    message(FATAL_ERROR "${PYTHON_EXECUTABLE} lacks pytest, pandas or matplotlib (CI=true): "
+                        "install python3-pytest python3-pandas python3-matplotlib")
+  else()
+    message(STATUS "no pytest, pandas or matplotlib for ${PYTHON_EXECUTABLE}: no python_module test")
+  endif()
+endif()
+
+# The generated bash completion and man page (cmake/man_page.cmake), used as bash and man would.
+add_test(NAME cli_docs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_docs/test_cli_docs.sh
+                               ${ARCVERIFY_COMPLETION} ${ARCVERIFY_MAN_PAGE})
+set_tests_properties(cli_docs PROPERTIES LABELS fast)
+
 # cmake --install, then a consumer project's find_package(arcverify) calling the certified
 # reference on the paper's example.
 add_test(NAME install_consumer
          COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DSRC=${CMAKE_SOURCE_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
+                 -DPYTHON=$<$<BOOL:${ARCVERIFY_PYTHON}>:${PYTHON_EXECUTABLE}>
+                 -DPYTHON_DIR=${ARCVERIFY_PYTHON_INSTALL_DIR} -DMAN_PAGE=$<BOOL:${HELP2MAN}>
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_consumer.cmake)
 set_tests_properties(install_consumer PROPERTIES TIMEOUT 300 LABELS long)
 
@@ -87,6 +114,7 @@ if(ARCVERIFY_CLANG_FORMAT)
        ${CMAKE_SOURCE_DIR}/verify/*.cpp ${CMAKE_SOURCE_DIR}/verify/*.hpp
        ${CMAKE_SOURCE_DIR}/reports/*.cpp ${CMAKE_SOURCE_DIR}/reports/*.hpp
        ${CMAKE_SOURCE_DIR}/tests/*.cpp ${CMAKE_SOURCE_DIR}/tests/*.hpp
+       ${CMAKE_SOURCE_DIR}/python/*.cpp ${CMAKE_SOURCE_DIR}/python/*.hpp
        ${CMAKE_SOURCE_DIR}/bench/*.cpp)
   add_test(NAME clang_format
            COMMAND ${ARCVERIFY_CLANG_FORMAT} --dry-run --Werror ${ARCVERIFY_SOURCES}

@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::string source = ARCVERIFY_SOURCE_DIR;
-const std::string python_example = "python3 " + source + "/examples/candidates/closed_form.py";
+const std::string python_example = "python3 " + source + "/examples/candidates/closed_form_raw.py";
 const std::string printed_example = "python3 " + source + "/examples/candidates/printed_formula.py";
 const std::string misbehave = source + "/tests/candidates/misbehave.py";
 
@@ -98,7 +98,7 @@ BOOST_AUTO_TEST_CASE(the_python_and_c_examples_pass_and_the_manifest_records_the
   }
   const json manifest = json::parse(slurp(t.path + "/run/manifest.json"));
   BOOST_TEST_REQUIRE(manifest["candidates"].size() == 2u);
-  BOOST_TEST(manifest["candidates"][0]["hello"]["name"] == "closed_form.py");
+  BOOST_TEST(manifest["candidates"][0]["hello"]["name"] == "closed_form_raw.py");
   BOOST_TEST(manifest["candidates"][0]["hello"]["version"] == "1.0");
   BOOST_TEST(manifest["candidates"][0]["command"][0] == "python3");
   BOOST_TEST(manifest["candidates"][1]["hello"]["name"] == "closed_form.c");
@@ -190,7 +190,7 @@ BOOST_AUTO_TEST_CASE(a_candidate_runs_in_its_cwd_with_its_env) {
     return std::string("[candidates.here]\ncommand = [\"/usr/bin/python3\", \"-c\", ") +
            R"('import runpy; e = open("/proc/self/environ", "rb").read().split(bytes(1)); )"
            R"(assert [x for x in e if x.startswith(b"ARCVERIFY_PROBE=")] == )"
-           R"([b"ARCVERIFY_PROBE=yes"]; runpy.run_path("closed_form.py", run_name="__main__")'])" +
+           R"([b"ARCVERIFY_PROBE=yes"]; runpy.run_path("closed_form_raw.py", run_name="__main__")'])" +
            "\nenv = { ARCVERIFY_PROBE = \"" + value + "\" }\n" +
            (cwd.empty() ? "" : "cwd = \"" + cwd + "\"\n");
   };

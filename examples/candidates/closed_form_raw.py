@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
 """An arcverify candidate (DESIGN §8, protocol 1): the corrected closed form, standard library only.
 
-    arcverify run --grid G --candidate mine="python3 examples/candidates/closed_form.py"
+    arcverify run --grid G --candidate mine="python3 examples/candidates/closed_form_raw.py"
 
-One JSON object a line on stdin, one answer a line on stdout, flushed; EOF: exit.
+The protocol by hand, for a port to another language: one JSON object a line on stdin, one
+answer a line on stdout, flushed; EOF: exit. In Python, closed_form.py does the same through
+arcverify.candidate.serve.
 """
 import json
 import math
@@ -22,7 +24,7 @@ def closed_form(n, tf, phi, c):
 
 def answer(request):
     if "hello" in request:
-        return {"name": "closed_form.py", "version": "1.0"}
+        return {"name": "closed_form_raw.py", "version": "1.0"}
     try:
         l1, l2, s_max = closed_form(int(request["n"]), float(request["tf"]),
                                     float(request["phi"]), float(request["c"]))
