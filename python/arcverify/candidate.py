@@ -11,7 +11,7 @@
 Then: arcverify run --grid G --candidate mine="python3 mine.py". fn may return (lambda1,
 lambda2) or a dict with "lambda1", "lambda2" and the optional "s_max" (its claim), "status"
 ("ok" or "failed") and "message". An exception in fn answers its case with status "failed" and
-the traceback as the message; the next case is served as usual.
+the exception and its traceback as the message; the next case is served as usual.
 """
 import json
 import sys
@@ -40,9 +40,12 @@ def answer(fn, request, name="python", version="0"):
         if "hello" in request:
             return json.dumps({"name": name, "version": version})
         return json.dumps(_response(fn, request), allow_nan=False)
-    except Exception:  # pylint: disable=broad-except: fn's failure is its case's answer
+    except Exception as error:  # pylint: disable=broad-except: fn's failure is its case's answer
         case_id = request.get("id", "") if isinstance(request, dict) else ""
-        return json.dumps({"id": case_id, "status": "failed", "message": traceback.format_exc()})
+        # The exception first: arcverify keeps the first 200 characters of a message.
+        what = "".join(traceback.format_exception_only(type(error), error)).strip()
+        return json.dumps({"id": case_id, "status": "failed",
+                           "message": what + "\n" + traceback.format_exc()})
 
 
 def serve(fn, name="python", version="0", stdin=None, stdout=None):
