@@ -52,7 +52,7 @@ def random_cases(count, seed):
         yield n, tf, phi, c
 
 
-FAST = ["closed_form", "printed", "certified", "physical_limit"]
+FAST = ["closed_form", "paper_printed", "certified", "physical_limit"]
 
 
 @pytest.mark.parametrize("case", list(random_cases(12, seed=27)))
