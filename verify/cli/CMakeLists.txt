@@ -13,7 +13,11 @@ add_library(arcverify_cli
   history_command.cpp
   bundle_command.cpp
   reproduce_command.cpp
-  checks_command.cpp)
+  checks_command.cpp
+
+  solve_case.cpp
+  bash_completion.cpp
+  completion_command.cpp)
 add_library(arcverify::cli ALIAS arcverify_cli)
 target_include_directories(arcverify_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(arcverify_cli
