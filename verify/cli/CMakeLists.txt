@@ -3,6 +3,7 @@
 add_library(arcverify_cli
   cli.cpp
   solve_command.cpp
+  solve_check.cpp
   sweep_command.cpp
   sweep_settings.cpp
   merge_command.cpp

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,20 @@ SweepSummary sweep_with_summary(const Grid& grid, const SweepOptions& options);
 // " --methods LIST -o m.k=v --candidate ..." as given, for the manifest's command.
 std::string recorded_arguments(const std::string& methods, const std::vector<std::string>& options,
                                const std::vector<std::string>& candidates = {});
+
+// solve --check (solve_check.cpp): the case judged by the report's comparison.
+struct SolveCheck {
+  bool on = false;
+  std::vector<std::string> tolerances;  // METHOD.s_max_rel=X, METHOD.feasibility=X
+  std::string registry;                 // empty: the default registry
+};
+void add_check_options(CLI::App* cmd, SolveCheck& check);
+// With --check, the reference joins the methods (first) when they lack it.
+void add_reference_for_check(const SolveCheck& check, std::vector<std::string>& names);
+// Prints a line per flag ("FLAG method kind: size X tolerance Y") and the count; returns 1 when
+// a flag is new, 0 otherwise. Throws InvalidInput for a bad --tolerance or registry.
+int check_solved_case(const SolveCheck& check, const Problem& problem,
+                      const std::vector<MethodResult>& results, std::ostream& out);
 
 // Shared by report and run (report_command.cpp): prints the verdict and the files.
 int report_and_exit(const reports::ReportOptions& options);

@@ -21,6 +21,7 @@ struct SolveArgs {
   std::string methods = "all";
   std::string format = "table";
   std::vector<std::string> options, candidates;
+  SolveCheck check;
 };
 
 std::string show(double v) {
@@ -112,6 +113,7 @@ int solve(const SolveArgs& args) {
     const std::string name = c.substr(0, c.find('='));
     if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
   }
+  add_reference_for_check(args.check, names);
   OptionOverrides overrides;
   for (const auto& o : args.options) add_override(overrides, o);
   std::vector<MethodResult> results;
@@ -122,6 +124,11 @@ int solve(const SolveArgs& args) {
     std::cout << solve_to_json(problem, results).dump(2) << "\n";
   } else {
     print_table(problem, results);
+  }
+  // With --format json stdout stays one JSON document: the verdict goes to stderr.
+  if (args.check.on) {
+    return check_solved_case(args.check, problem, results,
+                             args.format == "json" ? std::cerr : std::cout);
   }
   return exit_code::ok;
 }
@@ -145,6 +152,7 @@ void add_solve_command(CLI::App& app, std::function<int()>& run) {
   add_candidate_option(cmd, args->candidates);
   cmd->add_option("--option,-o", args->options,
                   "method option override method.key=value (repeatable)");
+  add_check_options(cmd, args->check);
   std::string methods_help = "\nMethods:\n";
   for (const auto& m : all_methods())
     methods_help += fmt::format("  {:<15} {}\n", m.name, m.description);
