@@ -10,6 +10,8 @@ arcverify_library(reports SOURCES
   src/candidate_verdicts.cpp
   src/baseline.cpp
   src/results_csv.cpp
+  src/reproduce_command.cpp
+  src/triage.cpp
   src/junit.cpp
   src/paper.cpp
   src/document.cpp

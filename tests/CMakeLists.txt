@@ -52,6 +52,9 @@ arcverify_test(test_candidates arcverify::verify)
 add_dependencies(test_candidates arcverify closed_form_c)
 target_compile_definitions(test_candidates PRIVATE
                            ARCVERIFY_C_CANDIDATE="$<TARGET_FILE:closed_form_c>")
+# solve --check, reproduce commands and the triage, on a planted candidate
+arcverify_test(test_triage arcverify::verify)
+add_dependencies(test_triage arcverify)
 arcverify_test(test_history arcverify::reports SQLite::SQLite3)
 add_dependencies(test_history arcverify)
 

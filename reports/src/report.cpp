@@ -20,6 +20,7 @@
 #include "report_document.hpp"
 #include "results_csv.hpp"
 #include "summary_json.hpp"
+#include "triage.hpp"
 
 namespace arcverify::reports {
 namespace {
@@ -34,8 +35,7 @@ ToleranceOverrides grid_tolerances(const Json& manifest) {
 // A row for every (case, method) of the manifest's grid and shard that has no result on disk:
 // an unfinished sweep is not a pass, and each missing result is a flag of its own. Returns
 // their number.
-long long add_missing_rows(const Json& manifest, ResultIntake& intake, const std::string& where) {
-  const Grid grid = recorded_grid(manifest, where);
+long long add_missing_rows(const Json& manifest, const Grid& grid, ResultIntake& intake) {
   const Shard shard{manifest.at("shard").at("k").get<int>(),
                     manifest.at("shard").at("n").get<int>()};
   long long missing = 0;
@@ -118,8 +118,11 @@ ReportOutcome write_report(const ReportOptions& options) {
   const std::string registry_path =
       options.registry_path.empty() ? default_registry_path() : options.registry_path;
   ResultIntake intake = take_results(options.results_dir + "/results.jsonl");
-  const long long missing = add_missing_rows(manifest, intake, options.results_dir);
+  const Grid grid = recorded_grid(manifest, options.results_dir);
+  const long long missing = add_missing_rows(manifest, grid, intake);
   const Comparison cmp = compare(std::move(intake), overrides, load_registry(registry_path));
+  const ReproduceContext reproduce = reproduce_context(grid, options.registry_path);
+  const Triage triage = run_triage(cmp, reproduce, registry_path);
   make_output_directory(out_dir);
 
   ReportOutcome outcome;
@@ -132,6 +135,7 @@ ReportOutcome write_report(const ReportOptions& options) {
     outcome.candidate_verdicts.push_back("candidate " + v.name + ": " + v.verdict);
 
   Json summary = summary_json(cmp, manifest, outcome.verdict, overrides);
+  add_reproduce_and_triage(summary, cmp, reproduce, triage);
   const BaselineDiff baseline = diff_baseline(base, summary);
   if (baseline.present) {
     summary["baseline"] = {{"source", base.source},
@@ -144,12 +148,13 @@ ReportOutcome write_report(const ReportOptions& options) {
   const std::vector<Plot> plots = draw_plots(cmp, outcome);
   summary["plots"] = {{"written", plots.size()}, {"problem", outcome.plot_problem}};
 
-  const Document doc = report_document({cmp, manifest, outcome.verdict, registry_path, plots,
-                                        outcome.plot_problem, baseline, base.source, overrides});
+  const Document doc =
+      report_document({cmp, manifest, outcome.verdict, registry_path, plots, outcome.plot_problem,
+                       baseline, base.source, overrides, reproduce, triage});
   write_text_atomically(out_dir + "/report.md", to_markdown(doc));
   write_text_atomically(out_dir + "/report.html", to_html(doc));
   write_json_atomically(out_dir + "/summary.json", summary);
-  write_results_csv(out_dir + "/results.csv", cmp);
+  write_results_csv(out_dir + "/results.csv", cmp, reproduce);
   write_text_atomically(out_dir + "/junit.xml", junit_xml(cmp));
   for (const char* f : {"report.md", "report.html", "results.csv", "summary.json", "junit.xml"}) {
     outcome.files.push_back(out_dir + "/" + f);

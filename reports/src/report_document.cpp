@@ -17,11 +17,13 @@ namespace {
 
 constexpr std::size_t kListedFlags = 200;  // in the documents; all of them in CSV and JSON
 
-Table flag_table(const std::vector<const Flag*>& flags) {
-  Table t{{"case", "method", "kind", "size", "tolerance", "detail"}, {}};
+Table flag_table(const std::vector<const Flag*>& flags, const ReproduceContext& reproduce) {
+  Table t{{"case", "method", "kind", "size", "tolerance", "detail", "reproduce"}, {}};
   for (std::size_t i = 0; i < flags.size() && i < kListedFlags; ++i) {
     const Flag& f = *flags[i];
-    t.rows.push_back({f.case_id, f.method, f.kind, sci(f.size), sci(f.tolerance), f.detail});
+    const std::string command = reproduce_command(f, reproduce);
+    t.rows.push_back({f.case_id, f.method, f.kind, sci(f.size), sci(f.tolerance), f.detail,
+                      command.empty() ? "-" : command});
   }
   return t;
 }
@@ -105,7 +107,7 @@ void flags_sections(Document& doc, const ReportInputs& in) {
         "{} new flags{}; every one is in results.csv and summary.json.", new_flags.size(),
         new_flags.size() > kListedFlags ? fmt::format(" (the first {} listed)", kListedFlags)
                                         : ""));
-    doc.table(flag_table(new_flags));
+    doc.table(flag_table(new_flags, in.reproduce));
   }
   doc.heading("Known findings");
   doc.paragraph(
@@ -265,6 +267,7 @@ Document report_document(const ReportInputs& in) {
   run_section(doc, in);
   summary_section(doc, in.comparison);
   flags_sections(doc, in);
+  triage_section(doc, in.triage);
   errata_section(doc, in.comparison);
   best_possible_section(doc, in.comparison);
   plots_section(doc, in);

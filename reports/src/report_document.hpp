@@ -8,6 +8,8 @@
 #include "arcverify/results/result_json.hpp"
 #include "baseline.hpp"
 #include "document.hpp"
+#include "reproduce_command.hpp"
+#include "triage.hpp"
 
 namespace arcverify::reports {
 
@@ -21,6 +23,8 @@ struct ReportInputs {
   const BaselineDiff& baseline;
   const std::string& baseline_dir;
   const ToleranceOverrides& overrides;
+  const ReproduceContext& reproduce;  // each flag's command (reproduce_command.hpp)
+  const Triage& triage;
 };
 
 Document report_document(const ReportInputs& in);

@@ -16,7 +16,8 @@ std::string csv_field(const std::string& s) {
   return out + "\"";
 }
 
-void write_row(std::ostream& csv, const ResultRow& row, const RowErrors& e) {
+void write_row(std::ostream& csv, const ResultRow& row, const RowErrors& e,
+               const ReproduceContext& reproduce) {
   const auto& r = row.result;
   csv << csv_field(row.case_id) << ',' << row.problem.n << ',' << number_text(row.problem.tf) << ','
       << number_text(row.problem.phi) << ',' << number_text(row.problem.c) << ','
@@ -28,23 +29,25 @@ void write_row(std::ostream& csv, const ResultRow& row, const RowErrors& e) {
       << ',' << r.iterations << ',' << r.evaluations << ',' << number_text(r.wall_time_s) << ','
       << number_text(e.s_max_rel) << ',' << number_text(e.lambda1_rel) << ','
       << number_text(e.lambda2_rel) << ',' << number_text(e.violation) << ',' << e.flags << ','
-      << e.new_flags << ',' << csv_field(r.message) << '\n';
+      << e.new_flags << ',' << csv_field(r.message) << ','
+      << csv_field(e.flags > 0 ? reproduce_command(row.problem, r.method, reproduce) : "") << '\n';
 }
 
 }  // namespace
 
 // Whole or absent, like the other documents (atomic_file.hpp), but streamed: it is the one
 // document as long as the results (1.1 GB at 3,000,000).
-void write_results_csv(const std::string& path, const Comparison& cmp) {
+void write_results_csv(const std::string& path, const Comparison& cmp,
+                       const ReproduceContext& reproduce) {
   const std::string partial = path + ".tmp";
   {
     std::ofstream csv(partial, std::ios::trunc);
     csv << "case_id,n,tf,phi,c,kappa,method,status,lambda1,lambda2,s_max,max_accel_ratio,"
            "max_accel_at,end_velocity,active_bound,iterations,evaluations,wall_time_s,"
            "s_max_rel_error,lambda1_rel_error,lambda2_rel_error,violation,flags,new_flags,"
-           "message\n";
+           "message,reproduce\n";
     for (const auto& row : cmp.rows) {
-      write_row(csv, row, row.errors);
+      write_row(csv, row, row.errors, reproduce);
       if (!csv) break;
     }
     csv.flush();

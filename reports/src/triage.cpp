@@ -1,0 +1,235 @@
+#include "triage.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <functional>
+#include <map>
+#include <set>
+#include <tuple>
+
+#include "arcverify/methods/candidate.hpp"
+#include "arcverify/methods/catalogue.hpp"
+#include "arcverify/results/case_id.hpp"
+
+namespace arcverify::reports {
+namespace {
+
+// A method's line along kappa: n, t_f and c fixed.
+struct Line {
+  std::string method;
+  int n = 0;
+  double tf = 0.0, c = 0.0;
+  bool operator<(const Line& o) const {
+    return std::tie(method, n, tf, c) < std::tie(o.method, o.n, o.tf, o.c);
+  }
+};
+
+struct Group {
+  Line line;
+  std::string kind;
+  bool operator<(const Group& o) const { return std::tie(line, kind) < std::tie(o.line, o.kind); }
+};
+
+// What the run has on a line: its grid points, and whether the method crashed or hung there
+// (re-running it in the report's process could take the report down or never return).
+struct LinePoints {
+  std::set<double> kappas;
+  bool unsafe = false;
+};
+
+// Re-runs a method at a point of its line and judges it; each point once.
+class Prober {
+ public:
+  Prober(const ReproduceContext& context, std::vector<KnownFinding> registry)
+      : context_(context), registry_(std::move(registry)) {}
+
+  // The kinds of the method's new flags at kappa on its line.
+  const std::set<std::string>& new_kinds(const Line& line, double kappa) {
+    const auto key = std::make_tuple(line.method, line.n, line.tf, line.c, kappa);
+    if (const auto it = cache_.find(key); it != cache_.end()) return it->second;
+    Problem p;
+    p.n = line.n, p.tf = line.tf, p.c = line.c;
+    p.phi = kappa * line.c / (line.tf * line.tf);
+    std::vector<std::string> methods{reference_method()};
+    for (const auto& m : methods_for(line.method, context_)) {
+      if (m != reference_method()) methods.push_back(m);
+    }
+    std::vector<ResultRow> rows;
+    for (const auto& m : methods) {
+      rows.push_back({case_id(p), p, run_method(*find_method(m), p, context_.options)});
+    }
+    std::set<std::string> kinds;
+    for (const auto& f : compare(rows, context_.tolerances, registry_).flags) {
+      if (f.method == line.method && !f.known()) kinds.insert(f.kind);
+    }
+    return cache_[key] = std::move(kinds);
+  }
+
+  // Why the method cannot be re-run here (a candidate that does not start), or empty.
+  std::string unavailable(const std::string& method) {
+    const CandidateSpec* spec = find_candidate(method);
+    if (!spec) return "";
+    const auto it = greeted_.find(method);
+    if (it != greeted_.end()) return it->second;
+    std::string why;
+    try {
+      greet_candidate(*spec);
+    } catch (const std::exception& e) {
+      why = std::string("not re-run: ") + e.what();
+    }
+    return greeted_[method] = why;
+  }
+
+ private:
+  const ReproduceContext& context_;
+  std::vector<KnownFinding> registry_;
+  std::map<std::tuple<std::string, int, double, double, double>, std::set<std::string>> cache_;
+  std::map<std::string, std::string> greeted_;
+};
+
+// The edge between lo (verdict `at_lo`) and hi, to triage_limit::edge_rel unless the probes
+// run out (then `converged` is false): the middle of the last bracket.
+double bisect(double lo, double hi, bool at_lo, const std::function<bool(double)>& flagged,
+              int& solves, bool& converged) {
+  for (int used = 0; hi - lo > triage_limit::edge_rel * lo && used < triage_limit::solves_per_edge;
+       ++used) {
+    // Geometric while the bracket spans more than a factor of 4 (a logspace grid), then halves.
+    const double mid = hi > 4 * lo ? std::sqrt(lo * hi) : lo + (hi - lo) / 2;
+    ++solves;
+    (flagged(mid) == at_lo ? lo : hi) = mid;
+  }
+  converged = hi - lo <= triage_limit::edge_rel * lo;
+  return lo + (hi - lo) / 2;
+}
+
+TriageGroup triage_group(const Group& g, const std::set<double>& flagged_at,
+                         const LinePoints& points, Prober& prober) {
+  TriageGroup out{g.line.method, g.kind, g.line.n, g.line.tf, g.line.c, {}, 0, ""};
+  if (points.unsafe) {
+    out.note = "not re-run: the method crashed or hung on this line in the sweep";
+    return out;
+  }
+  out.note = prober.unavailable(g.line.method);
+  if (!out.note.empty()) return out;
+  const auto flagged = [&](double kappa) {
+    return prober.new_kinds(g.line, kappa).count(g.kind) > 0;
+  };
+  const std::vector<double> kappas(points.kappas.begin(), points.kappas.end());
+  int unconverged = 0;
+  for (std::size_t i = 1; i < kappas.size(); ++i) {
+    const bool at_lo = flagged_at.count(kappas[i - 1]) > 0;
+    if (at_lo == (flagged_at.count(kappas[i]) > 0)) continue;
+    if (out.edges.size() == triage_limit::edges_per_group) {
+      out.note =
+          fmt::format("cut: only the first {} edges bisected", triage_limit::edges_per_group);
+      break;
+    }
+    bool converged = false;
+    out.edges.push_back(bisect(kappas[i - 1], kappas[i], at_lo, flagged, out.solves, converged));
+    unconverged += !converged;
+  }
+  if (unconverged > 0 && out.note.empty()) {
+    out.note = fmt::format("cut: {} edges not within {:g} after {} solves", unconverged,
+                           triage_limit::edge_rel, triage_limit::solves_per_edge);
+  }
+  return out;
+}
+
+}  // namespace
+
+Triage run_triage(const Comparison& cmp, const ReproduceContext& context,
+                  const std::string& registry_path) {
+  Triage out;
+  std::map<Group, std::set<double>> groups;  // the kappas of its new flags
+  for (const auto& f : cmp.flags) {
+    // A result the sweep never wrote is for --resume, not for bisection.
+    if (f.known() || f.detail.rfind(std::string(to_string(Status::missing)) + ":", 0) == 0)
+      continue;
+    if (reproduce_command(f, context).empty()) {
+      ++out.not_bisectable;
+      continue;
+    }
+    groups[{{f.method, f.problem.n, f.problem.tf, f.problem.c}, f.kind}].insert(kappa(f.problem));
+  }
+  out.groups_found = groups.size();
+  while (groups.size() > triage_limit::groups) groups.erase(std::prev(groups.end()));
+  if (groups.empty()) return out;
+  std::map<Line, LinePoints> lines;
+  for (const auto& [g, _] : groups) lines[g.line];
+  for (const auto& row : cmp.rows) {
+    const auto it = lines.find({row.result.method, row.problem.n, row.problem.tf, row.problem.c});
+    const Status s = row.result.status;
+    if (it == lines.end() || s == Status::missing) continue;
+    it->second.kappas.insert(kappa(row.problem));
+    it->second.unsafe |=
+        (s == Status::crashed || s == Status::timeout) && !is_candidate(row.result.method);
+  }
+  Prober prober(context, load_registry(registry_path));
+  for (const auto& [g, flagged_at] : groups) {
+    out.groups.push_back(triage_group(g, flagged_at, lines.at(g.line), prober));
+  }
+  return out;
+}
+
+void add_reproduce_and_triage(Json& summary, const Comparison& cmp, const ReproduceContext& context,
+                              const Triage& triage) {
+  auto& flags = summary["flags"];
+  for (std::size_t i = 0; i < cmp.flags.size() && i < flags.size(); ++i) {
+    const std::string command = reproduce_command(cmp.flags[i], context);
+    flags[i]["reproduce"] = command.empty() ? Json() : Json(command);
+  }
+  Json groups = Json::array();
+  for (const auto& g : triage.groups) {
+    groups.push_back({{"method", g.method},
+                      {"kind", g.kind},
+                      {"n", g.n},
+                      {"tf", g.tf},
+                      {"c", g.c},
+                      {"edges", g.edges},
+                      {"solves", g.solves},
+                      {"note", g.note}});
+  }
+  summary["triage"] = groups;
+  summary["triage_limits"] = {{"groups", triage_limit::groups},
+                              {"solves_per_edge", triage_limit::solves_per_edge},
+                              {"edges_per_group", triage_limit::edges_per_group},
+                              {"edge_rel", triage_limit::edge_rel},
+                              {"groups_found", triage.groups_found},
+                              {"not_bisectable_flags", triage.not_bisectable}};
+}
+
+void triage_section(Document& doc, const Triage& triage) {
+  doc.heading("Triage");
+  doc.paragraph(fmt::format(
+      "For each group of new flags (method, kind, n; t_f and c fixed), where along kappa the "
+      "verdict changes: bisected between the neighbouring grid points, re-running the method, "
+      "to {:g} relative (at most {} solves an edge, {} edges a group). Each flag's `reproduce` "
+      "command (summary.json, results.csv) re-runs its case and method and judges it.",
+      triage_limit::edge_rel, triage_limit::solves_per_edge, triage_limit::edges_per_group));
+  if (triage.groups_found > triage.groups.size()) {
+    doc.paragraph(fmt::format("**Cut:** {} groups of new flags; the first {} are bisected.",
+                              triage.groups_found, triage.groups.size()));
+  }
+  if (triage.not_bisectable > 0) {
+    doc.paragraph(fmt::format(
+        "{} new flags compare cases with each other (consistency): no single case reproduces "
+        "them, so they have no `reproduce` command and are not bisected.",
+        triage.not_bisectable));
+  }
+  if (triage.groups.empty()) {
+    doc.paragraph("No group of new flags to bisect.");
+    return;
+  }
+  Table t{{"method", "kind", "n", "t_f", "c", "edges (kappa)", "solves", "note"}, {}};
+  for (const auto& g : triage.groups) {
+    std::string edges;
+    for (double e : g.edges) edges += (edges.empty() ? "" : ", ") + fmt::format("{:.9g}", e);
+    t.rows.push_back({g.method, g.kind, std::to_string(g.n), fmt::format("{}", g.tf),
+                      fmt::format("{}", g.c), edges.empty() ? "none between grid points" : edges,
+                      std::to_string(g.solves), g.note});
+  }
+  doc.table(std::move(t));
+}
+
+}  // namespace arcverify::reports

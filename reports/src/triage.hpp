@@ -1,0 +1,50 @@
+#pragma once
+// Triage (docs/design.md §4.6): for each group of new flags (method, kind, n, with t_f and c
+// fixed) the edges along kappa where the verdict changes, found by bisection between the
+// neighbouring grid points, re-running the method (in this process; a candidate through its
+// process) and judging each probe with the report's comparison on that one case.
+#include <string>
+#include <vector>
+
+#include "arcverify/compare/comparison.hpp"
+#include "arcverify/results/result_json.hpp"
+#include "document.hpp"
+#include "reproduce_command.hpp"
+
+namespace arcverify::reports {
+
+namespace triage_limit {
+inline constexpr std::size_t groups = 20;          // groups bisected; the rest are counted
+inline constexpr int solves_per_edge = 40;         // probes (each the method and its reference)
+inline constexpr std::size_t edges_per_group = 8;  // verdict changes bisected in one group
+// An edge is given when the bracket around it is this narrow, relative to its lower end.
+inline constexpr double edge_rel = 1e-6;
+}  // namespace triage_limit
+
+struct TriageGroup {
+  std::string method, kind;
+  int n = 0;
+  double tf = 0.0, c = 0.0;
+  std::vector<double> edges;  // kappa, ascending; each within edge_rel unless `note` says not
+  int solves = 0;
+  std::string note;  // why it was cut or not bisected; empty when every edge was found
+};
+
+struct Triage {
+  std::vector<TriageGroup> groups;
+  std::size_t groups_found = 0;    // groups of new flags, bisected or not (past the limit)
+  std::size_t not_bisectable = 0;  // new flags of a check across cases (consistency)
+};
+
+// `registry_path`: the registry the comparison used, loaded again for each probe.
+Triage run_triage(const Comparison& comparison, const ReproduceContext& context,
+                  const std::string& registry_path);
+
+// summary.json: every flag's `reproduce` (null for a kind no single case raises) and `triage`.
+void add_reproduce_and_triage(Json& summary, const Comparison& comparison,
+                              const ReproduceContext& context, const Triage& triage);
+
+// The report's "Triage" section.
+void triage_section(Document& doc, const Triage& triage);
+
+}  // namespace arcverify::reports
