@@ -92,12 +92,15 @@ std::string reproduce_command(const Problem& problem, const std::string& method,
   for (const auto& m : methods_for(method, context)) {
     const VariantSpec* v = variant_of(m, context);
     const std::string as = v ? v->base : m;
-    list += (list.empty() ? "" : ",") + as;
+    if (!list.empty()) list += ',';
+    list += as;
     options += option_words(m, as, context);
     if (const CandidateSpec* c = candidate_of(m, context)) {
       std::string command;
-      for (const auto& word : c->command)
-        command += (command.empty() ? "" : " ") + shell_word(word);
+      for (const auto& word : c->command) {
+        if (!command.empty()) command += ' ';
+        command += shell_word(word);
+      }
       candidates += " --candidate " + shell_word(c->name + "=" + command);
     }
   }
