@@ -12,6 +12,8 @@ arcverify_library(reports SOURCES
   src/candidate_verdicts.cpp
   src/baseline.cpp
   src/results_csv.cpp
+  src/reproduce_command.cpp
+  src/triage.cpp
   src/junit.cpp
   src/paper.cpp
   src/reproduce_report.cpp

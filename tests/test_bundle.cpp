@@ -240,7 +240,7 @@ BOOST_AUTO_TEST_CASE(another_machines_environment_is_listed_and_the_verdict_unch
 BOOST_AUTO_TEST_CASE(a_candidate_that_cannot_run_here_is_reported_not_fatal) {
   TempDir t;
   const std::string script = t.path + "/mine.py";
-  fs::copy(ARCVERIFY_SOURCE_DIR "/examples/candidates/closed_form.py", script);
+  fs::copy(ARCVERIFY_SOURCE_DIR "/examples/candidates/closed_form_raw.py", script);
   std::ofstream(t.path + "/grid.toml") << grid_text;
   const auto r = run_arcverify("run -q -j 2 --grid " + t.path + "/grid.toml --methods " +
                                "closed_form --candidate 'mine=python3 " + script + "' --out " +

@@ -60,9 +60,11 @@ std::string report_markdown(const Comparison& cmp, std::span<const CheckSpec> ch
   const reports::BaselineDiff baseline;
   const ToleranceOverrides overrides;
   const std::vector<reports::ProfileCurve> profiles;
+  const reports::ReproduceContext reproduce;
+  const reports::Triage triage;
   return reports::to_markdown(
       reports::report_document({cmp, manifest, verdict, registry, plots, none, baseline, none,
-                                overrides, profiles, checks}));
+                                overrides, profiles, reproduce, triage, checks}));
 }
 
 }  // namespace

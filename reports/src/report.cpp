@@ -22,6 +22,7 @@
 #include "report_document.hpp"
 #include "results_csv.hpp"
 #include "summary_json.hpp"
+#include "triage.hpp"
 
 namespace arcverify::reports {
 namespace {
@@ -119,6 +120,8 @@ ReportOutcome write_report(const ReportOptions& options) {
   const ToleranceOverrides& overrides = grid.tolerances;
   const long long missing = add_missing_rows(grid, {manifest.shard.k, manifest.shard.n}, intake);
   const Comparison cmp = compare(std::move(intake), overrides, load_registry(registry_path));
+  const ReproduceContext reproduce = reproduce_context(grid, options.registry_path);
+  const Triage triage = run_triage(cmp, reproduce, registry_path);
   make_output_directory(out_dir);
 
   ReportOutcome outcome;
@@ -131,6 +134,7 @@ ReportOutcome write_report(const ReportOptions& options) {
     outcome.candidate_verdicts.push_back("candidate " + v.name + ": " + v.verdict);
 
   Summary summary = summary_of(cmp, manifest, outcome.verdict, overrides);
+  add_reproduce_and_triage(summary, cmp, reproduce, triage);
   const BaselineDiff baseline = diff_baseline(base, summary_json(summary));
   if (baseline.present) {
     summary.baseline = {{"source", base.source},
@@ -146,11 +150,11 @@ ReportOutcome write_report(const ReportOptions& options) {
 
   const Document doc =
       report_document({cmp, manifest, outcome.verdict, registry_path, plots, outcome.plot_problem,
-                       baseline, base.source, overrides, curves});
+                       baseline, base.source, overrides, curves, reproduce, triage});
   write_text_atomically(out_dir + "/report.md", to_markdown(doc));
   write_text_atomically(out_dir + "/report.html", to_html(doc));
   write_summary(out_dir + "/summary.json", summary);
-  write_results_csv(out_dir + "/results.csv", cmp);
+  write_results_csv(out_dir + "/results.csv", cmp, reproduce);
   write_text_atomically(out_dir + "/junit.xml", junit_xml(cmp));
   write_text_atomically(out_dir + "/profiles.csv", profiles_csv(curves));
   for (const char* f :

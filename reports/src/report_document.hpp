@@ -11,6 +11,8 @@
 #include "baseline.hpp"
 #include "document.hpp"
 #include "profiles.hpp"
+#include "reproduce_command.hpp"
+#include "triage.hpp"
 
 namespace arcverify::reports {
 
@@ -25,6 +27,8 @@ struct ReportInputs {
   const std::string& baseline_dir;
   const ToleranceOverrides& overrides;
   const std::vector<ProfileCurve>& profiles;
+  const ReproduceContext& reproduce;  // each flag's command (reproduce_command.hpp)
+  const Triage& triage;
   std::span<const CheckSpec> checks = check_table();  // the tolerance table's rows
 };
 

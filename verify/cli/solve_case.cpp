@@ -28,6 +28,10 @@ SolvedCase solve_case(const SolveRequest& request) {
     const std::string name = c.substr(0, c.find('='));
     if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
   }
+  const std::string& reference = reference_method();
+  if (request.with_reference && std::find(names.begin(), names.end(), reference) == names.end()) {
+    names.insert(names.begin(), reference);
+  }
   OptionOverrides overrides;
   for (const auto& o : request.options) add_override(overrides, o);
   solved.results.reserve(names.size());

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "arcverify/results/method_result.hpp"
 #include "arcverify/results/result_fields.hpp"
 #include "arcverify/solver/problem.hpp"
-#include "arcverify/results/method_result.hpp"
 
 namespace arcverify::cli {
 
@@ -19,6 +19,7 @@ struct SolveRequest {
   std::string methods = "all";          // a comma-separated list, or all
   std::vector<std::string> options;     // method.key=value, as -o takes them
   std::vector<std::string> candidates;  // NAME=COMMAND, as --candidate takes them
+  bool with_reference = false;          // the reference first when not named (solve --check)
 };
 
 struct SolvedCase {

@@ -15,6 +15,7 @@ namespace {
 struct SolveArgs {
   SolveRequest request;
   std::string format = "table";
+  SolveCheck check;
 };
 
 std::string show(double v) {
@@ -90,11 +91,18 @@ void print_table(const Problem& problem, const std::vector<MethodResult>& result
 }
 
 int solve(const SolveArgs& args) {
+  SolveRequest request = args.request;
+  request.with_reference = args.check.on;  // the comparison needs the case's reference
+  const SolvedCase solved = solve_case(request);
   if (args.format == "json") {
-    std::cout << solve_json(args.request).dump(2) << "\n";
+    std::cout << solve_to_json(solved.problem, solved.results).dump(2) << "\n";
   } else {
-    const SolvedCase solved = solve_case(args.request);
     print_table(solved.problem, solved.results);
+  }
+  // With --format json stdout stays one JSON document: the verdict goes to stderr.
+  if (args.check.on) {
+    return check_solved_case(args.check, solved.problem, solved.results,
+                             args.format == "json" ? std::cerr : std::cout);
   }
   return exit_code::ok;
 }
@@ -118,6 +126,7 @@ void add_solve_command(CLI::App& app, std::function<int()>& run) {
   add_candidate_option(cmd, args->request.candidates);
   cmd->add_option("--option,-o", args->request.options,
                   "method option override method.key=value (repeatable)");
+  add_check_options(cmd, args->check);
   std::string methods_help = "\nMethods:\n";
   for (const auto& m : all_methods())
     methods_help += fmt::format("  {:<15} {}\n", m.name, m.description);

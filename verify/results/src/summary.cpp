@@ -45,6 +45,7 @@ Summary::Flag flag_from(const Fields& f) {
   flag.known = f.at("known", Kind::boolean).get<bool>();
   flag.finding = f.text("finding");
   flag.over_bound = f.text("over_bound");
+  if (const Json* command = f.find("reproduce", Kind::string_or_null)) flag.reproduce = *command;
   return flag;
 }
 
@@ -87,6 +88,8 @@ Summary summary_from_json(const Json& j, const std::string& where) {
   out.registry = objects_of(s, "registry", finding_from);
   out.tolerances = s.at("tolerances", Kind::object);
   out.manifest = manifest_from_json(s.at("manifest", Kind::object), where, "manifest.");
+  if (const Json* triage = s.find("triage", Kind::array)) out.triage = *triage;
+  if (const Json* limits = s.find("triage_limits", Kind::object)) out.triage_limits = *limits;
   if (const auto it = j.find("baseline"); it != j.end()) out.baseline = *it;
   if (s.find("plots", Kind::object)) {
     const Fields p = s.object("plots");
@@ -117,16 +120,18 @@ Json figures_json(const Summary::MethodFigures& s) {
 }
 
 Json flag_json(const Summary::Flag& f) {
-  return Json{{"case_id", f.case_id},
-              {"case", case_to_json(f.problem)},
-              {"method", f.method},
-              {"kind", f.kind},
-              {"detail", f.detail},
-              {"size", number(f.size)},
-              {"tolerance", number(f.tolerance)},
-              {"known", f.known},
-              {"finding", f.finding},
-              {"over_bound", f.over_bound}};
+  Json j{{"case_id", f.case_id},
+         {"case", case_to_json(f.problem)},
+         {"method", f.method},
+         {"kind", f.kind},
+         {"detail", f.detail},
+         {"size", number(f.size)},
+         {"tolerance", number(f.tolerance)},
+         {"known", f.known},
+         {"finding", f.finding},
+         {"over_bound", f.over_bound}};
+  if (f.reproduce) j["reproduce"] = *f.reproduce;
+  return j;
 }
 
 Json finding_json(const Summary::Finding& k) {
@@ -154,6 +159,8 @@ Json summary_json(const Summary& s) {
   j["registry"] = registry;
   j["tolerances"] = s.tolerances;
   j["manifest"] = manifest_json(s.manifest);
+  if (s.triage) j["triage"] = *s.triage;
+  if (s.triage_limits) j["triage_limits"] = *s.triage_limits;
   if (!s.baseline.is_null()) j["baseline"] = s.baseline;
   if (s.plots) j["plots"] = {{"written", s.plots->written}, {"problem", s.plots->problem}};
   return j;

@@ -42,6 +42,9 @@ struct Summary {
     bool known = false;      // a known finding expects it
     std::string finding;     // that finding's id; empty: a new flag
     std::string over_bound;  // a finding matched it past its bound (then new); else empty
+    // The shell command that re-runs its case and method and judges it (`solve ... --check`),
+    // null where one solve cannot (docs/design.md §4.6); absent in summaries before 0.2.
+    std::optional<Json> reproduce;
   };
   struct Finding {  // a known finding of the registry and its matches in this run
     std::string id;
@@ -68,6 +71,10 @@ struct Summary {
   // here as the JSON object it wrote.
   Json tolerances = Json::object();
   Manifest manifest;
+  // The triage of the new flags and its limits, as the report wrote them (docs/design.md §4.6);
+  // absent in summaries before 0.2.
+  std::optional<Json> triage;
+  std::optional<Json> triage_limits;
   // The change since a baseline, as the report's baseline diff wrote it; null: no baseline.
   Json baseline = nullptr;
   std::optional<Plots> plots;
