@@ -149,7 +149,7 @@ set_tests_properties(default_run PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS l
 # that check can fail: a copy with one block edited must be caught, naming the block.
 # --allow-missing: the `checks` command is not in this binary yet (docs/reference.md says so).
 add_test(NAME docs_current
-         COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/doc-tables --check --allow-missing
+         COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/doc-tables --check
                  --binary $<TARGET_FILE:arcverify>)
 add_test(NAME docs_current_catches_an_edit
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs_stale.sh ${CMAKE_SOURCE_DIR}
