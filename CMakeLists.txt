@@ -72,7 +72,7 @@ if(ARCVERIFY_WERROR)
   target_compile_options(arcverify_warnings INTERFACE -Werror)
 endif()
 
-# One library target per folder (house rule 1): arcverify_NAME with the alias arcverify::NAME,
+# One library target per folder (docs/design.md §8 rule 1): arcverify_NAME with the alias arcverify::NAME,
 # its include/ public, the warnings above private.
 #   arcverify_library(NAME SOURCES a.cpp ... [PUBLIC targets...] [PRIVATE targets...])
 function(arcverify_library name)
@@ -111,7 +111,7 @@ endif()
 include(cmake/man_page.cmake)
 include(cmake/install.cmake)
 
-# The example candidates of DESIGN §8 (the C one is built; the Python ones run as they are).
+# The example candidates of docs/design.md §6 (the C one is built; the Python ones run as they are).
 add_subdirectory(examples/candidates)
 
 if(ARCVERIFY_BUILD_TESTS)

@@ -120,9 +120,9 @@ void BM_prove_interval(benchmark::State& state) {
 
 }  // namespace
 
-// The best-possible methods (DESIGN §7, issue 11's targets): the physical limit's closed form
-// over both branches; the general polynomial at the paper's example by degree; the
-// transcription with N intervals at the example and deep in the cruise regime.
+// The best-possible methods (docs/design.md §2.9, §2.10; targets in docs/performance.md): the
+// physical limit's closed form over both branches; the general polynomial at the paper's example by
+// degree; the transcription with N intervals at the example and deep in the cruise regime.
 void BM_physical_limit_formula(benchmark::State& state) {
   const double kappas[] = {0.01, 0.5, 4.0, 6.875, 25.0, 1e4};
   std::size_t i = 0;
@@ -144,7 +144,7 @@ void BM_bound_method(benchmark::State& state, const char* name, const char* opti
   }
 }
 
-// External candidates (DESIGN §8, issue 10): one case through the C example candidate's process:
+// External candidates (docs/design.md §6): one case through the C example candidate's process:
 // the request written, the response read and parsed, its coefficients judged (fill_derived, as
 // for closed_form). The process is started once, outside the timing.
 void BM_candidate_round_trip(benchmark::State& state) {
@@ -264,7 +264,7 @@ std::function<arcverify::MethodResult(const Problem&, const arcverify::Options&)
   };
 }
 
-// The sweep's own cost per result, apart from its methods (issue 13, item 5): with
+// The sweep's own cost per result, apart from its methods (docs/performance.md, bench.sh): with
 // ARCVERIFY_BENCH_GRID=FILE, that grid swept by one worker with each method replaced by its
 // replay_of. What is left is the worker's run_method, text and writes and the parent's reads and
 // results file: the time a real sweep adds to its methods' own, per result, without their noise.

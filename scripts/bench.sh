@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Issue 13's figures in one run, so that the next person can see whether a change made things
-# faster: the methods' Google Benchmark medians (with issue 11's targets for the bound methods),
+# The figures of docs/performance.md in one run, so that the next person can see whether a change made things
+# faster: the methods' Google Benchmark medians (with the targets of docs/performance.md),
 # the default grid's wall time, the sweep's rate against its methods' own, Ipopt's median per
 # case, MMA at the switch, ISRES, and the report's memory, time and file sizes. Not a test: it
 # prints numbers, and says which targets it meets.
@@ -51,7 +51,7 @@ ARCVERIFY_BENCH_OPTIONS="certified.prove=0" "$bench" \
   --benchmark_repetitions=3 --benchmark_report_aggregates_only=true 2>/dev/null |
   awk '/_median/ { printf "  %-50s %10s %s\n", $1, $2, $3 }' | tee "$scratch/bench.txt"
 echo "  (BM_method: per case, the mean over 8 fixed cases; certified with prove = 0)"
-# Issue 11's targets: the bound methods alternate kappa = 25 and 1e4 (bench_methods.cpp).
+# The targets of docs/performance.md: the bound methods alternate kappa = 25 and 1e4 (bench_methods.cpp).
 median_of() {  # median_of NAME: the median's value in the benchmark's own unit
   awk -v name="$1" '$1 == name "_median" { print $2 }' "$scratch/bench.txt"
 }
@@ -74,7 +74,7 @@ echo "  exit $code; $(grep -m1 -oE '(PASS|FAIL|INCOMPLETE)[^*]*' "$scratch/defau
 verdict "  default grid wall [s]" "$wall" "<=" 20
 echo "  method time sums [s]: $(awk '{ printf "%s %.2f, ", $1, $3 }' "$scratch/default.txt")"
 verdict "  nlopt_mma, all 2,160 cases [s]" "$(figure "$scratch/default.txt" nlopt_mma 3)" "<=" 2
-echo "  nlopt_isres, all 2,160 cases [s]: $(figure "$scratch/default.txt" nlopt_isres 3) (17.2 before issue 13)"
+echo "  nlopt_isres, all 2,160 cases [s]: $(figure "$scratch/default.txt" nlopt_isres 3) (docs/performance.md has its history)"
 echo "  report.html $(stat -c %s "$scratch/default/report.html") B, junit.xml $(stat -c %s "$scratch/default/junit.xml") B"
 echo
 

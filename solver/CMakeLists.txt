@@ -1,6 +1,6 @@
 # The mathematics: problem, normalized form, trajectory, closed and printed forms, certified
 # maximum and certified reference; the general polynomial family and the physical limit
-# (DESIGN §7). Boost and Eigen headers only; no optimizer, no file, no report.
+# (docs/design.md §2.9, §2.10). Boost and Eigen headers only; no optimizer, no file, no report.
 arcverify_library(solver SOURCES
   src/problem.cpp
   src/active_bound.cpp

@@ -1,7 +1,7 @@
-// External candidates (DESIGN §8): the shipped examples pass (Python, C) or earn their flags
-// (the formula as printed); each way of misbehaving costs only its own cases; a claim is judged
-// at its tolerance; what a candidate says stays text in every output; bad --candidate input is
-// refused with exit 2 and nothing written.
+// External candidates (docs/design.md §6): the shipped examples pass (Python, C) or earn their
+// flags (the formula as printed); each way of misbehaving costs only its own cases; a claim is
+// judged at its tolerance; what a candidate says stays text in every output; bad --candidate input
+// is refused with exit 2 and nothing written.
 #define BOOST_TEST_MODULE candidates
 #include <unistd.h>
 

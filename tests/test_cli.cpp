@@ -77,9 +77,9 @@ BOOST_AUTO_TEST_CASE(bad_input_exit_2_one_line_naming_the_value) {
   }
 }
 
-// nlopt:NAME on the command line (issue 10): two algorithms that fit solve the paper's example
-// (n = 5: 1.25 m, hand-derived) within their family's tolerances (MMA's 1e-7, ISRES's 1e-2); one
-// that cannot take the constraint is refused with exit 2 and the list of those that can.
+// nlopt:NAME on the command line (docs/design.md §2.8): two algorithms that fit solve the paper's
+// example (n = 5: 1.25 m, hand-derived) within their family's tolerances (MMA's 1e-7, ISRES's
+// 1e-2); one that cannot take the constraint is refused with exit 2 and the list of those that can.
 BOOST_AUTO_TEST_CASE(solve_takes_any_nlopt_algorithm_that_fits_and_refuses_one_that_does_not) {
   const auto r = run_arcverify(
       "solve --n 5 --tf 5 --phi 1 --c 1 --method nlopt:LD_CCSAQ,nlopt:GN_ORIG_DIRECT_L --format "

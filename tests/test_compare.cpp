@@ -1,4 +1,4 @@
-// The comparison's checks pinned at their tolerances (issue 12, items 1 and 2): for every method
+// The comparison's checks pinned at their tolerances (docs/design.md §5): for every method
 // of the catalogue that has a tolerance, and every check with a tolerance of its own, an error
 // planted at 2x the tolerance is flagged and one at 0.5x is not. The table is the catalogue and
 // the tolerance headers themselves, so a new method or tolerance gets its test. Then the
@@ -310,7 +310,7 @@ BOOST_AUTO_TEST_CASE(the_tolerances_are_the_documented_ones) {
   BOOST_TEST(check_tol::transcription_gap_factor == 2.0);
 }
 
-// The bound checks (DESIGN §7) at their boundaries, on the paper's example at n = 4: the
+// The bound checks (docs/design.md §5) at their boundaries, on the paper's example at n = 4: the
 // two-term optimum (the reference), the limit and two general brackets, planted.
 namespace {
 
@@ -422,7 +422,7 @@ BOOST_AUTO_TEST_CASE(a_transcription_above_the_limit_or_too_far_below_is_caught_
   }
 }
 
-// Bounded known findings (issue 14, item 3), each at its boundary: at the bound every flag is
+// Bounded known findings (docs/design.md §5), each at its boundary: at the bound every flag is
 // known; one past it, that one is new.
 BOOST_AUTO_TEST_CASE(a_known_finding_past_its_max_count_makes_the_excess_new) {
   BOOST_TEST(known_of(5, 5, std::nullopt, 100) == 5);

@@ -1,4 +1,4 @@
-// The sweep's failure paths (issue 9, items 1-4): a write that fails (a file size limit, as a
+// The sweep's failure paths (docs/design.md §4.2): a write that fails (a file size limit, as a
 // full disk), an exception no method may throw, signals at the parent and at a worker, file
 // descriptors a started program would inherit, and what a failed start leaves behind. In
 // process where the test must see the sweep's own state (signal dispositions, descriptors,
@@ -116,7 +116,7 @@ std::string sweep_failure_under_limit(const arcverify::Grid& grid, const std::st
 
 }  // namespace
 
-// Item 1. On the landed main (before issue 9) the writes were unchecked: past the limit the sweep
+// A failed write. Before every write was checked, they were unchecked: past the limit the sweep
 // computed on and dropped every result. Now: exit 3 naming results.jsonl at the first failed
 // write, every line before it intact, and --resume completes the run to the same results.
 BOOST_AUTO_TEST_CASE(a_write_past_the_file_size_limit_stops_with_exit_3_and_resume_completes) {
@@ -325,9 +325,9 @@ BOOST_AUTO_TEST_CASE(a_program_started_by_a_worker_inherits_only_stdio) {
   }
 }
 
-// Issue 13: the report's rows wait in a temporary file in TMPDIR. A TMPDIR that is not a
-// directory is bad input (exit 2); a write refused past the file size limit (a full disk, as
-// far as the writer can tell) is exit 3 naming the directory. Neither writes any document. And
+// The report's rows wait (docs/design.md §4.5) in a temporary file in TMPDIR. A TMPDIR that is not
+// a directory is bad input (exit 2); a write refused past the file size limit (a full disk, as far
+// as the writer can tell) is exit 3 naming the directory. Neither writes any document. And
 // results.csv, the one document streamed, is whole or absent like the others.
 BOOST_AUTO_TEST_CASE(a_report_that_cannot_write_its_rows_says_why_and_leaves_no_partial_file) {
   TempDir t;

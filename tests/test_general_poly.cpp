@@ -1,4 +1,4 @@
-// The general polynomial family (DESIGN §7) against independent truth: Boost's Legendre
+// The general polynomial family (docs/design.md §2.9) against independent truth: Boost's Legendre
 // polynomials, Gauss quadrature of Q, the two-term family embedded in it (its certified maximum
 // and the closed form's coefficients), and dense sampling of h = P^2 + Q^4.
 #define BOOST_TEST_MODULE general_poly

@@ -1,4 +1,4 @@
-// The history of runs (DESIGN §9): the store round-trips a run, refuses what is not one,
+// The history of runs (docs/design.md §7): the store round-trips a run, refuses what is not one,
 // migrates an old schema, survives a killed add and two writers at once; the step detection
 // fires just past its smallest step and not inside it, and never on one noisy night; the trend
 // marks steps and library changes; the CLI refuses bad input and keeps gnuplot's stream clean.

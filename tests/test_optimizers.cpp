@@ -293,12 +293,12 @@ BOOST_AUTO_TEST_CASE(ipopt_from_two_threads_is_serialized_and_correct) {
   }
 }
 
-// DESIGN §7's measured values at the paper's example (kappa = 25, c = 1, s/c): the best
+// docs/science.md §4's values at the paper's example (kappa = 25, c = 1, s/c): the best
 // polynomial of degree 3..7, by both general solvers, each a bracket around the value; the
 // physical limit above them all; the two-term optimum n = 5 below.
 BOOST_AUTO_TEST_CASE(general_polynomials_at_the_papers_example_match_design_section_7) {
   const Problem example{5, 5.0, 1.0, 1.0};
-  constexpr double measured_to = 1e-6;  // DESIGN: "measured to about 1e-7"
+  constexpr double measured_to = 1e-6;  // docs/science.md §4 gives them to about 1e-7
   const std::map<int, double> design{{3, 10.0 / 3}, {4, 10.0 / 3}, {5, 3.5}, {6, 3.5}, {7, 3.8309}};
   const double limit = run_method(*find_method("physical_limit"), example, {}).s_max;
   BOOST_TEST(rel_diff(limit, 3.9487387725027768) <= 1e-15);
@@ -324,9 +324,9 @@ BOOST_AUTO_TEST_CASE(general_polynomials_at_the_papers_example_match_design_sect
 
 // general_poly's exchange is SLSQP's, then Ipopt's from its point and nodes (seed_slsqp = 1, the
 // default); alone (0) Ipopt runs the whole exchange. Both must give the same bracket: the lower
-// ends agree to their feasibility scaling (feasibility_tol 1e-8), both brackets hold DESIGN §7's
-// value, and each is within bracket_tol. At the example (degree 5, 7, 10) and in the cruise
-// (kappa = 1e4).
+// ends agree to their feasibility scaling (feasibility_tol 1e-8), both brackets hold
+// docs/science.md §4's value, and each is within bracket_tol. At the example (degree 5, 7, 10) and
+// in the cruise (kappa = 1e4).
 BOOST_AUTO_TEST_CASE(general_poly_seeded_by_slsqp_gives_the_bracket_of_ipopt_alone) {
   constexpr double scaling = 1e-8;  // GeneralOptions::feasibility_tol
   const Problem example{5, 5.0, 1.0, 1.0}, cruise{5, 10.0, 1e2, 1.0};
@@ -396,8 +396,8 @@ BOOST_AUTO_TEST_CASE(a_seed_that_fails_leaves_the_whole_exchange_to_the_solver) 
   BOOST_TEST(rel_diff(seeded.s_max, alone.s_max) <= 1e-12);
 }
 
-// The transcription approaches the closed form from below as N grows (DESIGN §7), within the
-// gap the check allows; at kappa = 25 and kappa = 0.5 (no cruise).
+// The transcription approaches the closed form from below as N grows (docs/design.md §2.10), within
+// the gap the check allows; at kappa = 25 and kappa = 0.5 (no cruise).
 BOOST_AUTO_TEST_CASE(the_transcription_approaches_the_limit_from_below) {
   for (const Problem p : {Problem{3, 5.0, 1.0, 1.0}, Problem{3, 1.0, 0.5, 1.0}}) {
     const double limit = run_method(*find_method("physical_limit"), p, {}).s_max;
@@ -419,8 +419,8 @@ BOOST_AUTO_TEST_CASE(the_transcription_approaches_the_limit_from_below) {
   }
 }
 
-// nlopt:NAME (issue 10): every NLopt algorithm of this build that can take the problem solves
-// the paper's example (n = 3, 4, 5) to its family's tolerance against certified (the named
+// nlopt:NAME (docs/design.md §2.8): every NLopt algorithm of this build that can take the problem
+// solves the paper's example (n = 3, 4, 5) to its family's tolerance against certified (the named
 // method of its kind: SLSQP, COBYLA, MMA, AUGLAG or ISRES), the AUGLAG family with its default
 // local optimizer.
 BOOST_AUTO_TEST_CASE(every_nlopt_algorithm_that_fits_solves_the_papers_example) {
@@ -469,7 +469,7 @@ BOOST_AUTO_TEST_CASE(an_nlopt_algorithm_that_cannot_take_the_constraint_is_refus
   BOOST_CHECK_THROW(add_override(o, "nlopt:AUGLAG_EQ.local_algorithm=LN_BOBYQA"), InvalidInput);
 }
 
-// Issue 13, item 1: MMA sees the node constraints as one, their maximum. At the switch (two
+// MMA (docs/design.md §2.8) sees the node constraints as one, their maximum. At the switch (two
 // nodes binding at one value of its variable) it converges to the certified optimum; where the
 // maximum changes node at the optimum it runs out of evaluations and the nodes apart finish it.
 // The nodes apart, and a value that is neither, are options too.

@@ -205,7 +205,7 @@ BOOST_AUTO_TEST_CASE(planted_error_is_flagged_exit_1_and_in_the_baseline_diff) {
   BOOST_TEST(junit_top_level(junit, "tests") == sums.at("tests"));
 }
 
-// Issue 13, item 6: the plots of many results aggregate over (n, kappa) cells, so that
+// The plots (docs/design.md §4.6) of many results aggregate over (n, kappa) cells, so that
 // report.html does not grow with the grid. At 2,500 distinct (n, kappa) pairs (10 n x 250 kappa)
 // each is a point of its own; at 2,510 they are binned: 50 kappa bins, at most 500 points.
 BOOST_AUTO_TEST_CASE(plots_aggregate_over_cells_past_the_exact_limit) {
@@ -273,7 +273,7 @@ BOOST_AUTO_TEST_CASE(paper_reproduces_the_example_and_fig2) {
   const auto r = run_arcverify("paper --out " + t.path + "/paper");
   BOOST_TEST(r.exit_code == 0, r.out << r.err);
   BOOST_TEST(r.out.find("REPRODUCED") == 0u, r.out);
-  // DESIGN §7: 10/3 against sqrt(25) + pi/2 - varpi = 3.94874 (84.4 %); degrees 3, 4, 5.
+  // docs/science.md §4: 10/3 against sqrt(25) + pi/2 - varpi = 3.94874 (84.4 %); degrees 3, 4, 5.
   BOOST_TEST(r.out.find("BEST POSSIBLE: the example's best, 3.3333 m (n = 3), is 84.4 % of the "
                         "physical limit 3.9487 m (any trajectory); the best polynomials of "
                         "degree 3, 4, 5 reach 3.3333, 3.3333, 3.5 m") != std::string::npos,
@@ -292,8 +292,8 @@ BOOST_AUTO_TEST_CASE(bad_input_to_report_exits_2) {
   BOOST_TEST(r.err.find("/nonexistent/dir") != std::string::npos, r.err);
 }
 
-// DESIGN §7 at the paper's example (kappa = 25, c = 1): the section's row for n = 5 holds the
-// two-term optimum 1.25, the best quintic 3.5 and the limit 3.94874 (its closed form).
+// docs/science.md §4 at the paper's example (kappa = 25, c = 1): the section's row for n = 5 holds
+// the two-term optimum 1.25, the best quintic 3.5 and the limit 3.94874 (its closed form).
 BOOST_AUTO_TEST_CASE(the_best_possible_section_reports_the_papers_example) {
   TempDir t;
   const auto dir = sweep(t, "best", R"([grid]
@@ -321,7 +321,7 @@ methods = ["certified", "physical_limit", "general_poly_slsqp"]
   BOOST_TEST(r.err.find("plots") == std::string::npos, r.err);  // a grid without optimizers
 }
 
-// Issue 14, item 3: a known finding past its bound fails the run and the report says so. The
+// A known finding (docs/design.md §5) past its bound fails the run and the report says so. The
 // shipped registry with the strict-inequality erratum (36 of 36 cases here) bounded at 35 and
 // at 36: one past it fails, at it passes.
 BOOST_AUTO_TEST_CASE(a_known_finding_past_its_bound_fails_the_run) {
@@ -350,8 +350,9 @@ BOOST_AUTO_TEST_CASE(a_known_finding_past_its_bound_fails_the_run) {
   }
 }
 
-// Named variants (issue 10): a method under a name of its own with other defaults is a row of its
-// own in the tables, the plots and JUnit, its results echo its options; a bad one is refused.
+// Named variants (docs/design.md §4.1): a method under a name of its own with other defaults is a
+// row of its own in the tables, the plots and JUnit, its results echo its options; a bad one is
+// refused.
 BOOST_AUTO_TEST_CASE(a_named_variant_is_a_method_of_its_own_everywhere) {
   TempDir t;
   const std::string grid = R"(

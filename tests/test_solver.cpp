@@ -320,9 +320,10 @@ double limit_by_quadrature(double kappa) {
 }
 
 BOOST_AUTO_TEST_CASE(closed_form_values_of_design_7) {
-  // kappa = 25, the paper's example: sqrt(25) + pi/2 - varpi (varpi to 21 digits, DESIGN §7).
+  // kappa = 25, the paper's example: sqrt(25) + pi/2 - varpi (varpi to 21 digits, docs/design.md
+  // §2.10).
   BOOST_TEST(rel_diff(physical_limit_normalized(25.0), 3.9487387725027768) <= limit_ulps);
-  // kappa = 4 < varpi^2: DESIGN's 40-digit quadrature, 0.96823880251716297...
+  // kappa = 4 < varpi^2: a 40-digit quadrature (docs/design.md §2.10), 0.96823880251716297...
   BOOST_TEST(rel_diff(physical_limit_normalized(4.0), 0.96823880251716297) <= limit_ulps);
 }
 

@@ -1,4 +1,4 @@
-/* An arcverify candidate (DESIGN §8, protocol 1) in one C file: the corrected closed form.
+/* An arcverify candidate (docs/design.md §6, protocol 1) in one C file: the corrected closed form.
  * Built by CMake as build/examples/candidates/closed_form_c;
  *     arcverify run --grid G --candidate c_impl=build/examples/candidates/closed_form_c
  * The requests are arcverify's own, one flat JSON object a line; this reads the fields it

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""An arcverify candidate (DESIGN §8, protocol 1): the corrected closed form, standard library only.
+"""An arcverify candidate (docs/design.md §6, protocol 1): the corrected closed form, standard library only.
 
     arcverify run --grid G --candidate mine="python3 examples/candidates/closed_form_raw.py"
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""An arcverify candidate (DESIGN §8, protocol 1): the paper's formula exactly as printed,
+"""An arcverify candidate (docs/design.md §6, protocol 1): the paper's formula exactly as printed,
 errata included (eqs. (8a), (8b), (10)). Its report shows the flags it earns:
 
     arcverify run --grid G --candidate printed="python3 examples/candidates/printed_formula.py"

@@ -110,7 +110,7 @@ void best_possible_section(Document& doc, const Comparison& cmp) {
   doc.paragraph(
       "The two-term optimum of the paper (certified), the best polynomial of the same degree "
       "(general_poly, general_poly_slsqp: the larger certified lower end) and the physical "
-      "limit of any trajectory (closed form), as shares of the limit (DESIGN §7); the "
+      "limit of any trajectory (closed form), as shares of the limit (docs/science.md §4); the "
       "transcription's share shows how close a direct discretization comes from below. At the "
       "kappa nearest the paper's example (kappa = 25) the values are s/c.");
   Table t{{"n", "kappa values", "two-term / limit", "degree-n polynomial / limit", "kappa near 25",

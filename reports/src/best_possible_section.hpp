@@ -1,6 +1,6 @@
 #pragma once
-// The report's "How far from the best possible" (DESIGN §7): per n, the two-term optimum and
-// the best polynomial of degree n as shares of the physical limit, over kappa and at the
+// The report's "How far from the best possible" (docs/design.md §4.6): per n, the two-term optimum
+// and the best polynomial of degree n as shares of the physical limit, over kappa and at the
 // paper's example, and the best n inside the two-term family.
 // Also its plot: s / s_limit against kappa, a line per n and family.
 #include <optional>

@@ -1,5 +1,5 @@
 #pragma once
-// A verdict per external candidate (DESIGN §8): what it said it is, and whether its results
+// A verdict per external candidate (docs/design.md §6): what it said it is, and whether its results
 // raised new flags, counted by kind. What a candidate said is shown as table text only.
 #include <string>
 #include <vector>

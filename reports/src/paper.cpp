@@ -23,8 +23,8 @@ std::string num(double v) {
   return std::isfinite(v) ? fmt::format("{:.15g}", v) : "-";
 }
 
-// The reader's next question (DESIGN §7) at the example: how far its best, n = 3, is from the
-// best polynomial of each degree and from the physical limit of any trajectory.
+// The reader's next question (docs/science.md §4) at the example: how far its best, n = 3, is from
+// the best polynomial of each degree and from the physical limit of any trajectory.
 std::string best_possible_line() {
   const Problem example{3, 5.0, 1.0, 1.0};
   const MethodResult limit = run_method(*find_method("physical_limit"), example, {});

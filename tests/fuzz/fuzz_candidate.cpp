@@ -1,6 +1,6 @@
-// libFuzzer target: a line a candidate prints (DESIGN §8), judged as the response to a request
-// and as a hello. Nothing it prints may throw, and every message and name it leads to must be
-// valid UTF-8 (the result is written as JSON: nlohmann's dump throws on anything else).
+// libFuzzer target: a line a candidate prints (docs/design.md §6), judged as the response to a
+// request and as a hello. Nothing it prints may throw, and every message and name it leads to must
+// be valid UTF-8 (the result is written as JSON: nlohmann's dump throws on anything else).
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>

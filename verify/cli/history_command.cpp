@@ -1,4 +1,4 @@
-// `arcverify history add|report|list|show`: the store of past runs (DESIGN §9).
+// `arcverify history add|report|list|show`: the store of past runs (docs/design.md §7).
 #include <fmt/format.h>
 
 #include <iostream>

@@ -22,8 +22,8 @@ std::string show(double v) {
   return std::isfinite(v) ? fmt::format("{:.10g}", v) : "-";
 }
 
-// The best-possible methods solve wider problems than the paper's (DESIGN §7): which one each
-// s_max answers, with the bracket where there is one.
+// The best-possible methods solve wider problems than the paper's (docs/design.md §2.9, §2.10):
+// which one each s_max answers, with the bracket where there is one.
 void print_what_each_answers(const Problem& problem, const std::vector<MethodResult>& results) {
   bool any = false;
   for (const auto& r : results) any = any || has_role(r.method, MethodRole::bound);

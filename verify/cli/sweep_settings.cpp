@@ -47,7 +47,7 @@ void greet_candidates(Grid& grid) {
 void add_candidate_option(CLI::App* cmd, std::vector<std::string>& candidates) {
   cmd->add_option("--candidate", candidates,
                   "an external candidate NAME=COMMAND (repeatable; split like a shell, run "
-                  "without one; protocol: README, DESIGN §8)");
+                  "without one; protocol: docs/design.md §6)");
 }
 
 std::string recorded_arguments(const std::string& methods, const std::vector<std::string>& options,

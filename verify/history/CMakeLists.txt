@@ -1,4 +1,4 @@
-# The history of runs (DESIGN §9): the SQLite store, step detection, the trend.
+# The history of runs (docs/design.md §7): the SQLite store, step detection, the trend.
 arcverify_library(history SOURCES
   src/sqlite.cpp
   src/schema.cpp

@@ -49,7 +49,7 @@ void add_candidate(const CandidateSpec& spec) {
   const std::string name = spec.name;
   add_method(
       {name,
-       "external candidate (DESIGN §8): " + spec.command.front(),
+       "external candidate (docs/design.md §6): " + spec.command.front(),
        MethodRole::subject,
        tol::method::closed_form,
        {},

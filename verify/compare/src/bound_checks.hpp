@@ -1,5 +1,5 @@
 #pragma once
-// Internal: the checks of the best-possible methods (DESIGN §7), which solve wider problems
+// Internal: the checks of the best-possible methods (docs/design.md §5), which solve wider problems
 // than the reference and so are judged against each other, per case:
 //   below_two_term   general polynomial of degree m >= n: its upper end below the two-term
 //                    optimum (the family contains it), or its lower end below it by more

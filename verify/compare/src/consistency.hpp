@@ -1,8 +1,8 @@
 #pragma once
-// Internal: the consistency check (DESIGN §4). Cases of equal (n, kappa) are the same normalized
-// problem, so each method's normalized answer theta2 = lambda2 tf^(n-1) must agree over them.
-// The groups are found among the cases first (4 B a case), so that only the rows of a case that
-// shares its (n, kappa) keep an entry (24 B), sorted once: most large grids have none.
+// Internal: the consistency check (docs/design.md §5). Cases of equal (n, kappa) are the same
+// normalized problem, so each method's normalized answer theta2 = lambda2 tf^(n-1) must agree over
+// them. The groups are found among the cases first (4 B a case), so that only the rows of a case
+// that shares its (n, kappa) keep an entry (24 B), sorted once: most large grids have none.
 #include <cstdint>
 #include <string>
 #include <vector>

@@ -5,7 +5,7 @@
 // later pass narrows every wanted rank to the next 16 bits among the values of its class, or,
 // once its class holds at most `collect_limit` values, keeps those and sorts them. At most four
 // passes after the first, usually one. A summary's medians and quantiles over 3,000,000 results
-// then cost two 256 KiB histograms a method, not 16 B a result (issue 13).
+// then cost two 256 KiB histograms a method, not 16 B a result (docs/performance.md, the report).
 #include <cstdint>
 #include <map>
 #include <memory>

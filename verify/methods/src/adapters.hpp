@@ -17,7 +17,7 @@ std::vector<MethodSpec> nlopt_methods();
 bool is_nlopt_algorithm_method(std::string_view method);
 MethodSpec nlopt_algorithm_method(const std::string& method);
 std::vector<std::string> nlopt_algorithm_method_names();
-// The best-possible methods (DESIGN §7): the general polynomial by Ipopt and by SLSQP.
+// The best-possible methods (docs/design.md §2.9): the general polynomial by Ipopt and by SLSQP.
 MethodSpec general_poly_method();
 MethodSpec general_poly_slsqp_method();
 MethodSpec limit_transcription_method();

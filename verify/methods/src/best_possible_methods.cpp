@@ -1,5 +1,6 @@
-// The methods that answer the reader's next question (DESIGN §7): how far the two-term family
-// is from the best polynomial of its degree and from the physical limit of any trajectory.
+// The methods that answer the reader's next question (docs/design.md §2.9, §2.10): how far the
+// two-term family is from the best polynomial of its degree and from the physical limit of any
+// trajectory.
 #include <fmt/format.h>
 
 #include <cmath>
@@ -45,7 +46,7 @@ MethodResult run_physical_limit(const Problem& p) {
 std::vector<MethodSpec> best_possible_methods() {
   std::vector<MethodSpec> methods;
   methods.push_back({"physical_limit",
-                     "the physical limit of any trajectory, in closed form (DESIGN §7)",
+                     "the physical limit of any trajectory, in closed form (docs/design.md §2.10)",
                      MethodRole::bound,
                      tol::method::physical_limit,
                      {},

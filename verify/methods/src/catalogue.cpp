@@ -27,8 +27,8 @@ CertifiedOptions certified_options_from(const Options& o) {
   return {option_double(o, "lower_step"), as_int("max_rounds"), as_int("samples")};
 }
 
-// The reference's interval proved in ball arithmetic (issue 12): said in the result, with the
-// reason where the proof fails (the interval then rests on the rounding model).
+// The reference's interval proved in ball arithmetic (docs/design.md §2.5): said in the result,
+// with the reason where the proof fails (the interval then rests on the rounding model).
 void attach_proof(const Problem& p, MethodResult& r) {
   if (r.status != Status::ok || !r.lambda2_interval) return;
   const IntervalProof proof = prove_interval(p, r.lambda2_interval->first,

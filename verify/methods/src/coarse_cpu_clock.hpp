@@ -2,10 +2,10 @@
 // Internal: a cheaper process CPU clock for Ipopt's timers.
 //
 // Ipopt 3.11 times every task of every iteration with getrusage(RUSAGE_SELF) and has no option
-// to stop: about 108 calls an iteration, at 1.6 us each on this machine's paravirtualized kernel
-// (a system call; CLOCK_MONOTONIC, from the vDSO, costs 29 ns), a third of an iteration of the
-// two-variable problem. Ipopt reads the clock for its timing statistics, which arcverify never
-// prints, and for max_cpu_time, which it sets to seconds.
+// to stop: about a hundred system calls an iteration, where CLOCK_MONOTONIC comes from the vDSO
+// without one; on a paravirtualized kernel that is a large share of an iteration of the
+// two-variable problem (docs/performance.md). Ipopt reads the clock for its timing statistics,
+// which arcverify never prints, and for max_cpu_time, which it sets to seconds.
 //
 // While a CoarseCpuClock lives on a thread, getrusage(RUSAGE_SELF) on that thread answers from
 // a copy at most `max_age` old (CLOCK_MONOTONIC), so that a run of calls costs one system call.

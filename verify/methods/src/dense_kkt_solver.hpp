@@ -24,9 +24,9 @@ constexpr int kkt_dimension(int variables, int equalities, int inequalities) {
   return variables + equalities + 2 * inequalities;
 }
 // The largest dimension given to the dense solver; above it a solve keeps MUMPS. The
-// factorization costs dim^3 / 3 flops (netlib BLAS, unblocked): general_poly at degree 7
-// (dimension 143) was faster dense, 3.3 against 3.8 ms, at degree 10 (186) slower, 8.4
-// against 7.7 ms (bench_methods).
+// factorization costs dim^3 / 3 flops (netlib BLAS, unblocked): dense wins at small dimensions
+// and loses past about this one (bench_methods' general_poly at degrees 7 and 10;
+// docs/performance.md).
 inline constexpr int dense_kkt_max_dimension = 160;
 
 // The values of a method's option linear_solver: "auto" (the dense solver up to

@@ -1,7 +1,7 @@
 #pragma once
-// Internal: the exchange method on the general polynomial problem (DESIGN §7), and its two-sided
-// certificate. Solve on the node set; find the worst point of [0, 1] by the certified maximum;
-// add it and re-solve from the last point. At the end the point scaled into certified
+// Internal: the exchange method on the general polynomial problem (docs/design.md §2.9), and its
+// two-sided certificate. Solve on the node set; find the worst point of [0, 1] by the certified
+// maximum; add it and re-solve from the last point. At the end the point scaled into certified
 // feasibility is the lower end of the bracket, the Lagrangian dual with the solver's (or
 // estimated) multipliers the upper end.
 #include <Eigen/Dense>
@@ -38,8 +38,8 @@ struct GeneralOptions {
   // Certified max |a| / Phi - 1 that ends the exchange; the scaling into feasibility then costs
   // the lower end at most this (relative).
   double feasibility_tol = 1e-8;
-  // (upper - lower) / lower of an ok result. The dual end loosens at large kappa: measured up to
-  // 3.8e-4 (Ipopt, n = 10, kappa = 1e6, grids/best_possible.toml); 1e-6 at kappa = 25.
+  // (upper - lower) / lower of an ok result. The dual end loosens at large kappa (how much, on
+  // grids/best_possible.toml: docs/science.md); the default leaves room for it.
   double bracket_tol = 1e-3;
 };
 

@@ -1,6 +1,6 @@
 #pragma once
-// Internal: the general polynomial problem of DESIGN §7 on a node set, shared by Ipopt and
-// NLopt so that both solve exactly the same thing.
+// Internal: the general polynomial problem of docs/design.md §2.9 on a node set, shared by Ipopt
+// and NLopt so that both solve exactly the same thing.
 //
 // Variables y with c = U y, U = min(kappa, sqrt(kappa)) (Q is O(kappa) for small kappa, where P
 // binds, and O(sqrt(kappa)) for large, where Q^4 does), so y is O(1):

@@ -142,9 +142,9 @@ void configure(Ipopt::OptionsList& opts, const Options& o, const GeneralFormulat
   opts.SetStringValue("nlp_scaling_method", "none");
   opts.SetIntegerValue("mumps_mem_percent", 1000);
   // The variables are O(1) by construction (general_formulation), so MUMPS's own scaling of
-  // the KKT matrix buys nothing here and costs a fifth of each iteration; one refinement step
-  // less per solve too (Ipopt still refines when the residual asks). Degree 7 and 10 at the
-  // bench's two cases: 97 -> 53 and 120 -> 71 ms, with the mirrored nodes.
+  // the KKT matrix buys nothing here and costs time in each iteration; one refinement step
+  // less per solve too (Ipopt still refines when the residual asks). The effect on
+  // BM_method/general_poly: docs/performance.md.
   opts.SetIntegerValue("mumps_scaling", 0);
   opts.SetIntegerValue("mumps_permuting_scaling", 0);
   opts.SetIntegerValue("min_refinement_steps", 0);

@@ -78,9 +78,9 @@ GeneralInnerOutcome general_slsqp_solve(const Options& o, const GeneralFormulati
 }
 
 MethodSpec general_poly_slsqp_method() {
-  // SLSQP returns no multipliers: the estimated ones make the dual end much looser (measured up
-  // to 4.7e-2 relative, n = 11, kappa = 0.01, grids/best_possible.toml), so its bracket is a
-  // cross-check of the lower end more than a certificate of optimality.
+  // SLSQP returns no multipliers: the estimated ones make the dual end much looser (how much:
+  // docs/science.md, on grids/best_possible.toml), so its bracket is a cross-check of the lower
+  // end more than a certificate of optimality.
   GeneralOptions own_defaults;
   own_defaults.bracket_tol = 0.1;
   Options defaults = general_option_list(own_defaults);

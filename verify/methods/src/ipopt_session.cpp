@@ -12,8 +12,8 @@ namespace arcverify::detail {
 namespace {
 
 // Ipopt 3.11 with Debian's sequential MUMPS is not thread-safe: two solves at once in one
-// process crash inside dmumps or return a wrong answer (DESIGN §3). Every solve in this process
-// holds this lock; parallelism comes from worker processes.
+// process crash inside dmumps or return a wrong answer (docs/design.md §2.7). Every solve in this
+// process holds this lock; parallelism comes from worker processes.
 std::mutex& ipopt_lock() {
   static std::mutex lock;
   return lock;

@@ -1,6 +1,6 @@
-// The physical limit by direct transcription (DESIGN §7), an independent numerical check of its
-// closed form: u = w' piecewise constant on N intervals, so w is piecewise linear, and since w^4
-// is convex the constraint u^2 + w^4 <= kappa^2 at both ends of each interval is the constraint
+// The physical limit by direct transcription (docs/design.md §2.10), an independent numerical check
+// of its closed form: u = w' piecewise constant on N intervals, so w is piecewise linear, and since
+// w^4 is convex the constraint u^2 + w^4 <= kappa^2 at both ends of each interval is the constraint
 // on all of it. Every feasible point is a trajectory; scaled into feasibility exactly checked,
 // its distance is a certified lower bound of the limit, which must approach it from below as N
 // grows. Ipopt with sparse exact derivatives (two per constraint, a tridiagonal Hessian).

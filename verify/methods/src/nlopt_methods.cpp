@@ -70,10 +70,9 @@ std::function<void(const Options&)> options_check(NloptForm form) {
 }
 
 // ISRES's population of 25 (not NLopt's 20 (n + 1) = 40) spends the same evaluations in more
-// generations: 30 % faster on the default grid and as accurate. At high degree it ends more
-// often with every node slack: on n = 24, 28, ..., 60 at 19 kappa each, 25 failed 28 of 95 cases
-// from n = 40 up and none below, NLopt's 10. So above population_up_to_degree (36, the last
-// degree measured clean) the population is NLopt's.
+// generations: faster on the default grid and as accurate. At high degree it ends more often
+// with every node slack, so above population_up_to_degree (the last degree where it stayed
+// clean; docs/performance.md) the population is NLopt's.
 Options population_for_degree(const Options& o, int n) {
   if (!has_option(o, "population_up_to_degree") || n <= option_int(o, "population_up_to_degree")) {
     return o;
@@ -199,7 +198,7 @@ MethodSpec nlopt_algorithm_method(const std::string& method) {
   }
   // Two variables with the equality only where a gradient method takes equalities itself
   // (SLSQP); elsewhere the equality is eliminated exactly, which every other algorithm handles
-  // better than a penalized (AUGLAG) or sampled (ISRES, COBYLA) equality: measured, README.
+  // better than a penalized (AUGLAG) or sampled (ISRES, COBYLA) equality (docs/design.md §2.8).
   const NloptForm form = a->equality && a->gradient && !a->needs_local ? NloptForm::two_variables
                                                                        : NloptForm::one_variable;
   const Family family = family_of(*a);

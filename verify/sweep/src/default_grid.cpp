@@ -5,8 +5,8 @@ namespace arcverify {
 
 // n 3..12; kappa over both regimes (1e-2..1e6) and closely around each n's switch; three t_f
 // and three c, so every (n, kappa) appears 9 times (the equal-kappa consistency check).
-// 10 x (15 + 9) x 3 x 3 = 2160 cases. Every method but limit_transcription (30-60 ms a case,
-// which would add about 40 s with two workers): grids/best_possible.toml runs it.
+// 10 x (15 + 9) x 3 x 3 = 2160 cases. Every method but limit_transcription, the slowest by far
+// (docs/performance.md): grids/best_possible.toml runs it.
 const std::string& default_grid_text() {
   static const std::string text = R"(# arcverify built-in default grid
 [grid]

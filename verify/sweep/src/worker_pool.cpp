@@ -207,7 +207,8 @@ void WorkerPool::record_lost(std::size_t task, Status status, const std::string&
 }
 
 // Tasks go out in batches, so that a worker costs the sweep a message and a write per batch,
-// not per task: at most max_batch (with 64, the fastest methods' sweep was about 4 % slower),
+// not per task: at most max_batch (a larger one slowed the fastest methods' sweep:
+// docs/performance.md),
 // and fewer as the end nears (a quarter of a fair share), so that no worker holds the last
 // tasks while the others idle. Each worker holds two batches, so that the next one is already
 // in its pipe when it ends one (with one, it idled for the parent's read, record and answer

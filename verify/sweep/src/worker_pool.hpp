@@ -1,5 +1,5 @@
 #pragma once
-// Internal to the sweep: worker processes fed over pipes (DESIGN §3). Ipopt 3.11 is not
+// Internal to the sweep: worker processes fed over pipes (docs/design.md §4.2). Ipopt 3.11 is not
 // thread-safe, and a process also isolates a crash: a worker that dies or passes the case
 // timeout costs its task alone, recorded as crashed / timeout, and is replaced.
 #include <sys/types.h>

@@ -40,7 +40,8 @@ void check_baseline(const ReportOptions& options);
 struct PaperOutcome {
   bool reproduced = false;
   std::string verdict;
-  std::string best_possible;  // one line: the example against the physical limit (DESIGN §7)
+  std::string
+      best_possible;  // one line: the example against the physical limit (docs/science.md §4)
   bool plots_written = false;
   std::string plot_problem;
   std::vector<std::string> files;

@@ -1,7 +1,7 @@
 #pragma once
 // trend.md and trend.html (self-contained, gnuplot SVG) from the history store: per method,
 // across the stored runs of one grid, the ok rate, worst error, worst violation and median
-// time, with steps marked and library-version changes on the axis (DESIGN §9).
+// time, with steps marked and library-version changes on the axis (docs/design.md §7).
 #include <string>
 #include <vector>
 

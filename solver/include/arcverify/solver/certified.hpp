@@ -1,7 +1,7 @@
 #pragma once
 // The certified reference: the true optimum of the two-term problem, without the paper's
-// reasoning (DESIGN §1). theta2* = min over tau of the largest feasible theta2 at tau, bracketed
-// as [lo, hi] with lo certified feasible on the whole interval.
+// reasoning (docs/design.md §2.4). theta2* = min over tau of the largest feasible theta2 at tau,
+// bracketed as [lo, hi] with lo certified feasible on the whole interval.
 #include <optional>
 #include <string>
 #include <utility>

@@ -1,5 +1,5 @@
 #pragma once
-// The paper's closed form with its errata corrected (eqs. 8a, 8b, 10; DESIGN §1).
+// The paper's closed form with its errata corrected (eqs. 8a, 8b, 10; docs/design.md §2.1).
 #include "arcverify/solver/derived.hpp"
 #include "arcverify/solver/problem.hpp"
 

@@ -1,5 +1,6 @@
 #pragma once
-// The paper's errata (DESIGN §1), each checked on a problem: does it bite here, and by how much.
+// The paper's errata (docs/design.md §2.2), each checked on a problem: does it bite here, and by
+// how much.
 #include <string>
 #include <vector>
 

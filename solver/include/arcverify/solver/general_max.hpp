@@ -1,7 +1,7 @@
 #pragma once
 // The certified maximum of h = P^2 + Q^4 over [0, 1] for any coefficient vector of the general
-// polynomial family (DESIGN §7), by Bernstein subdivision: on a piece of [0, 1] the Bernstein
-// coefficients of P and Q enclose their ranges, so (max |p_i|)^2 + (max |q_i|)^4 bounds h
+// polynomial family (docs/design.md §2.9), by Bernstein subdivision: on a piece of [0, 1] the
+// Bernstein coefficients of P and Q enclose their ranges, so (max |p_i|)^2 + (max |q_i|)^4 bounds h
 // there, and a piece's end values are evaluations. Pieces are split (de Casteljau, halves)
 // best bound first until the best bound is within the relative tolerance of the best value.
 // Every coefficient carries its rounding bound, grown by each split, so the result is a

@@ -1,6 +1,6 @@
 #pragma once
-// The general polynomial family of degree m (DESIGN §7): theta of degree m, in normalized time
-// tau = t / t_f:
+// The general polynomial family of degree m (docs/design.md §2.9): theta of degree m, in normalized
+// time tau = t / t_f:
 //   Q(tau) = theta' t_f = tau (1 - tau) r(tau),  r = sum_{k=0}^{m-3} c_k L_k(2 tau - 1),
 // with L_k the Legendre polynomials (shifted Legendre in tau: monomials are hopeless past
 // m ~ 10). P = Q' = theta'' t_f^2. At rest at both ends by construction (Q(0) = Q(1) = 0),

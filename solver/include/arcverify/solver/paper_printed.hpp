@@ -1,6 +1,6 @@
 #pragma once
-// The paper's formula exactly as printed, errata included (DESIGN §1), so that a report can show
-// per erratum where the printed formula departs from the corrected one.
+// The paper's formula exactly as printed, errata included (docs/design.md §2.2), so that a report
+// can show per erratum where the printed formula departs from the corrected one.
 #include <optional>
 
 #include "arcverify/solver/derived.hpp"

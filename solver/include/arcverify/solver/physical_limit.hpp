@@ -1,6 +1,6 @@
 #pragma once
-// The physical limit (DESIGN §7): the largest distance of any trajectory at all, not only a
-// polynomial, from rest to rest in t_f with |a| <= Phi on the arc. With w = theta' t_f and
+// The physical limit (docs/design.md §2.10): the largest distance of any trajectory at all, not
+// only a polynomial, from rest to rest in t_f with |a| <= Phi on the arc. With w = theta' t_f and
 // u = w': maximize the integral of w over [0, 1] subject to u^2 + w^4 <= kappa^2,
 // w(0) = w(1) = 0. The optimum accelerates on the friction circle, cruises at w = sqrt(kappa)
 // if it can, and brakes symmetrically.

@@ -37,7 +37,7 @@ int checked_degree(double n);
 // Throws InvalidInput unless n, t_f, Phi, c are in the domain (see limits).
 void validate(const Problem& problem);
 
-// kappa = Phi t_f^2 / c [-]: with n it fixes the normalized optimum (DESIGN §1).
+// kappa = Phi t_f^2 / c [-]: with n it fixes the normalized optimum (docs/design.md §1).
 double kappa(const Problem& problem);
 
 }  // namespace arcverify

@@ -25,7 +25,7 @@ inline constexpr double accel_rounding_ulps = 4.0;
 // difference of their values.
 inline constexpr double root_bracket_width = 1e-14;
 
-// closed_form against certified (issue 2): relative error of s_max and lambda2.
+// closed_form against certified (docs/design.md §5): relative error of s_max and lambda2.
 inline constexpr double closed_form_vs_certified = 1e-12;
 // Certified max |a|/Phi of a method's optimum may exceed 1 by this much and still be feasible.
 inline constexpr double closed_form_feasibility = 1e-12;

@@ -1,5 +1,5 @@
 #pragma once
-// Trajectory evaluation for any coefficients, raw and in the normalized form of DESIGN §1.
+// Trajectory evaluation for any coefficients, raw and in the normalized form of docs/design.md §1.
 #include <vector>
 
 #include "arcverify/solver/problem.hpp"
@@ -41,7 +41,7 @@ State evaluate(const Problem& problem, Coefficients coefficients, double t);
 // count >= 2 states at equally spaced times from 0 to t_f inclusive.
 std::vector<State> sample_profile(const Problem& problem, Coefficients coefficients, int count);
 
-// Normalized derivatives at tau in [0, 1] (DESIGN §1): Q = theta' t_f, P = theta'' t_f^2.
+// Normalized derivatives at tau in [0, 1] (docs/design.md §1): Q = theta' t_f, P = theta'' t_f^2.
 struct NormalizedDerivatives {
   double q = 0.0;  // theta' t_f [rad]
   double p = 0.0;  // theta'' t_f^2 [rad]

@@ -11,11 +11,11 @@ inline constexpr double consistency_exact = 1e-12;
 // The same spread for an optimizer, as a multiple of its s_max tolerance: two results each
 // within the tolerance of the reference may differ by twice it.
 inline constexpr double consistency_optimizer_factor = 2.0;
-// The best-possible checks (DESIGN §7) between certified ends: a certified lower end may pass a
-// certified upper end only by rounding.
+// The best-possible checks (docs/design.md §5) between certified ends: a certified lower end may
+// pass a certified upper end only by rounding.
 inline constexpr double bound_rounding = 1e-12;
 // limit_transcription with N intervals may fall short of the limit by this / N (relative): the
-// gap measured is O(1/N), at most 0.95 / N (N = 50, kappa = 1e6; README, best possible).
+// gap is O(1/N), and this factor leaves room above the largest seen (docs/science.md).
 inline constexpr double transcription_gap_factor = 2.0;
 // An external candidate's claimed s_max against c theta(t_f) from its own coefficients
 // (relative): the same number computed two ways differs by rounding, a few 1e-16.

@@ -1,7 +1,7 @@
 #pragma once
-// The comparison (DESIGN §4): every (case, method) against the reference of its case, each check
-// with a named tolerance; a broken check is a flag; the registry of known findings marks the
-// flags it expects.
+// The comparison (docs/design.md §4.5): every (case, method) against the reference of its case,
+// each check with a named tolerance; a broken check is a flag; the registry of known findings marks
+// the flags it expects.
 #include <cmath>
 #include <cstdint>
 #include <iterator>

@@ -13,8 +13,8 @@ namespace arcverify {
 struct Flag;
 struct Problem;
 
-// Where a finding may occur (DESIGN §9): each given range narrows it, bounds inclusive. A flag
-// outside is not matched by the entry.
+// Where a finding may occur (docs/design.md §5): each given range narrows it, bounds inclusive. A
+// flag outside is not matched by the entry.
 struct FindingWhere {
   std::optional<std::pair<double, double>> n, kappa;
   // |kappa / kappa_switch(n) - 1| <= this: near the closed form's switch between regimes.

@@ -1,7 +1,7 @@
 #pragma once
-// The history of runs (DESIGN §9): one SQLite file. What a run keeps: its manifest (revision,
-// library versions, grid hash, host, times), per-method figures, flags by kind and by known
-// finding, the verdict, and its whole summary.json (a later report's baseline).
+// The history of runs (docs/design.md §7): one SQLite file. What a run keeps: its manifest
+// (revision, library versions, grid hash, host, times), per-method figures, flags by kind and by
+// known finding, the verdict, and its whole summary.json (a later report's baseline).
 //
 // Safe for several writers: WAL journal, a busy timeout, and each run added in one
 // BEGIN IMMEDIATE transaction, so two runs appending at once both land and a killed add leaves

@@ -1,6 +1,6 @@
 #pragma once
-// The trend over stored runs of one grid (DESIGN §9): per method and figure, the series across
-// runs, its steps (step_detection.hpp) and whether each is a regression; and where library
+// The trend over stored runs of one grid (docs/design.md §7): per method and figure, the series
+// across runs, its steps (step_detection.hpp) and whether each is a regression; and where library
 // versions changed between runs.
 #include <optional>
 #include <string>

@@ -1,6 +1,6 @@
 #pragma once
-// What each best-possible method (role bound, DESIGN §7) answers, for the checks, the reports
-// and the solve table: they ask this, never a method's name.
+// What each best-possible method (role bound, docs/design.md §2.9, §2.10) answers, for the checks,
+// the reports and the solve table: they ask this, never a method's name.
 #include <optional>
 #include <string_view>
 

@@ -21,7 +21,7 @@ enum class MethodRole {
   subject,    // the closed form under test: exact against the reference
   printed,    // the formula as printed: expected to differ, judged by its errata
   optimizer,  // a numerical optimizer of the same problem: within its own tolerance
-  bound,      // the answer to a wider problem (DESIGN §7): judged by the bound checks
+  bound,  // the answer to a wider problem (docs/design.md §2.9, §2.10): judged by the bound checks
 };
 std::string_view to_string(MethodRole role);
 

@@ -1,6 +1,6 @@
 #pragma once
-// The semi-infinite constraint done properly (DESIGN §2): solve on the node set, find the worst
-// point of the continuous interval with the certified maximum, add it as a node and re-solve
+// The semi-infinite constraint done properly (docs/design.md §2.6): solve on the node set, find the
+// worst point of the continuous interval with the certified maximum, add it as a node and re-solve
 // from the last point, up to a bound on rounds. Shared by every optimizer adapter.
 #include <array>
 #include <functional>
@@ -19,7 +19,7 @@ struct InnerOutcome {
   std::array<double, 2> y{0.0, 0.0};  // the point, in the formulation's variables
   bool point_usable = false;          // y holds a point worth judging (even after a failure)
   // The solver stopped abnormally (roundoff, line-search failure) after writing y: the point
-  // is judged by the certified check alone (DESIGN §2).
+  // is judged by the certified check alone (docs/design.md §2.6).
   bool judge_point = false;
   long long iterations = 0;
   long long evaluations = 0;

@@ -1,6 +1,6 @@
 #pragma once
-// The options of the exchange method (DESIGN §2), defined once: every optimizer starts from
-// these defaults, states its own departures from them by name, and echoes all of them.
+// The options of the exchange method (docs/design.md §2.6), defined once: every optimizer starts
+// from these defaults, states its own departures from them by name, and echoes all of them.
 #include "arcverify/results/method_result.hpp"
 
 namespace arcverify {

@@ -1,6 +1,6 @@
 #pragma once
-// The discretized max-distance problem shared by every optimizer (DESIGN §2), so that Ipopt and
-// NLopt solve exactly the same thing.
+// The discretized max-distance problem shared by every optimizer (docs/design.md §2.6), so that
+// Ipopt and NLopt solve exactly the same thing.
 //
 // Variables y = (theta1, theta2) / U, with U an a-priori upper bound on theta2* (the smallest
 // single-point bound over a few uniform tau: valid whichever points bind, and within a modest

@@ -1,6 +1,6 @@
 #pragma once
 // A proof, in ball arithmetic (Arb), of the certified reference's interval for the two-term
-// problem (DESIGN §1): theta2* is in [theta2(lower), theta2(upper)] because
+// problem (docs/design.md §2.5): theta2* is in [theta2(lower), theta2(upper)] because
 //   - the at-rest trajectory at the lower end (theta2 = lambda2 t_f^(n-1) and theta1 =
 //     -(n-1)/n theta2, both exactly, as balls, its derivatives in the factored form
 //     Q = (n-1) theta2 tau^(n-2) (1 - tau)) has max over tau in [0, 1] of P^2 + Q^4 <=

@@ -33,9 +33,9 @@ class OptionsText {
 // The text of the numbers written lately, by their bits, for a writer of many lines: the
 // methods of one case give many of the same numbers (closed_form's and certified's lambda1,
 // lambda2 and s_max agree to the last bit; certified's interval ends at its lambda2; 1.0 is
-// everywhere), and a number's shortest digits (Ryu, 33 ns) were a third of a worker's own time.
-// 64 slots, each number in the one its bits hash to: 47 % of the numbers other than zeros in
-// the lines of bench.sh's fast sweep are found (256 slots would find 53 %, all 57 %).
+// everywhere), and a number's shortest digits (Ryu) are a large share of a worker's own time.
+// 64 slots, each number in the one its bits hash to (how many it finds, and the alternatives
+// tried: docs/performance.md).
 class NumberText {
  public:
   static constexpr std::size_t longest = 24;  // "-2.2250738585072014e-308"

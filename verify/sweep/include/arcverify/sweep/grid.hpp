@@ -1,5 +1,5 @@
 #pragma once
-// Grid files (TOML) and their deterministic expansion into cases (DESIGN §3).
+// Grid files (TOML) and their deterministic expansion into cases (docs/design.md §4.1).
 //
 //   [grid]                      # each axis: a list, or { linspace = [start, stop, count] },
 //   n = { range = [3, 12] }     # { logspace = [start, stop, count] } (values, geometric), and

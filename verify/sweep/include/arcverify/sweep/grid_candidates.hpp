@@ -1,5 +1,5 @@
 #pragma once
-// External candidates in grid files and manifests (DESIGN §8):
+// External candidates in grid files and manifests (docs/design.md §6):
 //   [candidates.mine]
 //   command = ["python3", "impl.py"]   # argv, no shell (or one string, split like a shell)
 //   case_timeout_s = 10.0              # optional: per case [s]

@@ -1,5 +1,5 @@
 #pragma once
-// A deterministic slice of a grid, so that the grid runs as a job array (DESIGN §3).
+// A deterministic slice of a grid, so that the grid runs as a job array (docs/design.md §4.4).
 #include <cstddef>
 #include <string>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The sweep (DESIGN §3): a grid's cases x methods, run by worker processes, streamed to
+// The sweep (docs/design.md §4.2): a grid's cases x methods, run by worker processes, streamed to
 // DIR/results.jsonl one line per (case, method) as they finish, beside DIR/manifest.json.
 #include <stdexcept>
 #include <string>
