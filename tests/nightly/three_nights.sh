@@ -35,8 +35,12 @@ steps=$(sed -n '/^## Steps/,/^## /p' "$md" | grep -c '^| [a-z]' || true)
 [ "$steps" = 2 ] || fail "trend.md lists $((steps - 1)) steps, expected exactly the planted one"
 html="$work/nightly/trend/trend.html"
 xmllint --noout "$html" || fail "trend.html is not well-formed"
+# One plot per figure with data: the grid has no certified reference, so no s_max error is
+# measured; that figure is none ("–"), not a flat line at 0, and gets no plot.
 plots=$(grep -c '<svg' "$html")
-[ "$plots" -ge 4 ] || fail "trend.html has $plots plots, expected one per figure (4)"
+[ "$plots" = 3 ] || fail "trend.html has $plots plots, expected one per figure with data (3)"
+errors=$(sed -n '/^## worst relative s_max error/,/^## /p' "$md" | grep -c '^| [a-z_]* | – | – |' || true)
+[ "$errors" = 2 ] || fail "trend.md shows a worst s_max error where none was measured"
 if grep -Eq '(src|href)="(https?:)?//' "$html"; then fail "trend.html fetches from the network"; fi
 runs=$("$arcverify" history list --db "$work/nightly/history.sqlite" | tail -n +2 | wc -l)
 [ "$runs" = 3 ] || fail "the store holds $runs runs, expected 3"

@@ -7,8 +7,8 @@
 // group of its own: when it is stopped the whole group is ended, so that nothing it started
 // outlives it.
 #include "arcverify/candidates/candidate_spec.hpp"
-#include "arcverify/solver/problem.hpp"
 #include "arcverify/results/method_result.hpp"
+#include "arcverify/solver/problem.hpp"
 
 namespace arcverify {
 
