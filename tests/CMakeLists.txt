@@ -147,7 +147,6 @@ set_tests_properties(default_run PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS l
 
 # docs/reference.md's generated tables are those of the built binary (scripts/doc-tables), and
 # that check can fail: a copy with one block edited must be caught, naming the block.
-# --allow-missing: the `checks` command is not in this binary yet (docs/reference.md says so).
 add_test(NAME docs_current
          COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/doc-tables --check
                  --binary $<TARGET_FILE:arcverify>)
