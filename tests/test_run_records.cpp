@@ -229,7 +229,8 @@ BOOST_AUTO_TEST_CASE(a_summary_with_a_baseline_and_numbers_json_has_no_words_for
               1e-8,
               false,
               "",
-              "a-finding"},
+              "a-finding",
+              std::nullopt},
              {"n3_tf5_phi1_c1",
               {3, 5.0, 1.0, 1.0},
               "alpha",
@@ -239,7 +240,8 @@ BOOST_AUTO_TEST_CASE(a_summary_with_a_baseline_and_numbers_json_has_no_words_for
               0.0,
               true,
               "a-finding",
-              ""}};
+              "",
+              std::nullopt}};
   s.registry = {{"a-finding", "why", 1, "at most 1", 1, 1, false}};
   s.tolerances = {{"methods", {{"zeta", {{"s_max_rel", 1e-8}}}}}, {"end_velocity_rel", 1e-9}};
   s.manifest.grid = {"default", "h", 2, "[grid]\n"};

@@ -5,6 +5,7 @@
 #include "arcverify/history/history_store.hpp"
 #include "arcverify/results/atomic_file.hpp"
 #include "arcverify/results/result_line.hpp"
+#include "arcverify/results/summary.hpp"
 #include "json_to_python.hpp"
 
 namespace py = pybind11;
@@ -28,15 +29,14 @@ py::dict result_columns(const std::string& run) {
 }
 
 py::dict summary_columns(const std::string& run) {
-  const std::string path = file_in(run, "summary.json");
-  const Json summary = read_json_file(path);
-  if (!summary.contains("methods") || !summary["methods"].is_object()) {
-    throw InvalidInput(path + ": not a summary (no \"methods\" object)");
-  }
+  // The typed reader (every key checked, as the history store and a baseline read it) and the
+  // writer's own keys for each method's figures.
+  const Summary summary = read_summary(file_in(run, "summary.json"));
   Columns columns;
-  for (const auto& [method, figures] : summary["methods"].items()) {
+  for (const auto& [method, figures] : summary.methods) {
     Json row{{"method", method}};
-    for (const auto& [key, value] : figures.items()) row[key] = value;
+    const Json written = figures_json(figures);  // named: a temporary would die before the loop
+    for (const auto& [key, value] : written.items()) row[key] = value;
     columns.add_row(row);
   }
   return columns.as_dict();

@@ -28,9 +28,9 @@ Summary::MethodFigures method_figures(const MethodSummary& s) {
 }  // namespace
 
 Summary::Flag flag_record(const Flag& f) {
-  return {f.case_id,  f.problem,   f.method,    std::string(check_name(f.kind)),
-          f.detail,   f.size,      f.tolerance, f.known(),
-          f.known_id, f.over_bound};
+  return {f.case_id,  f.problem,    f.method,    std::string(check_name(f.kind)),
+          f.detail,   f.size,       f.tolerance, f.known(),
+          f.known_id, f.over_bound, std::nullopt};
 }
 
 Summary summary_of(const Comparison& cmp, const Manifest& manifest, const std::string& verdict,

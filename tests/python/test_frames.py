@@ -54,6 +54,17 @@ def test_summary_one_row_per_method_in_the_reports_order(small_run):
     assert certified["results"] == summary["methods"]["certified"]["results"] == 12
 
 
+def test_a_summary_with_a_mistyped_figure_is_refused_naming_the_key(small_run, tmp_path):
+    # The typed reader (the one the history store and a baseline use), not key by key: a
+    # figure of the wrong type is an error, not a column of strings.
+    run = copy_of(small_run, tmp_path)
+    summary = json.loads((run / "summary.json").read_text())
+    summary["methods"]["certified"]["ok"] = "twelve"
+    (run / "summary.json").write_text(json.dumps(summary))
+    with pytest.raises(ValueError, match=r"summary\.json.*ok"):
+        arcverify.read_summary(run)
+
+
 def test_history_one_row_per_stored_run(small_run, tmp_path):
     db = tmp_path / "history.sqlite"
     run_cli("history", "add", "--db", str(db), str(small_run))

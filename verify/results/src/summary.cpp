@@ -102,8 +102,6 @@ Summary read_summary(const std::string& path) {
   return summary_from_json(read_json_file(path), path);
 }
 
-namespace {
-
 Json figures_json(const Summary::MethodFigures& s) {
   return {{"results", s.results},
           {"ok", s.ok},
@@ -118,6 +116,8 @@ Json figures_json(const Summary::MethodFigures& s) {
           {"tolerance_s_max", number(s.tolerance_s_max)},
           {"tolerance_feasibility", number(s.tolerance_feasibility)}};
 }
+
+namespace {
 
 Json flag_json(const Summary::Flag& f) {
   Json j{{"case_id", f.case_id},

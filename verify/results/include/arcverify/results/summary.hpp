@@ -89,6 +89,8 @@ Summary summary_from_json(const Json& j, const std::string& where);
 Summary read_summary(const std::string& path);
 
 Json summary_json(const Summary& summary);
+// One method's figures as summary.json's "methods" holds them (the writer's own keys).
+Json figures_json(const Summary::MethodFigures& figures);
 // Atomically (atomic_file.hpp).
 void write_summary(const std::string& path, const Summary& summary);
 
