@@ -386,7 +386,7 @@ BOOST_AUTO_TEST_CASE(the_trajectory_is_the_optimum_and_on_the_friction_circle) {
           if (ends[i + 1] <= ends[i]) continue;
           distance += boost::math::quadrature::gauss_kronrod<double, 61>::integrate(
               [&](double tau) { return static_cast<double>(trajectory.at(tau).w); }, ends[i],
-              ends[i + 1], 15, 1e-15);
+              ends[i + 1], 10, 1e-14);
         }
         BOOST_TEST(rel_diff(distance, limit.distance) <= limit_vs_quadrature);
       }
