@@ -143,7 +143,8 @@ set_tests_properties(nightly_recipes PROPERTIES LABELS fast TIMEOUT 60)
 add_test(NAME default_run
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:arcverify>
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/default_run -P ${CMAKE_CURRENT_SOURCE_DIR}/default_run.cmake)
-set_tests_properties(default_run PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS long)
+set_tests_properties(default_run PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS long
+                     FIXTURES_SETUP default_grid_run)
 
 # docs/reference.md's generated tables are those of the built binary (scripts/doc-tables), and
 # that check can fail: a copy with one block edited must be caught, naming the block.
@@ -154,6 +155,21 @@ add_test(NAME docs_current_catches_an_edit
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs_stale.sh ${CMAKE_SOURCE_DIR}
                  $<TARGET_FILE:arcverify>)
 set_tests_properties(docs_current docs_current_catches_an_edit PROPERTIES LABELS "fast;docs" TIMEOUT 300)
+
+# docs/evidence.md's quick sections are what today's code gives (scripts/evidence --check re-runs
+# them: seeded families, the default grid, the best-possible grid, the paper, the bad input; it
+# takes the default grid from default_run's output rather than sweeping it twice), and that check
+# can fail: an edited quick section is caught, naming it, and the header and slow sections are not
+# compared. Label evidence, outside -L fast (the whole ctest, as CI runs it, includes it).
+add_test(NAME evidence_current
+         COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/evidence --check --build ${CMAKE_BINARY_DIR}
+                 --default-run ${CMAKE_CURRENT_BINARY_DIR}/default_run
+                 --keep ${CMAKE_CURRENT_BINARY_DIR}/evidence.md)
+set_tests_properties(evidence_current PROPERTIES LABELS evidence TIMEOUT 600
+                     FIXTURES_REQUIRED default_grid_run)
+add_test(NAME evidence_current_catches_an_edit
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/evidence_stale.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(evidence_current_catches_an_edit PROPERTIES LABELS "fast;evidence")
 
 # Formatting is part of the test run: any diff against .clang-format fails it.
 find_program(ARCVERIFY_CLANG_FORMAT clang-format)
