@@ -13,7 +13,8 @@ arcverify_library(bundle SOURCES
   src/archive.cpp
   src/environment.cpp
   src/bundle.cpp
-  src/result_index.cpp
+  src/pair_positions.cpp
+  src/ordered_results.cpp
   src/result_match.cpp
   src/reproduce.cpp
   PUBLIC arcverify::sweep arcverify::results

@@ -11,7 +11,7 @@ namespace {
 struct ReproduceArgs {
   std::string archive, out, shard;
   std::optional<int> jobs;
-  bool quiet = false;
+  bool quiet = false, resume = false;
 };
 
 // Prints the verdict, then each result that differs beyond tolerance (as listed), then the files.
@@ -22,9 +22,10 @@ int reproduce_main(const ReproduceArgs& a) {
   o.jobs = jobs_from(a.jobs);
   o.shard_given = !a.shard.empty();
   if (o.shard_given) o.shard = parse_shard(a.shard);
+  o.resume = a.resume;
   o.progress = !a.quiet;
   o.command = "arcverify reproduce " + a.archive + " --out " + a.out +
-              (a.shard.empty() ? "" : " --shard " + a.shard);
+              (a.shard.empty() ? "" : " --shard " + a.shard) + (a.resume ? " --resume" : "");
   const bundle::Reproduction r = bundle::reproduce_bundle(o);
   const auto files = reports::write_reproduce_report(r);
   std::cout << reports::reproduce_verdict(r) << "\n";
@@ -53,10 +54,15 @@ void add_reproduce_command(CLI::App& app, std::function<int()>& run) {
       "Check a bundle's SHA256SUMS, re-run every recorded case and method here, compare result "
       "by result. Exit 0: nothing differs beyond tolerance, 1: something does, 2: bad bundle");
   cmd->add_option("BUNDLE", a->archive, "the archive `arcverify bundle` wrote")->required();
-  cmd->add_option("--out", a->out, "a new directory for the re-run and reproduce.md/.html/.json")
+  cmd->add_option("--out", a->out,
+                  "a new directory for the re-run and reproduce.md/.html/.json (with --resume: "
+                  "the one a stopped reproduce left)")
       ->required();
   cmd->add_option("--jobs,-j", a->jobs, "worker processes (default: the number of cores)");
   cmd->add_option("--shard", a->shard, "K/N: reproduce this part of the recorded cases");
+  cmd->add_flag("--resume", a->resume,
+                "complete the reproduction a stop (a signal, a kill) left in --out: the results "
+                "there are kept, the rest re-run");
   cmd->add_flag("--quiet,-q", a->quiet, "no progress on stderr");
   cmd->callback([a, &run] { run = [a] { return reproduce_main(*a); }; });
 }

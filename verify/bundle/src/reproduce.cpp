@@ -14,7 +14,7 @@
 #include "arcverify/results/atomic_file.hpp"
 #include "arcverify/sweep/manifest.hpp"
 #include "arcverify/sweep/sweep.hpp"
-#include "result_index.hpp"
+#include "compare_results.hpp"
 #include "result_match.hpp"
 
 namespace arcverify::bundle {
@@ -56,8 +56,12 @@ void check_options(const ReproduceOptions& o) {
     throw InvalidInput(o.archive + ": no such file (give a bundle made by `arcverify bundle`)");
   }
   if (o.out_dir.empty()) throw InvalidInput("--out DIR is needed");
-  if (fs::exists(o.out_dir))
-    throw InvalidInput("--out " + o.out_dir + ": exists; give a new directory");
+  if (fs::exists(o.out_dir) && !o.resume) {
+    throw InvalidInput("--out " + o.out_dir +
+                       ": exists; give a new directory, or --resume to complete it");
+  }
+  if (o.resume && fs::exists(o.out_dir) && !fs::is_directory(o.out_dir))
+    throw InvalidInput("--out " + o.out_dir + ": not a directory; cannot resume");
   const fs::path parent = fs::absolute(o.out_dir).parent_path();
   if (!fs::is_directory(parent)) {
     throw InvalidInput("--out " + o.out_dir + ": its directory " + parent.string() +
@@ -65,10 +69,9 @@ void check_options(const ReproduceOptions& o) {
   }
 }
 
-// The recorded grid, less the candidates that cannot start or greet here (each named in
-// `unavailable`, its results then missing).
-Grid grid_here(const Grid& recorded, std::vector<std::string>& unavailable) {
-  Grid grid = recorded;
+// The recorded methods that can run here: the candidates that cannot start or greet here are
+// named in `unavailable` (their results then missing); the others' hellos go into the grid.
+std::vector<std::string> methods_here(Grid& grid, std::vector<std::string>& unavailable) {
   std::vector<std::string> methods;
   for (const auto& m : grid.methods) {
     const CandidateSpec* spec = find_candidate(m);
@@ -82,8 +85,7 @@ Grid grid_here(const Grid& recorded, std::vector<std::string>& unavailable) {
     }
     methods.push_back(m);
   }
-  if (methods.size() != grid.methods.size()) set_methods(grid, methods);
-  return grid;
+  return methods;
 }
 
 Shard shard_of(const Manifest& manifest, const ReproduceOptions& o, const std::string& where) {
@@ -119,30 +121,22 @@ ResultDifference missing_difference(const std::string& case_id, const std::strin
   return d;
 }
 
-// One pair of the index, judged.
-void compare_pair(Reproduction& r, Listing& listing, const Grid& grid, std::size_t t,
-                  const detail::ResultIndex& index, std::uint64_t at_recorded, std::uint64_t at_now,
-                  detail::LineReader& recorded, detail::LineReader& now) {
-  const std::string id = grid.cases[index.case_of(t)].id();
-  const std::string& method = grid.methods[index.method_of(t)];
+// One pair judged: its line in each file, or null where the file has none.
+void compare_pair(Reproduction& r, Listing& listing, const Grid& grid,
+                  const detail::PairPositions& positions, std::uint64_t t,
+                  const std::string* recorded, const std::string* now) {
+  const std::string id = grid.cases[positions.case_of(t)].id();
+  const std::string& method = grid.methods[positions.method_of(t)];
   ResultDifference d;
-  if (at_recorded == detail::no_line || at_now == detail::no_line) {
+  if (recorded == nullptr || now == nullptr) {
     const bool unavailable =
         std::any_of(r.unavailable.begin(), r.unavailable.end(),
                     [&](const std::string& u) { return u.rfind(method + ":", 0) == 0; });
-    d = missing_difference(id, method, at_recorded != detail::no_line,
+    d = missing_difference(id, method, recorded != nullptr,
                            unavailable ? "none: the candidate cannot run here" : "none");
   } else {
-    const Json a = Json::parse(recorded.at(at_recorded));
-    const Json b = Json::parse(now.at(at_now));
-    if (a.value("case_id", "") != id || b.value("case_id", "") != id ||
-        a.value("method", "") != method || b.value("method", "") != method) {
-      throw std::runtime_error(
-          fmt::format("reproduce: the index of case {} method {} found "
-                      "another line (a key collision)",
-                      id, method));
-    }
-    d = detail::match_results(a, b, effective_tolerance(method, grid.tolerances));
+    d = detail::match_results(Json::parse(*recorded), Json::parse(*now),
+                              effective_tolerance(method, grid.tolerances));
   }
   r.counts.add(d.agreement);
   r.per_method[method].add(d.agreement);
@@ -161,20 +155,57 @@ void compare_pair(Reproduction& r, Listing& listing, const Grid& grid, std::size
   }
 }
 
+// DIR/.reproduce-sort: the sorted runs of both files, made afresh (a stale one from a killed
+// reproduce is removed) and removed however the comparison ends.
+class SortDirectory {
+ public:
+  explicit SortDirectory(const std::string& out_dir) : path_(out_dir + "/.reproduce-sort") {
+    fs::remove_all(path_);
+    fs::create_directories(path_ + "/recorded");
+    fs::create_directories(path_ + "/now");
+  }
+  ~SortDirectory() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+  }
+  SortDirectory(const SortDirectory&) = delete;
+  SortDirectory& operator=(const SortDirectory&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+}  // namespace
+
+namespace detail {
+
+// Both files read in the shard's pair order (ordered_results.hpp) and walked side by side.
 void compare_results(Reproduction& r, const Grid& grid, const std::string& recorded_path,
-                     const std::string& now_path) {
-  const detail::ResultIndex index(grid, r.shard);
-  const std::vector<std::uint64_t> at_recorded = index.locate(recorded_path);
-  const std::vector<std::uint64_t> at_now = index.locate(now_path);
-  detail::LineReader recorded(recorded_path), now(now_path);
+                     const std::string& now_path, const std::string& out_dir,
+                     std::size_t run_bytes) {
+  const PairPositions positions(grid, r.shard);
+  const SortDirectory sort(out_dir);
+  OrderedResults recorded(recorded_path, positions, sort.path() + "/recorded", run_bytes);
+  OrderedResults now(now_path, positions, sort.path() + "/now", run_bytes);
   Listing listing;
-  for (std::size_t t = 0; t < index.size(); ++t) {
-    compare_pair(r, listing, grid, t, index, at_recorded[t], at_now[t], recorded, now);
+  OrderedLine a, b;
+  bool more_a = recorded.next(a), more_b = now.next(b);
+  for (std::uint64_t t = 0; t < positions.size(); ++t) {
+    const bool at_a = more_a && a.position == t, at_b = more_b && b.position == t;
+    compare_pair(r, listing, grid, positions, t, at_a ? &a.text : nullptr,
+                 at_b ? &b.text : nullptr);
+    if (at_a) more_a = recorded.next(a);
+    if (at_b) more_b = now.next(b);
   }
   for (auto* list : {&listing.differ, &listing.missing, &listing.within}) {
     for (auto& d : *list) r.differences.push_back(std::move(d));
   }
 }
+
+}  // namespace detail
+
+namespace {
 
 // Extracts and checks the bundle in `partial`; returns the directory of its files.
 std::string checked_bundle(const ReproduceOptions& o, const Partial& partial) {
@@ -228,14 +259,32 @@ void AgreementCounts::add(Agreement a) {
   }
 }
 
-Reproduction reproduce_bundle(const ReproduceOptions& o) {
-  check_options(o);
-  Partial partial(o.out_dir);
-  const std::string relative = checked_bundle(o, partial);
-  const std::string where = o.archive + ": " + relative.substr(9) + "/manifest.json";
-  const Manifest manifest = read_manifest(partial.path() + "/" + relative + "/manifest.json");
-  register_run_candidates(manifest, where);  // the run's candidates are re-run here
-  const Grid recorded = recorded_grid(manifest, where);
+namespace {
+
+// The bundle checked in `partial` becomes DIR; with --resume of an existing DIR, the bundle's
+// files there must be this bundle's, intact (the sweep's resume then checks the grid and shard).
+void adopt(const ReproduceOptions& o, Partial& partial, const std::string& relative) {
+  if (!(o.resume && fs::exists(o.out_dir))) {
+    partial.commit(o.out_dir);
+    return;
+  }
+  const std::string there = o.out_dir + "/" + relative;
+  if (!fs::is_regular_file(there + "/SHA256SUMS") ||
+      sha256_of_file(there + "/SHA256SUMS") !=
+          sha256_of_file(partial.path() + "/" + relative + "/SHA256SUMS")) {
+    throw InvalidInput("--resume: " + o.out_dir + " holds no reproduction of " + o.archive +
+                       " (its " + relative + "/SHA256SUMS differs or is missing)");
+  }
+  try {
+    check_sha256sums(there);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(fmt::format("--resume: {}: {}; nothing run", there, e.what()));
+  }
+}
+
+Reproduction start_reproduction(const ReproduceOptions& o, const Manifest& manifest,
+                                const Grid& recorded, const std::string& relative,
+                                const std::string& where) {
   Reproduction r;
   r.archive = o.archive;
   r.out_dir = o.out_dir;
@@ -246,20 +295,39 @@ Reproduction reproduce_bundle(const ReproduceOptions& o) {
   r.recorded_host = manifest.host;
   r.recorded_end = manifest.end.value_or("");
   r.methods = recorded.methods;
-  const Grid here = grid_here(recorded, r.unavailable);
+  return r;
+}
+
+}  // namespace
+
+Reproduction reproduce_bundle(const ReproduceOptions& o) {
+  check_options(o);
+  Partial partial(o.out_dir);
+  const std::string relative = checked_bundle(o, partial);
+  const std::string where = o.archive + ": " + relative.substr(9) + "/manifest.json";
+  const Manifest manifest = read_manifest(partial.path() + "/" + relative + "/manifest.json");
+  register_run_candidates(manifest, where);  // the run's candidates are re-run here
+  Grid grid = recorded_grid(manifest, where);
+  Reproduction r = start_reproduction(o, manifest, grid, relative, where);
+  const std::vector<std::string> here = methods_here(grid, r.unavailable);
   const Json environment = read_json_file(partial.path() + "/" + relative + "/environment.json");
   r.environment_here = environment_json(tool_versions());
   r.environment_differences = environment_differences(environment, r.environment_here);
-  partial.commit(o.out_dir);
+  adopt(o, partial, relative);
 
   SweepOptions s;
   s.out_dir = o.out_dir;
   s.jobs = o.jobs;
   s.shard = r.shard;
+  s.resume = o.resume;
   s.progress = o.progress;
   s.command = o.command;
-  run_sweep(here, s);
-  compare_results(r, recorded, r.recorded_dir + "/results.jsonl", o.out_dir + "/results.jsonl");
+  // One grid in memory: swept with the methods that run here, compared with every recorded one.
+  if (here.size() != r.methods.size()) set_methods(grid, here);
+  run_sweep(grid, s);
+  if (here.size() != r.methods.size()) set_methods(grid, r.methods);
+  detail::compare_results(r, grid, r.recorded_dir + "/results.jsonl", o.out_dir + "/results.jsonl",
+                          o.out_dir);
   write_json_atomically(o.out_dir + "/environment.json", r.environment_here);
   return r;
 }

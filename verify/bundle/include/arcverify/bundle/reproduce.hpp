@@ -3,8 +3,8 @@
 // records, result by result. The recorded grid (manifest.json, recorded_grid) is swept again
 // with every recorded method, option, seed and candidate into DIR (the sweep's manifest.json
 // and results.jsonl); the bundle's files go to DIR/recorded/. The two results files are then
-// read in case order through an index of their lines' offsets (16 bytes a result, as the sweep's
-// own bookkeeping), so a bundle of any size reproduces in the sweep's memory.
+// sorted on disk into the shard's case order in bounded memory and walked side by side, so a
+// bundle of any size reproduces in the sweep's memory.
 #include <map>
 #include <string>
 #include <vector>
@@ -16,8 +16,11 @@ namespace arcverify::bundle {
 
 struct ReproduceOptions {
   std::string archive;  // the bundle, a .tar.gz
-  std::string out_dir;  // must not exist
-  int jobs = 1;         // the sweep's worker processes
+  std::string out_dir;  // must not exist, unless `resume`
+  // Complete the reproduction a stop left in out_dir (the sweep's --resume); a new one when
+  // out_dir does not exist.
+  bool resume = false;
+  int jobs = 1;  // the sweep's worker processes
   bool shard_given = false;
   Shard shard;  // with shard_given: this part of the recorded cases (a whole run only)
   bool progress = true;
@@ -76,9 +79,10 @@ struct Reproduction {
   bool reproduced() const { return counts.differ == 0; }
 };
 
-// Throws InvalidInput (exit 2) before anything is run or left on disk: an existing DIR, a file
-// that is not a bundle, a SHA256SUMS mismatch or a file missing (named), a --shard of a bundle
-// that is itself a shard. Interrupted when the sweep is stopped by a signal.
+// Throws InvalidInput (exit 2) before anything is run or left on disk: an existing DIR (without
+// `resume`), a file that is not a bundle, a SHA256SUMS mismatch or a file missing (named), a
+// --shard of a bundle that is itself a shard; with `resume`, a DIR holding another bundle's
+// reproduction, or another shard's. Interrupted when the sweep is stopped by a signal.
 Reproduction reproduce_bundle(const ReproduceOptions& options);
 
 }  // namespace arcverify::bundle
