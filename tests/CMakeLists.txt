@@ -74,8 +74,10 @@ arcverify_test(test_triage arcverify::verify)
 add_dependencies(test_triage arcverify)
 arcverify_test(test_history arcverify::reports SQLite::SQLite3)
 add_dependencies(test_history arcverify)
-# bundle and reproduce, checked with GNU tar and sha256sum
-arcverify_test(test_bundle arcverify::solver)
+# bundle and reproduce, checked with GNU tar and sha256sum; and reproduce's comparison in bounded
+# memory, internal to verify/bundle/src
+arcverify_test(test_bundle arcverify::bundle)
+target_include_directories(test_bundle PRIVATE ${CMAKE_SOURCE_DIR}/verify/bundle/src)
 add_dependencies(test_bundle arcverify)
 # The typed run records against a run directory an earlier version wrote (tests/data/main_run).
 arcverify_test(test_run_records arcverify::verify)

@@ -13,6 +13,17 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <random>
+#include <thread>
+
+#include "arcverify/sweep/grid.hpp"
+#include "compare_results.hpp"
 #include "test_support.hpp"
 
 using arcverify::test::occurrences;
@@ -260,6 +271,66 @@ BOOST_AUTO_TEST_CASE(a_candidate_that_cannot_run_here_is_reported_not_fatal) {
   BOOST_TEST(j["unavailable_candidates"].size() == 1u);
 }
 
+// `arcverify reproduce -q -j 1 ARCHIVE --out OUT` started as a child of the test, killed with
+// SIGKILL once its results.jsonl holds `at_least` lines and before it holds `before`; false
+// when it finished first.
+bool kill_reproduce_mid_sweep(const std::string& archive, const std::string& out,
+                              std::size_t at_least, std::size_t before) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    dup2(null, 1);
+    dup2(null, 2);
+    execl(ARCVERIFY_EXE, "arcverify", "reproduce", "-q", "-j", "1", archive.c_str(), "--out",
+          out.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  std::size_t lines = 0;
+  for (int tries = 0; tries < 6000 && lines < at_least; ++tries) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    lines =
+        occurrences(fs::exists(out + "/results.jsonl") ? slurp(out + "/results.jsonl") : "", "\n");
+  }
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFSIGNALED(status) && lines >= at_least && lines < before;
+}
+
+BOOST_AUTO_TEST_CASE(a_reproduce_killed_mid_sweep_completes_with_resume) {
+  TempDir t;
+  // ISRES (seeded) is slow enough a result to be killed among them.
+  std::ofstream(t.path + "/grid.toml") << "[grid]\nn = [3, 4, 5, 6]\nkappa = { linspace = [0.5, "
+                                          "40.0, 8] }\ntf = [1.0]\nc = [1.0]\n[run]\nmethods = "
+                                          "[\"closed_form\", \"nlopt_isres\"]\n";
+  constexpr std::size_t results = 32 * 2;
+  const std::string run = t.path + "/run", archive = t.path + "/r.tar.gz", out = t.path + "/o";
+  BOOST_TEST_REQUIRE(
+      run_arcverify("run -q -j 2 --grid " + t.path + "/grid.toml --out " + run).exit_code == 0);
+  BOOST_TEST_REQUIRE(run_arcverify("bundle " + run + " --out " + archive).exit_code == 0);
+  BOOST_TEST_REQUIRE(kill_reproduce_mid_sweep(archive, out, 4, results));
+  // Without --resume the directory is refused, with the way out named.
+  const auto refused = run_arcverify("reproduce -q " + archive + " --out " + out);
+  BOOST_TEST(refused.exit_code == 2);
+  BOOST_TEST(refused.err.find("--resume") != std::string::npos, refused.err);
+  // Another bundle's reproduction is not completed from this one's directory.
+  const auto other = run_arcverify("reproduce -q --resume " + bundled().archive + " --out " + out);
+  BOOST_TEST(other.exit_code == 2, other.out << other.err);
+  BOOST_TEST(other.err.find("holds no reproduction of") != std::string::npos, other.err);
+  const auto r = run_arcverify("reproduce -q -j 2 --resume " + archive + " --out " + out);
+  BOOST_TEST_REQUIRE(r.exit_code == 0, r.out << r.err);
+  const json j = reproduce_json(out);
+  BOOST_TEST(
+      j["identical"].get<std::size_t>() + j["within_tolerance"].get<std::size_t>() == results,
+      j.dump());
+  BOOST_TEST(j["differ"] == 0);
+  BOOST_TEST(j["missing"] == 0);
+  // Every result once (a second one is refused by the comparison), and the resume recorded.
+  BOOST_TEST(occurrences(slurp(out + "/results.jsonl"), "\n") == results);
+  BOOST_TEST(json::parse(slurp(out + "/manifest.json"))["resumed"].size() == 1u);
+  BOOST_TEST(!fs::exists(out + "/.reproduce-sort"));
+}
+
 BOOST_AUTO_TEST_CASE(bad_input_is_refused_with_one_line_and_nothing_written) {
   const Bundled& b = bundled();
   TempDir t;
@@ -309,3 +380,160 @@ BOOST_AUTO_TEST_CASE(the_paper_packs_the_same_way) {
   expect_refused(run_arcverify("reproduce " + t.path + "/paper.tar.gz --out " + t.path + "/z"),
                  "arcverify paper", t.path + "/z");
 }
+
+// reproduce's comparison (verify/bundle/src/compare_results.hpp) on files written here: lines
+// in any order, sorted on disk in runs of any size (one line a run, past the merge's fan-in, or
+// one run for the file), must give the verdicts the pairs call for, whatever the order.
+namespace {
+
+namespace bd = arcverify::bundle::detail;
+using arcverify::bundle::Agreement;
+using arcverify::bundle::Reproduction;
+
+// 75 cases x 2 methods: 150 pairs, more than limits::reproduce_merge_fan_in runs of one line.
+const char* const stream_grid_text = R"(
+[grid]
+n = [3, 4, 5]
+kappa = { linspace = [1.0, 25.0, 25] }
+tf = [1.0]
+c = [1.0]
+[run]
+methods = ["closed_form", "certified"]
+)";
+constexpr double closed_form_s_max_rel = 1e-12;  // tol::closed_form_vs_certified
+
+std::string result_line(const std::string& id, const std::string& method, double s_max) {
+  return json{{"case_id", id}, {"method", method}, {"status", "ok"}, {"s_max", s_max}}.dump();
+}
+
+struct StreamFiles {
+  TempDir t;
+  arcverify::Grid grid = arcverify::parse_grid(stream_grid_text, "stream.toml");
+  std::vector<std::string> recorded, now;  // lines, in grid order before the edits below
+  // Edits by (case, method index): case 4's closed_form missing here, case 7's certified missing
+  // in the record, case 10's closed_form 2x its tolerance away, case 13's 0.5x.
+  StreamFiles() {
+    for (std::size_t c = 0; c < grid.cases.size(); ++c) {
+      for (const std::string& m : grid.methods) {
+        const double s = 1.0 + static_cast<double>(c);
+        recorded.push_back(result_line(grid.cases[c].id(), m, s));
+        const bool cf = m == "closed_form";
+        if (cf && c == 4) continue;
+        const double rel = cf && c == 10   ? 2 * closed_form_s_max_rel
+                           : cf && c == 13 ? 0.5 * closed_form_s_max_rel
+                                           : 0.0;
+        now.push_back(result_line(grid.cases[c].id(), m, s * (1 + rel)));
+      }
+    }
+    recorded.erase(recorded.begin() + 7 * 2 + 1);
+    // Results of no pair of the grid, on both sides: passed over.
+    recorded.push_back(result_line("n9_tf1_phi1_c1", "closed_form", 1.0));
+    now.push_back(result_line(grid.cases[0].id(), "ipopt", 1.0));
+  }
+  // The lines written to NAME, shuffled by a fixed seed when `shuffle`; `tail` appended as is.
+  std::string write(const std::string& name, std::vector<std::string> lines, bool shuffle,
+                    const std::string& tail = "") const {
+    if (shuffle) std::shuffle(lines.begin(), lines.end(), std::mt19937(7));
+    std::string text;
+    for (const auto& l : lines) text += l + "\n";
+    return arcverify::test::write_file(t.path, name, text + tail);
+  }
+  Reproduction compare(const std::string& a, const std::string& b, arcverify::Shard shard,
+                       std::size_t run_bytes) const {
+    Reproduction r;
+    r.shard = shard;
+    bd::compare_results(r, grid, a, b, t.path, run_bytes);
+    BOOST_TEST(!fs::exists(t.path + "/.reproduce-sort"), "the sorted runs were left");
+    return r;
+  }
+};
+
+long long in_shard_count(const arcverify::Shard& s, std::initializer_list<std::size_t> cases) {
+  long long k = 0;
+  for (std::size_t c : cases) k += arcverify::in_shard(c, s) ? 1 : 0;
+  return k;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(streaming_comparison)
+
+BOOST_AUTO_TEST_CASE(every_order_and_run_size_gives_the_same_verdicts) {
+  const StreamFiles f;
+  const std::string rec = f.write("recorded.jsonl", f.recorded, false);
+  const std::string now = f.write("now.jsonl", f.now, true);
+  const std::string rec_shuffled = f.write("recorded_shuffled.jsonl", f.recorded, true);
+  json first;
+  for (const std::size_t run_bytes : {std::size_t{1}, std::size_t{300}, std::size_t{1} << 20}) {
+    for (const std::string& a : {rec, rec_shuffled}) {
+      const Reproduction r = f.compare(a, now, {1, 1}, run_bytes);
+      BOOST_TEST(r.counts.identical == 146);
+      BOOST_TEST(r.counts.missing == 2);
+      BOOST_TEST(r.counts.differ == 1);
+      BOOST_TEST(r.counts.within_tolerance == 1);
+      BOOST_TEST(r.per_method.at("closed_form").missing == 1);
+      BOOST_TEST(r.per_method.at("certified").missing == 1);
+      BOOST_TEST_REQUIRE(r.differences.size() == 4u);
+      BOOST_TEST(r.differences[0].case_id == f.grid.cases[10].id());
+      BOOST_TEST((r.differences[0].agreement == Agreement::differ));
+      // Missing in case order: case 4's (here), then case 7's (recorded).
+      BOOST_TEST(r.differences[1].case_id == f.grid.cases[4].id());
+      BOOST_TEST(r.differences[1].fields[0].recorded == "present");
+      BOOST_TEST(r.differences[2].case_id == f.grid.cases[7].id());
+      BOOST_TEST(r.differences[2].fields[0].recorded == "none");
+      BOOST_TEST(r.differences[3].case_id == f.grid.cases[13].id());
+      json listed = json::array();
+      for (const auto& d : r.differences) listed.push_back({d.case_id, d.method, d.fields.size()});
+      if (first.is_null()) first = listed;
+      BOOST_TEST(listed == first, "run_bytes " << run_bytes << ": " << listed.dump());
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(a_shard_compares_its_cases_only) {
+  const StreamFiles f;
+  const std::string rec = f.write("recorded.jsonl", f.recorded, true);
+  const std::string now = f.write("now.jsonl", f.now, true);
+  for (const arcverify::Shard s : {arcverify::Shard{1, 3}, arcverify::Shard{2, 3},
+                                   arcverify::Shard{3, 3}, arcverify::Shard{2, 4}}) {
+    const Reproduction r = f.compare(rec, now, s, 200);
+    long long cases = 0;
+    for (std::size_t c = 0; c < f.grid.cases.size(); ++c)
+      cases += arcverify::in_shard(c, s) ? 1 : 0;
+    const long long pairs = 2 * cases;
+    const long long missing = in_shard_count(s, {4, 7});
+    const long long differ = in_shard_count(s, {10});
+    const long long within = in_shard_count(s, {13});
+    BOOST_TEST(r.counts.missing == missing, s.k << "/" << s.n);
+    BOOST_TEST(r.counts.differ == differ, s.k << "/" << s.n);
+    BOOST_TEST(r.counts.within_tolerance == within, s.k << "/" << s.n);
+    BOOST_TEST(r.counts.identical == pairs - missing - differ - within, s.k << "/" << s.n);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(a_torn_last_line_is_absent_and_a_pair_twice_is_refused) {
+  const StreamFiles f;
+  const std::string rec = f.write("recorded.jsonl", f.recorded, false);
+  // The now side's last line torn off in the middle (a kill): that pair counts missing.
+  std::vector<std::string> lines = f.now;
+  const std::string last = lines.back() == result_line(f.grid.cases[0].id(), "ipopt", 1.0)
+                               ? lines[lines.size() - 2]
+                               : lines.back();
+  lines.erase(std::find(lines.begin(), lines.end(), last));
+  const std::string torn = f.write("torn.jsonl", lines, false, last.substr(0, last.size() / 2));
+  const Reproduction r = f.compare(rec, torn, {1, 1}, 300);
+  BOOST_TEST(r.counts.missing == 3);
+  lines.push_back(lines.front());
+  const std::string twice = f.write("twice.jsonl", lines, true);
+  try {
+    f.compare(rec, twice, {1, 1}, 300);
+    BOOST_TEST(false, "a pair given twice was taken");
+  } catch (const arcverify::InvalidInput& e) {
+    const std::string what = e.what();
+    BOOST_TEST(what.find("twice.jsonl: a second result for case " + f.grid.cases[0].id() +
+                         " method closed_form") != std::string::npos,
+               what);
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -16,9 +16,9 @@
 namespace arcverify::bundle {
 namespace limits {
 // Text of the lines held at once while a results file is cut into sorted runs.
-inline constexpr std::size_t reproduce_sort_run_bytes = std::size_t{8} << 20;
+inline constexpr std::size_t reproduce_sort_run_bytes = std::size_t{4} << 20;
 // Runs merged at once (each an open file).
-inline constexpr std::size_t reproduce_merge_fan_in = 64;
+inline constexpr std::size_t reproduce_merge_fan_in = 128;
 }  // namespace limits
 
 namespace detail {
