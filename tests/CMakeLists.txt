@@ -69,8 +69,10 @@ target_include_directories(test_profiles PRIVATE ${CMAKE_SOURCE_DIR}/reports/src
 # The table of checks through JUnit, the report and summary.json (their headers in reports/src)
 arcverify_test(test_checks arcverify::reports)
 target_include_directories(test_checks PRIVATE ${CMAKE_SOURCE_DIR}/reports/src)
-# solve --check, reproduce commands and the triage, on a planted candidate
-arcverify_test(test_triage arcverify::verify)
+# solve --check, reproduce commands and the triage, on a planted candidate; the triage's clock,
+# internal to reports/src
+arcverify_test(test_triage arcverify::reports)
+target_include_directories(test_triage PRIVATE ${CMAKE_SOURCE_DIR}/reports/src)
 add_dependencies(test_triage arcverify)
 arcverify_test(test_history arcverify::reports SQLite::SQLite3)
 add_dependencies(test_history arcverify)

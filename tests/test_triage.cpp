@@ -1,11 +1,14 @@
 // solve --check, each flag's `reproduce` command and the triage along kappa (docs/design.md
 // §4.6): a candidate planted to fail above kappa0 = 123.456 (t_f = 1, c = 1) must get its edge
 // from the triage within 1e-6 relative, and a flag's command, run through a shell, must say the
-// kind again and exit 1.
+// kind again and exit 1. The triage's time budgets act at their boundary, on a clock set by
+// hand.
 #define BOOST_TEST_MODULE triage
 #include <filesystem>
+#include <sstream>
 
 #include "test_support.hpp"
+#include "triage.hpp"
 
 using namespace arcverify::test;
 using json = nlohmann::json;
@@ -146,6 +149,59 @@ BOOST_AUTO_TEST_CASE(the_planted_edge_is_found_and_a_flags_command_reproduces_it
   const std::string md = slurp(t.path + "/run/report.md");
   BOOST_TEST(md.find("## Triage") != std::string::npos);
   BOOST_TEST(md.find("123.456") != std::string::npos, md);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(triage_budget)
+
+namespace reports = arcverify::reports;
+
+// No probe starts once the overall budget has passed; just inside it one does.
+BOOST_AUTO_TEST_CASE(the_overall_budget_stops_probes_just_past_it) {
+  double now = 100.0;
+  const reports::ProbeClock clock({2.0, 10.0}, [&] { return now; });
+  BOOST_TEST(clock.may_start());
+  now = 100.0 + 10.0 * (1 - 1e-9);
+  BOOST_TEST(clock.may_start());
+  now = 100.0 + 10.0 * (1 + 1e-9);
+  BOOST_TEST(!clock.may_start());
+}
+
+// A probe is timed by the clock; one just past the per-solve budget is past it, one of exactly
+// the budget is not.
+BOOST_AUTO_TEST_CASE(a_probe_just_past_the_per_solve_budget_is_past_it) {
+  double now = 0.0;
+  const reports::ProbeClock clock({2.0, 10.0}, [&] { return now; });
+  for (const double took : {2.0, 2.0 * (1 + 1e-9)}) {
+    const double seconds = clock.time([&] { now += took; });
+    BOOST_TEST(seconds == took, boost::test_tools::tolerance(1e-12));
+    BOOST_TEST(clock.past_solve_budget(seconds) == (took > 2.0), took);
+  }
+  BOOST_TEST(reports::triage_limit::solve_budget_s < reports::triage_limit::total_budget_s);
+}
+
+// The run's report says its budgets, and the planted edge is found within them: no cut.
+BOOST_AUTO_TEST_CASE(the_budgets_are_echoed_in_summary_json_and_the_report) {
+  TempDir t;
+  const std::string grid = write_file(t.path, "grid.toml",
+                                      "[grid]\nn = [4]\ntf = [1.0]\nc = [1.0]\n"
+                                      "kappa = [100.0, 150.0]\n"
+                                      "[run]\nmethods = [\"certified\"]\n");
+  const auto run = run_arcverify("run -q --jobs 1 --grid '" + grid + "' --out " + t.path +
+                                 "/run --candidate \"" + planted() + "\"");
+  BOOST_TEST_REQUIRE(run.exit_code == 1, run.out << run.err);
+  const json summary = json::parse(slurp(t.path + "/run/summary.json"));
+  const json& limits = summary["triage_limits"];
+  BOOST_TEST(limits["solve_budget_s"] == reports::triage_limit::solve_budget_s);
+  BOOST_TEST(limits["total_budget_s"] == reports::triage_limit::total_budget_s);
+  BOOST_TEST(limits["budget_spent"] == false);
+  for (const auto& g : summary["triage"]) BOOST_TEST(g["note"] == "", g.dump());
+  const std::string md = slurp(t.path + "/run/report.md");
+  std::ostringstream said;  // as {:g} prints it
+  said << "no probe starts after " << reports::triage_limit::total_budget_s
+       << " s of triage, and a probe past " << reports::triage_limit::solve_budget_s << " s";
+  BOOST_TEST(md.find(said.str()) != std::string::npos, md);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

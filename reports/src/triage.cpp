@@ -2,9 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <chrono>
 #include <cmath>
 #include <functional>
 #include <map>
+#include <optional>
 #include <set>
 #include <tuple>
 
@@ -40,16 +42,39 @@ struct LinePoints {
   bool unsafe = false;
 };
 
-// Re-runs a method at a point of its line and judges it; each point once.
+// Re-runs a method at a point of its line and judges it; each point once, within the budget.
 class Prober {
  public:
-  Prober(const ReproduceContext& context, std::vector<KnownFinding> registry)
-      : context_(context), registry_(std::move(registry)) {}
+  Prober(const ReproduceContext& context, std::vector<KnownFinding> registry,
+         const ProbeClock& clock)
+      : context_(context), registry_(std::move(registry)), clock_(clock) {}
 
-  // The kinds of the method's new flags at kappa on its line.
-  const std::set<std::string>& new_kinds(const Line& line, double kappa) {
+  // The kinds of the method's new flags at kappa on its line; null when the probe may not run
+  // (the overall budget spent, or a probe of the method past the per-solve budget).
+  const std::set<std::string>* new_kinds(const Line& line, double kappa) {
     const auto key = std::make_tuple(line.method, line.n, line.tf, line.c, kappa);
-    if (const auto it = cache_.find(key); it != cache_.end()) return it->second;
+    if (const auto it = cache_.find(key); it != cache_.end()) return &it->second;
+    if (!cut(line.method).empty()) return nullptr;
+    std::set<std::string> kinds;
+    const double seconds = clock_.time([&] { kinds = probe(line, kappa); });
+    if (clock_.past_solve_budget(seconds)) slow_[line.method] = seconds;
+    return &(cache_[key] = std::move(kinds));
+  }
+
+  // Why no more probes of the method run, or empty.
+  std::string cut(const std::string& method) const {
+    if (const auto it = slow_.find(method); it != slow_.end()) {
+      return fmt::format("cut: a probe took {:.3g} s, past the per-solve budget of {:g} s",
+                         it->second, clock_.budget().solve_s);
+    }
+    if (!clock_.may_start()) {
+      return fmt::format("cut: the triage's budget of {:g} s ran out", clock_.budget().total_s);
+    }
+    return "";
+  }
+
+ private:
+  std::set<std::string> probe(const Line& line, double kappa) {
     Problem p;
     p.n = line.n, p.tf = line.tf, p.c = line.c;
     p.phi = kappa * line.c / (line.tf * line.tf);
@@ -65,9 +90,10 @@ class Prober {
     for (const auto& f : compare(rows, context_.tolerances, registry_).flags) {
       if (f.method == line.method && !f.known()) kinds.insert(std::string(check_name(f.kind)));
     }
-    return cache_[key] = std::move(kinds);
+    return kinds;
   }
 
+ public:
   // Why the method cannot be re-run here (a candidate that does not start), or empty.
   std::string unavailable(const std::string& method) {
     const CandidateSpec* spec = find_candidate(method);
@@ -86,20 +112,25 @@ class Prober {
  private:
   const ReproduceContext& context_;
   std::vector<KnownFinding> registry_;
+  const ProbeClock& clock_;
+  std::map<std::string, double> slow_;  // method -> seconds of its probe past the budget
   std::map<std::tuple<std::string, int, double, double, double>, std::set<std::string>> cache_;
   std::map<std::string, std::string> greeted_;
 };
 
 // The edge between lo (verdict `at_lo`) and hi, to triage_limit::edge_rel unless the probes
-// run out (then `converged` is false): the middle of the last bracket.
-double bisect(double lo, double hi, bool at_lo, const std::function<bool(double)>& flagged,
-              int& solves, bool& converged) {
+// run out or may not run (then `converged` is false): the middle of the last bracket.
+double bisect(double lo, double hi, bool at_lo,
+              const std::function<std::optional<bool>(double)>& flagged, int& solves,
+              bool& converged) {
   for (int used = 0; hi - lo > triage_limit::edge_rel * lo && used < triage_limit::solves_per_edge;
        ++used) {
     // Geometric while the bracket spans more than a factor of 4 (a logspace grid), then halves.
     const double mid = hi > 4 * lo ? std::sqrt(lo * hi) : lo + (hi - lo) / 2;
+    const std::optional<bool> verdict = flagged(mid);
+    if (!verdict) break;
     ++solves;
-    (flagged(mid) == at_lo ? lo : hi) = mid;
+    (*verdict == at_lo ? lo : hi) = mid;
   }
   converged = hi - lo <= triage_limit::edge_rel * lo;
   return lo + (hi - lo) / 2;
@@ -113,9 +144,12 @@ TriageGroup triage_group(const Group& g, const std::set<double>& flagged_at,
     return out;
   }
   out.note = prober.unavailable(g.line.method);
+  if (out.note.empty()) out.note = prober.cut(g.line.method);
   if (!out.note.empty()) return out;
-  const auto flagged = [&](double kappa) {
-    return prober.new_kinds(g.line, kappa).count(g.kind) > 0;
+  const auto flagged = [&](double kappa) -> std::optional<bool> {
+    const std::set<std::string>* kinds = prober.new_kinds(g.line, kappa);
+    if (kinds == nullptr) return std::nullopt;
+    return kinds->count(g.kind) > 0;
   };
   const std::vector<double> kappas(points.kappas.begin(), points.kappas.end());
   int unconverged = 0;
@@ -127,11 +161,14 @@ TriageGroup triage_group(const Group& g, const std::set<double>& flagged_at,
           fmt::format("cut: only the first {} edges bisected", triage_limit::edges_per_group);
       break;
     }
+    if (!prober.cut(g.line.method).empty()) break;
     bool converged = false;
     out.edges.push_back(bisect(kappas[i - 1], kappas[i], at_lo, flagged, out.solves, converged));
     unconverged += !converged;
   }
-  if (unconverged > 0 && out.note.empty()) {
+  if (const std::string cut = prober.cut(g.line.method); !cut.empty() && out.note.empty()) {
+    out.note = cut;  // the edges given so far, each within edge_rel unless it is the last
+  } else if (unconverged > 0 && out.note.empty()) {
     out.note = fmt::format("cut: {} edges not within {:g} after {} solves", unconverged,
                            triage_limit::edge_rel, triage_limit::solves_per_edge);
   }
@@ -141,8 +178,9 @@ TriageGroup triage_group(const Group& g, const std::set<double>& flagged_at,
 }  // namespace
 
 Triage run_triage(const Comparison& cmp, const ReproduceContext& context,
-                  const std::string& registry_path) {
+                  const std::string& registry_path, const ProbeClock& clock) {
   Triage out;
+  out.budget = clock.budget();
   std::map<Group, std::set<double>> groups;  // the kappas of its new flags
   for (const auto& f : cmp.flags) {
     // A result the sweep never wrote is for --resume, not for bisection.
@@ -168,11 +206,26 @@ Triage run_triage(const Comparison& cmp, const ReproduceContext& context,
     it->second.unsafe |=
         (s == Status::crashed || s == Status::timeout) && !is_candidate(row.result.method);
   }
-  Prober prober(context, load_registry(registry_path));
+  Prober prober(context, load_registry(registry_path), clock);
   for (const auto& [g, flagged_at] : groups) {
     out.groups.push_back(triage_group(g, flagged_at, lines.at(g.line), prober));
   }
+  out.budget_spent = !clock.may_start();
+  out.elapsed_s = clock.elapsed();
   return out;
+}
+
+ProbeClock::ProbeClock(TriageBudget budget, Now now)
+    : budget_(budget), now_(std::move(now)), start_(now_()) {}
+
+double ProbeClock::time(const std::function<void()>& probe) const {
+  const double begin = now_();
+  probe();
+  return now_() - begin;
+}
+
+double ProbeClock::steady_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 void add_reproduce_and_triage(Summary& summary, const Comparison& cmp,
@@ -198,6 +251,9 @@ void add_reproduce_and_triage(Summary& summary, const Comparison& cmp,
                                {"solves_per_edge", triage_limit::solves_per_edge},
                                {"edges_per_group", triage_limit::edges_per_group},
                                {"edge_rel", triage_limit::edge_rel},
+                               {"solve_budget_s", triage.budget.solve_s},
+                               {"total_budget_s", triage.budget.total_s},
+                               {"budget_spent", triage.budget_spent},
                                {"groups_found", triage.groups_found},
                                {"not_bisectable_flags", triage.not_bisectable}};
 }
@@ -207,9 +263,17 @@ void triage_section(Document& doc, const Triage& triage) {
   doc.paragraph(fmt::format(
       "For each group of new flags (method, kind, n; t_f and c fixed), where along kappa the "
       "verdict changes: bisected between the neighbouring grid points, re-running the method, "
-      "to {:g} relative (at most {} solves an edge, {} edges a group). Each flag's `reproduce` "
-      "command (summary.json, results.csv) re-runs its case and method and judges it.",
-      triage_limit::edge_rel, triage_limit::solves_per_edge, triage_limit::edges_per_group));
+      "to {:g} relative (at most {} solves an edge, {} edges a group; no probe starts after "
+      "{:g} s of triage, and a probe past {:g} s ends its method's bisection). Each flag's "
+      "`reproduce` command (summary.json, results.csv) re-runs its case and method and judges it.",
+      triage_limit::edge_rel, triage_limit::solves_per_edge, triage_limit::edges_per_group,
+      triage.budget.total_s, triage.budget.solve_s));
+  if (triage.budget_spent) {
+    doc.paragraph(
+        fmt::format("**Cut:** the triage's budget of {:g} s ran out; the groups it "
+                    "did not finish say so.",
+                    triage.budget.total_s));
+  }
   if (triage.groups_found > triage.groups.size()) {
     doc.paragraph(fmt::format("**Cut:** {} groups of new flags; the first {} are bisected.",
                               triage.groups_found, triage.groups.size()));
