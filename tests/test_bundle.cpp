@@ -4,8 +4,9 @@
 // tolerance's boundary (2x beyond, 0.5x within), naming the case and the method; another
 // machine's environment.json is listed without changing the verdict; bad input is refused with
 // one line and nothing written; a candidate that cannot run here is reported, not fatal; the
-// paper packs the same way. The archives are opened and checked with GNU tar and sha256sum,
-// tools independent of the code under test.
+// paper packs the same way; a reproduce killed mid-sweep completes with --resume; the comparison
+// gives the same verdicts whatever order and run size its files are sorted in. The archives are
+// opened and checked with GNU tar and sha256sum, tools independent of the code under test.
 #define BOOST_TEST_MODULE bundle
 #include <boost/test/unit_test.hpp>
 #include <filesystem>
