@@ -304,7 +304,7 @@ BOOST_AUTO_TEST_CASE(a_reproduce_killed_mid_sweep_completes_with_resume) {
   std::ofstream(t.path + "/grid.toml") << "[grid]\nn = [3, 4, 5, 6]\nkappa = { linspace = [0.5, "
                                           "40.0, 8] }\ntf = [1.0]\nc = [1.0]\n[run]\nmethods = "
                                           "[\"closed_form\", \"nlopt_isres\"]\n";
-  constexpr std::size_t results = 32 * 2;
+  constexpr std::size_t results = std::size_t{32} * 2;
   const std::string run = t.path + "/run", archive = t.path + "/r.tar.gz", out = t.path + "/o";
   BOOST_TEST_REQUIRE(
       run_arcverify("run -q -j 2 --grid " + t.path + "/grid.toml --out " + run).exit_code == 0);
@@ -426,7 +426,7 @@ struct StreamFiles {
         now.push_back(result_line(grid.cases[c].id(), m, s * (1 + rel)));
       }
     }
-    recorded.erase(recorded.begin() + 7 * 2 + 1);
+    recorded.erase(recorded.begin() + std::ptrdiff_t{7 * 2 + 1});
     // Results of no pair of the grid, on both sides: passed over.
     recorded.push_back(result_line("n9_tf1_phi1_c1", "closed_form", 1.0));
     now.push_back(result_line(grid.cases[0].id(), "ipopt", 1.0));
