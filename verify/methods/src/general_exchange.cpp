@@ -86,6 +86,33 @@ class SampledViolations {
   Eigen::MatrixXd q_, p_;
 };
 
+// The bracket's ends, proved in ball arithmetic where the proofs succeed (bracket_proof.hpp);
+// where one fails, that end falls back to its floating-point value and proved is false.
+struct Bracket {
+  double lower = 0.0, upper = 0.0;  // s [m]
+  bool proved = false;
+  long long pieces = 0;
+  std::string failure;
+};
+
+Bracket proved_bracket(const Problem& problem, const GeneralFormulation& f,
+                       const Eigen::VectorXd& scaled_y, const GeneralInnerOutcome& last) {
+  const int degree = f.basis().degree();
+  const Eigen::VectorXd mu =
+      last.mu.size() == f.node_count() ? last.mu : f.estimate_multipliers(last.y);
+  const LowerEndProof low = prove_general_feasible(problem, degree, f.coefficients(scaled_y));
+  const DualWitness witness = f.dual_witness(last.y, mu);
+  const UpperEndProof up = prove_dual_bound(problem, degree, witness);
+  Bracket b;
+  b.lower = low.feasible ? low.distance : f.distance(scaled_y) * problem.c;
+  b.upper = up.proved ? up.distance : f.estimated_dual_bound(witness) * problem.c;
+  b.proved = low.feasible && up.proved;
+  b.pieces = low.pieces;
+  b.failure = low.failure;
+  if (!up.proved) b.failure += (b.failure.empty() ? "" : "; ") + up.failure;
+  return b;
+}
+
 // The bracket of the last point: below, the point scaled into certified feasibility; above,
 // the dual with the solver's multipliers (or estimated ones). Fills every number of r, its
 // message and status.
@@ -97,19 +124,21 @@ void finish_bracket(const Problem& problem, const GeneralFormulation& f,
   const Eigen::VectorXd y = s * last.y;
   const GeneralMax scaled =
       certified_general_max(f.basis(), f.coefficients(y), kappa, max_tolerance);
-  const Eigen::VectorXd mu =
-      last.mu.size() == f.node_count() ? last.mu : f.estimate_multipliers(last.y);
-  const double lower = f.distance(y), upper = f.dual_upper_bound(last.y, mu);
+  const Bracket b = proved_bracket(problem, f, y, last);
   r.lambda1 = r.lambda2 = std::numeric_limits<double>::quiet_NaN();
-  r.s_max = lower * problem.c;
-  r.s_bracket = std::make_pair(lower * problem.c, upper * problem.c);
+  r.s_max = b.lower;
+  r.s_bracket = std::make_pair(b.lower, b.upper);
+  r.proved = b.proved;
   r.max_accel_ratio = scaled.upper_ratio;
   r.max_accel_at = scaled.tau * problem.tf;
   r.end_velocity = 0.0;  // Q(1) = 0 by construction
-  const double width = (upper - lower) / lower;
+  const double width = (b.upper - b.lower) / b.lower;
   r.message = fmt::format("degree {}: s in [{:.12g}, {:.12g}] m (width {:.2e}, scale {:.3e}); {}{}",
-                          f.basis().degree(), lower * problem.c, upper * problem.c, width, 1.0 - s,
-                          last.message, exchange_note);
+                          f.basis().degree(), b.lower, b.upper, width, 1.0 - s, last.message,
+                          exchange_note);
+  r.message += b.proved
+                   ? fmt::format("; bracket proved in ball arithmetic ({} tau pieces)", b.pieces)
+                   : "; bracket not proved: " + b.failure;
   r.status = last.status;
   if (r.status == Status::ok && !(width <= bracket_tol)) {
     r.status = Status::failed;

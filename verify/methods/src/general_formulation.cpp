@@ -51,30 +51,26 @@ Eigen::VectorXd GeneralFormulation::start() const {
   return y;
 }
 
-double GeneralFormulation::dual_upper_bound(const Eigen::VectorXd& y0,
-                                            const Eigen::VectorXd& mu_in) const {
-  constexpr double inf = std::numeric_limits<double>::infinity();
-  if (mu_in.size() != node_count() || !mu_in.allFinite()) return inf;
+DualWitness GeneralFormulation::dual_witness(const Eigen::VectorXd& y0,
+                                             const Eigen::VectorXd& mu_in) const {
+  DualWitness w{scale_, tau_, {}, {}};
+  if (mu_in.size() != node_count() || !mu_in.allFinite() || !y0.allFinite()) return w;
   const double floor = 1e-9 * std::max(mu_in.maxCoeff(), 1e-300);
-  const Eigen::VectorXd mu = mu_in.cwiseMax(floor);
+  w.mu = mu_in.cwiseMax(floor);
   const int n = size();
   auto lagrangian = [&](const Eigen::VectorXd& y) {
     double value = objective(y);
-    for (int j = 0; j < node_count(); ++j) value += mu(j) * constraint(j, y);
+    for (int j = 0; j < node_count(); ++j) value += w.mu(j) * constraint(j, y);
     return value;
   };
-  Eigen::MatrixXd quadratic = Eigen::MatrixXd::Zero(n, n);
-  for (int j = 0; j < node_count(); ++j) quadratic += mu(j) * 2.0 * a_ * p_[j] * p_[j].transpose();
-  const double sigma = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(quadratic).eigenvalues()(0);
-  if (!(sigma > 0)) return inf;
   Eigen::VectorXd y = y0, gradient(n);
   double value = lagrangian(y);
   for (int iteration = 0; iteration < 50; ++iteration) {
     gradient = objective_gradient();
     Eigen::MatrixXd hessian = Eigen::MatrixXd::Zero(n, n);
     for (int j = 0; j < node_count(); ++j) {
-      gradient += mu(j) * constraint_gradient(j, y);
-      add_constraint_hessian(j, y, mu(j), hessian);
+      gradient += w.mu(j) * constraint_gradient(j, y);
+      add_constraint_hessian(j, y, w.mu(j), hessian);
     }
     const Eigen::VectorXd step = hessian.ldlt().solve(-gradient);
     double t = 1.0, next = lagrangian(y + step);
@@ -85,11 +81,28 @@ double GeneralFormulation::dual_upper_bound(const Eigen::VectorXd& y0,
     value = next;
     if (converged) break;
   }
-  gradient = objective_gradient();
-  for (int j = 0; j < node_count(); ++j) gradient += mu(j) * constraint_gradient(j, y);
+  w.y = y;
+  return w;
+}
+
+double GeneralFormulation::estimated_dual_bound(const DualWitness& w) const {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  if (w.y.size() != size() || w.mu.size() != node_count()) return inf;
+  const int n = size();
+  Eigen::MatrixXd quadratic = Eigen::MatrixXd::Zero(n, n);
+  for (int j = 0; j < node_count(); ++j) {
+    quadratic += w.mu(j) * 2.0 * a_ * p_[j] * p_[j].transpose();
+  }
+  const double sigma = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(quadratic).eigenvalues()(0);
+  if (!(sigma > 0)) return inf;
+  Eigen::VectorXd gradient = objective_gradient();
+  double value = objective(w.y), terms = std::abs(value);
+  for (int j = 0; j < node_count(); ++j) {
+    gradient += w.mu(j) * constraint_gradient(j, w.y);
+    value += w.mu(j) * constraint(j, w.y);
+    terms += w.mu(j) * (std::abs(constraint(j, w.y)) + 1.0);
+  }
   // Rounding in the sum: a few units of the largest term's size per node.
-  double terms = std::abs(objective(y));
-  for (int j = 0; j < node_count(); ++j) terms += mu(j) * (std::abs(constraint(j, y)) + 1.0);
   const double lower = value - gradient.squaredNorm() / (2.0 * sigma) -
                        4.0 * node_count() * std::numeric_limits<double>::epsilon() * terms;
   return std::isfinite(lower) ? -lower / 6.0 * scale_ : inf;

@@ -10,6 +10,7 @@
 #include <Eigen/Dense>
 #include <vector>
 
+#include "arcverify/proof/bracket_proof.hpp"
 #include "arcverify/solver/general_poly.hpp"
 
 namespace arcverify::detail {
@@ -21,6 +22,7 @@ class GeneralFormulation {
   const GeneralBasis& basis() const { return basis_; }
   int size() const { return basis_.size(); }
   double kappa() const { return kappa_; }
+  double scale() const { return scale_; }  // U
   int node_count() const { return static_cast<int>(tau_.size()); }
   bool has_node(double tau) const;
   void add_node(double tau);
@@ -40,12 +42,16 @@ class GeneralFormulation {
   // Feasible and interior: r = A, with A^2 + A^4 / 256 well inside kappa^2.
   Eigen::VectorXd start() const;
 
-  // An upper bound on s/c from weak duality: for any multipliers mu >= 0 on the nodes,
-  // min_y f + sum mu_j g_j <= the relaxation's optimum <= the true one (in f). The inner
-  // minimum is bounded below by Newton's last point minus |grad|^2 / (2 sigma), sigma the
-  // smallest eigenvalue of sum mu_j 2 a p_j p_j^T, a global lower bound of the Hessian; mu is
-  // floored at 1e-9 of its largest entry so that sigma > 0. +inf where no bound results.
-  double dual_upper_bound(const Eigen::VectorXd& y, const Eigen::VectorXd& mu) const;
+  // Where the proved dual bound (arcverify/proof/bracket_proof.hpp) is evaluated: the nodes, mu
+  // floored at 1e-9 of its largest entry (so that the Lagrangian's quadratic part sum mu_j 2 a
+  // p_j p_j^T is positive definite: P vanishes at no m - 1 distinct nodes) and, from y, Newton's
+  // minimizer of the Lagrangian L(y) = f(y) + sum mu_j g_j(y). Any witness gives a valid bound;
+  // this one a tight one. Empty y where mu is unusable.
+  DualWitness dual_witness(const Eigen::VectorXd& y, const Eigen::VectorXd& mu) const;
+  // The same bound in floating point, for where the proof fails (then unproved): L at the
+  // witness minus |grad|^2 / (2 sigma), sigma the smallest eigenvalue of the quadratic part,
+  // with a rounding allowance. +inf where no bound results.
+  double estimated_dual_bound(const DualWitness& witness) const;
   // Multipliers for a solver that returns none (SLSQP): least squares on the stationarity
   // condition over the nearly active nodes, negative entries clipped (any mu >= 0 is valid).
   Eigen::VectorXd estimate_multipliers(const Eigen::VectorXd& y) const;
