@@ -6,3 +6,5 @@ target_link_libraries(bench_methods PRIVATE arcverify::verify arcverify::proof b
 target_compile_definitions(bench_methods PRIVATE
                            ARCVERIFY_C_CANDIDATE="$<TARGET_FILE:closed_form_c>")
 add_dependencies(bench_methods closed_form_c)
+# and the general family's formulation and SLSQP solve (verify/methods/src), for BM_prove_bracket
+target_include_directories(bench_methods PRIVATE ${CMAKE_SOURCE_DIR}/verify/methods/src)

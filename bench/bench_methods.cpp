@@ -17,14 +17,18 @@
 #include "arcverify/candidates/candidate_spec.hpp"
 #include "arcverify/candidates/candidate_table.hpp"
 #include "arcverify/methods/catalogue.hpp"
+#include "arcverify/proof/bracket_proof.hpp"
 #include "arcverify/proof/interval_proof.hpp"
 #include "arcverify/results/result_line_writer.hpp"
 #include "arcverify/solver/certified.hpp"
 #include "arcverify/solver/certified_max.hpp"
 #include "arcverify/solver/closed_form.hpp"
+#include "arcverify/solver/general_max.hpp"
 #include "arcverify/solver/physical_limit.hpp"
 #include "arcverify/sweep/grid.hpp"
 #include "arcverify/sweep/sweep.hpp"
+#include "general_formulation.hpp"  // internal: verify/methods/src
+#include "general_slsqp.hpp"
 
 namespace {
 
@@ -115,6 +119,64 @@ void BM_prove_interval(benchmark::State& state) {
         arcverify::prove_interval(list[k], r.lambda2_interval.first, r.lambda2_interval.second,
                                   r.derived.max_accel_at / list[k].tf);
     benchmark::DoNotOptimize(proof);
+  }
+}
+
+// The general family's bracket proof alone (docs/design.md §2.9): the lower end's polynomial and
+// the dual witness of SLSQP's exchange (degree n, the default), prepared outside the timing, over
+// the default grid's n and both regimes.
+struct BracketInputs {
+  Problem problem;
+  int degree;
+  Eigen::VectorXd coefficients;
+  arcverify::DualWitness witness;
+};
+
+BracketInputs bracket_inputs(const Problem& p) {
+  using namespace arcverify::detail;
+  const double kappa = arcverify::kappa(p);
+  GeneralFormulation f(p.n, kappa, 4 * (p.n - 2) + 9);
+  const arcverify::Options options = general_slsqp_solver_defaults();
+  Eigen::VectorXd y = f.start();
+  arcverify::GeneralMax worst;
+  for (int round = 0; round < 60; ++round) {
+    y = general_slsqp_solve(options, f, y).y;
+    worst = arcverify::certified_general_max(f.basis(), f.coefficients(y), kappa, 1e-9);
+    if (worst.upper_ratio <= 1 + 1e-8 || f.has_node(worst.tau)) break;
+    f.add_node(worst.tau);
+    if (!f.has_node(1 - worst.tau)) f.add_node(1 - worst.tau);
+  }
+  const Eigen::VectorXd scaled = arcverify::feasibility_scale(worst) * y;
+  return {p, p.n, f.coefficients(scaled), f.dual_witness(y, f.estimate_multipliers(y))};
+}
+
+const std::vector<BracketInputs>& bracket_cases() {
+  static const std::vector<BracketInputs> list = [] {
+    std::vector<BracketInputs> out;
+    for (int n : {3, 5, 7, 10, 12}) {
+      for (double kappa : {0.01, 25.0, 1e4}) out.push_back(bracket_inputs({n, 1, kappa, 1}));
+    }
+    return out;
+  }();
+  return list;
+}
+
+// Arg 0: both ends; 1: the lower end alone; 2: the upper end alone.
+void BM_prove_bracket(benchmark::State& state) {
+  const auto& list = bracket_cases();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const BracketInputs& b = list[i++ % list.size()];
+    if (state.range(0) != 2) {
+      const auto low = arcverify::prove_general_feasible(b.problem, b.degree, b.coefficients);
+      if (!low.feasible) state.SkipWithError(low.failure.c_str());
+      benchmark::DoNotOptimize(low);
+    }
+    if (state.range(0) != 1) {
+      const auto up = arcverify::prove_dual_bound(b.problem, b.degree, b.witness);
+      if (!up.proved) state.SkipWithError(up.failure.c_str());
+      benchmark::DoNotOptimize(up);
+    }
   }
 }
 
@@ -212,6 +274,7 @@ BENCHMARK_CAPTURE(BM_bound_method, limit_transcription, "limit_transcription", "
     ->Arg(200)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_prove_interval);
+BENCHMARK(BM_prove_bracket)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_certified_max);
 BENCHMARK_CAPTURE(BM_method, closed_form, "closed_form");
 BENCHMARK_CAPTURE(BM_method, paper_printed, "paper_printed");

@@ -51,16 +51,39 @@ Eigen::VectorXd GeneralFormulation::start() const {
   return y;
 }
 
+namespace {
+
+// The nodes of the witness: every node whose multiplier is above the floor, and every k-th node
+// with the floor, k such that at least m - 1 distinct nodes carry weight (a quadratic part
+// positive definite); the other nodes only loosen the bound (their g_j < 0 adds mu_j g_j < 0 to
+// L) and cost time.
+std::vector<int> witness_nodes(const Eigen::VectorXd& mu, double floor, int variables) {
+  const auto count = static_cast<int>(mu.size());
+  const int stride = std::max(1, count / (variables + 2));
+  std::vector<int> out;
+  for (int j = 0; j < count; ++j) {
+    if (mu(j) > floor || j % stride == 0) out.push_back(j);
+  }
+  return out;
+}
+
+}  // namespace
+
 DualWitness GeneralFormulation::dual_witness(const Eigen::VectorXd& y0,
                                              const Eigen::VectorXd& mu_in) const {
-  DualWitness w{scale_, tau_, {}, {}};
+  DualWitness w{scale_, {}, {}, {}};
   if (mu_in.size() != node_count() || !mu_in.allFinite() || !y0.allFinite()) return w;
   const double floor = 1e-9 * std::max(mu_in.maxCoeff(), 1e-300);
-  w.mu = mu_in.cwiseMax(floor);
+  const std::vector<int> use = witness_nodes(mu_in, floor, size());
+  w.mu.resize(static_cast<Eigen::Index>(use.size()));
+  for (std::size_t i = 0; i < use.size(); ++i) {
+    w.nodes.push_back(tau_[use[i]]);
+    w.mu(static_cast<Eigen::Index>(i)) = std::max(mu_in(use[i]), floor);
+  }
   const int n = size();
   auto lagrangian = [&](const Eigen::VectorXd& y) {
     double value = objective(y);
-    for (int j = 0; j < node_count(); ++j) value += w.mu(j) * constraint(j, y);
+    for (std::size_t i = 0; i < use.size(); ++i) value += w.mu(i) * constraint(use[i], y);
     return value;
   };
   Eigen::VectorXd y = y0, gradient(n);
@@ -68,9 +91,9 @@ DualWitness GeneralFormulation::dual_witness(const Eigen::VectorXd& y0,
   for (int iteration = 0; iteration < 50; ++iteration) {
     gradient = objective_gradient();
     Eigen::MatrixXd hessian = Eigen::MatrixXd::Zero(n, n);
-    for (int j = 0; j < node_count(); ++j) {
-      gradient += w.mu(j) * constraint_gradient(j, y);
-      add_constraint_hessian(j, y, w.mu(j), hessian);
+    for (std::size_t i = 0; i < use.size(); ++i) {
+      gradient += w.mu(i) * constraint_gradient(use[i], y);
+      add_constraint_hessian(use[i], y, w.mu(i), hessian);
     }
     const Eigen::VectorXd step = hessian.ldlt().solve(-gradient);
     double t = 1.0, next = lagrangian(y + step);
@@ -87,24 +110,26 @@ DualWitness GeneralFormulation::dual_witness(const Eigen::VectorXd& y0,
 
 double GeneralFormulation::estimated_dual_bound(const DualWitness& w) const {
   constexpr double inf = std::numeric_limits<double>::infinity();
-  if (w.y.size() != size() || w.mu.size() != node_count()) return inf;
+  if (w.y.size() != size() || w.mu.size() != static_cast<Eigen::Index>(w.nodes.size())) return inf;
   const int n = size();
   Eigen::MatrixXd quadratic = Eigen::MatrixXd::Zero(n, n);
-  for (int j = 0; j < node_count(); ++j) {
-    quadratic += w.mu(j) * 2.0 * a_ * p_[j] * p_[j].transpose();
+  Eigen::VectorXd gradient = objective_gradient(), q(n), p(n);
+  double value = objective(w.y), terms = std::abs(value);
+  for (std::size_t i = 0; i < w.nodes.size(); ++i) {
+    basis_.rows(w.nodes[i], q, p);
+    const double mu = w.mu(static_cast<Eigen::Index>(i)), pv = p.dot(w.y), qv = q.dot(w.y);
+    const double g = a_ * pv * pv + b_ * qv * qv * qv * qv - 1.0;
+    quadratic += mu * 2.0 * a_ * p * p.transpose();
+    gradient += mu * (2.0 * a_ * pv * p + 4.0 * b_ * qv * qv * qv * q);
+    value += mu * g;
+    terms += mu * (std::abs(g) + 1.0);
   }
   const double sigma = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(quadratic).eigenvalues()(0);
   if (!(sigma > 0)) return inf;
-  Eigen::VectorXd gradient = objective_gradient();
-  double value = objective(w.y), terms = std::abs(value);
-  for (int j = 0; j < node_count(); ++j) {
-    gradient += w.mu(j) * constraint_gradient(j, w.y);
-    value += w.mu(j) * constraint(j, w.y);
-    terms += w.mu(j) * (std::abs(constraint(j, w.y)) + 1.0);
-  }
   // Rounding in the sum: a few units of the largest term's size per node.
-  const double lower = value - gradient.squaredNorm() / (2.0 * sigma) -
-                       4.0 * node_count() * std::numeric_limits<double>::epsilon() * terms;
+  const double lower =
+      value - gradient.squaredNorm() / (2.0 * sigma) -
+      4.0 * static_cast<double>(w.nodes.size()) * std::numeric_limits<double>::epsilon() * terms;
   return std::isfinite(lower) ? -lower / 6.0 * scale_ : inf;
 }
 

@@ -42,11 +42,12 @@ class GeneralFormulation {
   // Feasible and interior: r = A, with A^2 + A^4 / 256 well inside kappa^2.
   Eigen::VectorXd start() const;
 
-  // Where the proved dual bound (arcverify/proof/bracket_proof.hpp) is evaluated: the nodes, mu
-  // floored at 1e-9 of its largest entry (so that the Lagrangian's quadratic part sum mu_j 2 a
-  // p_j p_j^T is positive definite: P vanishes at no m - 1 distinct nodes) and, from y, Newton's
-  // minimizer of the Lagrangian L(y) = f(y) + sum mu_j g_j(y). Any witness gives a valid bound;
-  // this one a tight one. Empty y where mu is unusable.
+  // Where the proved dual bound (arcverify/proof/bracket_proof.hpp) is evaluated: the nodes with
+  // a multiplier above 1e-9 of the largest, and every k-th node, m - 1 or more in all, with their
+  // multipliers floored there (so that the Lagrangian's quadratic part sum mu_j 2 a p_j p_j^T is
+  // positive definite: P vanishes at no m - 1 distinct nodes), and, from y, Newton's minimizer
+  // of their Lagrangian L(y) = f(y) + sum mu_j g_j(y). Any witness gives a valid bound; this
+  // one a tight one. Empty y where mu is unusable.
   DualWitness dual_witness(const Eigen::VectorXd& y, const Eigen::VectorXd& mu) const;
   // The same bound in floating point, for where the proof fails (then unproved): L at the
   // witness minus |grad|^2 / (2 sigma), sigma the smallest eigenvalue of the quadratic part,

@@ -193,8 +193,10 @@ Verdict enclose(const std::vector<Ball>& q, const Piece& piece, const Ball& k2, 
       v.below = true;
       return v;
     }
-    // Newton towards the local maximum: h'(centre + t) = a1 + 2 a2 t = 0.
-    if (!arb_is_negative(e.a2.get())) return v;
+    // Newton towards the local maximum, h'(centre + t) = a1 + 2 a2 t = 0, only where the
+    // quadratic majorant is concave over the piece (else the piece is too wide: bisected).
+    Ball majorant = add(e.a2, e.tail, prec);
+    if (!arb_is_negative(majorant.get())) return v;
     const double step = -arf_get_d(arb_midref(e.a1.get()), ARF_RND_NEAR) /
                         (2 * arf_get_d(arb_midref(e.a2.get()), ARF_RND_NEAR));
     const double next = centre + step;
@@ -207,7 +209,12 @@ Verdict enclose(const std::vector<Ball>& q, const Piece& piece, const Ball& k2, 
 // Every piece of [0, 1] below kappa^2, bisecting the pieces not yet proved; false with the reason.
 bool prove_on_unit_interval(const std::vector<Ball>& q, const Ball& k2, slong prec,
                             LowerEndProof& out) {
-  std::vector<Piece> pieces{{0.0, 1.0}};
+  // Uniform pieces of width about 1 / deg Q to start: wider ones are never proved.
+  const auto start = static_cast<int>(q.size());
+  std::vector<Piece> pieces;
+  for (int i = start; i-- > 0;) {
+    pieces.push_back({static_cast<double>(i) / start, i + 1 == start ? 1.0 : (i + 1.0) / start});
+  }
   while (!pieces.empty()) {
     const Piece piece = pieces.back();
     pieces.pop_back();
