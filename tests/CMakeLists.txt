@@ -23,7 +23,8 @@ function(arcverify_test name)
 endfunction()
 
 arcverify_test(test_solver arcverify::solver)
-arcverify_test(test_general_poly arcverify::solver)
+# with the methods: the reference optima inside general_poly's and general_poly_slsqp's brackets
+arcverify_test(test_general_poly arcverify::verify)
 arcverify_test(test_cli arcverify::verify)
 add_dependencies(test_cli arcverify)
 arcverify_test(test_optimizers arcverify::verify)

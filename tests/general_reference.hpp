@@ -17,9 +17,9 @@ namespace arcverify::test {
 
 struct GeneralReference {
   int degree = 0;
-  double kappa = 0.0;         // the double the reference was computed for, exactly
-  std::string s_over_c;       // the optimum s/c, 50 digits
-  Eigen::VectorXd optimum;    // its coefficients, rounded to doubles
+  double kappa = 0.0;       // the double the reference was computed for, exactly
+  std::string s_over_c;     // the optimum s/c, 50 digits
+  Eigen::VectorXd optimum;  // its coefficients, rounded to doubles
 };
 
 inline std::vector<GeneralReference> general_references() {

@@ -188,6 +188,20 @@ BOOST_AUTO_TEST_CASE(status_reference_unproved_and_active_bound_fire_exactly_whe
   BOOST_TEST(unproved_flags.front().detail == "lower end: infeasible at tau = 0.5");
   unproved.result.proved = true;
   BOOST_TEST(!flagged(flags_of({unproved}), ref, "unproved"));
+  // So is a general polynomial's bracket (role bound) that was not proved, and only then.
+  ResultRow bracket = exact_row(example, "general_poly");
+  bracket.result.s_bracket = std::make_pair(bracket.result.s_max, bracket.result.s_max * 1.01);
+  bracket.result.proved = false;
+  bracket.result.message = "degree 5: ...; bracket not proved: upper end: not positive definite";
+  const auto bracket_flags = flags_of({exact_row(example, ref), bracket});
+  BOOST_TEST(flagged(bracket_flags, "general_poly", "unproved"));
+  for (const auto& f : bracket_flags) {
+    if (f.method == "general_poly" && f.kind == CheckKind::unproved) {
+      BOOST_TEST(f.detail == "upper end: not positive definite");
+    }
+  }
+  bracket.result.proved = true;
+  BOOST_TEST(!flagged(flags_of({exact_row(example, ref), bracket}), "general_poly", "unproved"));
 
   ResultRow broken_reference = exact_row(example, ref);
   broken_reference.result.status = Status::failed;

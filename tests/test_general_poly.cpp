@@ -1,6 +1,8 @@
 // The general polynomial family (docs/design.md §2.9) against independent truth: Boost's Legendre
 // polynomials, Gauss quadrature of Q, the two-term family embedded in it (its certified maximum
-// and the closed form's coefficients), and dense sampling of h = P^2 + Q^4.
+// and the closed form's coefficients), dense sampling of h = P^2 + Q^4, and the independent
+// 50-digit optimum of every degree 3..10 at three kappa (tests/data/general_poly_reference.csv)
+// inside both methods' proved brackets.
 #define BOOST_TEST_MODULE general_poly
 #include <boost/math/quadrature/gauss.hpp>
 #include <boost/math/special_functions/legendre.hpp>
@@ -8,11 +10,13 @@
 #include <cmath>
 #include <random>
 
+#include "arcverify/methods/catalogue.hpp"
 #include "arcverify/solver/certified_max.hpp"
 #include "arcverify/solver/closed_form.hpp"
 #include "arcverify/solver/general_max.hpp"
 #include "arcverify/solver/general_poly.hpp"
 #include "arcverify/solver/trajectory.hpp"
+#include "general_reference.hpp"
 #include "test_support.hpp"
 
 using namespace arcverify;
@@ -173,6 +177,29 @@ BOOST_AUTO_TEST_CASE(the_two_term_optimum_embedded_keeps_its_distance_max_and_co
             }
           }
         }
+      }
+    }
+  }
+}
+
+// lower <= s* <= upper exactly (the 50-digit decimal against the doubles, as integers), both ends
+// proved, for both general methods; the reference covers kappa small (P binds), near the
+// lemniscate constant's square and large, and degrees 3..10 (the default grid's n).
+BOOST_AUTO_TEST_CASE(every_reference_optimum_lies_in_both_proved_brackets) {
+  const auto refs = test::general_references();
+  BOOST_TEST_REQUIRE(refs.size() >= 24u);
+  for (const auto& ref : refs) {
+    const Problem p{ref.degree, 1.0, ref.kappa, 1.0};  // kappa = phi, s = s/c; degree = n
+    for (const char* method : {"general_poly", "general_poly_slsqp"}) {
+      const MethodResult r = run_method(*find_method(method), p, {});
+      BOOST_TEST_CONTEXT(method << ", degree " << ref.degree << ", kappa " << ref.kappa << ": "
+                                << r.message) {
+        BOOST_TEST_REQUIRE(r.status == Status::ok);
+        BOOST_TEST_REQUIRE(r.s_bracket.has_value());
+        BOOST_TEST(r.proved.value_or(false));
+        BOOST_TEST(test::compare_decimal(ref.s_over_c, r.s_bracket->first) >= 0);
+        BOOST_TEST(test::compare_decimal(ref.s_over_c, r.s_bracket->second) <= 0);
+        BOOST_TEST(r.s_max == r.s_bracket->first);
       }
     }
   }

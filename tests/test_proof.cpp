@@ -1,13 +1,17 @@
 // The certified reference's interval proved in ball arithmetic (docs/design.md §2.5), and the
 // proof at its boundary: a lower end moved 1e-10 above the optimum, or an upper end 1e-10 below
-// it, is not proved.
+// it, is not proved. The general family's bracket proof (docs/design.md §2.9): the dual bound
+// against hand-derived values, and the lower end at its boundary, on degree 3 exactly and on the
+// independent optimum of every degree 3..10 (tests/data/general_poly_reference.csv).
 #define BOOST_TEST_MODULE proof
 #include <boost/test/unit_test.hpp>
 #include <cmath>
 
+#include "arcverify/proof/bracket_proof.hpp"
 #include "arcverify/proof/interval_proof.hpp"
 #include "arcverify/solver/certified.hpp"
 #include "arcverify/solver/closed_form.hpp"
+#include "general_reference.hpp"
 #include "test_support.hpp"
 
 using namespace arcverify;
@@ -93,4 +97,104 @@ BOOST_AUTO_TEST_CASE(an_upper_tau_outside_the_unit_interval_is_not_proved) {
   BOOST_TEST(prove_interval(p, r.lambda2_interval.first, r.lambda2_interval.second * 2,
                             r.derived.max_accel_at / p.tf)
                  .upper_infeasible);
+}
+
+namespace {
+
+// One node at tau = 0 of degree 3 (c = U y, r = c_0): there p = 1 and q = 0, so the Lagrangian
+// -y + mu ((U / kappa)^2 y^2 - 1) is a parabola with minimum -kappa^2 / (4 mu U^2) - mu at
+// y = kappa^2 / (2 mu U^2) and the bound is s <= c U (kappa^2 / (4 mu U^2) + mu) / 6 for every
+// y: with the best mu = kappa / (2 U), c kappa / 6, the relaxation's optimum c_0 = kappa.
+double one_node_bound(double kappa, double radius, double u, double mu) {
+  return radius * u * (kappa * kappa / (4 * mu * u * u) + mu) / 6;
+}
+
+DualWitness one_node(double u, double mu, double y, double tau = 0.0) {
+  return {u, {tau}, Eigen::VectorXd::Constant(1, mu), Eigen::VectorXd::Constant(1, y)};
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(the_dual_bound_of_one_node_is_the_hand_derived_value) {
+  // kappa = phi t_f^2 / c = 8, radius c = 0.5; U = 2 and 1.
+  const Problem p{3, 2.0, 1.0, 0.5};
+  const double kappa = 8.0;
+  constexpr double ulps = 8 * 2.3e-16;  // a few roundings of the hand formula in doubles
+  for (const double u : {2.0, 1.0}) {
+    for (const double mu : {kappa / (2 * u), 0.25, 3.0}) {
+      const double argmin = kappa * kappa / (2 * mu * u * u);
+      for (const double y : {argmin, 0.5 * argmin, 0.0}) {
+        const UpperEndProof up = prove_dual_bound(p, 3, one_node(u, mu, y));
+        const double exact = one_node_bound(kappa, p.c, u, mu);
+        BOOST_TEST_CONTEXT("U = " << u << ", mu = " << mu << ", y = " << y << ": " << up.failure) {
+          BOOST_TEST_REQUIRE(up.proved);
+          BOOST_TEST(up.distance >= exact * (1 - ulps));
+          BOOST_TEST(up.distance <= exact * (1 + ulps));
+        }
+      }
+    }
+  }
+  // The best multiplier gives the relaxation's optimum c kappa / 6 = 2/3 (U = 2, mu = 2): the
+  // double above 2/3, the bound rounded up.
+  const UpperEndProof best = prove_dual_bound(p, 3, one_node(2.0, 2.0, 4.0));
+  BOOST_TEST(best.distance > 2.0 / 3.0);
+  BOOST_TEST(best.distance <= 2.0 / 3.0 * (1 + ulps));
+}
+
+// At tau = 1/2, p = 0: the Lagrangian's quadratic part vanishes and proves nothing; a node
+// outside [0, 1], a negative multiplier or a wrong size is no witness.
+BOOST_AUTO_TEST_CASE(a_witness_that_proves_nothing_is_refused_with_the_reason) {
+  const Problem p{3, 2.0, 1.0, 0.5};
+  const UpperEndProof flat = prove_dual_bound(p, 3, one_node(2.0, 1.0, 1.0, 0.5));
+  BOOST_TEST(!flat.proved);
+  BOOST_TEST(flat.failure.find("not certainly positive definite") != std::string::npos,
+             flat.failure);
+  BOOST_TEST(std::isinf(flat.distance));
+  for (const DualWitness& w :
+       {one_node(2.0, 1.0, 1.0, std::nextafter(1.0, 2.0)), one_node(2.0, 1.0, 1.0, -0.25),
+        one_node(2.0, -1e-300, 1.0), one_node(0.0, 1.0, 1.0)}) {
+    const UpperEndProof up = prove_dual_bound(p, 3, w);
+    BOOST_TEST(!up.proved);
+    BOOST_TEST(up.failure.find("upper end:") == 0u, up.failure);
+  }
+  BOOST_TEST(!prove_dual_bound(p, 4, one_node(2.0, 1.0, 1.0)).proved);  // 1 variable, degree 4
+}
+
+// Degree 3, r = c_0: h = c_0^2 (1 - 2 tau)^2 + c_0^4 tau^2 (1 - tau)^2, largest at the ends (c_0^2)
+// for c_0 <= 16 and at 1/2 (c_0^4 / 256) beyond. At kappa = 6.875 the optimum c_0 = kappa is
+// exact: it proves, the next double does not. At kappa = 100 it is 4 sqrt(kappa) = 40.
+BOOST_AUTO_TEST_CASE(the_lower_end_proof_at_its_boundary_on_degree_3) {
+  const Problem ends{3, 1.0, 6.875, 1.0};
+  const auto at = [](double c0) { return Eigen::VectorXd::Constant(1, c0); };
+  const LowerEndProof exact = prove_general_feasible(ends, 3, at(6.875));
+  BOOST_TEST(exact.feasible, exact.failure);
+  BOOST_TEST(exact.distance <= 6.875 / 6);
+  BOOST_TEST(exact.distance >= std::nextafter(6.875 / 6, 0.0));
+  const LowerEndProof past = prove_general_feasible(ends, 3, at(std::nextafter(6.875, 7.0)));
+  BOOST_TEST(!past.feasible);
+  BOOST_TEST(past.failure.find("infeasible at tau = 0") != std::string::npos, past.failure);
+  const Problem middle{3, 1.0, 100.0, 1.0};
+  BOOST_TEST(prove_general_feasible(middle, 3, at(40.0 * (1 - 1e-12))).feasible);
+  const LowerEndProof high = prove_general_feasible(middle, 3, at(40.0 * (1 + 1e-12)));
+  BOOST_TEST(!high.feasible);
+  BOOST_TEST(high.failure.find("infeasible at tau = 0.") != std::string::npos, high.failure);
+  BOOST_TEST(!prove_general_feasible(middle, 4, at(1.0)).feasible);  // 1 coefficient, degree 4
+}
+
+// The independent optimum of each degree and kappa touches kappa^2 at several taus: scaled by
+// 1 - 1e-9 it is proved feasible (its distance below the optimum), by 1 + 1e-9 it is not.
+BOOST_AUTO_TEST_CASE(the_lower_end_proof_at_the_boundary_of_every_reference_optimum) {
+  constexpr double nudge = 1e-9;
+  for (const auto& ref : test::general_references()) {
+    const Problem p{ref.degree, 1.0, ref.kappa, 1.0};  // kappa = phi
+    BOOST_TEST_CONTEXT("degree " << ref.degree << ", kappa " << ref.kappa) {
+      const LowerEndProof inside = prove_general_feasible(p, ref.degree, ref.optimum * (1 - nudge));
+      BOOST_TEST(inside.feasible, inside.failure);
+      BOOST_TEST(test::compare_decimal(ref.s_over_c, inside.distance) > 0);
+      const LowerEndProof outside =
+          prove_general_feasible(p, ref.degree, ref.optimum * (1 + nudge));
+      BOOST_TEST(!outside.feasible);
+      BOOST_TEST(outside.failure.find("infeasible at tau") != std::string::npos, outside.failure);
+    }
+  }
 }

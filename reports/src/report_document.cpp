@@ -1,10 +1,12 @@
 #include "report_document.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <cmath>
 #include <map>
 
+#include "arcverify/methods/best_possible.hpp"
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/solver/errata.hpp"
 #include "best_possible_section.hpp"
@@ -86,6 +88,19 @@ void summary_section(Document& doc, const Comparison& cmp) {
         "on the rounding model of the certified maximum and is flagged `unproved` with the "
         "reason.",
         reference_method(), ref->second.proved, ref->second.ok));
+  }
+  // Beside them, the general family's brackets (docs/design.md §2.9), one count per method.
+  std::vector<std::string> brackets;
+  for (const auto& m : cmp.method_order) {
+    if (bound_kind_of(m) != BoundKind::polynomial) continue;
+    const auto& s = cmp.methods.at(m);
+    brackets.push_back(fmt::format("{} {} of {}", m, s.proved, s.ok));
+  }
+  if (!brackets.empty()) {
+    doc.paragraph(fmt::format(
+        "Brackets of the general polynomial proved in ball arithmetic (both ends): {} ok "
+        "results; any other is flagged `unproved` with the reason.",
+        fmt::join(brackets, ", ")));
   }
 }
 

@@ -57,10 +57,11 @@ constexpr std::array<CheckSpec, check_kind_count> checks{{
      "the case has no ok reference: nothing else of it can be judged"},
     {CheckKind::unproved,
      "unproved",
-     t::reference,
+     t::reference | t::bound,
      {},
      "",
-     "the reference interval rests on the rounding model, not on the ball-arithmetic proof"},
+     "the reference interval (or a general polynomial's bracket) rests on the rounding model, "
+     "not on the ball-arithmetic proof"},
     {CheckKind::s_max_error,
      "s_max_error",
      t::subject | t::optimizer,

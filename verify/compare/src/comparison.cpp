@@ -85,6 +85,16 @@ void check_claim(RowUnderTest& t) {
   }
 }
 
+// A result whose proof failed (proved false): the detail is the proof's reason, the message after
+// the runner's marker ("interval not proved: ", "bracket not proved: ").
+void flag_unproved(RowUnderTest& t, std::string_view marker) {
+  const auto& r = t.row.result;
+  if (!r.proved || *r.proved) return;
+  const auto why = r.message.find(marker);
+  t.flag(CheckKind::unproved,
+         why == std::string::npos ? r.message : r.message.substr(why + marker.size()), NAN, NAN);
+}
+
 // The reference's own flags: none for its case, or an interval resting on the rounding model.
 // False when there is nothing more to judge.
 bool check_reference_row(RowUnderTest& t, const MethodResult* ref) {
@@ -93,13 +103,7 @@ bool check_reference_row(RowUnderTest& t, const MethodResult* ref) {
     t.flag(CheckKind::reference, std::string(to_string(r.status)) + ": " + r.message, NAN, NAN);
     return false;
   }
-  // The detail is the proof's reason: the message after the catalogue's "interval not proved: ".
-  if (r.proved && !*r.proved) {
-    constexpr std::string_view marker = "interval not proved: ";
-    const auto why = r.message.find(marker);
-    t.flag(CheckKind::unproved,
-           why == std::string::npos ? r.message : r.message.substr(why + marker.size()), NAN, NAN);
-  }
+  flag_unproved(t, "interval not proved: ");
   return true;
 }
 
@@ -131,6 +135,7 @@ void check_row(RowUnderTest& t, const MethodResult* ref, const ToleranceOverride
     e.s_max_rel = e.lambda1_rel = e.lambda2_rel = e.end_velocity_rel = NAN;
     const double feasibility = effective_tolerance(r.method, overrides).feasibility;
     if (!(e.violation <= feasibility)) t.flag(CheckKind::infeasible, "", e.violation, feasibility);
+    flag_unproved(t, "bracket not proved: ");
     return;
   }
   check_claim(t);

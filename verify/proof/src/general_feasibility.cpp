@@ -164,7 +164,9 @@ struct Verdict {
 };
 
 Verdict enclose(const std::vector<Ball>& q, const Piece& piece, const Ball& k2, slong prec) {
-  double centre = piece.a + (piece.b - piece.a) / 2;
+  // A piece at an end of [0, 1] is expanded at that end, where h may touch kappa^2 with h' != 0
+  // (the at-rest ends: Q = 0 there, h = P^2): the majorant's linear term then proves it whole.
+  double centre = piece.a == 0.0 ? 0.0 : piece.b == 1.0 ? 1.0 : piece.a + (piece.b - piece.a) / 2;
   Verdict v;
   for (int move = 0; move <= newton_moves; ++move) {
     Ball lo(piece.a), hi(piece.b), c(centre), rho;
@@ -211,6 +213,14 @@ bool prove_on_unit_interval(const std::vector<Ball>& q, const Ball& k2, slong pr
                             LowerEndProof& out) {
   // Uniform pieces of width about 1 / deg Q to start: wider ones are never proved.
   const auto start = static_cast<int>(q.size());
+  // The ends first: where h is above kappa^2 there, say so (bisection would only narrow onto it).
+  for (const double end : {0.0, 1.0}) {
+    const Expansion e = expand(taylor_at(q, end, prec), Ball(0.0), prec);
+    if (arb_gt(e.a0.get(), k2.get())) {
+      out.failure = fmt::format("lower end: infeasible at tau = {}", end);
+      return false;
+    }
+  }
   std::vector<Piece> pieces;
   for (int i = start; i-- > 0;) {
     pieces.push_back({static_cast<double>(i) / start, i + 1 == start ? 1.0 : (i + 1.0) / start});

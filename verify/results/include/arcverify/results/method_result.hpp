@@ -53,8 +53,9 @@ struct MethodResult {
   double wall_time_s = 0.0;      // [s]
   Options options;               // every option the method used
   std::optional<std::pair<double, double>> lambda2_interval;  // certified only [rad/s^(n-1)]
-  // certified only: the interval proved in ball arithmetic (true), or resting on the rounding
-  // model of the certified maximum (false; the message says why the proof failed).
+  // certified: the interval, general polynomials: both ends of the bracket, proved in ball
+  // arithmetic (true), or resting on the rounding model (false; the message says why the proof
+  // failed).
   std::optional<bool> proved;
   std::optional<double> example_s_max;       // paper_printed only: printed example's s(t_f) [m]
   std::optional<long long> exchange_rounds;  // optimizers: solves of the exchange method
