@@ -125,8 +125,12 @@ Expansion expand(const std::vector<Ball>& qt, const Ball& rho, slong prec) {
   return e;
 }
 
-// The upper bound of a0 + a1 t + A t^2 over t in [lo, hi], A an upper bound of a2 + tail.
-Ball quadratic_max(const Expansion& e, const Ball& lo, const Ball& hi, slong prec) {
+// a0 + a1 t + A t^2 <= kappa^2 for every t in [lo, hi], A an upper bound of a2 + tail: at both
+// ends, and at the vertex where the quadratic is concave and the vertex may lie inside. Each
+// candidate is compared on its own (a union of balls would round its upper end outward, so an
+// end touching kappa^2 exactly would never prove).
+bool quadratic_below(const Expansion& e, const Ball& lo, const Ball& hi, const Ball& k2,
+                     slong prec) {
   Ball a = add(e.a2, e.tail, prec);
   arf_t up;
   arf_init(up);
@@ -136,21 +140,16 @@ Ball quadratic_max(const Expansion& e, const Ball& lo, const Ball& hi, slong pre
   auto at = [&](const Ball& t) {
     return add(e.a0, mul(t, add(e.a1, mul(a, t, prec), prec), prec), prec);
   };
-  Ball best;
-  arb_union(best.get(), at(lo).get(), at(hi).get(), prec);
-  if (arb_is_negative(a.get())) {
-    // The vertex -a1 / (2A), where the concave quadratic is a0 + a1^2 / (-4A).
-    Ball vertex, top, four(-4.0);
-    arb_div(vertex.get(), e.a1.get(), mul(four, a, prec).get(), prec);
-    arb_mul_2exp_si(vertex.get(), vertex.get(), 1);  // -a1 / (2A) = 2 a1 / (-4A)
-    const bool outside = arb_lt(vertex.get(), lo.get()) || arb_gt(vertex.get(), hi.get());
-    if (!outside) {
-      arb_div(top.get(), sq(e.a1, prec).get(), mul(four, a, prec).get(), prec);
-      arb_add(top.get(), top.get(), e.a0.get(), prec);
-      arb_union(best.get(), best.get(), top.get(), prec);
-    }
-  }
-  return best;
+  if (!arb_le(at(lo).get(), k2.get()) || !arb_le(at(hi).get(), k2.get())) return false;
+  if (!arb_is_negative(a.get())) return true;  // convex: its maximum is at an end
+  // The vertex -a1 / (2A), where the concave quadratic is a0 + a1^2 / (-4A).
+  Ball vertex, top, minus_four_a = mul(Ball(-4.0), a, prec);
+  arb_div(vertex.get(), e.a1.get(), minus_four_a.get(), prec);
+  arb_mul_2exp_si(vertex.get(), vertex.get(), 1);  // -a1 / (2A) = 2 a1 / (-4A)
+  if (arb_lt(vertex.get(), lo.get()) || arb_gt(vertex.get(), hi.get())) return true;
+  arb_div(top.get(), sq(e.a1, prec).get(), minus_four_a.get(), prec);
+  arb_add(top.get(), top.get(), e.a0.get(), prec);
+  return arb_le(top.get(), k2.get()) != 0;
 }
 
 struct Piece {
@@ -191,7 +190,7 @@ Verdict enclose(const std::vector<Ball>& q, const Piece& piece, const Ball& k2, 
       v.above = true;
       return v;
     }
-    if (arb_le(quadratic_max(e, lo, hi, prec).get(), k2.get())) {
+    if (quadratic_below(e, lo, hi, k2, prec)) {
       v.below = true;
       return v;
     }
