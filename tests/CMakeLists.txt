@@ -27,7 +27,7 @@ arcverify_test(test_solver arcverify::solver)
 arcverify_test(test_general_poly arcverify::verify)
 arcverify_test(test_cli arcverify::verify)
 add_dependencies(test_cli arcverify)
-arcverify_test(test_optimizers arcverify::verify)
+arcverify_test(test_optimizers arcverify::verify arcverify::proof)
 # and the general polynomial's internal exchange (verify/methods/src/general_exchange.hpp)
 target_include_directories(test_optimizers PRIVATE ${CMAKE_SOURCE_DIR}/verify/methods/src)
 # Ipopt's CPU clock, internal to verify/methods/src
