@@ -23,10 +23,11 @@ function(arcverify_test name)
 endfunction()
 
 arcverify_test(test_solver arcverify::solver)
-arcverify_test(test_general_poly arcverify::solver)
+# with the methods: the reference optima inside general_poly's and general_poly_slsqp's brackets
+arcverify_test(test_general_poly arcverify::verify)
 arcverify_test(test_cli arcverify::verify)
 add_dependencies(test_cli arcverify)
-arcverify_test(test_optimizers arcverify::verify)
+arcverify_test(test_optimizers arcverify::verify arcverify::proof)
 # and the general polynomial's internal exchange (verify/methods/src/general_exchange.hpp)
 target_include_directories(test_optimizers PRIVATE ${CMAKE_SOURCE_DIR}/verify/methods/src)
 # Ipopt's CPU clock, internal to verify/methods/src
