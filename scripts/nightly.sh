@@ -1,25 +1,31 @@
 #!/usr/bin/env bash
 # One night of arcverify: run the grid, append the run to the history store, write the trend.
-# Its exit code is the night's verdict: 0 pass; 1 new flags, an incomplete run, or a regression
-# step that tonight starts; 2 bad input; 3 internal failure.
+# Its exit code is the night's verdict: 0 pass; 1 new flags, an incomplete run, a regression
+# step that tonight starts, or a mutant that survived; 2 bad input; 3 internal failure.
 #
-# Usage: scripts/nightly.sh [--grid FILE] [--root DIR] [--jobs N] [--fuzz SECONDS]
+# Usage: scripts/nightly.sh [--grid FILE] [--root DIR] [--jobs N] [--fuzz SECONDS] [--mutate DAY]
 #                           [-- extra `arcverify run` args]
 #   --root DIR   where runs/<UTC stamp>/, history.sqlite and trend/ live (default: ./nightly)
 #   --fuzz S     also fuzz every reader S seconds with a fresh seed (CI replays a fixed one);
 #                a finding fails the night and says how to land its input in the seed corpus
+#   --mutate D   also run the mutation harness (scripts/mutate) on nights whose UTC ISO weekday
+#                (date -u +%u: 1 Monday .. 7 Sunday) is D, or every night for D = daily; its
+#                report is the run's mutation.json, its score (caught of killable) the run's
+#                figure mutation_score in the store, before the trend; a survivor fails the night
 #   ARCVERIFY    the arcverify executable (default: arcverify on PATH, else ./build/arcverify)
+#   MUTATE       the harness command (default: python3 scripts/mutate of this checkout)
 set -uo pipefail
 
-grid="" root="nightly" jobs="" fuzz=""
+grid="" root="nightly" jobs="" fuzz="" mutate=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --grid) grid="$2"; shift 2 ;;
     --root) root="$2"; shift 2 ;;
     --jobs) jobs="$2"; shift 2 ;;
     --fuzz) fuzz="$2"; shift 2 ;;
+    --mutate) mutate="$2"; shift 2 ;;
     --) shift; break ;;
-    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
     *) echo "nightly.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -30,6 +36,10 @@ if [ -z "$arcverify" ]; then
   [ -n "$arcverify" ] || arcverify="$(dirname "$0")/../build/arcverify"
 fi
 [ -x "$arcverify" ] || { echo "nightly.sh: no arcverify executable at '$arcverify' (set ARCVERIFY)" >&2; exit 2; }
+case "$mutate" in
+  ''|daily|[1-7]) ;;
+  *) echo "nightly.sh: --mutate '$mutate' is not a weekday 1..7 (date -u +%u) or daily" >&2; exit 2 ;;
+esac
 
 mkdir -p "$root/runs" || exit 2
 db="$root/history.sqlite"
@@ -46,6 +56,23 @@ fi
 verdict=$?
 echo "nightly.sh: run exit $verdict ($out)"
 [ "$verdict" -ge 2 ] && exit "$verdict"
+
+# Weekly (or as --mutate says): the mutation score of this revision, a figure of tonight's run.
+mutated=0
+if [ -n "$mutate" ] && { [ "$mutate" = daily ] || [ "$mutate" = "$(date -u +%u)" ]; }; then
+  src="$(cd "$(dirname "$0")/.." && pwd)"
+  harness="${MUTATE:-python3 $src/scripts/mutate}"
+  echo "nightly.sh: mutation harness ($harness), report $out/mutation.json"
+  $harness --scratch "$root/mutate" --report "$out/mutation.json"
+  harness_exit=$?
+  echo "nightly.sh: mutation harness exit $harness_exit"
+  [ "$harness_exit" -ge 2 ] && exit "$harness_exit"
+  [ "$harness_exit" -ne 0 ] && mutated=1
+  score=$(python3 -c 'import json, sys; r = json.load(open(sys.argv[1])); k = r["caught"] + r["survived"]; print(r["caught"] / k if k else "")' "$out/mutation.json") || exit 3
+  if [ -n "$score" ]; then
+    "$arcverify" history figure --db "$db" --name mutation_score --value "$score" || exit 3
+  fi
+fi
 
 "$arcverify" history report --db "$db" --out "$root/trend"
 trend=$?
@@ -65,5 +92,5 @@ if [ -n "$fuzz" ]; then
     echo "nightly.sh: land it as a test: copy it into tests/fuzz/corpus/NAME/ (the smoke replays every seed)"
   fi
 fi
-[ "$verdict" -eq 0 ] && [ "$trend" -eq 0 ] && [ "$fuzzed" -eq 0 ] && exit 0
+[ "$verdict" -eq 0 ] && [ "$trend" -eq 0 ] && [ "$fuzzed" -eq 0 ] && [ "$mutated" -eq 0 ] && exit 0
 exit 1

@@ -272,7 +272,8 @@ BOOST_AUTO_TEST_CASE(what_is_not_a_store_of_this_schema_is_refused) {
     BOOST_FAIL("a schema-99 store was opened");
   } catch (const InvalidInput& e) {
     BOOST_TEST(std::string(e.what()).find("history store of schema 99; this arcverify knows "
-                                          "schemas up to 2") != std::string::npos,
+                                          "schemas up to " +
+                                          std::to_string(latest_schema)) != std::string::npos,
                e.what());
   }
   const std::string text = t.path + "/notes.txt";
@@ -575,4 +576,68 @@ BOOST_AUTO_TEST_CASE(a_night_without_ok_results_has_no_error_figures) {
     if (s.figure == Figure::ok_rate) BOOST_TEST(*s.values[1] == 0.0);
   }
   BOOST_TEST(seen == 2u);
+}
+
+// The mutation score, a run figure (the nightly recipe records it weekly with `history figure`):
+// stored by run, replaced when recorded again, refused for a run that is not there; absent from
+// the trend until one is recorded; a drop the latest run starts is a regression, and `history
+// report` then exits 1, as it does for a method's figure.
+BOOST_AUTO_TEST_CASE(the_mutation_score_is_a_figure_of_the_trend_and_its_drop_fails_the_night) {
+  TempDir t;
+  const std::string db = t.path + "/h.sqlite";
+  {
+    HistoryStore store(db, HistoryStore::Open::create);
+    for (int day = 1; day <= 4; ++day)
+      store.add_run(summary_of(night(day)), t.path + "/run" + std::to_string(day));
+    BOOST_TEST(build_trend(store, "", 0).series.size() == 4 * 2u);  // no run figure yet
+    store.set_figure(1, "mutation_score", 0.5);
+    store.set_figure(1, "mutation_score", 1.0);  // replaced, not a second value
+    BOOST_TEST(store.detail(1).figures == (std::map<std::string, double>{{"mutation_score", 1.0}}));
+    BOOST_TEST(store.detail(2).figures.empty());
+    BOOST_CHECK_THROW(store.set_figure(99, "mutation_score", 1.0), InvalidInput);
+  }
+  // Weekly: nights 1 and 3 measured it, all caught; night 4 (the latest) loses 3 of 58.
+  auto r = run_arcverify("history figure --db " + db + " --run 3 --name mutation_score --value 1");
+  BOOST_TEST(r.exit_code == 0, r.out << r.err);
+  r = run_arcverify("history report --db " + db + " --out " + t.path + "/trend");
+  BOOST_TEST(r.exit_code == 0, r.out << r.err);
+  BOOST_TEST(slurp(t.path + "/trend/trend.md").find("## mutation score") != std::string::npos);
+  r = run_arcverify("history figure --db " + db + " --name mutation_score --value 0.948");
+  BOOST_TEST(r.exit_code == 0, r.out << r.err);
+  BOOST_TEST(r.out == "run 4: mutation_score = 0.948\n");
+  {
+    HistoryStore store(db);
+    const Trend trend = build_trend(store, "", 0);
+    const auto s = std::find_if(trend.series.begin(), trend.series.end(), [](const TrendSeries& x) {
+      return x.figure == Figure::mutation_score;
+    });
+    BOOST_TEST_REQUIRE((s != trend.series.end()));
+    BOOST_TEST(s->method == run_series_label);
+    BOOST_TEST_REQUIRE(s->values.size() == 4u);
+    BOOST_TEST(!s->values[1].has_value());  // night 2 did not measure it: no point, not 0
+    BOOST_TEST_REQUIRE(s->steps.size() == 1u);
+    BOOST_TEST(s->steps[0].run == 3u);
+    BOOST_TEST(s->steps[0].regression);
+    BOOST_TEST(trend.latest_regressions == std::vector<std::string>{"(run) mutation_score"});
+  }
+  r = run_arcverify("history report --db " + db + " --out " + t.path + "/trend");
+  BOOST_TEST(r.exit_code == 1, r.out << r.err);
+  BOOST_TEST(r.out.find("TREND REGRESSION") != std::string::npos, r.out);
+  BOOST_TEST(slurp(t.path + "/trend/trend.md").find("| (run) | mutation_score | #4 ") !=
+             std::string::npos);
+  // Bad input: exit 2 naming the value and what is allowed, the store unchanged.
+  struct Case {
+    std::string args, message;
+  };
+  for (const auto& c : std::vector<Case>{
+           {"--name ok_rate --value 1",
+            "--name ok_rate: not a run figure; allowed: mutation_score"},
+           {"--name mutation_score --value 1.5", "--value 1.5: must be a share in [0, 1]"},
+           {"--name mutation_score --value 1 --run 99", "run 99: no such run"},
+           {"--name mutation_score --value 1 --run 3x", "--run 3x: must be a run id"}}) {
+    r = run_arcverify("history figure --db " + db + " " + c.args);
+    BOOST_TEST(r.exit_code == 2, c.args << ": " << r.err);
+    BOOST_TEST(r.err.find(c.message) != std::string::npos, c.args << ": " << r.err);
+  }
+  BOOST_TEST(HistoryStore(db).detail(4).figures.at("mutation_score") == 0.948);
 }

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "arcverify/history/trend.hpp"
 #include "arcverify/results/atomic_file.hpp"
 #include "arcverify/results/output_directory.hpp"
@@ -15,7 +17,8 @@ namespace {
 using history::Trend;
 
 std::string value_text(const history::FigureRule& rule, double v) {
-  if (rule.figure == history::Figure::ok_rate) return fmt::format("{:.2f} %", 100 * v);
+  if (rule.figure == history::Figure::ok_rate || rule.figure == history::Figure::mutation_score)
+    return fmt::format("{:.2f} %", 100 * v);
   if (rule.figure == history::Figure::median_time) return seconds(v);
   return fmt::format("{:.3g}", v);
 }
@@ -62,6 +65,10 @@ void steps_table(Document& doc, const Trend& t) {
 
 void figure_section(Document& doc, Plotter& plotter, const Trend& t,
                     const history::FigureRule& rule) {
+  // A run figure no run recorded (the mutation score before its first weekly run): no section.
+  if (std::none_of(t.series.begin(), t.series.end(),
+                   [&](const history::TrendSeries& s) { return s.figure == rule.figure; }))
+    return;
   doc.heading(rule.label);
   if (auto p = trend_plot(plotter, t, rule.figure)) doc.plot(std::move(*p));
   Table table{{"method", "first", "latest", "steps"}, {}};
@@ -104,7 +111,8 @@ Document trend_document(const Trend& t, const TrendOptions& o, Plotter& plotter,
       "(L1 cost, a penalty per step, after asv), every level but the latest spans at least two "
       "runs, and a step is at least the figure's smallest step: ok rate 0.5 percentage points, "
       "worst error and worst violation a factor of 10 (values below the method's tolerance / "
-      "100 count as that floor), median time a factor of 2 (times below 100 µs count as 100 µs) — "
+      "100 count as that floor), median time a factor of 2 (times below 100 µs count as 100 µs), "
+      "the mutation score (recorded by `history figure`) 0.5 percentage points — "
       "more where the series is noisier. "
       "One noisy night in the middle is never a step; a change at the latest run is a tentative "
       "step until the next run confirms it.");

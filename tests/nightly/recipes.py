@@ -8,7 +8,8 @@ Usage: tests/nightly/recipes.py SOURCE_DIR SCRATCH_DIR
 - the cron line has five time fields and a command;
 - the GitHub Actions and GitLab CI files parse as YAML;
 - every recipe runs scripts/nightly.sh with ARCVERIFY set, only with options nightly.sh takes,
-  as the nightly_three_nights test runs it; the CI files build with the README's commands.
+  as the nightly_three_nights test runs it; the CI files build with the README's commands;
+- every recipe runs the mutation harness weekly: --mutate with one ISO weekday (1..7).
 Prints one line per recipe; exits 1 naming the first recipe that is wrong.
 """
 import os
@@ -49,6 +50,10 @@ def check_command(where, command):
             fail(f"{where}: nightly.sh does not take {w} (it takes {sorted(known)})")
     if "--root" not in words[calls[0] + 1:]:
         fail(f"{where}: nightly.sh without --root: {command}")
+    after = words[calls[0] + 1:]
+    day = after[after.index("--mutate") + 1] if "--mutate" in after[:-1] else None
+    if day not in [str(d) for d in range(1, 8)]:
+        fail(f"{where}: nightly.sh without --mutate WEEKDAY (the weekly mutation run): {command}")
 
 
 def check_systemd():

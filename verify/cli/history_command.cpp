@@ -1,10 +1,13 @@
-// `arcverify history add|report|list|show`: the store of past runs (docs/design.md §7).
+// `arcverify history add|figure|report|list|show`: the store of past runs (docs/design.md §7).
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <memory>
 
 #include "arcverify/history/history_store.hpp"
+#include "arcverify/history/trend.hpp"
 #include "arcverify/reports/trend_report.hpp"
 #include "arcverify/results/summary.hpp"
 #include "commands.hpp"
@@ -16,6 +19,8 @@ struct HistoryArgs {
   std::string db, run_dir, out, grid_hash;
   int last = 0;
   long long run = 0;
+  std::string figure_run = "latest", figure_name;
+  double figure_value = NAN;
 };
 
 void check_last(int last) {
@@ -83,6 +88,36 @@ int write_trend_and_exit(const HistoryArgs& a) {
   return outcome.latest_regressions.empty() ? exit_code::ok : exit_code::new_flags;
 }
 
+// `history figure`: a run figure (trend.hpp) of a stored run; bad input names what is allowed.
+int record_figure(const HistoryArgs& a) {
+  const auto names = history::run_figure_names();
+  if (std::find(names.begin(), names.end(), a.figure_name) == names.end()) {
+    std::string allowed;
+    for (const auto& n : names) allowed += (allowed.empty() ? "" : ", ") + n;
+    throw InvalidInput("--name " + a.figure_name + ": not a run figure; allowed: " + allowed);
+  }
+  // Every run figure is a share: caught of killable mutants.
+  if (!(a.figure_value >= 0.0 && a.figure_value <= 1.0)) {
+    throw InvalidInput(fmt::format("--value {}: must be a share in [0, 1]", a.figure_value));
+  }
+  long long id = 0;
+  if (a.figure_run != "latest") {
+    std::size_t used = 0;
+    try {
+      id = std::stoll(a.figure_run, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != a.figure_run.size() || id < 1)
+      throw InvalidInput("--run " + a.figure_run + ": must be a run id (history list) or latest");
+  }
+  history::HistoryStore store(a.db);
+  if (id == 0) id = store.latest_id();
+  store.set_figure(id, a.figure_name, a.figure_value);
+  std::cout << "run " << id << ": " << a.figure_name << " = " << a.figure_value << "\n";
+  return exit_code::ok;
+}
+
 void add_store_option(CLI::App* cmd, HistoryArgs& a) {
   cmd->add_option("--db", a.db, "the history store (SQLite; created if absent)")->required();
 }
@@ -109,6 +144,14 @@ void add_history_command(CLI::App& app, std::function<int()>& run) {
   add->add_option("run_dir", a->run_dir, "a run's directory, after its report")->required();
   add_store_option(add, *a);
   add->callback([a, &run] { run = [a] { return add_to_history(a->db, a->run_dir); }; });
+
+  CLI::App* figure = cmd->add_subcommand(
+      "figure", "Record a figure of a stored run that is no method's (the mutation score)");
+  add_store_option(figure, *a);
+  figure->add_option("--run", a->figure_run, "the run's id, or latest (default)");
+  figure->add_option("--name", a->figure_name, "the figure: mutation_score")->required();
+  figure->add_option("--value", a->figure_value, "its value, a share in [0, 1]")->required();
+  figure->callback([a, &run] { run = [a] { return record_figure(*a); }; });
 
   CLI::App* report = cmd->add_subcommand(
       "report",

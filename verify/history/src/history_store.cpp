@@ -235,7 +235,24 @@ RunDetail HistoryStore::detail(long long id) {
               "WHERE run_id = ? ORDER BY finding");
   k.bind(1, id);
   while (k.step()) d.findings.push_back({k.text(0), k.integer(1), k.integer(2), k.integer(3)});
+  Statement g(*db_, "SELECT name, value FROM run_figures WHERE run_id = ? ORDER BY name");
+  g.bind(1, id);
+  while (g.step()) d.figures[g.text(0)] = g.real(1).value_or(0.0);
   return d;
+}
+
+void HistoryStore::set_figure(long long id, const std::string& name, double value) {
+  WriteTransaction t(*db_);
+  {
+    Statement s(*db_, "SELECT id FROM runs WHERE id = ?");
+    s.bind(1, id);
+    if (!s.step())
+      throw InvalidInput("run " + std::to_string(id) + ": no such run in " + db_->path());
+  }
+  Statement s(*db_, "INSERT OR REPLACE INTO run_figures(run_id, name, value) VALUES (?, ?, ?)");
+  s.bind(1, id).bind(2, name).bind(3, std::optional<double>(value));
+  s.step();
+  t.commit();
 }
 
 Json HistoryStore::summary(long long id) {

@@ -53,6 +53,13 @@ CREATE TABLE finding_counts(
     // 2: the whole summary.json, so that a stored run can be a report's baseline. Runs stored
     // at version 1 keep NULL and cannot be one.
     "ALTER TABLE runs ADD COLUMN summary TEXT;",
+    // 3: figures of a run that are no method's (the mutation score), recorded after its add.
+    R"sql(
+CREATE TABLE run_figures(
+  run_id INTEGER NOT NULL REFERENCES runs(id) ON DELETE CASCADE,
+  name TEXT NOT NULL, value REAL NOT NULL,
+  PRIMARY KEY(run_id, name));
+)sql",
 };
 
 }  // namespace

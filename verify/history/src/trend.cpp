@@ -31,8 +31,15 @@ std::optional<double> figure_value(const MethodFigures& m, Figure f) {
       return m.ok > 0 ? m.worst_violation : std::nullopt;
     case Figure::median_time:
       return m.median_time_s;
+    case Figure::mutation_score:
+      return std::nullopt;  // a run figure: run_figure_value
   }
   return std::nullopt;
+}
+
+std::optional<double> run_figure_value(const RunDetail& d, const FigureRule& rule) {
+  const auto it = d.figures.find(rule.name);
+  return it == d.figures.end() ? std::nullopt : std::optional<double>(it->second);
 }
 
 // The floor below which values are the same: for errors and violations the method's
@@ -87,17 +94,38 @@ std::vector<VersionChange> version_changes(const std::vector<RunRecord>& runs) {
   return out;
 }
 
+// A run figure's series: present only where the run recorded it.
+void add_run_series(Trend& t, const std::vector<RunDetail>& details, const FigureRule& rule) {
+  TrendSeries s{run_series_label, rule.figure, {}, {}};
+  for (const auto& d : details) s.values.push_back(run_figure_value(d, rule));
+  if (std::none_of(s.values.begin(), s.values.end(), [](auto v) { return v.has_value(); })) return;
+  find_steps(s, std::vector<double>(s.values.size(), rounding_floor));
+  for (const auto& step : s.steps)
+    if (step.regression && step.run + 1 == t.runs.size())
+      t.latest_regressions.push_back(std::string(run_series_label) + " " + rule.name);
+  t.series.push_back(std::move(s));
+}
+
 }  // namespace
 
 const std::vector<FigureRule>& figure_rules() {
   static const std::vector<FigureRule> rules = {
-      {Figure::ok_rate, "ok_rate", "ok share of the method's results", false, false, 0.005},
-      {Figure::worst_error, "worst_error", "worst relative s_max error", true, true, 1.0},
-      {Figure::worst_violation, "worst_violation", "worst max |a|/Phi - 1", true, true, 1.0},
+      {Figure::ok_rate, "ok_rate", "ok share of the method's results", false, false, 0.005, false},
+      {Figure::worst_error, "worst_error", "worst relative s_max error", true, true, 1.0, false},
+      {Figure::worst_violation, "worst_violation", "worst max |a|/Phi - 1", true, true, 1.0, false},
       {Figure::median_time, "median_time_s", "median time per case [s]", true, true,
-       std::log10(2.0)},
+       std::log10(2.0), false},
+      {Figure::mutation_score, "mutation_score", "mutation score (caught of killable mutants)",
+       false, false, 0.005, true},
   };
   return rules;
+}
+
+std::vector<std::string> run_figure_names() {
+  std::vector<std::string> names;
+  for (const auto& r : figure_rules())
+    if (r.of_run) names.emplace_back(r.name);
+  return names;
 }
 
 const FigureRule& rule_of(Figure f) {
@@ -122,6 +150,10 @@ Trend build_trend(HistoryStore& store, const std::string& grid_hash, int last) {
       if (std::find(t.methods.begin(), t.methods.end(), m.method) == t.methods.end())
         t.methods.push_back(m.method);
   for (const auto& rule : figure_rules()) {
+    if (rule.of_run) {
+      add_run_series(t, details, rule);
+      continue;
+    }
     for (const auto& method : t.methods) {
       TrendSeries s{method, rule.figure, {}, {}};
       std::vector<double> floors;

@@ -61,6 +61,7 @@ struct RunDetail {
   std::vector<MethodFigures> methods;  // in the report's order
   std::vector<FlagCount> flags;
   std::vector<FindingCount> findings;
+  std::map<std::string, double> figures;  // the run's own figures (set_figure), by name
 };
 
 class HistoryStore {
@@ -95,6 +96,11 @@ class HistoryStore {
   Json summary(long long id);
   // The id of the newest run; throws InvalidInput for an empty store.
   long long latest_id();
+
+  // Records (or replaces) a figure of run ID that is no method's, such as the mutation score
+  // of its revision; the trend follows it (trend.hpp, run_figure_names()). Throws InvalidInput
+  // when there is no run ID.
+  void set_figure(long long id, const std::string& name, double value);
 
  private:
   std::unique_ptr<Database> db_;

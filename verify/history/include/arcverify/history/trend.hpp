@@ -11,8 +11,11 @@
 namespace arcverify::history {
 
 // The figures a trend follows. Each is compared on its own scale (`transform`), so that a step
-// means the same thing at every level: errors, violations and times change by factors.
-enum class Figure { ok_rate, worst_error, worst_violation, median_time };
+// means the same thing at every level: errors, violations and times change by factors. The
+// method figures come with every run; a run figure only where one was recorded for the run
+// (HistoryStore::set_figure): the mutation score, caught of killable mutants of scripts/mutate,
+// which the nightly recipe measures weekly.
+enum class Figure { ok_rate, worst_error, worst_violation, median_time, mutation_score };
 
 struct FigureRule {
   Figure figure;
@@ -21,7 +24,11 @@ struct FigureRule {
   bool log_scale;     // steps on log10 of the value
   bool higher_is_worse;
   double min_step;  // smallest change called a step, on the (log) scale
+  bool of_run;      // a run figure (one series, run_series_label), not one series per method
 };
+
+// The "method" of a run figure's series, in tables and in latest_regressions.
+inline constexpr const char* run_series_label = "(run)";
 
 // ok rate: half a percent of the method's cases (ok counts are deterministic for a revision;
 // timeouts can flap by a case or two). Worst error and worst violation: a factor of 10, the
@@ -29,7 +36,12 @@ struct FigureRule {
 // floor (a rise among 1e-16s is noise). Median time: a factor of 2, the baseline diff's
 // time_ratio, on a shared machine whose nights differ by tens of percent; times below 100 µs
 // count as 100 µs (timer and scheduler noise; the benchmarks measure the fast methods).
+// Mutation score: half a percentage point (a mutant of 45 or more), in either direction; it is
+// deterministic for a revision, so any drop is a test lost or a mutant no longer caught.
 const std::vector<FigureRule>& figure_rules();
+
+// The run figures' names, as `history figure --name` takes them.
+std::vector<std::string> run_figure_names();
 
 struct TrendStep {
   std::size_t run = 0;           // index into Trend::runs of the first run at the new level
