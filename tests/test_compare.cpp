@@ -724,3 +724,11 @@ BOOST_AUTO_TEST_CASE(every_check_of_the_table_was_raised_by_a_test_above) {
     BOOST_TEST(raised_kinds().count(std::string(c.name)) == 1u, c.name);
   }
 }
+
+// A share bound allows whole flags: 35 % of 10 results is 3.5, so at most 3 (rounded down,
+// never up), and without a max_count floor the fourth is new.
+BOOST_AUTO_TEST_CASE(a_share_bound_of_a_fractional_count_rounds_down) {
+  BOOST_TEST(known_of(3, std::nullopt, 0.35, 10) == 3);
+  BOOST_TEST(known_of(4, std::nullopt, 0.35, 10) == 3);
+  BOOST_TEST(known_of(1, std::nullopt, 0.05, 10) == 0);  // half a flag allows none
+}

@@ -400,3 +400,25 @@ options = { mu_strategy = "adaptive" }
     BOOST_TEST(!fs::exists(t.path + "/b"));
   }
 }
+
+// One result short is INCOMPLETE as much as many are: the verdict line says so and names the
+// count, and the exit code is 1 (a sweep of closed_form on one case is 1 result; deleting its
+// line leaves 0 of 1, and a second case keeps the file non-empty).
+BOOST_AUTO_TEST_CASE(a_single_missing_result_makes_the_run_incomplete) {
+  TempDir t;
+  const auto dir = sweep(t, "one-short",
+                         "[grid]\nn = [4]\nkappa = [2.0, 20.0]\ntf = [1.0]\nc = "
+                         "[1.0]\n[run]\nmethods = [\"closed_form\"]\n");
+  const std::string results = dir + "/results.jsonl";
+  std::ifstream in(results);
+  std::string first, second;
+  std::getline(in, first);
+  std::getline(in, second);
+  in.close();
+  BOOST_TEST_REQUIRE(!second.empty());
+  std::ofstream(results, std::ios::trunc) << first << "\n";
+  const auto r = run_arcverify("report " + dir + " --out " + t.path + "/report");
+  BOOST_TEST(r.exit_code == 1, r.out << r.err);
+  BOOST_TEST(r.out.find("INCOMPLETE: 1 of 2 results missing") != std::string::npos, r.out);
+  BOOST_TEST(r.out.find("PASS") == std::string::npos, r.out);
+}

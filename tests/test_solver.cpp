@@ -462,3 +462,17 @@ BOOST_AUTO_TEST_CASE(bad_input_rejected_naming_the_value) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+// v(t_f) = c theta'(t_f) = c (n lambda1 t_f^(n-1) + (n-1) lambda2 t_f^(n-2)), away from rest:
+// lambda1 = 0, lambda2 = 1, n = 3, t_f = 2, c = 1.5 give 1.5 * 2 * 2 = 6 m/s; with lambda1 =
+// -0.25 also, 1.5 * (3 * -0.25 * 4 + 2 * 2) = 1.5 m/s. The distance c (lambda1 t_f^3 + lambda2
+// t_f^2) = 1.5 * 4 = 6 m and 1.5 * (-2 + 4) = 3 m.
+BOOST_AUTO_TEST_CASE(end_velocity_and_distance_of_coefficients_not_at_rest) {
+  const Problem p{3, 2.0, 1.0, 1.5};
+  const Derived moving = derive(p, Coefficients{0.0, 1.0});
+  BOOST_TEST(rel_diff(moving.end_velocity, 6.0) < 1e-15);
+  BOOST_TEST(rel_diff(moving.distance, 6.0) < 1e-15);
+  const Derived slower = derive(p, Coefficients{-0.25, 1.0});
+  BOOST_TEST(rel_diff(slower.end_velocity, 1.5) < 1e-14);
+  BOOST_TEST(rel_diff(slower.distance, 3.0) < 1e-15);
+}
