@@ -263,7 +263,8 @@ add_test(NAME mutants_apply_fires
 set_tests_properties(mutants_apply mutants_apply_fires PROPERTIES LABELS fast TIMEOUT 60)
 set_tests_properties(mutants_apply_fires PROPERTIES WILL_FAIL TRUE)
 
-# The mutation harness (label mutation, outside CI: about 1.5 minutes a mutant on 2 cores):
+# The mutation harness (label mutation, outside CI: a rebuild and the room's suites per mutant,
+# every fast test for a survivor; scripts/mutate --report FILE.json keeps the score):
 #   cmake -B build -DARCVERIFY_MUTATE=ON && ctest --test-dir build -L mutation --output-on-failure
 option(ARCVERIFY_MUTATE "define the mutation test (label mutation)" OFF)
 if(ARCVERIFY_MUTATE)

@@ -11,6 +11,7 @@
 #include "arcverify/candidates/candidate_table.hpp"
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/results/manifest.hpp"
+#include "arcverify/results/result_fields.hpp"
 #include "arcverify/results/summary.hpp"
 #include "arcverify/sweep/manifest.hpp"
 #include "test_support.hpp"
@@ -307,3 +308,21 @@ BOOST_AUTO_TEST_CASE(are_refused_naming_the_file_and_the_first_bad_key) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+// Whether the reference's interval was proved survives the result line both ways (the report
+// reads it back from disk to raise `unproved` and count proved intervals); absent stays absent.
+BOOST_AUTO_TEST_CASE(a_results_proved_field_round_trips) {
+  for (const bool proved : {true, false}) {
+    MethodResult r;
+    r.method = "certified";
+    r.status = Status::ok;
+    r.proved = proved;
+    const MethodResult back = result_from_json(Json::parse(result_to_json(r).dump()));
+    BOOST_TEST_REQUIRE(back.proved.has_value(), proved);
+    BOOST_TEST(*back.proved == proved);
+  }
+  MethodResult none;
+  none.method = "closed_form";
+  none.status = Status::ok;
+  BOOST_TEST(!result_from_json(Json::parse(result_to_json(none).dump())).proved.has_value());
+}

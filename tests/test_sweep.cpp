@@ -556,3 +556,23 @@ hang_n = 3
   BOOST_TEST(flock(fd, LOCK_EX | LOCK_NB) == 0);
   close(fd);
 }
+
+// A shard resumes only as itself: the same grid with another k of the same n, or another n, is
+// refused naming the shard the directory holds, and nothing is added to it.
+BOOST_AUTO_TEST_CASE(resuming_a_shard_as_another_is_refused) {
+  TempDir t;
+  const auto grid = write_file(t.path, "g.toml",
+                               "[grid]\nn = [3, 4]\nkappa = [1.0]\ntf = [1.0]\nc = [1.0]\n"
+                               "[run]\nmethods = [\"closed_form\"]\n");
+  const std::string out = t.path + "/shard";
+  const auto first = run_arcverify("sweep -q --grid " + grid + " --out " + out + " --shard 1/2");
+  BOOST_TEST_REQUIRE(first.exit_code == 0, first.err);
+  const std::string before = slurp(out + "/results.jsonl");
+  for (const std::string shard : {"2/2", "1/3"}) {
+    const auto r =
+        run_arcverify("sweep -q --grid " + grid + " --out " + out + " --resume --shard " + shard);
+    BOOST_TEST(r.exit_code == 2, shard << ": " << r.err);
+    BOOST_TEST(r.err.find("it holds shard 1/2") != std::string::npos, shard << ": " << r.err);
+  }
+  BOOST_TEST(slurp(out + "/results.jsonl") == before);
+}
