@@ -9,8 +9,9 @@ option(ARCVERIFY_BUILD_TESTS "Build the Boost.Test suites" ON)
 option(ARCVERIFY_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(ARCVERIFY_WERROR "Treat compiler warnings as errors" OFF)
 
-# Sanitized builds (tests/sanitized.cmake builds one beside the main tree and runs the fast
-# tests in it): AddressSanitizer and UndefinedBehaviorSanitizer on every target, any report fatal.
+# Sanitized builds: AddressSanitizer and UndefinedBehaviorSanitizer on every target, any report
+# fatal (g++ or clang). The tests' sanitized tree (tests/sanitized_tree.cmake) is an
+# ARCVERIFY_FUZZ tree, which implies this, so that one build serves the tests and the fuzzing.
 option(ARCVERIFY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 # libFuzzer targets (tests/fuzz): clang only, with ASan and UBSan; the rest of the tree is
 # instrumented for coverage.

@@ -68,7 +68,9 @@ if [ -n "$mutate" ] && { [ "$mutate" = daily ] || [ "$mutate" = "$(date -u +%u)"
   echo "nightly.sh: mutation harness exit $harness_exit"
   [ "$harness_exit" -ge 2 ] && exit "$harness_exit"
   [ "$harness_exit" -ne 0 ] && mutated=1
-  score=$(python3 -c 'import json, sys; r = json.load(open(sys.argv[1])); k = r["caught"] + r["survived"]; print(r["caught"] / k if k else "")' "$out/mutation.json") || exit 3
+  # Only a whole run's score is a figure: a harness stopped part-way (complete false) records none.
+  score=$(python3 -c 'import json, sys; r = json.load(open(sys.argv[1])); k = r["caught"] + r["survived"]; print(r["caught"] / k if k and r.get("complete", True) else "")' "$out/mutation.json") || exit 3
+  [ -z "$score" ] && echo "nightly.sh: no mutation score recorded (the run was not whole: $out/mutation.json)"
   if [ -n "$score" ]; then
     "$arcverify" history figure --db "$db" --name mutation_score --value "$score" || exit 3
   fi
@@ -85,6 +87,10 @@ if [ -n "$fuzz" ]; then
   src="$(cd "$(dirname "$0")/.." && pwd)"
   seed=$(( $(od -An -N4 -tu4 /dev/urandom) % 2147483647 + 1 ))
   echo "nightly.sh: fuzzing each reader $fuzz s, seed $seed"
+  if ! cmake -DSRC="$src" -DBIN="$root/fuzz" -P "$src/tests/sanitized_tree.cmake"; then
+    echo "nightly.sh: the sanitized tree for fuzzing did not build ($root/fuzz)" >&2
+    exit 2
+  fi
   if ! cmake -DSRC="$src" -DBIN="$root/fuzz" -DSECONDS="$fuzz" -DSEED="$seed" \
       -P "$src/tests/fuzz/smoke.cmake"; then
     fuzzed=1

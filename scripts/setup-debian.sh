@@ -33,7 +33,7 @@ packages=(
   libgnuplot-iostream-dev libboost-iostreams-dev libboost-filesystem-dev gnuplot-nox
   # report tests: XML well-formedness of report.html
   libxml2-utils
-  # sanitized build (ARCVERIFY_SANITIZE) and fuzz targets (libFuzzer, clang's runtime)
+  # the sanitized tree (tests/sanitized_tree.cmake: ASan, UBSan) and its fuzz targets (libFuzzer)
   clang libfuzzer-14-dev libclang-rt-14-dev
   # the Python module (python/): pybind11 to build it, Python.h (python3-dev), pandas for its
   # DataFrames, pytest for its tests, matplotlib for examples/python/explore.py

@@ -50,6 +50,8 @@ arcverify_test(test_compare arcverify::verify)
 # and the comparison's internal order statistics (verify/compare/src/order_statistics.hpp)
 target_include_directories(test_compare PRIVATE ${CMAKE_SOURCE_DIR}/verify/compare/src)
 arcverify_test(test_proof arcverify::proof)
+# the proof's internals (general_ball.hpp: a ball's ends as doubles)
+target_include_directories(test_proof PRIVATE ${CMAKE_SOURCE_DIR}/verify/proof/src)
 # the certified interval, as the catalogue runs it, against tests/data/lambda2_reference.csv
 arcverify_test(test_reference_interval arcverify::verify arcverify::proof)
 arcverify_test(test_bad_input arcverify::solver fmt::fmt)
@@ -227,7 +229,7 @@ target_link_libraries(arcverify_soak PRIVATE arcverify::verify arcverify::report
                                              arcverify_warnings)
 # The sanitized tree runs the fast tests alone: the main tree keeps the soak compiling, and
 # the sanitized build (on CI's critical path) leaves it out.
-if(ARCVERIFY_SANITIZE)
+if(ARCVERIFY_SANITIZE OR ARCVERIFY_FUZZ)
   set_target_properties(arcverify_soak PROPERTIES EXCLUDE_FROM_ALL TRUE)
 endif()
 option(ARCVERIFY_SOAK "define the soak test (label soak; about an hour on 2 cores)" OFF)
@@ -241,15 +243,11 @@ if(ARCVERIFY_SOAK)
   set_tests_properties(soak PROPERTIES LABELS soak TIMEOUT 14400 RUN_SERIAL TRUE)
 endif()
 
-# The fast tests under ASan + UBSan, in a second tree built by the test itself (about 5 minutes
-# on 2 cores); the sanitized tree defines this test too, but runs only the fast label.
-add_test(NAME sanitized
-         COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DBIN=${CMAKE_BINARY_DIR}/sanitized
-                 -DCTEST=${CMAKE_CTEST_COMMAND} -P ${CMAKE_CURRENT_SOURCE_DIR}/sanitized.cmake)
-set_tests_properties(sanitized PROPERTIES LABELS sanitize TIMEOUT 2400 PROCESSORS 2)
-
-# The fuzz smoke: every libFuzzer target for ARCVERIFY_FUZZ_SECONDS from its seed corpus, in a
-# clang tree built by the test itself. Where clang or libFuzzer is missing it is not defined.
+# The sanitized tree (tests/sanitized_tree.cmake): clang, ASan + UBSan, the libraries
+# instrumented for libFuzzer; built once by the fixture sanitized_tree, then the fast tests run in
+# it (sanitized) and every fuzz target runs from its seeds (fuzz_smoke). `ctest -L sanitize` or
+# `-L fuzz` brings the fixture along. The sanitized tree defines these tests too, but runs only
+# the fast label. Where clang is missing they are not defined (a failure under CI=true).
 set(ARCVERIFY_FUZZ_SECONDS 20 CACHE STRING "fuzz smoke: seconds per target")
 # A fixed seed: CI's smoke explores the same inputs each run, so that its verdict is the code's,
 # not the draw's (an unseeded run once drew a legal 7,000,000-case grid, which takes 40 s to
@@ -257,13 +255,25 @@ set(ARCVERIFY_FUZZ_SECONDS 20 CACHE STRING "fuzz smoke: seconds per target")
 set(ARCVERIFY_FUZZ_SEED 1 CACHE STRING "fuzz smoke: libFuzzer's -seed")
 find_program(ARCVERIFY_CLANGXX clang++)
 if(ARCVERIFY_CLANGXX)
+  set(sanitized_bin ${CMAKE_BINARY_DIR}/sanitized)
+  add_test(NAME sanitized_tree
+           COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DBIN=${sanitized_bin}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/sanitized_tree.cmake)
+  set_tests_properties(sanitized_tree PROPERTIES LABELS "sanitize;fuzz" TIMEOUT 2400
+                                                 PROCESSORS 2 FIXTURES_SETUP sanitized_tree)
+  add_test(NAME sanitized
+           COMMAND ${CMAKE_COMMAND} -DBIN=${sanitized_bin} -DCTEST=${CMAKE_CTEST_COMMAND}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/sanitized.cmake)
+  set_tests_properties(sanitized PROPERTIES LABELS sanitize TIMEOUT 1800 PROCESSORS 2
+                                            FIXTURES_REQUIRED sanitized_tree)
   add_test(NAME fuzz_smoke
-           COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DBIN=${CMAKE_BINARY_DIR}/fuzz
+           COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DBIN=${sanitized_bin}
                    -DSECONDS=${ARCVERIFY_FUZZ_SECONDS} -DSEED=${ARCVERIFY_FUZZ_SEED}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/smoke.cmake)
-  set_tests_properties(fuzz_smoke PROPERTIES LABELS fuzz TIMEOUT 1800 PROCESSORS 2)
+  set_tests_properties(fuzz_smoke PROPERTIES LABELS fuzz TIMEOUT 1800 PROCESSORS 2
+                                             FIXTURES_REQUIRED sanitized_tree)
 else()
-  arcverify_missing_tool("clang++ not found: the fuzz_smoke test is not defined "
+  arcverify_missing_tool("clang++ not found: the sanitized and fuzz_smoke tests are not defined "
                          "(scripts/setup-debian.sh installs clang and libfuzzer-14-dev)")
 endif()
 

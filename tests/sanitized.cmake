@@ -1,12 +1,10 @@
-# The fast tests again in a tree built with ARCVERIFY_SANITIZE (ASan + UBSan), configured and
-# built here beside the main tree. It fails on a failing test and on any sanitizer report: the
-# reports go to files (log_path), so one from a worker or a child process is seen too.
-#   cmake -DSRC=<source> -DBIN=<tree> -DCTEST=<ctest> -P sanitized.cmake
-include(${CMAKE_CURRENT_LIST_DIR}/run_step.cmake)
-
-run_step(sanitized ${CMAKE_COMMAND} -S ${SRC} -B ${BIN} -DARCVERIFY_SANITIZE=ON -DARCVERIFY_BUILD_BENCHMARKS=OFF
-    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1)
-run_step(sanitized ${CMAKE_COMMAND} --build ${BIN} -j2)
+# The fast tests again in the sanitized tree (sanitized_tree.cmake: ASan + UBSan, built by the
+# test sanitized_tree before this one). It fails on a failing test and on any sanitizer report:
+# the reports go to files (log_path), so one from a worker or a child process is seen too.
+#   cmake -DBIN=<tree> -DCTEST=<ctest> -P sanitized.cmake
+if(NOT EXISTS ${BIN}/CTestTestfile.cmake)
+  message(FATAL_ERROR "sanitized: ${BIN} is not a built tree (tests/sanitized_tree.cmake builds it)")
+endif()
 
 set(logs ${BIN}/sanitizer-logs)
 file(REMOVE_RECURSE ${logs})

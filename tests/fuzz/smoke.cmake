@@ -1,20 +1,16 @@
-# The fuzz smoke: builds the libFuzzer targets with clang in a tree of its own, then runs each
-# for SECONDS from the seed corpus (tests/fuzz/corpus/NAME; new inputs go to a scratch corpus in
-# the tree, the seeds stay as they are). A crash, a sanitizer report, an uncaught exception, a
-# leak or a timeout fails it, and the input that did is kept as BIN/crash-NAME-*.
+# The fuzz smoke: runs each libFuzzer target of the sanitized tree (sanitized_tree.cmake builds
+# them, with the tests) for SECONDS from the seed corpus (tests/fuzz/corpus/NAME; new inputs go
+# to a scratch corpus in the tree, the seeds stay as they are). A crash, a sanitizer report, an
+# uncaught exception, a leak or a timeout fails it, and the input that did is kept as
+# BIN/crash-NAME-*.
 #   cmake -DSRC=<source> -DBIN=<tree> -DSECONDS=20 [-DSEED=1] -P smoke.cmake
 include(${CMAKE_CURRENT_LIST_DIR}/../run_step.cmake)
 if(NOT DEFINED SEED)
   set(SEED 1)
 endif()
-
-find_program(CLANGXX clang++ REQUIRED)
-find_program(CLANG clang REQUIRED)
-run_step(fuzz ${CMAKE_COMMAND} -S ${SRC} -B ${BIN} -DCMAKE_CXX_COMPILER=${CLANGXX}
-    -DCMAKE_C_COMPILER=${CLANG} -DARCVERIFY_FUZZ=ON
-    -DARCVERIFY_BUILD_TESTS=OFF -DARCVERIFY_BUILD_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo
-    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1)
-run_step(fuzz ${CMAKE_COMMAND} --build ${BIN} -j2 --target fuzz_targets)
+if(NOT EXISTS ${BIN}/tests/fuzz/fuzz_grid)
+  message(FATAL_ERROR "fuzz: ${BIN} has no fuzz targets (tests/sanitized_tree.cmake builds them)")
+endif()
 
 foreach(name grid results manifest registry candidate)
   set(scratch ${BIN}/corpus-${name})
