@@ -11,6 +11,7 @@
 #include "arcverify/proof/interval_proof.hpp"
 #include "arcverify/solver/certified.hpp"
 #include "arcverify/solver/closed_form.hpp"
+#include "general_ball.hpp"
 #include "general_reference.hpp"
 #include "test_support.hpp"
 
@@ -196,5 +197,21 @@ BOOST_AUTO_TEST_CASE(the_lower_end_proof_at_the_boundary_of_every_reference_opti
       BOOST_TEST(!outside.feasible);
       BOOST_TEST(outside.failure.find("infeasible at tau") != std::string::npos, outside.failure);
     }
+  }
+}
+
+// A ball's ends as doubles are rounded outward on either side of zero: around 1/3 and -1/3
+// (not doubles) the upper end is the next double above, the lower the next below. Rounding
+// "up" in Arb's sense (away from zero) would put -1/3's upper end below -1/3.
+BOOST_AUTO_TEST_CASE(a_balls_ends_as_doubles_round_outward_on_both_sides_of_zero) {
+  for (const int sign : {1, -1}) {
+    arcverify::detail::Ball third;
+    arb_set_si(third.get(), sign);
+    arb_div_si(third.get(), third.get(), 3, 128);
+    const double nearest = sign / 3.0;  // 1/3 rounds down to a double, -1/3 up
+    const double up = sign > 0 ? std::nextafter(nearest, 1.0) : nearest;
+    const double down = sign > 0 ? nearest : std::nextafter(nearest, -1.0);
+    BOOST_TEST(arcverify::detail::upper_double(third) == up, "sign " << sign);
+    BOOST_TEST(arcverify::detail::lower_double(third) == down, "sign " << sign);
   }
 }

@@ -32,7 +32,7 @@ double upper_double(const Ball& x) {
   arf_t u;
   arf_init(u);
   arb_get_ubound_arf(u, x.get(), 64);
-  const double d = arf_get_d(u, ARF_RND_UP);
+  const double d = arf_get_d(u, ARF_RND_CEIL);  // toward +inf (RND_UP is away from 0)
   arf_clear(u);
   return d;
 }
@@ -42,7 +42,7 @@ double lower_double(const Ball& x) {
   arf_t l;
   arf_init(l);
   arb_get_lbound_arf(l, x.get(), 64);
-  const double d = arf_get_d(l, ARF_RND_DOWN);
+  const double d = arf_get_d(l, ARF_RND_FLOOR);  // toward -inf
   arf_clear(l);
   return d;
 }

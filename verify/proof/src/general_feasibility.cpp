@@ -260,6 +260,7 @@ LowerEndProof prove_general_feasible(const Problem& problem, int degree, const E
   // 64 bits separate the ends of every case seen; more where cancellation eats them.
   for (const slong prec : {64, 192}) {
     out.failure.clear();
+    out.pieces = 0;  // each precision has the whole piece budget
     const Ball k2 = detail::general_kappa_squared(problem, prec);
     out.feasible = prove_on_unit_interval(q_monomials(c, prec), k2, prec, out);
     if (out.feasible || out.failure.find("infeasible") != std::string::npos) break;
