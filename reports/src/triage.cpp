@@ -54,7 +54,7 @@ class Prober {
   const std::set<std::string>* new_kinds(const Line& line, double kappa) {
     const auto key = std::make_tuple(line.method, line.n, line.tf, line.c, kappa);
     if (const auto it = cache_.find(key); it != cache_.end()) return &it->second;
-    if (!cut(line.method).empty()) return nullptr;
+    if (!refuse(line.method).empty()) return nullptr;
     std::set<std::string> kinds;
     const double seconds = clock_.time([&] { kinds = probe(line, kappa); });
     if (clock_.past_solve_budget(seconds)) slow_[line.method] = seconds;
@@ -72,6 +72,15 @@ class Prober {
     }
     return "";
   }
+
+  // cut(method), at a probe or a group that it stops: a budget is only said to be spent where
+  // it refused something, not when it ran out after the last probe.
+  std::string refuse(const std::string& method) {
+    std::string why = cut(method);
+    if (!why.empty() && !clock_.may_start()) spent_ = true;
+    return why;
+  }
+  bool budget_spent() const { return spent_; }
 
  private:
   std::set<std::string> probe(const Line& line, double kappa) {
@@ -114,6 +123,7 @@ class Prober {
   std::vector<KnownFinding> registry_;
   const ProbeClock& clock_;
   std::map<std::string, double> slow_;  // method -> seconds of its probe past the budget
+  bool spent_ = false;                  // a probe or a group refused for the overall budget
   std::map<std::tuple<std::string, int, double, double, double>, std::set<std::string>> cache_;
   std::map<std::string, std::string> greeted_;
 };
@@ -144,10 +154,12 @@ TriageGroup triage_group(const Group& g, const std::set<double>& flagged_at,
     return out;
   }
   out.note = prober.unavailable(g.line.method);
-  if (out.note.empty()) out.note = prober.cut(g.line.method);
+  if (out.note.empty()) out.note = prober.refuse(g.line.method);
   if (!out.note.empty()) return out;
+  bool refused = false;  // a probe of this group did not run: its note says why
   const auto flagged = [&](double kappa) -> std::optional<bool> {
     const std::set<std::string>* kinds = prober.new_kinds(g.line, kappa);
+    refused |= kinds == nullptr;
     if (kinds == nullptr) return std::nullopt;
     return kinds->count(g.kind) > 0;
   };
@@ -161,12 +173,15 @@ TriageGroup triage_group(const Group& g, const std::set<double>& flagged_at,
           fmt::format("cut: only the first {} edges bisected", triage_limit::edges_per_group);
       break;
     }
-    if (!prober.cut(g.line.method).empty()) break;
+    if (!prober.refuse(g.line.method).empty()) {
+      refused = true;  // an edge left unbisected
+      break;
+    }
     bool converged = false;
     out.edges.push_back(bisect(kappas[i - 1], kappas[i], at_lo, flagged, out.solves, converged));
     unconverged += !converged;
   }
-  if (const std::string cut = prober.cut(g.line.method); !cut.empty() && out.note.empty()) {
+  if (const std::string cut = prober.cut(g.line.method); refused && out.note.empty()) {
     out.note = cut;  // the edges given so far, each within edge_rel unless it is the last
   } else if (unconverged > 0 && out.note.empty()) {
     out.note = fmt::format("cut: {} edges not within {:g} after {} solves", unconverged,
@@ -210,7 +225,7 @@ Triage run_triage(const Comparison& cmp, const ReproduceContext& context,
   for (const auto& [g, flagged_at] : groups) {
     out.groups.push_back(triage_group(g, flagged_at, lines.at(g.line), prober));
   }
-  out.budget_spent = !clock.may_start();
+  out.budget_spent = prober.budget_spent();
   out.elapsed_s = clock.elapsed();
   return out;
 }
