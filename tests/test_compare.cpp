@@ -412,6 +412,19 @@ BOOST_AUTO_TEST_CASE(two_general_brackets_apart_are_caught_at_their_tolerance) {
   }
 }
 
+// The two-term optimum above the physical limit is a contradiction the limit's row carries: a
+// limit set just below the reference's s_max by 2x bound_rounding is flagged, by 0.5x it is not.
+BOOST_AUTO_TEST_CASE(the_two_term_optimum_above_the_limit_is_caught_at_its_tolerance) {
+  const ResultRow reference = exact_row(example, reference_method());
+  for (const double factor : {2.0, 0.5}) {
+    const double limit = reference.result.s_max / (1 + factor * check_tol::bound_rounding);
+    BOOST_TEST_CONTEXT("two-term above the limit by " << factor << " x bound_rounding") {
+      BOOST_TEST(flagged(flags_of({reference, bound_row("physical_limit", limit, limit)}),
+                         "physical_limit", "above_limit") == (factor > 1));
+    }
+  }
+}
+
 BOOST_AUTO_TEST_CASE(a_transcription_above_the_limit_or_too_far_below_is_caught_at_its_tolerance) {
   const double limit = run_method(*find_method("physical_limit"), example, {}).s_max;
   auto transcription = [&](double s) {
