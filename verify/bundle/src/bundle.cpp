@@ -1,7 +1,6 @@
 #include "arcverify/bundle/bundle.hpp"
 
 #include <fmt/format.h>
-#include <stdlib.h>
 
 #include <ctime>
 #include <filesystem>
@@ -11,6 +10,7 @@
 #include "arcverify/bundle/sha256sums.hpp"
 #include "arcverify/results/atomic_file.hpp"
 #include "arcverify/sweep/manifest.hpp"
+#include "scratch_directory.hpp"
 
 namespace arcverify::bundle {
 namespace {
@@ -22,26 +22,11 @@ bool ends_with(const std::string& s, const std::string& tail) {
 }
 
 // A directory beside OUT for the files the bundle makes itself, removed however it ends.
-class Staging {
- public:
-  explicit Staging(const std::string& out) {
-    std::string pattern = out + ".staging-XXXXXX";
-    if (mkdtemp(pattern.data()) == nullptr) {
-      throw std::runtime_error("cannot make a directory beside " + out);
-    }
-    path_ = pattern;
-  }
-  ~Staging() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  Staging(const Staging&) = delete;
-  Staging& operator=(const Staging&) = delete;
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-};
+ScratchDirectory staging_beside(const std::string& out) {
+  auto staging = ScratchDirectory::beside(out + ".staging");
+  if (!staging) throw std::runtime_error("cannot make a directory beside " + out);
+  return std::move(*staging);
+}
 
 // The manifest's UTC time ("2026-12-15T01:02:03Z") in seconds: every member is stamped with
 // the run's end, so that one run bundles to the same bytes.
@@ -158,7 +143,7 @@ std::string paper_readme(const std::string& top, const std::string& verdict,
 BundleOutcome pack(std::vector<ArchiveMember> members, const Json& environment,
                    const std::string& readme, long long mtime, const std::string& out) {
   const std::string top = bundle_top(out);
-  const Staging staging(out);
+  const ScratchDirectory staging = staging_beside(out);
   write_json_atomically(staging.path() + "/environment.json", environment);
   write_text_atomically(staging.path() + "/README.md", readme);
   members.push_back({staging.path() + "/environment.json", "environment.json"});

@@ -1,7 +1,6 @@
 #include "arcverify/bundle/reproduce.hpp"
 
 #include <fmt/format.h>
-#include <stdlib.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -16,6 +15,7 @@
 #include "arcverify/sweep/sweep.hpp"
 #include "compare_results.hpp"
 #include "result_match.hpp"
+#include "scratch_directory.hpp"
 
 namespace arcverify::bundle {
 namespace {
@@ -23,33 +23,14 @@ namespace {
 namespace fs = std::filesystem;
 
 // DIR.partial-XXXXXX beside DIR: the bundle is extracted and checked there, and only renamed to
-// DIR once it passes, so that a refused bundle leaves nothing.
-class Partial {
- public:
-  explicit Partial(const std::string& out_dir) {
-    std::string pattern = fs::path(out_dir).lexically_normal().string();
-    if (!pattern.empty() && pattern.back() == '/') pattern.pop_back();
-    pattern += ".partial-XXXXXX";
-    if (mkdtemp(pattern.data()) == nullptr) {
-      throw InvalidInput("--out " + out_dir + ": cannot make a directory beside it");
-    }
-    path_ = pattern;
-  }
-  ~Partial() {
-    std::error_code ignored;
-    if (!path_.empty()) fs::remove_all(path_, ignored);
-  }
-  Partial(const Partial&) = delete;
-  Partial& operator=(const Partial&) = delete;
-  const std::string& path() const { return path_; }
-  void commit(const std::string& to) {
-    fs::rename(path_, to);
-    path_.clear();
-  }
-
- private:
-  std::string path_;
-};
+// DIR once it passes (keep_as), so that a refused bundle leaves nothing.
+ScratchDirectory partial_beside(const std::string& out_dir) {
+  std::string prefix = fs::path(out_dir).lexically_normal().string();
+  if (!prefix.empty() && prefix.back() == '/') prefix.pop_back();
+  auto partial = ScratchDirectory::beside(prefix + ".partial");
+  if (!partial) throw InvalidInput("--out " + out_dir + ": cannot make a directory beside it");
+  return std::move(*partial);
+}
 
 void check_options(const ReproduceOptions& o) {
   if (!fs::is_regular_file(o.archive)) {
@@ -155,27 +136,6 @@ void compare_pair(Reproduction& r, Listing& listing, const Grid& grid,
   }
 }
 
-// DIR/.reproduce-sort: the sorted runs of both files, made afresh (a stale one from a killed
-// reproduce is removed) and removed however the comparison ends.
-class SortDirectory {
- public:
-  explicit SortDirectory(const std::string& out_dir) : path_(out_dir + "/.reproduce-sort") {
-    fs::remove_all(path_);
-    fs::create_directories(path_ + "/recorded");
-    fs::create_directories(path_ + "/now");
-  }
-  ~SortDirectory() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  SortDirectory(const SortDirectory&) = delete;
-  SortDirectory& operator=(const SortDirectory&) = delete;
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-};
-
 }  // namespace
 
 namespace detail {
@@ -185,7 +145,11 @@ void compare_results(Reproduction& r, const Grid& grid, const std::string& recor
                      const std::string& now_path, const std::string& out_dir,
                      std::size_t run_bytes) {
   const PairPositions positions(grid, r.shard);
-  const SortDirectory sort(out_dir);
+  // DIR/.reproduce-sort: the sorted runs of both files, made afresh (a stale one from a killed
+  // reproduce is removed) and removed however the comparison ends, after the runs' readers.
+  const ScratchDirectory sort = ScratchDirectory::fresh(out_dir + "/.reproduce-sort");
+  fs::create_directories(sort.path() + "/recorded");
+  fs::create_directories(sort.path() + "/now");
   OrderedResults recorded(recorded_path, positions, sort.path() + "/recorded", run_bytes);
   OrderedResults now(now_path, positions, sort.path() + "/now", run_bytes);
   Listing listing;
@@ -208,7 +172,7 @@ void compare_results(Reproduction& r, const Grid& grid, const std::string& recor
 namespace {
 
 // Extracts and checks the bundle in `partial`; returns the directory of its files.
-std::string checked_bundle(const ReproduceOptions& o, const Partial& partial) {
+std::string checked_bundle(const ReproduceOptions& o, const ScratchDirectory& partial) {
   const std::string recorded = partial.path() + "/recorded";
   fs::create_directory(recorded);
   const std::string top = extract_tar_gz(o.archive, recorded);
@@ -263,9 +227,9 @@ namespace {
 
 // The bundle checked in `partial` becomes DIR; with --resume of an existing DIR, the bundle's
 // files there must be this bundle's, intact (the sweep's resume then checks the grid and shard).
-void adopt(const ReproduceOptions& o, Partial& partial, const std::string& relative) {
+void adopt(const ReproduceOptions& o, ScratchDirectory& partial, const std::string& relative) {
   if (!(o.resume && fs::exists(o.out_dir))) {
-    partial.commit(o.out_dir);
+    partial.keep_as(o.out_dir);
     return;
   }
   const std::string there = o.out_dir + "/" + relative;
@@ -302,7 +266,7 @@ Reproduction start_reproduction(const ReproduceOptions& o, const Manifest& manif
 
 Reproduction reproduce_bundle(const ReproduceOptions& o) {
   check_options(o);
-  Partial partial(o.out_dir);
+  ScratchDirectory partial = partial_beside(o.out_dir);
   const std::string relative = checked_bundle(o, partial);
   const std::string where = o.archive + ": " + relative.substr(9) + "/manifest.json";
   const Manifest manifest = read_manifest(partial.path() + "/" + relative + "/manifest.json");
