@@ -4,21 +4,18 @@
 // including its ends; and the proof at its boundary: an end moved just past lambda2* is not
 // proved.
 #define BOOST_TEST_MODULE reference_interval
-#include <boost/multiprecision/cpp_int.hpp>
 #include <boost/test/unit_test.hpp>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/proof/interval_proof.hpp"
+#include "reference_values.hpp"
 #include "test_support.hpp"
 
 using namespace arcverify;
-using boost::multiprecision::cpp_int;
 
 namespace {
 
@@ -28,16 +25,9 @@ struct Row {
 };
 
 std::vector<Row> rows() {
-  std::ifstream in(ARCVERIFY_SOURCE_DIR "/tests/data/lambda2_reference.csv");
-  BOOST_TEST_REQUIRE(in.good());
   std::vector<Row> out;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#' || line.rfind("n,", 0) == 0) continue;
-    std::istringstream fields(line);
-    std::vector<std::string> f;
-    for (std::string item; std::getline(fields, item, ',');) f.push_back(item);
-    BOOST_TEST_REQUIRE(f.size() == 6u, line);
+  for (const auto& f :
+       test::csv_records(ARCVERIFY_SOURCE_DIR "/tests/data/lambda2_reference.csv", "n,", 6)) {
     out.push_back({{std::stoi(f[0]), std::strtod(f[1].c_str(), nullptr),
                     std::strtod(f[2].c_str(), nullptr), std::strtod(f[3].c_str(), nullptr)},
                    f[4]});
@@ -45,44 +35,9 @@ std::vector<Row> rows() {
   return out;
 }
 
-// A positive decimal d.ddd...e+-X as digits * 10^exponent, exactly.
-struct Decimal {
-  cpp_int digits;
-  long exponent = 0;
-};
-Decimal parse_decimal(const std::string& text) {
-  Decimal d;
-  std::size_t i = 0;
-  for (; i < text.size() && text[i] != 'e' && text[i] != 'E'; ++i) {
-    if (text[i] == '.') continue;
-    BOOST_TEST_REQUIRE((text[i] >= '0' && text[i] <= '9'), text);
-    d.digits = d.digits * 10 + (text[i] - '0');
-  }
-  const std::size_t point = text.find('.');
-  if (point != std::string::npos && point < i) d.exponent -= static_cast<long>(i - point - 1);
-  if (i < text.size()) d.exponent += std::stol(text.substr(i + 1));
-  return d;
-}
-
-// The sign of d - x for a positive double x, exactly: both sides scaled to integers.
-int compare(const Decimal& d, double x) {
-  int e2 = 0;
-  const double fraction = std::frexp(x, &e2);
-  cpp_int left = d.digits;
-  cpp_int right(static_cast<long long>(std::ldexp(fraction, 53)));  // x = right * 2^(e2 - 53)
-  const long power2 = e2 - 53;
-  if (d.exponent >= 0) {
-    left *= boost::multiprecision::pow(cpp_int(10), static_cast<unsigned>(d.exponent));
-  } else {
-    right *= boost::multiprecision::pow(cpp_int(10), static_cast<unsigned>(-d.exponent));
-  }
-  if (power2 >= 0) {
-    right <<= static_cast<unsigned>(power2);
-  } else {
-    left <<= static_cast<unsigned>(-power2);
-  }
-  return left < right ? -1 : left > right ? 1 : 0;
-}
+using test::compare;
+using test::Decimal;
+using test::parse_decimal;
 
 // The nearest doubles strictly below and strictly above the decimal.
 std::pair<double, double> neighbours(const Decimal& d, const std::string& text) {
