@@ -54,6 +54,8 @@ arcverify_test(test_proof arcverify::proof)
 target_include_directories(test_proof PRIVATE ${CMAKE_SOURCE_DIR}/verify/proof/src)
 # the certified interval, as the catalogue runs it, against tests/data/lambda2_reference.csv
 arcverify_test(test_reference_interval arcverify::verify arcverify::proof)
+# and what a proof makes of the result (verify/methods/src/interval_verdict.hpp)
+target_include_directories(test_reference_interval PRIVATE ${CMAKE_SOURCE_DIR}/verify/methods/src)
 arcverify_test(test_bad_input arcverify::solver fmt::fmt)
 add_dependencies(test_bad_input arcverify)
 arcverify_test(test_failure_paths arcverify::verify)

@@ -1,8 +1,8 @@
 // The certified reference's interval against independent 50-digit values of lambda2*
 // (tests/data/lambda2_reference.csv, written by scripts/reference-lambda2 from two methods that
 // agree): lo <= lambda2* <= hi exactly, as rationals, and proved, over the whole documented range
-// including its ends; and the proof at its boundary: an end moved just past lambda2* is not
-// proved.
+// including its ends; the proof at its boundary: an end moved just past lambda2* is not proved;
+// and what the proof makes of the result when one end fails.
 #define BOOST_TEST_MODULE reference_interval
 #include <boost/test/unit_test.hpp>
 #include <cmath>
@@ -12,6 +12,7 @@
 
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/proof/interval_proof.hpp"
+#include "interval_verdict.hpp"
 #include "reference_values.hpp"
 #include "test_support.hpp"
 
@@ -117,5 +118,39 @@ BOOST_AUTO_TEST_CASE(an_end_just_past_the_reference_is_not_proved) {
       BOOST_TEST(low.lower_feasible);
       BOOST_TEST((!low.upper_infeasible || compare(truth, low.upper_lambda2) < 0));
     }
+  }
+}
+
+// An upper end far enough below lambda2* that no nudge carries it above is not shown infeasible,
+// while the lower end still proves: the result is then not proved, keeps its upper end, and says
+// why. No valid input makes the catalogue's own upper end fail, so the proof is handed one here.
+BOOST_AUTO_TEST_CASE(a_result_is_proved_only_when_both_ends_are) {
+  const auto data = rows();
+  for (std::size_t i = 0; i < data.size(); i += 16) {
+    const Problem& p = data[i].problem;
+    const MethodResult proved = certified_run(p);
+    BOOST_TEST_REQUIRE(proved.proved.value_or(false));
+    const auto [lo, hi] = *proved.lambda2_interval;
+    const double far_below = lo - 1e-6 * std::abs(lo);  // some million ulps below lambda2*
+    const IntervalProof half = prove_interval(p, lo, far_below, proved.max_accel_at / p.tf);
+    BOOST_TEST_CONTEXT(test::describe(p) << ": " << half.failure) {
+      BOOST_TEST_REQUIRE(half.lower_feasible);
+      BOOST_TEST_REQUIRE(!half.upper_infeasible);
+      MethodResult r = proved;
+      r.lambda2_interval->second = far_below;
+      r.message = "m";
+      r.evaluations = 0;
+      record_interval_proof(half, r);
+      BOOST_TEST(!r.proved.value_or(true));
+      BOOST_TEST(r.lambda2_interval->second == far_below);
+      BOOST_TEST(r.message == "m; interval not proved: " + half.failure);
+      BOOST_TEST(r.evaluations == half.boxes);
+    }
+    // and the whole proof of the catalogue's own interval, recorded again, proves it
+    const IntervalProof whole = prove_interval(p, lo, hi, proved.max_accel_at / p.tf);
+    MethodResult r = proved;
+    record_interval_proof(whole, r);
+    BOOST_TEST(r.proved.value_or(false));
+    BOOST_TEST(r.lambda2_interval->second == whole.upper_lambda2);
   }
 }

@@ -8,13 +8,12 @@
 #include <stdexcept>
 #include <utility>
 
-#include <fmt/format.h>
-
 #include "adapters.hpp"
 #include "arcverify/proof/interval_proof.hpp"
 #include "arcverify/solver/certified.hpp"
 #include "arcverify/solver/closed_form.hpp"
 #include "arcverify/solver/paper_printed.hpp"
+#include "interval_verdict.hpp"
 
 namespace arcverify {
 namespace {
@@ -27,20 +26,13 @@ CertifiedOptions certified_options_from(const Options& o) {
   return {option_double(o, "lower_step"), as_int("max_rounds"), as_int("samples")};
 }
 
-// The reference's interval proved in ball arithmetic (docs/design.md §2.5): said in the result,
-// with the reason where the proof fails (the interval then rests on the rounding model).
+// The reference's interval proved in ball arithmetic (docs/design.md §2.5) and said in the result
+// (interval_verdict.hpp; where the proof fails the interval rests on the rounding model).
 void attach_proof(const Problem& p, MethodResult& r) {
   if (r.status != Status::ok || !r.lambda2_interval) return;
   const IntervalProof proof = prove_interval(p, r.lambda2_interval->first,
                                              r.lambda2_interval->second, r.max_accel_at / p.tf);
-  r.proved = proof.proved();
-  // The interval reported is the interval proved: its upper end is the one shown infeasible,
-  // which may lie a few ulps above the reference's (lambda2 stays the best estimate inside).
-  if (proof.upper_infeasible) r.lambda2_interval->second = proof.upper_lambda2;
-  r.evaluations += proof.boxes;
-  r.message += proof.proved() ? fmt::format("; interval proved in ball arithmetic ({} tau pieces)",
-                                            proof.boxes)
-                              : "; interval not proved: " + proof.failure;
+  record_interval_proof(proof, r);
 }
 
 // The run record of a two-term point: status ok, the point's numbers, its derived fields.
