@@ -2,11 +2,14 @@
 // §4.6): a candidate planted to fail above kappa0 = 123.456 (t_f = 1, c = 1) must get its edge
 // from the triage within 1e-6 relative, and a flag's command, run through a shell, must say the
 // kind again and exit 1. The triage's time budgets act at their boundary, on a clock set by
-// hand.
+// hand, and a group is said cut only where the budget refused one of its probes.
 #define BOOST_TEST_MODULE triage
 #include <filesystem>
+#include <limits>
 #include <sstream>
 
+#include "arcverify/methods/catalogue.hpp"
+#include "arcverify/reports/report.hpp"
 #include "test_support.hpp"
 #include "triage.hpp"
 
@@ -156,6 +159,76 @@ BOOST_AUTO_TEST_SUITE_END()
 BOOST_AUTO_TEST_SUITE(triage_budget)
 
 namespace reports = arcverify::reports;
+
+namespace {
+
+// closed_form and its reference at kappa = 100 and 150 (n = 4, t_f = 1, c = 1), closed_form's
+// distance at 150 raised 1 %: one group of new flags with one edge. Its probes re-run the real
+// closed_form, which is right, so the bisection walks onto 150.
+arcverify::Comparison one_planted_edge() {
+  std::vector<arcverify::ResultRow> rows;
+  for (const double kappa : {100.0, 150.0}) {
+    const arcverify::Problem p{.n = 4, .tf = 1.0, .phi = kappa, .c = 1.0};
+    for (const char* m : {"certified", "closed_form"}) {
+      arcverify::MethodResult r = arcverify::run_method(*arcverify::find_method(m), p, {});
+      if (kappa == 150.0 && r.method == "closed_form") r.s_max *= 1.01;
+      rows.push_back({arcverify::case_id(p), p, r});
+    }
+  }
+  return arcverify::compare(rows, {}, arcverify::load_registry(reports::default_registry_path()));
+}
+
+// A clock that stands still and then, from its call number `past_from` on, stands past any
+// budget: the triage consults it once before each probe, twice around it (its time), and twice
+// after the last one (whether a budget cut the group, and the triage's elapsed time).
+struct ScriptedClock {
+  long long calls = 0;
+  long long past_from = std::numeric_limits<long long>::max();
+  reports::ProbeClock::Now now() {
+    return [this] { return calls++ >= past_from ? 1e9 : 0.0; };
+  }
+};
+
+}  // namespace
+
+// The budget running out after the last probe cuts nothing: the group keeps every edge, has no
+// note, and the budget is not spent. Running out just before the last probe refuses it: the
+// group is cut, and the budget spent.
+BOOST_AUTO_TEST_CASE(a_budget_that_runs_out_after_the_last_probe_cuts_nothing) {
+  const arcverify::Comparison cmp = one_planted_edge();
+  const reports::ReproduceContext context;
+  const std::string registry = reports::default_registry_path();
+  const auto triage = [&](ScriptedClock& script) {
+    const reports::ProbeClock clock({}, script.now());
+    return reports::run_triage(cmp, context, registry, clock);
+  };
+  ScriptedClock free_run;
+  const reports::Triage whole = triage(free_run);
+  BOOST_TEST_REQUIRE(whole.groups.size() == 1u);
+  BOOST_TEST_REQUIRE(whole.groups[0].edges.size() == 1u, whole.groups[0].note);
+  BOOST_TEST(whole.groups[0].edges[0] == 150.0, boost::test_tools::tolerance(edge_rel));
+  BOOST_TEST(whole.groups[0].note == "");
+  BOOST_TEST(!whole.budget_spent);
+  const int solves = whole.groups[0].solves;
+  BOOST_TEST_REQUIRE(solves > 2);
+
+  ScriptedClock after_last{0, free_run.calls - 2};
+  const reports::Triage after = triage(after_last);
+  BOOST_TEST(after_last.calls > after_last.past_from);  // the clock did run out, inside it
+  BOOST_TEST(after.groups[0].solves == solves);
+  BOOST_TEST(after.groups[0].edges == whole.groups[0].edges);
+  BOOST_TEST(after.groups[0].note == "");
+  BOOST_TEST(!after.budget_spent);
+
+  ScriptedClock before_last{0, free_run.calls - 5};
+  const reports::Triage before = triage(before_last);
+  BOOST_TEST(before.groups[0].solves == solves - 1);
+  std::ostringstream ran_out;
+  ran_out << "cut: the triage's budget of " << reports::triage_limit::total_budget_s
+          << " s ran out";
+  BOOST_TEST(before.groups[0].note == ran_out.str());
+  BOOST_TEST(before.budget_spent);
+}
 
 // No probe starts once the overall budget has passed; just inside it one does.
 BOOST_AUTO_TEST_CASE(the_overall_budget_stops_probes_just_past_it) {
