@@ -179,6 +179,10 @@ set_tests_properties(evidence_current PROPERTIES LABELS evidence TIMEOUT 600
 add_test(NAME evidence_current_catches_an_edit
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/evidence_stale.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(evidence_current_catches_an_edit PROPERTIES LABELS "fast;evidence")
+# and records a mutation score only from a whole run (not stopped, not --only)
+add_test(NAME evidence_mutation_whole
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/evidence_mutation_whole.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(evidence_mutation_whole PROPERTIES LABELS "fast;evidence")
 
 # Formatting is part of the test run: any diff against .clang-format fails it.
 find_program(ARCVERIFY_CLANG_FORMAT clang-format)
