@@ -299,6 +299,10 @@ add_test(NAME mutants_apply_fires
                  --list ${CMAKE_CURRENT_SOURCE_DIR}/mutations/stale.toml)
 set_tests_properties(mutants_apply mutants_apply_fires PROPERTIES LABELS fast TIMEOUT 60)
 set_tests_properties(mutants_apply_fires PROPERTIES WILL_FAIL TRUE)
+# and the harness's copy of the tree is the tree: what is no longer tracked leaves it
+add_test(NAME mutate_scratch_in_sync
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/mutate_scratch_in_sync.py ${CMAKE_SOURCE_DIR})
+set_tests_properties(mutate_scratch_in_sync PROPERTIES LABELS fast TIMEOUT 60)
 
 # The mutation harness (label mutation, outside CI: a rebuild and the room's suites per mutant,
 # every fast test for a survivor; scripts/mutate --report FILE.json keeps the score):
