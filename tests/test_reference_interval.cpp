@@ -121,36 +121,47 @@ BOOST_AUTO_TEST_CASE(an_end_just_past_the_reference_is_not_proved) {
   }
 }
 
-// An upper end far enough below lambda2* that no nudge carries it above is not shown infeasible,
-// while the lower end still proves: the result is then not proved, keeps its upper end, and says
-// why. No valid input makes the catalogue's own upper end fail, so the proof is handed one here.
+// What the proof makes of the result. An interval wholly below lambda2*, its upper end far past
+// the proof's nudges (far_rel of lambda2*, billions of ulps), has its lower end proved and its
+// upper end not: the result is then not proved, keeps its upper end and says why. (No valid
+// input makes the catalogue's own upper end fail, so the proof is handed one here.) And an upper
+// end at the nearest double below lambda2*, proved infeasible only after nudges, is reported as
+// the nudged end.
 BOOST_AUTO_TEST_CASE(a_result_is_proved_only_when_both_ends_are) {
+  constexpr double far_rel = 1e-6;
   const auto data = rows();
-  for (std::size_t i = 0; i < data.size(); i += 16) {
+  int nudged = 0;
+  for (std::size_t i = 0; i < data.size(); i += 8) {
     const Problem& p = data[i].problem;
     const MethodResult proved = certified_run(p);
     BOOST_TEST_REQUIRE(proved.proved.value_or(false));
-    const auto [lo, hi] = *proved.lambda2_interval;
-    const double far_below = lo - 1e-6 * std::abs(lo);  // some million ulps below lambda2*
-    const IntervalProof half = prove_interval(p, lo, far_below, proved.max_accel_at / p.tf);
+    const double tau = proved.max_accel_at / p.tf;
+    const double lo = proved.lambda2_interval->first;
+    const double far_below = lo * (1 - far_rel), farther = lo * (1 - 2 * far_rel);
+    const IntervalProof half = prove_interval(p, farther, far_below, tau);
     BOOST_TEST_CONTEXT(test::describe(p) << ": " << half.failure) {
       BOOST_TEST_REQUIRE(half.lower_feasible);
       BOOST_TEST_REQUIRE(!half.upper_infeasible);
       MethodResult r = proved;
-      r.lambda2_interval->second = far_below;
+      r.lambda2_interval = {farther, far_below};
       r.message = "m";
       r.evaluations = 0;
-      record_interval_proof(half, r);
+      record_interval_verdict(half, r);
       BOOST_TEST(!r.proved.value_or(true));
       BOOST_TEST(r.lambda2_interval->second == far_below);
       BOOST_TEST(r.message == "m; interval not proved: " + half.failure);
       BOOST_TEST(r.evaluations == half.boxes);
     }
-    // and the whole proof of the catalogue's own interval, recorded again, proves it
-    const IntervalProof whole = prove_interval(p, lo, hi, proved.max_accel_at / p.tf);
+    const auto [below, above] = neighbours(parse_decimal(data[i].lambda2), data[i].lambda2);
+    const IntervalProof up = prove_interval(p, lo, below, tau);
+    if (!up.upper_infeasible) continue;  // the nudges may not reach past lambda2*: then unproved
+    ++nudged;
     MethodResult r = proved;
-    record_interval_proof(whole, r);
+    r.lambda2_interval = {lo, below};
+    record_interval_verdict(up, r);
     BOOST_TEST(r.proved.value_or(false));
-    BOOST_TEST(r.lambda2_interval->second == whole.upper_lambda2);
+    BOOST_TEST(up.upper_lambda2 > below);
+    BOOST_TEST(r.lambda2_interval->second == up.upper_lambda2);
   }
+  BOOST_TEST(nudged > 0);  // the nudged end was recorded somewhere
 }

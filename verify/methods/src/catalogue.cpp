@@ -32,7 +32,7 @@ void attach_proof(const Problem& p, MethodResult& r) {
   if (r.status != Status::ok || !r.lambda2_interval) return;
   const IntervalProof proof = prove_interval(p, r.lambda2_interval->first,
                                              r.lambda2_interval->second, r.max_accel_at / p.tf);
-  record_interval_proof(proof, r);
+  record_interval_verdict(proof, r);
 }
 
 // The run record of a two-term point: status ok, the point's numbers, its derived fields.

@@ -4,7 +4,7 @@
 
 namespace arcverify {
 
-void record_interval_proof(const IntervalProof& proof, MethodResult& r) {
+void record_interval_verdict(const IntervalProof& proof, MethodResult& r) {
   r.proved = proof.proved();
   // The interval reported is the interval proved: its upper end is the one shown infeasible,
   // which may lie a few ulps above the reference's (lambda2 stays the best estimate inside).

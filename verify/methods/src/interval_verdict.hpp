@@ -11,6 +11,6 @@ namespace arcverify {
 
 // r: an ok result with lambda2_interval; the interval's upper end becomes proof.upper_lambda2
 // where that end was proved.
-void record_interval_proof(const IntervalProof& proof, MethodResult& r);
+void record_interval_verdict(const IntervalProof& proof, MethodResult& r);
 
 }  // namespace arcverify
