@@ -179,8 +179,10 @@ arcverify::Comparison one_planted_edge() {
 }
 
 // A clock that stands still and then, from its call number `past_from` on, stands past any
-// budget: the triage consults it once before each probe, twice around it (its time), and twice
-// after the last one (whether a budget cut the group, and the triage's elapsed time).
+// budget. The triage of one group with one edge calls it: once for its start, once as the group
+// starts and once before the edge (may a probe start?), three times a probe (may it start?, and
+// its time before and after), then twice after the last probe (did a budget cut the group?, and
+// the triage's elapsed time): 5 + 3 solves in all.
 struct ScriptedClock {
   long long calls = 0;
   long long past_from = std::numeric_limits<long long>::max();
@@ -191,9 +193,10 @@ struct ScriptedClock {
 
 }  // namespace
 
-// The budget running out after the last probe cuts nothing: the group keeps every edge, has no
-// note, and the budget is not spent. Running out just before the last probe refuses it: the
-// group is cut, and the budget spent.
+// The budget running out just after the last probe started (its time is taken on the stopped
+// clock) cuts nothing: the group keeps its edge, has no note, and the budget is not spent. Running
+// out one call earlier, just before the last probe may start, refuses it: the group is cut, and
+// the budget spent.
 BOOST_AUTO_TEST_CASE(a_budget_that_runs_out_after_the_last_probe_cuts_nothing) {
   const arcverify::Comparison cmp = one_planted_edge();
   const reports::ReproduceContext context;
@@ -211,16 +214,17 @@ BOOST_AUTO_TEST_CASE(a_budget_that_runs_out_after_the_last_probe_cuts_nothing) {
   BOOST_TEST(!whole.budget_spent);
   const int solves = whole.groups[0].solves;
   BOOST_TEST_REQUIRE(solves > 2);
+  BOOST_TEST_REQUIRE(free_run.calls == 5 + 3 * solves);  // the pattern ScriptedClock describes
+  const long long last_may_start = free_run.calls - 5;
 
-  ScriptedClock after_last{0, free_run.calls - 2};
+  ScriptedClock after_last{0, last_may_start + 1};
   const reports::Triage after = triage(after_last);
-  BOOST_TEST(after_last.calls > after_last.past_from);  // the clock did run out, inside it
   BOOST_TEST(after.groups[0].solves == solves);
   BOOST_TEST(after.groups[0].edges == whole.groups[0].edges);
   BOOST_TEST(after.groups[0].note == "");
   BOOST_TEST(!after.budget_spent);
 
-  ScriptedClock before_last{0, free_run.calls - 5};
+  ScriptedClock before_last{0, last_may_start};
   const reports::Triage before = triage(before_last);
   BOOST_TEST(before.groups[0].solves == solves - 1);
   std::ostringstream ran_out;
