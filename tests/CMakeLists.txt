@@ -238,7 +238,7 @@ target_link_libraries(arcverify_soak PRIVATE arcverify::verify arcverify::report
 if(ARCVERIFY_SANITIZE OR ARCVERIFY_FUZZ)
   set_target_properties(arcverify_soak PROPERTIES EXCLUDE_FROM_ALL TRUE)
 endif()
-option(ARCVERIFY_SOAK "define the soak test (label soak; about an hour on 2 cores)" OFF)
+option(ARCVERIFY_SOAK "define the soak test (label soak; its time: docs/evidence.md#soak)" OFF)
 set(ARCVERIFY_SOAK_CASES 1000000 CACHE STRING "soak: cases for closed_form and certified")
 set(ARCVERIFY_SOAK_OPTIMIZER_CASES 100000 CACHE STRING "soak: cases for every optimizer")
 if(ARCVERIFY_SOAK)
