@@ -179,7 +179,8 @@ set_tests_properties(evidence_current PROPERTIES LABELS evidence TIMEOUT 600
 add_test(NAME evidence_current_catches_an_edit
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/evidence_stale.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(evidence_current_catches_an_edit PROPERTIES LABELS "fast;evidence")
-# and records a mutation score only from a whole run (not stopped, not --only)
+# and records a mutation score only from a whole run of the list as it is (not stopped, not
+# --only, no mutant missing or unlisted)
 add_test(NAME evidence_mutation_whole
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/evidence_mutation_whole.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(evidence_mutation_whole PROPERTIES LABELS "fast;evidence")
