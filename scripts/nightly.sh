@@ -57,10 +57,11 @@ verdict=$?
 echo "nightly.sh: run exit $verdict ($out)"
 [ "$verdict" -ge 2 ] && exit "$verdict"
 
+src="$(cd "$(dirname "$0")/.." && pwd)"  # this checkout: the harness and the fuzz tree
+
 # Weekly (or as --mutate says): the mutation score of this revision, a figure of tonight's run.
 mutated=0
 if [ -n "$mutate" ] && { [ "$mutate" = daily ] || [ "$mutate" = "$(date -u +%u)" ]; }; then
-  src="$(cd "$(dirname "$0")/.." && pwd)"
   harness="${MUTATE:-python3 $src/scripts/mutate}"
   echo "nightly.sh: mutation harness ($harness), report $out/mutation.json"
   $harness --scratch "$root/mutate" --report "$out/mutation.json"
@@ -70,9 +71,10 @@ if [ -n "$mutate" ] && { [ "$mutate" = daily ] || [ "$mutate" = "$(date -u +%u)"
   [ "$harness_exit" -ne 0 ] && mutated=1
   # Only a whole run's score is a figure: a harness stopped part-way (complete false) records none.
   score=$(python3 -c 'import json, sys; r = json.load(open(sys.argv[1])); k = r["caught"] + r["survived"]; print(r["caught"] / k if k and r.get("complete", True) else "")' "$out/mutation.json") || exit 3
-  [ -z "$score" ] && echo "nightly.sh: no mutation score recorded (the run was not whole: $out/mutation.json)"
   if [ -n "$score" ]; then
     "$arcverify" history figure --db "$db" --name mutation_score --value "$score" || exit 3
+  else
+    echo "nightly.sh: no mutation score recorded (the run was not whole: $out/mutation.json)"
   fi
 fi
 
@@ -84,7 +86,6 @@ echo "nightly.sh: trend exit $trend ($root/trend/trend.html)"
 fuzzed=0
 if [ -n "$fuzz" ]; then
   case "$fuzz" in ''|*[!0-9]*) echo "nightly.sh: --fuzz '$fuzz' is not a number of seconds" >&2; exit 2 ;; esac
-  src="$(cd "$(dirname "$0")/.." && pwd)"
   seed=$(( $(od -An -N4 -tu4 /dev/urandom) % 2147483647 + 1 ))
   echo "nightly.sh: fuzzing each reader $fuzz s, seed $seed"
   if ! cmake -DSRC="$src" -DBIN="$root/fuzz" -P "$src/tests/sanitized_tree.cmake"; then

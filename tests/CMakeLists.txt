@@ -50,7 +50,7 @@ arcverify_test(test_compare arcverify::verify)
 # and the comparison's internal order statistics (verify/compare/src/order_statistics.hpp)
 target_include_directories(test_compare PRIVATE ${CMAKE_SOURCE_DIR}/verify/compare/src)
 arcverify_test(test_proof arcverify::proof)
-# the proof's internals (general_ball.hpp: a ball's ends as doubles)
+# the proof's internals (ball.hpp: a ball's ends as doubles)
 target_include_directories(test_proof PRIVATE ${CMAKE_SOURCE_DIR}/verify/proof/src)
 # the certified interval, as the catalogue runs it, against tests/data/lambda2_reference.csv
 arcverify_test(test_reference_interval arcverify::verify arcverify::proof)
@@ -257,8 +257,8 @@ endif()
 # the fast label. Where clang is missing they are not defined (a failure under CI=true).
 set(ARCVERIFY_FUZZ_SECONDS 20 CACHE STRING "fuzz smoke: seconds per target")
 # A fixed seed: CI's smoke explores the same inputs each run, so that its verdict is the code's,
-# not the draw's (an unseeded run once drew a legal 7,000,000-case grid, which takes 40 s to
-# expand under the sanitizers, past the 10 s hang timeout). Longer campaigns choose their own.
+# not the draw's (an unseeded run once drew a legal grid of millions of cases, whose expansion
+# under the sanitizers outlasted the hang timeout). Longer campaigns choose their own.
 set(ARCVERIFY_FUZZ_SEED 1 CACHE STRING "fuzz smoke: libFuzzer's -seed")
 find_program(ARCVERIFY_CLANGXX clang++)
 if(ARCVERIFY_CLANGXX)

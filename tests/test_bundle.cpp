@@ -23,6 +23,7 @@
 #include <random>
 #include <thread>
 
+#include "arcverify/methods/method_tolerances.hpp"
 #include "arcverify/sweep/grid.hpp"
 #include "compare_results.hpp"
 #include "test_support.hpp"
@@ -401,7 +402,7 @@ c = [1.0]
 [run]
 methods = ["closed_form", "certified"]
 )";
-constexpr double closed_form_s_max_rel = 1e-12;  // tol::closed_form_vs_certified
+constexpr double closed_form_s_max_rel = arcverify::tol::method::closed_form.s_max_rel;
 
 std::string result_line(const std::string& id, const std::string& method, double s_max) {
   return json{{"case_id", id}, {"method", method}, {"status", "ok"}, {"s_max", s_max}}.dump();

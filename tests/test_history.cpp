@@ -596,7 +596,7 @@ BOOST_AUTO_TEST_CASE(the_mutation_score_is_a_figure_of_the_trend_and_its_drop_fa
     BOOST_TEST(store.detail(2).figures.empty());
     BOOST_CHECK_THROW(store.set_figure(99, "mutation_score", 1.0), InvalidInput);
   }
-  // Weekly: nights 1 and 3 measured it, all caught; night 4 (the latest) loses 3 of 58.
+  // Weekly: nights 1 and 3 measured it, all caught; night 4 (the latest) drops to 0.948.
   auto r = run_arcverify("history figure --db " + db + " --run 3 --name mutation_score --value 1");
   BOOST_TEST(r.exit_code == 0, r.out << r.err);
   r = run_arcverify("history report --db " + db + " --out " + t.path + "/trend");

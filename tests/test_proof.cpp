@@ -11,7 +11,7 @@
 #include "arcverify/proof/interval_proof.hpp"
 #include "arcverify/solver/certified.hpp"
 #include "arcverify/solver/closed_form.hpp"
-#include "general_ball.hpp"
+#include "ball.hpp"
 #include "general_reference.hpp"
 #include "test_support.hpp"
 

@@ -57,7 +57,7 @@ void steps_table(Document& doc, const Trend& t) {
   }
   doc.heading("Steps");
   if (table.rows.empty()) {
-    doc.paragraph("No step: every figure of every method stayed at its level.");
+    doc.paragraph("No step: every figure stayed at its level.");
   } else {
     doc.table(std::move(table));
   }

@@ -72,7 +72,7 @@ struct Triage {
   std::size_t not_bisectable = 0;  // new flags of a check across cases (consistency)
   TriageBudget budget;
   bool budget_spent = false;  // the overall budget cut it
-  double elapsed_s = 0.0;     // the probes' time
+  double elapsed_s = 0.0;     // the triage's time (not written when no group is bisected)
 };
 
 // `registry_path`: the registry the comparison used, loaded again for each probe.

@@ -1,5 +1,6 @@
 // `arcverify history add|figure|report|list|show`: the store of past runs (docs/design.md §7).
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -92,9 +93,8 @@ int write_trend_and_exit(const HistoryArgs& a) {
 int record_figure(const HistoryArgs& a) {
   const auto names = history::run_figure_names();
   if (std::find(names.begin(), names.end(), a.figure_name) == names.end()) {
-    std::string allowed;
-    for (const auto& n : names) allowed += (allowed.empty() ? "" : ", ") + n;
-    throw InvalidInput("--name " + a.figure_name + ": not a run figure; allowed: " + allowed);
+    throw InvalidInput(fmt::format("--name {}: not a run figure; allowed: {}", a.figure_name,
+                                   fmt::join(names, ", ")));
   }
   // Every run figure is a share: caught of killable mutants.
   if (!(a.figure_value >= 0.0 && a.figure_value <= 1.0)) {

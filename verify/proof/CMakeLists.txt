@@ -7,7 +7,6 @@ find_library(FLINT_LIBRARY NAMES flint REQUIRED)
 arcverify_library(proof SOURCES
   src/ball.cpp
   src/interval_proof.cpp
-  src/general_ball.cpp
   src/general_feasibility.cpp
   src/dual_bound.cpp
   PUBLIC arcverify::solver

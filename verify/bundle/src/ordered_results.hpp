@@ -45,7 +45,6 @@ class OrderedResults {
   // The next line in position order; false after the last. A pair given twice is InvalidInput
   // naming the file, the case and the method.
   bool next(OrderedLine& line);
-  std::size_t runs() const { return runs_made_; }  // sorted runs the file was cut into
 
  private:
   void cut_runs(std::size_t run_bytes);
@@ -56,7 +55,7 @@ class OrderedResults {
   const PairPositions& positions_;
   std::vector<std::string> run_paths_;
   std::vector<std::unique_ptr<SortedRun>> open_;
-  std::size_t runs_made_ = 0;
+  std::size_t runs_made_ = 0;  // run files named so far (cut and merged)
   std::uint64_t last_ = not_here;
 };
 

@@ -86,7 +86,7 @@ void check_claim(RowUnderTest& t) {
 }
 
 // A result whose proof failed (proved false): the detail is the proof's reason, the message after
-// the runner's marker ("interval not proved: ", "bracket not proved: ").
+// the runner's marker (interval_not_proved, bracket_not_proved: method_result.hpp).
 void flag_unproved(RowUnderTest& t, std::string_view marker) {
   const auto& r = t.row.result;
   if (!r.proved || *r.proved) return;
@@ -103,7 +103,7 @@ bool check_reference_row(RowUnderTest& t, const MethodResult* ref) {
     t.flag(CheckKind::reference, std::string(to_string(r.status)) + ": " + r.message, NAN, NAN);
     return false;
   }
-  flag_unproved(t, "interval not proved: ");
+  flag_unproved(t, interval_not_proved);
   return true;
 }
 
@@ -135,7 +135,7 @@ void check_row(RowUnderTest& t, const MethodResult* ref, const ToleranceOverride
     e.s_max_rel = e.lambda1_rel = e.lambda2_rel = e.end_velocity_rel = NAN;
     const double feasibility = effective_tolerance(r.method, overrides).feasibility;
     if (!(e.violation <= feasibility)) t.flag(CheckKind::infeasible, "", e.violation, feasibility);
-    flag_unproved(t, "bracket not proved: ");
+    flag_unproved(t, bracket_not_proved);
     return;
   }
   check_claim(t);

@@ -152,6 +152,11 @@ void read_versions(Database& db, RunRecord& r) {
   while (s.step()) r.versions[s.text(0)] = s.text(1);
 }
 
+// A run id the store does not hold, as bad input naming the store.
+InvalidInput no_such_run(long long id, const std::string& path) {
+  return InvalidInput("run " + std::to_string(id) + ": no such run in " + path);
+}
+
 }  // namespace
 
 HistoryStore::HistoryStore(const std::string& path, Open mode) {
@@ -211,8 +216,7 @@ RunDetail HistoryStore::detail(long long id) {
   {
     Statement s(*db_, std::string("SELECT ") + run_columns + " FROM runs WHERE id = ?");
     s.bind(1, id);
-    if (!s.step())
-      throw InvalidInput("run " + std::to_string(id) + ": no such run in " + db_->path());
+    if (!s.step()) throw no_such_run(id, db_->path());
     d.run = run_from(s);
   }
   read_versions(*db_, d.run);
@@ -246,8 +250,7 @@ void HistoryStore::set_figure(long long id, const std::string& name, double valu
   {
     Statement s(*db_, "SELECT id FROM runs WHERE id = ?");
     s.bind(1, id);
-    if (!s.step())
-      throw InvalidInput("run " + std::to_string(id) + ": no such run in " + db_->path());
+    if (!s.step()) throw no_such_run(id, db_->path());
   }
   Statement s(*db_, "INSERT OR REPLACE INTO run_figures(run_id, name, value) VALUES (?, ?, ?)");
   s.bind(1, id).bind(2, name).bind(3, std::optional<double>(value));
@@ -258,8 +261,7 @@ void HistoryStore::set_figure(long long id, const std::string& name, double valu
 Json HistoryStore::summary(long long id) {
   Statement s(*db_, "SELECT summary FROM runs WHERE id = ?");
   s.bind(1, id);
-  if (!s.step())
-    throw InvalidInput("run " + std::to_string(id) + ": no such run in " + db_->path());
+  if (!s.step()) throw no_such_run(id, db_->path());
   if (s.is_null(0)) {
     throw InvalidInput("run " + std::to_string(id) +
                        " was stored before the store kept summaries (schema 1): it cannot be a "

@@ -45,7 +45,7 @@ namespace {
 // The problem is symmetric under time reversal (theta(1) - theta(1 - tau) has the same |a| at
 // tau as theta at 1 - tau, and the same distance), and convex, so its optimum can be taken
 // symmetric: every node comes with its mirror. The worst points come in mirrored pairs, and
-// adding both at once halves the exchange rounds (degree 10 at kappa = 25: 19 -> 13).
+// adding both at once saves the exchange a round for each mirror it would find later.
 void add_node_and_mirror(GeneralFormulation& f, double tau) {
   if (!f.has_node(tau)) f.add_node(tau);
   if (!f.has_node(1.0 - tau)) f.add_node(1.0 - tau);
@@ -138,7 +138,7 @@ void finish_bracket(const Problem& problem, const GeneralFormulation& f,
                           exchange_note);
   r.message += b.proved
                    ? fmt::format("; bracket proved in ball arithmetic ({} tau pieces)", b.pieces)
-                   : "; bracket not proved: " + b.failure;
+                   : "; " + std::string(bracket_not_proved) + b.failure;
   r.status = last.status;
   if (r.status == Status::ok && !(width <= bracket_tol)) {
     r.status = Status::failed;

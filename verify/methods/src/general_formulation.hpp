@@ -22,7 +22,6 @@ class GeneralFormulation {
   const GeneralBasis& basis() const { return basis_; }
   int size() const { return basis_.size(); }
   double kappa() const { return kappa_; }
-  double scale() const { return scale_; }  // U
   int node_count() const { return static_cast<int>(tau_.size()); }
   bool has_node(double tau) const;
   void add_node(double tau);

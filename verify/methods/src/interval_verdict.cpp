@@ -12,7 +12,7 @@ void record_interval_verdict(const IntervalProof& proof, MethodResult& r) {
   r.evaluations += proof.boxes;
   r.message += proof.proved() ? fmt::format("; interval proved in ball arithmetic ({} tau pieces)",
                                             proof.boxes)
-                              : "; interval not proved: " + proof.failure;
+                              : "; " + std::string(interval_not_proved) + proof.failure;
 }
 
 }  // namespace arcverify

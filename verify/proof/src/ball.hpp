@@ -2,6 +2,8 @@
 // Internal to proof/: an Arb ball with a C++ lifetime, and the few operations the proofs use.
 #include <arb.h>
 
+#include "arcverify/solver/problem.hpp"
+
 namespace arcverify::detail {
 
 inline constexpr slong ball_precision = 64;  // bits: the margins proved are about 2^-43
@@ -36,5 +38,18 @@ bool certainly_le(const Ball& a, const Ball& b);
 bool certainly_ge(const Ball& a, const Ball& b);
 // Certainly a > b (every point of a above every point of b).
 bool certainly_gt(const Ball& a, const Ball& b);
+
+// a b, a + b, a^2 and |a| at a chosen precision (the operators above use ball_precision).
+Ball mul(const Ball& a, const Ball& b, slong prec);
+Ball add(const Ball& a, const Ball& b, slong prec);
+Ball sq(const Ball& a, slong prec);
+Ball absolute(const Ball& a);
+
+// kappa^2 = (phi t_f^2 / c)^2 from the problem's doubles, as a ball.
+Ball kappa_squared(const Problem& p, slong prec);
+
+// The ball's upper (lower) end as a double, rounded outward; +inf (-inf) for a ball without one.
+double upper_double(const Ball& x);
+double lower_double(const Ball& x);
 
 }  // namespace arcverify::detail

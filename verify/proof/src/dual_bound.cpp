@@ -9,7 +9,7 @@
 
 #include "arcverify/proof/bracket_proof.hpp"
 #include "arcverify/solver/general_poly.hpp"
-#include "general_ball.hpp"
+#include "ball.hpp"
 
 namespace arcverify {
 namespace {
@@ -143,7 +143,7 @@ std::string check_witness(int degree, const DualWitness& w) {
 // The bound at one precision; false where H0 is not certainly positive definite.
 bool bound_at(const Problem& problem, const DualWitness& wit, slong prec, Ball& s) {
   const auto n = static_cast<slong>(wit.y.size());
-  const Ball k2 = detail::general_kappa_squared(problem, prec);
+  const Ball k2 = detail::kappa_squared(problem, prec);
   Ball u(wit.scale), a, b;
   arb_mul(a.get(), u.get(), u.get(), prec);
   arb_mul(b.get(), a.get(), a.get(), prec);

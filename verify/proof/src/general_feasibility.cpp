@@ -1,14 +1,11 @@
 // The lower end of the general family's bracket proved feasible (bracket_proof.hpp).
 #include <fmt/format.h>
 
-#include <algorithm>
-#include <cmath>
-#include <utility>
 #include <vector>
 
 #include "arcverify/proof/bracket_proof.hpp"
 #include "arcverify/solver/general_poly.hpp"
-#include "general_ball.hpp"
+#include "ball.hpp"
 
 namespace arcverify {
 namespace {
@@ -22,6 +19,19 @@ constexpr long long piece_budget = 20000;
 // Newton moves of a piece's centre onto the local maximum of h inside it.
 constexpr int newton_moves = 4;
 
+// The coefficient of tau^j in the shifted Legendre polynomial L_k(2 tau - 1), an integer:
+// (-1)^(k+j) C(k, j) C(k+j, j), exact in a double for k <= 21 (degree 24).
+double shifted_legendre_coefficient(int k, int j) {
+  // C(k, j) C(k + j, j), each built exactly in integers (< 2^53 for k <= 21).
+  long long a = 1, b = 1;
+  for (int i = 1; i <= j; ++i) {
+    a = a * (k - j + i) / i;
+    b = b * (k + i) / i;
+  }
+  const double value = static_cast<double>(a) * static_cast<double>(b);
+  return (k + j) % 2 == 0 ? value : -value;
+}
+
 // Q = tau (1 - tau) r in monomials of tau, as balls: r from the Legendre coefficients through
 // the shifted Legendre polynomials' integer coefficients, the factor multiplied exactly.
 std::vector<Ball> q_monomials(const Eigen::VectorXd& c, slong prec) {
@@ -29,7 +39,7 @@ std::vector<Ball> q_monomials(const Eigen::VectorXd& c, slong prec) {
   std::vector<Ball> r(static_cast<std::size_t>(n));
   for (int k = 0; k < n; ++k) {
     for (int j = 0; j <= k; ++j) {
-      Ball term(detail::shifted_legendre_coefficient(k, j));
+      Ball term(shifted_legendre_coefficient(k, j));
       Ball ck(c(k));
       arb_mul(term.get(), term.get(), ck.get(), prec);
       arb_add(r[j].get(), r[j].get(), term.get(), prec);
@@ -74,18 +84,10 @@ struct Expansion {
   Ball a0, a1, a2, tail;
 };
 
-Ball sq(const Ball& x, slong prec) {
-  return detail::mul(x, x, prec);
-}
-
 Ball cubic_and_higher(const std::vector<Ball>& p, const std::vector<Ball>& q, const Ball& rho,
                       slong prec) {
-  auto abs_of = [](const Ball& x) {
-    Ball r;
-    arb_abs(r.get(), x.get());
-    return r;
-  };
-  const Ball p0 = abs_of(p[0]), p1 = abs_of(p[1]), q0 = abs_of(q[0]), q1 = abs_of(q[1]);
+  using detail::absolute;
+  const Ball p0 = absolute(p[0]), p1 = absolute(p[1]), q0 = absolute(q[0]), q1 = absolute(q[1]);
   const Ball p2 = abs_tail(p, 2, rho, prec), p3 = abs_tail(p, 3, rho, prec);
   const Ball q2 = abs_tail(q, 2, rho, prec), q3 = abs_tail(q, 3, rho, prec);
   Ball two(2.0), t;
@@ -207,9 +209,13 @@ Verdict enclose(const std::vector<Ball>& q, const Piece& piece, const Ball& k2, 
   return v;
 }
 
-// Every piece of [0, 1] below kappa^2, bisecting the pieces not yet proved; false with the reason.
-bool prove_on_unit_interval(const std::vector<Ball>& q, const Ball& k2, slong prec,
-                            LowerEndProof& out) {
+// What one precision decided: proved, proved infeasible (final), or neither (more may tell).
+enum class Decided { feasible, infeasible, undecided };
+
+// Every piece of [0, 1] below kappa^2, bisecting the pieces not yet proved; the reason in
+// out.failure where not.
+Decided prove_on_unit_interval(const std::vector<Ball>& q, const Ball& k2, slong prec,
+                               LowerEndProof& out) {
   // Uniform pieces of width about 1 / deg Q to start: wider ones are never proved.
   const auto start = static_cast<int>(q.size());
   // The ends first: where h is above kappa^2 there, say so (bisection would only narrow onto it).
@@ -217,7 +223,7 @@ bool prove_on_unit_interval(const std::vector<Ball>& q, const Ball& k2, slong pr
     const Expansion e = expand(taylor_at(q, end, prec), Ball(0.0), prec);
     if (arb_gt(e.a0.get(), k2.get())) {
       out.failure = fmt::format("lower end: infeasible at tau = {}", end);
-      return false;
+      return Decided::infeasible;
     }
   }
   std::vector<Piece> pieces;
@@ -229,23 +235,23 @@ bool prove_on_unit_interval(const std::vector<Ball>& q, const Ball& k2, slong pr
     pieces.pop_back();
     if (++out.pieces > piece_budget) {
       out.failure = fmt::format("lower end: more than {} tau pieces", piece_budget);
-      return false;
+      return Decided::undecided;
     }
     const Verdict v = enclose(q, piece, k2, prec);
     if (v.below) continue;
     if (v.above) {
       out.failure = fmt::format("lower end: infeasible at tau = {:.17g}", v.at);
-      return false;
+      return Decided::infeasible;
     }
     const double mid = piece.a + (piece.b - piece.a) / 2;
     if (piece.b - piece.a < narrowest_piece || mid <= piece.a || mid >= piece.b) {
       out.failure = fmt::format("lower end: not separated from the limit at tau = {:.17g}", mid);
-      return false;
+      return Decided::undecided;
     }
     pieces.push_back({piece.a, mid});
     pieces.push_back({mid, piece.b});
   }
-  return true;
+  return Decided::feasible;
 }
 
 }  // namespace
@@ -257,13 +263,14 @@ LowerEndProof prove_general_feasible(const Problem& problem, int degree, const E
     out.failure = fmt::format("lower end: {} coefficients for degree {}", c.size(), degree);
     return out;
   }
-  // 64 bits separate the ends of every case seen; more where cancellation eats them.
+  // 64 bits first; 192 where cancellation leaves 64 undecided (a proved infeasibility is final).
   for (const slong prec : {64, 192}) {
     out.failure.clear();
     out.pieces = 0;  // each precision has the whole piece budget
-    const Ball k2 = detail::general_kappa_squared(problem, prec);
-    out.feasible = prove_on_unit_interval(q_monomials(c, prec), k2, prec, out);
-    if (out.feasible || out.failure.find("infeasible") != std::string::npos) break;
+    const Ball k2 = detail::kappa_squared(problem, prec);
+    const Decided d = prove_on_unit_interval(q_monomials(c, prec), k2, prec, out);
+    out.feasible = d == Decided::feasible;
+    if (d != Decided::undecided) break;
   }
   if (!out.feasible) return out;
   // s / c = c_0 / 6 - c_2 / 30 (general_poly.hpp), times c, rounded down.

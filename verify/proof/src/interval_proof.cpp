@@ -68,14 +68,6 @@ struct Trajectory {
   }
 };
 
-// (Phi t_f^2 / c)^2.
-Ball kappa_squared(const Problem& p) {
-  const Ball numerator = power(Ball(p.phi) * power(Ball(p.tf), 2), 2);
-  Ball r;
-  arb_div(r.get(), numerator.get(), power(Ball(p.c), 2).get(), detail::ball_precision);
-  return r;
-}
-
 // Bisects [0, 1] until every piece is below kappa^2; false with the reason otherwise.
 bool prove_feasible(const Trajectory& t, long long& boxes, std::string& failure) {
   std::vector<std::pair<double, double>> pieces{{0.0, 1.0}};
@@ -117,7 +109,7 @@ std::string arb_version_string() {
 IntervalProof prove_interval(const Problem& p, double lower_lambda2, double upper_lambda2,
                              double upper_tau) {
   IntervalProof out;
-  const Ball k2 = kappa_squared(p);
+  const Ball k2 = detail::kappa_squared(p, detail::ball_precision);
   const Trajectory lower = at_rest(p, lower_lambda2, k2);
   out.lower_feasible = prove_feasible(lower, out.boxes, out.failure);
 

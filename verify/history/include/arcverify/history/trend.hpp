@@ -36,7 +36,7 @@ inline constexpr const char* run_series_label = "(run)";
 // floor (a rise among 1e-16s is noise). Median time: a factor of 2, the baseline diff's
 // time_ratio, on a shared machine whose nights differ by tens of percent; times below 100 µs
 // count as 100 µs (timer and scheduler noise; the benchmarks measure the fast methods).
-// Mutation score: half a percentage point (a mutant of 45 or more), in either direction; it is
+// Mutation score: half a percentage point (one mutant of up to 200), in either direction; it is
 // deterministic for a revision, so any drop is a test lost or a mutant no longer caught.
 const std::vector<FigureRule>& figure_rules();
 
@@ -67,7 +67,7 @@ struct Trend {
   long long other_grid_runs = 0;  // stored runs of other grids, left out
   std::vector<RunRecord> runs;    // oldest first
   std::vector<std::string> methods;
-  std::vector<TrendSeries> series;  // for each figure_rules() entry, for each method
+  std::vector<TrendSeries> series;  // each method's figures, then each run figure recorded
   std::vector<VersionChange> version_changes;
   // Steps that the latest run starts and that make a figure worse: exit 1.
   std::vector<std::string> latest_regressions;

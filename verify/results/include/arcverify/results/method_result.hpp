@@ -67,6 +67,11 @@ struct MethodResult {
   std::optional<double> claimed_s_max;
 };
 
+// Where a proof failed (proved false), the message says why after one of these: written by the
+// methods, read by the comparison for its unproved flag's detail.
+inline constexpr std::string_view interval_not_proved = "interval not proved: ";
+inline constexpr std::string_view bracket_not_proved = "bracket not proved: ";
+
 // Marks every number of a result as absent (NaN, null in JSON): for a method that produced no
 // point (invalid input, a crash, a timeout, a solver that wrote nothing).
 inline void clear_numbers(MethodResult& r) {
