@@ -12,7 +12,7 @@ arcverify_library(reports SOURCES
   src/candidate_verdicts.cpp
   src/baseline.cpp
   src/results_csv.cpp
-  src/reproduce_command.cpp
+  src/flag_reproduce_command.cpp
   src/triage.cpp
   src/junit.cpp
   src/paper.cpp

@@ -193,7 +193,7 @@ echo
 
 echo "## 5. The report of the 200,000 results of 4 (two methods), and of the default grid's 25,920 (twelve)"
 for dir in "$scratch/fast" "$scratch/default"; do
-  /usr/bin/time -f "%e %M" -o "$scratch/time.txt" "$exe" report "$dir" --out "$scratch/rep" >/dev/null 2>&1 || true
+  /usr/bin/time -f "%e %M" -o "$scratch/time.txt" "$exe" report "$dir" --out "$scratch/rep" --force >/dev/null 2>&1 || true
   read -r seconds kb < <(tail -n 1 "$scratch/time.txt")  # after "Command exited with ..." when not 0
   lines=$(wc -l <"$dir/results.jsonl")
   echo "  $lines results: ${seconds} s, peak RSS $((kb / 1024)) MB ($((kb * 1024 / lines)) B a result); report.html $(stat -c %s "$scratch/rep/report.html") B, junit.xml $(stat -c %s "$scratch/rep/junit.xml") B"

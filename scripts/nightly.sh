@@ -78,7 +78,7 @@ if [ -n "$mutate" ] && { [ "$mutate" = daily ] || [ "$mutate" = "$(date -u +%u)"
   fi
 fi
 
-"$arcverify" history report --db "$db" --out "$root/trend"
+"$arcverify" history report --db "$db" --out "$root/trend" --force
 trend=$?
 echo "nightly.sh: trend exit $trend ($root/trend/trend.html)"
 [ "$trend" -ge 2 ] && exit "$trend"

@@ -38,8 +38,9 @@ packages=(
   # the Python module (python/): pybind11 to build it, Python.h (python3-dev), pandas for its
   # DataFrames, pytest for its tests, matplotlib for examples/python/explore.py
   pybind11-dev python3-pybind11 python3-dev python3-pandas python3-pytest python3-matplotlib
-  # the man page, generated at build time from the command's own --help
-  help2man
+  # the man page, generated at build time from the command's own --help; man-db's `man` reads
+  # it in the README's tour, which the readme_tour test runs as printed
+  help2man man-db
   # the single-node Slurm cluster the job-array test starts itself
   slurm-wlm munge
   # the nightly recipes' test: systemd-analyze verify on the units, the CI files parsed as YAML

@@ -56,6 +56,12 @@ target_include_directories(test_proof PRIVATE ${CMAKE_SOURCE_DIR}/verify/proof/s
 arcverify_test(test_reference_interval arcverify::verify arcverify::proof)
 # and what a proof makes of the result (verify/methods/src/interval_verdict.hpp)
 target_include_directories(test_reference_interval PRIVATE ${CMAKE_SOURCE_DIR}/verify/methods/src)
+# The one --out policy, row by row of its table (verify/cli/out_policy.hpp)
+arcverify_test(test_out_policy arcverify::cli)
+add_dependencies(test_out_policy arcverify)
+# Every flag's reproduce command, pasted from / with a PATH that lacks arcverify
+arcverify_test(test_printed_commands arcverify::results)
+add_dependencies(test_printed_commands arcverify)
 arcverify_test(test_bad_input arcverify::solver fmt::fmt)
 add_dependencies(test_bad_input arcverify)
 arcverify_test(test_failure_paths arcverify::verify)
@@ -164,6 +170,25 @@ add_test(NAME docs_current_catches_an_edit
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs_stale.sh ${CMAKE_SOURCE_DIR}
                  $<TARGET_FILE:arcverify>)
 set_tests_properties(docs_current docs_current_catches_an_edit PROPERTIES LABELS "fast;docs" TIMEOUT 300)
+
+# The commands the docs print run as printed (scripts/doc-commands: README.md's tour, docs' "sh
+# runnable" blocks, each from its file, in order, in a scratch checkout), and that check can fail:
+# on a planted tour it names exactly the commands that do not do what their docs say.
+if(ARCVERIFY_SANITIZE OR ARCVERIFY_FUZZ)
+  # The tour runs in the main tree: its Python step needs the module, which a sanitized tree does
+  # not build (python3 cannot load ASan's runtime).
+elseif(ARCVERIFY_PYTHON AND HELP2MAN)
+  add_test(NAME readme_tour
+           COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/doc-commands --source ${CMAKE_SOURCE_DIR}
+                   --build ${CMAKE_BINARY_DIR} --python ${PYTHON_EXECUTABLE})
+  set_tests_properties(readme_tour PROPERTIES LABELS "fast;docs" TIMEOUT 900)
+else()
+  arcverify_missing_tool("the Python module or help2man is not built: no readme_tour test")
+endif()
+add_test(NAME readme_tour_catches_a_wrong_command
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/doc_commands_plant.sh ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR})
+set_tests_properties(readme_tour_catches_a_wrong_command PROPERTIES LABELS "fast;docs" TIMEOUT 300)
 
 # docs/evidence.md's quick sections are what today's code gives (scripts/evidence --check re-runs
 # them: seeded families, the default grid, the best-possible grid, the paper, the bad input; it

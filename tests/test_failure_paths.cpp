@@ -361,9 +361,12 @@ BOOST_AUTO_TEST_CASE(a_report_that_cannot_write_its_rows_says_why_and_leaves_no_
   const auto fine = run_program(ARCVERIFY_EXE, "report " + sweep + " --out " + t.path + "/c");
   BOOST_TEST(fine.exit_code == 0, fine.err);
 
-  // results.csv, streamed, is whole or absent like the others: here its place is taken.
+  // results.csv, streamed, is whole or absent like the others: here its place is taken, in a
+  // run directory reported where it is (an --out that holds anything is refused before any work:
+  // docs/design.md §4.9).
+  fs::copy(sweep, t.path + "/d", fs::copy_options::recursive);
   fs::create_directories(t.path + "/d/results.csv/occupied");
-  const auto taken = run_program(ARCVERIFY_EXE, "report " + sweep + " --out " + t.path + "/d");
+  const auto taken = run_program(ARCVERIFY_EXE, "report " + t.path + "/d");
   BOOST_TEST(taken.exit_code == 3, taken.err);
   BOOST_TEST(taken.err.find("cannot write " + t.path + "/d/results.csv") != std::string::npos,
              taken.err);

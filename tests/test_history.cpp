@@ -620,7 +620,7 @@ BOOST_AUTO_TEST_CASE(the_mutation_score_is_a_figure_of_the_trend_and_its_drop_fa
     BOOST_TEST(s->steps[0].regression);
     BOOST_TEST(trend.latest_regressions == std::vector<std::string>{"(run) mutation_score"});
   }
-  r = run_arcverify("history report --db " + db + " --out " + t.path + "/trend");
+  r = run_arcverify("history report --db " + db + " --out " + t.path + "/trend --force");
   BOOST_TEST(r.exit_code == 1, r.out << r.err);
   BOOST_TEST(r.out.find("TREND REGRESSION") != std::string::npos, r.out);
   BOOST_TEST(slurp(t.path + "/trend/trend.md").find("| (run) | mutation_score | #4 ") !=

@@ -245,7 +245,7 @@ BOOST_AUTO_TEST_CASE(without_gnuplot_the_report_is_written_without_plots) {
   const auto r = run_arcverify("report " + dir + " --out " + t.path + "/noplots");
   BOOST_TEST_REQUIRE(r.exit_code == 0);  // with gnuplot, for contrast below
   setenv("ARCVERIFY_GNUPLOT", "/nonexistent/gnuplot", 1);
-  const auto none = run_arcverify("report " + dir + " --out " + t.path + "/noplots");
+  const auto none = run_arcverify("report " + dir + " --out " + t.path + "/noplots --force");
   unsetenv("ARCVERIFY_GNUPLOT");
   unsetenv("TMPDIR");
   BOOST_TEST(none.exit_code == 0, none.err);

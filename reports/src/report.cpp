@@ -120,7 +120,8 @@ ReportOutcome write_report(const ReportOptions& options) {
   const ToleranceOverrides& overrides = grid.tolerances;
   const long long missing = add_missing_rows(grid, {manifest.shard.k, manifest.shard.n}, intake);
   const Comparison cmp = compare(std::move(intake), overrides, load_registry(registry_path));
-  const ReproduceContext reproduce = reproduce_context(grid, options.registry_path);
+  const ReproduceContext reproduce =
+      reproduce_context(grid, options.registry_path, options.program);
   const Triage triage = run_triage(cmp, reproduce, registry_path);
   make_output_directory(out_dir);
 

@@ -11,7 +11,7 @@
 #include "baseline.hpp"
 #include "document.hpp"
 #include "profiles.hpp"
-#include "reproduce_command.hpp"
+#include "flag_reproduce_command.hpp"
 #include "triage.hpp"
 
 namespace arcverify::reports {
@@ -27,7 +27,7 @@ struct ReportInputs {
   const std::string& baseline_dir;
   const ToleranceOverrides& overrides;
   const std::vector<ProfileCurve>& profiles;
-  const ReproduceContext& reproduce;  // each flag's command (reproduce_command.hpp)
+  const ReproduceContext& reproduce;  // each flag's command (flag_reproduce_command.hpp)
   const Triage& triage;
   std::span<const CheckSpec> checks = check_table();  // the tolerance table's rows
 };

@@ -11,7 +11,7 @@
 #include "arcverify/results/result_fields.hpp"
 #include "arcverify/results/summary.hpp"
 #include "document.hpp"
-#include "reproduce_command.hpp"
+#include "flag_reproduce_command.hpp"
 
 namespace arcverify::reports {
 

@@ -40,6 +40,7 @@ int run_cli(int argc, char** argv) {
   std::function<int()> run;
   const auto app_owner = make_app(run);
   CLI::App& app = *app_owner;
+  set_invocation(argc, argv);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -11,6 +11,7 @@
 #include "arcverify/reports/report.hpp"
 #include "arcverify/sweep/grid.hpp"
 #include "arcverify/sweep/sweep.hpp"
+#include "out_policy.hpp"
 
 namespace arcverify::cli {
 
@@ -36,22 +37,29 @@ void add_reproduce_command(CLI::App& app, std::function<int()>& run);
 void add_checks_command(CLI::App& app, std::function<int()>& run);
 void add_completion_command(CLI::App& app, std::function<int()>& run);
 
-// Shared by sweep and run (sweep_settings.cpp).
-int default_jobs();
-// --jobs as given (absent: the number of cores); throws InvalidInput outside [1, jobs_max].
-int jobs_from(std::optional<int> requested);
+// Shared by sweep and run (sweep_settings.cpp): each option declared once, here.
+// --grid, --methods, -o and --candidate as given.
+struct GridArgs {
+  std::string grid;  // empty: the built-in default grid
+  std::string methods;
+  std::vector<std::string> options, candidates;
+};
+void add_grid_options(CLI::App* cmd, GridArgs& args);
+// --jobs,-j: worker processes, default the number of cores (default_jobs, verify/sweep).
+void add_jobs_option(CLI::App* cmd, int& jobs);
 // The grid with --methods, --candidate and -o applied; every candidate greeted (one that fails
 // its hello is refused here, before anything is written).
-Grid grid_from(const std::string& path, const std::string& methods,
-               const std::vector<std::string>& options,
-               const std::vector<std::string>& candidates = {});
+Grid grid_from(const GridArgs& args);
+// The grid of a sweep into `out`: with --resume and neither --grid nor an override, the one the
+// run's manifest records (expanded again, its candidates greeted; `shard`, when empty, becomes
+// the recorded one); otherwise grid_from, which the sweep's resume checks against the record.
+Grid sweep_grid(const GridArgs& args, const std::string& out, bool resume, std::string& shard);
 void greet_candidates(Grid& grid);
 // --candidate NAME=COMMAND on solve, sweep and run.
 void add_candidate_option(CLI::App* cmd, std::vector<std::string>& candidates);
 SweepSummary sweep_with_summary(const Grid& grid, const SweepOptions& options);
-// " --methods LIST -o m.k=v --candidate ..." as given, for the manifest's command.
-std::string recorded_arguments(const std::string& methods, const std::vector<std::string>& options,
-                               const std::vector<std::string>& candidates = {});
+// " --grid FILE --methods LIST -o m.k=v --candidate ..." as given, for the manifest's command.
+std::string recorded_arguments(const GridArgs& args);
 
 // solve --check (solve_check.cpp): the case judged by the report's comparison.
 struct SolveCheck {

@@ -22,6 +22,7 @@ struct HistoryArgs {
   long long run = 0;
   std::string figure_run = "latest", figure_name;
   double figure_value = NAN;
+  OutFlags out_flags;  // history report's --force
 };
 
 void check_last(int last) {
@@ -81,6 +82,8 @@ int show_run(const HistoryArgs& a) {
 int write_trend_and_exit(const HistoryArgs& a) {
   check_last(a.last);
   if (a.out.empty()) throw InvalidInput("--out: required (where trend.md and trend.html go)");
+  { const history::HistoryStore readable(a.db); }  // a store that cannot be read touches nothing
+  claim_out("history report", a.out, a.out_flags);
   const auto outcome = reports::write_trend({a.db, a.out, a.grid_hash, a.last});
   if (!outcome.plots_written)
     std::cerr << "arcverify: " << outcome.plot_problem << "; the trend was written without plots\n";
@@ -159,6 +162,7 @@ void add_history_command(CLI::App& app, std::function<int()>& run) {
       "does");
   add_store_option(report, *a);
   report->add_option("--out", a->out, "where trend.md and trend.html go")->required();
+  add_out_flags(report, "history report", a->out_flags);
   report->add_option("--grid-hash", a->grid_hash, "the grid to follow (default: the latest run's)");
   report->add_option("--last", a->last, "only the last N runs (default: all)");
   report->callback([a, &run] { run = [a] { return write_trend_and_exit(*a); }; });

@@ -2,14 +2,17 @@
 #include <iostream>
 #include <memory>
 
+#include "arcverify/results/shell_command.hpp"
 #include "commands.hpp"
 
 namespace arcverify::cli {
 
-int report_and_exit(const reports::ReportOptions& options) {
+int report_and_exit(const reports::ReportOptions& given) {
   // Past a file size limit a write then fails with EFBIG, and its writer says which file, where
   // SIGXFSZ would end the process without a word.
   std::signal(SIGXFSZ, SIG_IGN);
+  reports::ReportOptions options = given;
+  options.program = this_program_word();
   const auto r = reports::write_report(options);
   if (!r.plots_written) {
     std::cerr << "arcverify: " << r.plot_problem << "; the report was written without plots\n";
@@ -32,6 +35,7 @@ void add_baseline_db_options(CLI::App* cmd, reports::ReportOptions& o) {
 
 void add_report_command(CLI::App& app, std::function<int()>& run) {
   auto o = std::make_shared<reports::ReportOptions>();
+  auto out_flags = std::make_shared<OutFlags>();
   CLI::App* cmd =
       app.add_subcommand("report",
                          "Compare a sweep's results with certified; write report.md, report.html, "
@@ -41,10 +45,19 @@ void add_report_command(CLI::App& app, std::function<int()>& run) {
       ->required();
   cmd->add_option("--out", o->out_dir, "where the documents go (default: the sweep directory)");
   cmd->add_option("--baseline", o->baseline_dir, "a previous report's directory, to diff against");
+  add_out_flags(cmd, "report", *out_flags);
   add_baseline_db_options(cmd, *o);
   cmd->add_option("--registry", o->registry_path,
                   "known findings (default: " + reports::default_registry_path() + ")");
-  cmd->callback([o, &run] { run = [o] { return report_and_exit(*o); }; });
+  cmd->callback([o, out_flags, &run] {
+    run = [o, out_flags] {
+      // Without --out the report goes beside the run's results, whose report it replaces.
+      if (!o->out_dir.empty() && o->out_dir != o->results_dir) {
+        claim_out("report", o->out_dir, *out_flags);
+      }
+      return report_and_exit(*o);
+    };
+  });
 }
 
 }  // namespace arcverify::cli

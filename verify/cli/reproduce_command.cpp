@@ -10,8 +10,9 @@ namespace {
 
 struct ReproduceArgs {
   std::string archive, out, shard;
-  std::optional<int> jobs;
-  bool quiet = false, resume = false;
+  int jobs = 1;
+  OutFlags out_flags;
+  bool quiet = false;
 };
 
 // Prints the verdict, then each result that differs beyond tolerance (as listed), then the files.
@@ -19,13 +20,16 @@ int reproduce_main(const ReproduceArgs& a) {
   bundle::ReproduceOptions o;
   o.archive = a.archive;
   o.out_dir = a.out;
-  o.jobs = jobs_from(a.jobs);
+  check_jobs(a.jobs);
+  claim_out("reproduce", a.out, a.out_flags);
+  o.jobs = a.jobs;
   o.shard_given = !a.shard.empty();
   if (o.shard_given) o.shard = parse_shard(a.shard);
-  o.resume = a.resume;
+  o.resume = a.out_flags.resume;
   o.progress = !a.quiet;
   o.command = "arcverify reproduce " + a.archive + " --out " + a.out +
-              (a.shard.empty() ? "" : " --shard " + a.shard) + (a.resume ? " --resume" : "");
+              (a.shard.empty() ? "" : " --shard " + a.shard) +
+              (a.out_flags.resume ? " --resume" : "");
   const bundle::Reproduction r = bundle::reproduce_bundle(o);
   const auto files = reports::write_reproduce_report(r);
   std::cout << reports::reproduce_verdict(r) << "\n";
@@ -58,11 +62,9 @@ void add_reproduce_command(CLI::App& app, std::function<int()>& run) {
                   "a new directory for the re-run and reproduce.md/.html/.json (with --resume: "
                   "the one a stopped reproduce left)")
       ->required();
-  cmd->add_option("--jobs,-j", a->jobs, "worker processes (default: the number of cores)");
+  add_jobs_option(cmd, a->jobs);
   cmd->add_option("--shard", a->shard, "K/N: reproduce this part of the recorded cases");
-  cmd->add_flag("--resume", a->resume,
-                "complete the reproduction a stop (a signal, a kill) left in --out: the results "
-                "there are kept, the rest re-run");
+  add_out_flags(cmd, "reproduce", a->out_flags);
   cmd->add_flag("--quiet,-q", a->quiet, "no progress on stderr");
   cmd->callback([a, &run] { run = [a] { return reproduce_main(*a); }; });
 }

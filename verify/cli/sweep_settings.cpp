@@ -1,40 +1,57 @@
-// What sweep and run share: the grid with the command line's overrides, the worker count, and
-// the one-line summary of a finished sweep.
+// What sweep and run share: their options, declared once; the grid with the command line's
+// overrides, or the one a resumed run records; and the one-line summary of a finished sweep.
 #include <fmt/format.h>
-#include <unistd.h>
 
+#include <filesystem>
 #include <iostream>
 
 #include "arcverify/candidates/candidate_session.hpp"
 #include "arcverify/candidates/candidate_spec.hpp"
 #include "arcverify/methods/catalogue.hpp"
+#include "arcverify/results/shell_command.hpp"
+#include "arcverify/sweep/manifest.hpp"
 #include "commands.hpp"
 
 namespace arcverify::cli {
 
-int default_jobs() {
-  const long cores = sysconf(_SC_NPROCESSORS_ONLN);
-  return cores > 0 ? static_cast<int>(cores) : 1;
+void add_grid_options(CLI::App* cmd, GridArgs& args) {
+  cmd->add_option("--grid", args.grid,
+                  "grid file (TOML); default: the built-in default grid, or with --resume the "
+                  "grid the run records");
+  cmd->add_option("--methods", args.methods, "comma-separated methods or all (overrides the grid)");
+  cmd->add_option("--option,-o", args.options, "method option method.key=value (repeatable)");
+  add_candidate_option(cmd, args.candidates);
 }
 
-int jobs_from(std::optional<int> requested) {
-  if (!requested) return default_jobs();
-  if (*requested < 1 || *requested > limits::jobs_max) {
-    throw InvalidInput("--jobs must be in [1, " + std::to_string(limits::jobs_max) + "], got " +
-                       std::to_string(*requested));
-  }
-  return *requested;
+void add_jobs_option(CLI::App* cmd, int& jobs) {
+  jobs = default_jobs();
+  cmd->add_option("--jobs,-j", jobs, "worker processes (default: the number of cores)");
 }
 
-Grid grid_from(const std::string& path, const std::string& methods,
-               const std::vector<std::string>& options,
-               const std::vector<std::string>& candidates) {
-  Grid grid = path.empty() ? default_grid() : load_grid_file(path);
-  if (!methods.empty()) set_methods(grid, parse_method_list(methods));
-  for (const auto& c : candidates) add_grid_candidate(grid, parse_candidate_argument(c));
-  if (!options.empty()) {
-    for (const auto& o : options) add_override(grid.options, o);
+Grid grid_from(const GridArgs& args) {
+  Grid grid = args.grid.empty() ? default_grid() : load_grid_file(args.grid);
+  if (!args.methods.empty()) set_methods(grid, parse_method_list(args.methods));
+  for (const auto& c : args.candidates) add_grid_candidate(grid, parse_candidate_argument(c));
+  if (!args.options.empty()) {
+    for (const auto& o : args.options) add_override(grid.options, o);
     refresh_hash(grid);
+  }
+  greet_candidates(grid);
+  return grid;
+}
+
+Grid sweep_grid(const GridArgs& args, const std::string& out, bool resume, std::string& shard) {
+  const std::string manifest_path = out + "/manifest.json";
+  const bool as_given = !args.grid.empty() || !args.methods.empty() || !args.options.empty() ||
+                        !args.candidates.empty();
+  if (!resume || as_given || !std::filesystem::exists(manifest_path)) {
+    if (shard.empty()) shard = "1/1";
+    return grid_from(args);
+  }
+  const Manifest manifest = read_manifest(manifest_path);
+  Grid grid = recorded_grid(manifest, manifest_path);
+  if (shard.empty()) {
+    shard = std::to_string(manifest.shard.k) + "/" + std::to_string(manifest.shard.n);
   }
   greet_candidates(grid);
   return grid;
@@ -50,11 +67,11 @@ void add_candidate_option(CLI::App* cmd, std::vector<std::string>& candidates) {
                   "without one; protocol: docs/design.md §6)");
 }
 
-std::string recorded_arguments(const std::string& methods, const std::vector<std::string>& options,
-                               const std::vector<std::string>& candidates) {
-  std::string text = methods.empty() ? "" : " --methods " + methods;
-  for (const auto& o : options) text += " -o " + o;
-  for (const auto& c : candidates) text += " --candidate '" + c + "'";
+std::string recorded_arguments(const GridArgs& args) {
+  std::string text = args.grid.empty() ? "" : " --grid " + shell_word(args.grid);
+  if (!args.methods.empty()) text += " --methods " + shell_word(args.methods);
+  for (const auto& o : args.options) text += " -o " + shell_word(o);
+  for (const auto& c : args.candidates) text += " --candidate " + shell_word(c);
   return text;
 }
 

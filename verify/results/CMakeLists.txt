@@ -14,6 +14,7 @@ arcverify_library(results SOURCES
   src/jsonl.cpp
   src/atomic_file.cpp
   src/output_directory.cpp
+  src/shell_command.cpp
   PUBLIC arcverify::solver nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt)
 

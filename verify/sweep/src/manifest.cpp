@@ -142,7 +142,10 @@ void register_run_candidates(const Manifest& manifest, const std::string& where)
 void check_resumable(const Manifest& manifest, const Grid& grid, const SweepOptions& options) {
   if (manifest.grid.hash != grid.hash) {
     throw InvalidInput("refusing to resume " + options.out_dir + ": it holds grid " +
-                       manifest.grid.hash + ", this is grid " + grid.hash);
+                       manifest.grid.source + " (" + manifest.grid.hash + "), this is grid " +
+                       grid.source + " (" + grid.hash +
+                       "); without --grid, --resume takes the "
+                       "recorded one");
   }
   if (manifest.shard.k != options.shard.k || manifest.shard.n != options.shard.n) {
     throw InvalidInput("refusing to resume " + options.out_dir + ": it holds shard " +

@@ -175,11 +175,20 @@ void announce(const Grid& grid, const SweepOptions& options, std::size_t to_run,
 
 }  // namespace
 
-SweepSummary run_sweep(const Grid& grid, const SweepOptions& options) {
-  if (options.jobs < 1 || options.jobs > limits::jobs_max) {
+int default_jobs() {
+  const long cores = sysconf(_SC_NPROCESSORS_ONLN);
+  return cores > 0 ? static_cast<int>(cores) : 1;
+}
+
+void check_jobs(int jobs) {
+  if (jobs < 1 || jobs > limits::jobs_max) {
     throw InvalidInput("--jobs must be in [1, " + std::to_string(limits::jobs_max) + "], got " +
-                       std::to_string(options.jobs));
+                       std::to_string(jobs));
   }
+}
+
+SweepSummary run_sweep(const Grid& grid, const SweepOptions& options) {
+  check_jobs(options.jobs);
   const auto start = std::chrono::steady_clock::now();
   const SignalScope signals;
   make_output_directory(options.out_dir);

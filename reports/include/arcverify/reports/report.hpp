@@ -7,12 +7,13 @@
 namespace arcverify::reports {
 
 struct ReportOptions {
-  std::string results_dir;    // holds results.jsonl and manifest.json
-  std::string out_dir;        // where the documents go (default: results_dir)
-  std::string baseline_dir;   // optional: a previous report (its summary.json)
-  std::string baseline_db;    // optional, instead: a history store...
-  std::string baseline_run;   // ...and the id of its run to compare with, or "latest"
-  std::string registry_path;  // known findings (default: default_registry_path())
+  std::string results_dir;            // holds results.jsonl and manifest.json
+  std::string out_dir;                // where the documents go (default: results_dir)
+  std::string baseline_dir;           // optional: a previous report (its summary.json)
+  std::string baseline_db;            // optional, instead: a history store...
+  std::string baseline_run;           // ...and the id of its run to compare with, or "latest"
+  std::string registry_path;          // known findings (default: default_registry_path())
+  std::string program = "arcverify";  // first word of each flag's reproduce (program_word)
 };
 
 struct ReportOutcome {

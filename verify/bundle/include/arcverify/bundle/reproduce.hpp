@@ -11,6 +11,7 @@
 
 #include "arcverify/bundle/environment.hpp"
 #include "arcverify/sweep/shard.hpp"
+#include "arcverify/sweep/sweep.hpp"
 
 namespace arcverify::bundle {
 
@@ -20,7 +21,7 @@ struct ReproduceOptions {
   // Complete the reproduction a stop left in out_dir (the sweep's --resume); a new one when
   // out_dir does not exist.
   bool resume = false;
-  int jobs = 1;  // the sweep's worker processes
+  int jobs = default_jobs();  // the sweep's worker processes
   bool shard_given = false;
   Shard shard;  // with shard_given: this part of the recorded cases (a whole run only)
   bool progress = true;

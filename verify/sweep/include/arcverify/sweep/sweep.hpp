@@ -14,9 +14,15 @@ namespace limits {
 inline constexpr int jobs_max = 256;  // worker processes of one sweep
 }  // namespace limits
 
+// The number of cores: the worker processes of a sweep (and a reproduction) unless told.
+int default_jobs();
+// Throws InvalidInput naming `jobs` unless it is in [1, limits::jobs_max]: the one check of
+// --jobs, made by run_sweep and, before anything is touched, by the commands.
+void check_jobs(int jobs);
+
 struct SweepOptions {
   std::string out_dir;
-  int jobs = 1;  // worker processes, 1..limits::jobs_max
+  int jobs = default_jobs();  // worker processes, 1..limits::jobs_max
   Shard shard;
   bool resume = false;
   bool progress = true;  // progress on stderr (a bar on a terminal, plain lines otherwise)

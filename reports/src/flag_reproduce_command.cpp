@@ -1,11 +1,13 @@
-#include "reproduce_command.hpp"
+#include "flag_reproduce_command.hpp"
 
 #include <fmt/format.h>
 
-#include <algorithm>
+#include <filesystem>
+#include <system_error>
 #include <variant>
 
 #include "arcverify/methods/catalogue.hpp"
+#include "arcverify/results/shell_command.hpp"
 
 namespace arcverify::reports {
 namespace {
@@ -55,26 +57,41 @@ std::string option_words(const std::string& method, const std::string& as,
   return words;
 }
 
+std::string absolute_path(const std::string& path) {
+  return path.empty() ? path : std::filesystem::absolute(path).lexically_normal().string();
+}
+
+// A relative word that names a file (a script's path) in the candidate's directory (its `cwd`,
+// or the current one) becomes absolute, so that the command runs from anywhere; any other word
+// (an interpreter found on PATH, an option) stays as it is.
+std::string absolute_if_file(const std::string& word, const std::string& cwd) {
+  namespace fs = std::filesystem;
+  if (word.empty() || fs::path(word).is_absolute()) {
+    return word;
+  }
+  const fs::path file = cwd.empty() ? fs::path(word) : fs::path(cwd) / word;
+  std::error_code ec;
+  return fs::is_regular_file(file, ec) ? absolute_path(file.string()) : word;
+}
+
 }  // namespace
 
-ReproduceContext reproduce_context(const Grid& grid, const std::string& registry_path) {
-  ReproduceContext c{grid.options, grid.tolerances, grid.variants, grid.candidates,
-                     {},           registry_path};
+ReproduceContext reproduce_context(const Grid& grid, const std::string& registry_path,
+                                   const std::string& program) {
+  ReproduceContext c{grid.options,
+                     grid.tolerances,
+                     grid.variants,
+                     grid.candidates,
+                     {},
+                     absolute_path(registry_path),
+                     program};
+  for (auto& candidate : c.candidates) {
+    for (auto& word : candidate.command) word = absolute_if_file(word, candidate.cwd);
+  }
   for (const auto& m : grid.methods) {
     if (has_role(m, MethodRole::bound)) c.bound_methods.push_back(m);
   }
   return c;
-}
-
-std::string shell_word(const std::string& word) {
-  const bool safe = !word.empty() && std::all_of(word.begin(), word.end(), [](char ch) {
-    return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') ||
-           std::string_view("_-.,:/=+@%").find(ch) != std::string_view::npos;
-  });
-  if (safe) return word;
-  std::string out = "'";
-  for (char ch : word) out += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
-  return out + "'";
 }
 
 std::vector<std::string> methods_for(const std::string& method, const ReproduceContext& context) {
@@ -104,9 +121,9 @@ std::string reproduce_command(const Problem& problem, const std::string& method,
       candidates += " --candidate " + shell_word(c->name + "=" + command);
     }
   }
-  std::string text =
-      fmt::format("arcverify solve --n {} --tf {} --phi {} --c {} --method {}{}{}", problem.n,
-                  problem.tf, problem.phi, problem.c, shell_word(list), options, candidates);
+  std::string text = fmt::format("{} solve --n {} --tf {} --phi {} --c {} --method {}{}{}",
+                                 context.program, problem.n, problem.tf, problem.phi, problem.c,
+                                 shell_word(list), options, candidates);
   if (!context.registry_path.empty()) text += " --registry " + shell_word(context.registry_path);
   return text + " --check";
 }
