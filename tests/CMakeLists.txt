@@ -165,6 +165,15 @@ add_test(NAME docs_current_catches_an_edit
                  $<TARGET_FILE:arcverify>)
 set_tests_properties(docs_current docs_current_catches_an_edit PROPERTIES LABELS "fast;docs" TIMEOUT 300)
 
+# Every citation of docs/design.md in the tracked tree (§N, §N.M, §8 rule N; how a bare § is read:
+# docs/design.md §8) names a section that exists, and that check can fail: planted citations of
+# sections and a rule that do not exist are each named by file and line.
+add_test(NAME design_citations COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/design-citations)
+add_test(NAME design_citations_catches_a_bad_one
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/design_citations_plant.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(design_citations design_citations_catches_a_bad_one PROPERTIES
+                     LABELS "fast;docs" TIMEOUT 60)
+
 # docs/evidence.md's quick sections are what today's code gives (scripts/evidence --check re-runs
 # them: seeded families, the default grid, the best-possible grid, the paper, the bad input; it
 # takes the default grid from default_run's output rather than sweeping it twice), and that check
