@@ -319,7 +319,7 @@ double limit_by_quadrature(double kappa) {
   return std::atan2(sin_p * sin_p, std::cos(phi_p) * std::sqrt(1 + sin_p * sin_p));
 }
 
-BOOST_AUTO_TEST_CASE(closed_form_values_of_design_7) {
+BOOST_AUTO_TEST_CASE(physical_limit_closed_form_values) {
   // kappa = 25, the paper's example: sqrt(25) + pi/2 - varpi (varpi to 21 digits, docs/design.md
   // §2.10).
   BOOST_TEST(rel_diff(physical_limit_normalized(25.0), 3.9487387725027768) <= limit_ulps);

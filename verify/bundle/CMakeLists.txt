@@ -1,4 +1,4 @@
-# Bundles and their reproduction (docs/design.md §4.6): a finished run packed as one checked
+# Bundles and their reproduction (docs/design.md §4.8): a finished run packed as one checked
 # archive with the machine it ran on, and the archive re-run here, result by result. Below
 # reports (the documents of a reproduction are rendered there), above sweep (it re-runs the
 # recorded grid with the sweep) and compare (the checks' tolerances).

@@ -1,5 +1,5 @@
 #pragma once
-// Which constraint of the closed form binds at an optimum (docs/design.md §1).
+// Which constraint of the closed form binds at an optimum (docs/design.md §2.1).
 #include <optional>
 #include <ostream>
 #include <string_view>

@@ -1,6 +1,6 @@
 #pragma once
 // OUT/summary.json of a report, typed: the verdict, per-method figures, every flag, the known
-// findings' matches, the tolerances, the run's manifest (docs/design.md §4.6). Written by the
+// findings' matches, the tolerances, the run's manifest (docs/design.md §4.3). Written by the
 // report, read back by the history store and as a later report's baseline. One reader and one
 // writer; the JSON is key for key the one earlier versions wrote.
 #include <limits>
