@@ -293,8 +293,8 @@ BENCHMARK_CAPTURE(BM_method_text, certified, "certified");
 // A sweep's own cases (scripts/bench.sh holds a sweep against these): with
 // ARCVERIFY_BENCH_GRID=FILE, BM_grid_method/NAME for each method of that grid, with its options,
 // an iteration a pass over all its cases in the grid's order, as a sweep's worker meets them.
-// (A shuffled order of the same cases, as this benchmark had, cost 6-11 % more a case: the
-// sweep's neighbouring cases share the branches and the cache lines.)
+// (In the grid's order, not shuffled: the sweep's neighbouring cases share the branches and the
+// cache lines, and a shuffled order would time cases as no sweep meets them.)
 void BM_grid_method(benchmark::State& state, const arcverify::Grid& grid, std::size_t method) {
   const auto* spec = arcverify::find_method(grid.methods[method]);
   const auto options = arcverify::merged_options(*spec, grid.options);

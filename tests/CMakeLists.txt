@@ -147,8 +147,8 @@ add_test(NAME nightly_recipes
                  ${CMAKE_CURRENT_BINARY_DIR}/nightly_recipes)
 set_tests_properties(nightly_recipes PROPERTIES LABELS fast TIMEOUT 60)
 
-# The README's main job on the built-in default grid (2,160 cases x 12 methods, 15-18 s on
-# 2 cores): a clean run must exit 0 with every method and every erratum in the report.
+# The README's main job on the built-in default grid (2,160 cases x 12 methods; its time is
+# docs/performance.md's): a clean run must exit 0 with every method and every erratum in the report.
 add_test(NAME default_run
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:arcverify>
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/default_run -P ${CMAKE_CURRENT_SOURCE_DIR}/default_run.cmake)

@@ -1,7 +1,7 @@
 // Bad input everywhere (docs/reference.md, Bad input): the command line, grid files, results,
 // manifests and registries. Each entry of the table is one input tried; each must exit 2 before
 // anything runs, with one line on stderr that names the value and what is allowed, nothing on
-// stdout, and nothing written. The README's table of bad inputs is this table.
+// stdout, and nothing written. docs/reference.md's table of bad inputs is this table.
 #define BOOST_TEST_MODULE bad_input
 #include <fmt/format.h>
 

@@ -298,9 +298,9 @@ BOOST_AUTO_TEST_CASE(the_first_matching_entry_counts_and_an_unmatched_one_is_sta
   BOOST_TEST(registry[2].matched == 0);  // stale: the report lists it
 }
 
-// The boundary tests above follow the headers; this pins the headers to the values the README
-// documents, so that a tolerance changes only on purpose (the test, the README and the header
-// together).
+// The boundary tests above follow the headers; this pins the headers to the values
+// docs/reference.md documents, so that a tolerance changes only on purpose (the test, the
+// generated docs and the header together).
 BOOST_AUTO_TEST_CASE(the_tolerances_are_the_documented_ones) {
   const std::map<std::string, MethodTolerance> documented{
       {"closed_form", {1e-12, 1e-12}},  {"ipopt", {1e-8, 1e-9}},

@@ -210,8 +210,8 @@ BOOST_AUTO_TEST_CASE(an_ipopt_solve_inherits_no_option_from_the_method_before_it
 }
 
 // Ipopt's max_cpu_time still stops a solve though its clock is coarse (coarse_cpu_clock.hpp:
-// copies at most 1 ms old): 20,000 nodes take 10 iterations and about 2.7 s untimed; with
-// max_time_s = 0.05 the solve ends at its first check, a timeout.
+// copies at most 1 ms old): 20,000 nodes take 10 iterations, far past max_time_s = 0.05
+// untimed; with that limit the solve ends at its first check, a timeout.
 BOOST_AUTO_TEST_CASE(ipopts_time_limit_holds_on_its_coarse_clock) {
   OptionOverrides o;
   add_override(o, "ipopt.nodes=20000");

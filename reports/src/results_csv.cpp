@@ -36,7 +36,7 @@ void write_row(std::ostream& csv, const ResultRow& row, const RowErrors& e,
 }  // namespace
 
 // Whole or absent, like the other documents (atomic_file.hpp), but streamed: it is the one
-// document as long as the results (1.1 GB at 3,000,000).
+// document that grows with the results, a line each.
 void write_results_csv(const std::string& path, const Comparison& cmp,
                        const ReproduceContext& reproduce) {
   const std::string partial = path + ".tmp";

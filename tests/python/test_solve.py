@@ -132,7 +132,7 @@ def test_physical_limit_is_the_methods_s_over_c():
 
 def test_certified_max_of_the_closed_form_is_one():
     # The corrected closed form touches |a| = phi: its certified max |a|/phi is 1 within the
-    # bound it states (and the rounding the README quotes, 2.6e-14 at most).
+    # bound it states (and the worst violation of docs/evidence.md's random family).
     n, kappa = 5, 25.0
     theta2 = min(math.sqrt(kappa) * ((n - 1) / (n - 2)) ** (n - 2), kappa / (n - 1))
     theta1 = -(n - 1) / n * theta2

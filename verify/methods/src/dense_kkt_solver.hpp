@@ -2,10 +2,10 @@
 // Internal: a dense symmetric indefinite solver for Ipopt's small KKT systems, behind the MA27
 // interface of Ipopt's HSL loader.
 //
-// The two-variable problem's KKT matrix has 20 to 60 rows. MUMPS 5.5 factors it in a few
-// microseconds but pays far more around each call: it computes its save/restore memory
-// estimate after every analysis, factorization and solve (a Fortran SELECT CASE over the names
-// of its structure's components, about a third of an Ipopt solve here, with no option to stop).
+// The two-variable problem's KKT matrix has 20 to 60 rows. MUMPS 5.5 factors it quickly but
+// pays far more around each call: it computes its save/restore memory estimate after every
+// analysis, factorization and solve (a Fortran SELECT CASE over the names of its structure's
+// components, with no option to stop; docs/performance.md has what it costs).
 // Debian's Ipopt 3.11 is built with the HSL loader, whose LSL_setMA27 takes MA27's four
 // routines from the caller; these are LAPACK's Bunch-Kaufman factorization (dsytrf, dsytrs) of
 // the whole matrix, with MA27's contract as Ipopt's Ma27TSolverInterface uses it: triplets with

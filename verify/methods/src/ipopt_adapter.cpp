@@ -158,10 +158,10 @@ InnerOutcome solve_once(const Options& o, const Formulation& formulation,
   return out;
 }
 
-// Ipopt's departures from the shared exchange defaults, each for a measured reason.
+// Ipopt's departures from the shared exchange defaults, each with its reason.
 ExchangeOptions ipopt_exchange_defaults() {
   ExchangeOptions e;
-  e.start_exchange = true;  // saves a whole re-solve in most cases (README, Speed)
+  e.start_exchange = true;  // saves a whole re-solve in most cases (docs/performance.md)
   e.active_tol = 1e-9;      // Ipopt converges to 1e-12: a tighter test of optimality holds
   return e;
 }

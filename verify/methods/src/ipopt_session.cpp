@@ -93,8 +93,9 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> ipopt_application(std::string& error) {
   static Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
   if (Ipopt::IsValid(app)) return app;
   // MUMPS allocates and frees its workspace on every factorization; above glibc's default mmap
-  // threshold each one is a fresh mapping and page faults. Keeping such blocks on the heap made
-  // a solve ~2x faster here (bench/bench_methods). Process-wide, set once.
+  // threshold each one is a fresh mapping and page faults. These thresholds keep such blocks on
+  // the heap, reused from one factorization to the next (BM_method/ipopt shows what that is
+  // worth). Process-wide, set once.
   mallopt(M_MMAP_THRESHOLD, 256 << 20);
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> created = IpoptApplicationFactory();

@@ -252,8 +252,8 @@ MethodSpec limit_transcription_method() {
            {"tol", 1e-10},
            {"max_iter", 1000LL},
            {"max_time_s", 30.0},
-           // adaptive failed (restoration, iteration limit) at kappa = 9 and 16; monotone from
-           // 1e-2 solved every kappa tried (README).
+           // Monotone from 1e-2: with adaptive, Ipopt can end in restoration or at its
+           // iteration limit on this problem (at kappa = 9 and 16, for two).
            {"mu_strategy", std::string("monotone")},
            {"mu_init", 1e-2}},
           transcribe,

@@ -70,9 +70,9 @@ std::function<void(const Options&)> options_check(NloptForm form) {
 }
 
 // ISRES's population of 25 (not NLopt's 20 (n + 1) = 40) spends the same evaluations in more
-// generations: faster on the default grid and as accurate. At high degree it ends more often
-// with every node slack, so above population_up_to_degree (the last degree where it stayed
-// clean; docs/performance.md) the population is NLopt's.
+// generations, chosen on the default grid's time and worst error. At high degree it ends more
+// often with every node slack, so above population_up_to_degree (the last degree where it
+// stayed clean) the population is NLopt's. The figures behind both: docs/performance.md.
 Options population_for_degree(const Options& o, int n) {
   if (!has_option(o, "population_up_to_degree") || n <= option_int(o, "population_up_to_degree")) {
     return o;
@@ -283,9 +283,8 @@ std::vector<MethodSpec> nlopt_methods() {
                    {"max_time_s", 10.0},
                    {"box", 2.0},
                    {"seed", 20261214LL},
-                   // Not NLopt's 20 (n + 1) = 40: the same evaluations in more generations,
-                   // 30 % less time and a smaller worst error (README, measured); NLopt's
-                   // above degree 36 (population_for_degree).
+                   // Not NLopt's 20 (n + 1) = 40, and NLopt's above degree 36: why is at
+                   // population_for_degree.
                    {"population", 25LL},
                    {"population_up_to_degree", 36LL}}));
   return methods;

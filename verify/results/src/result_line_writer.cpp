@@ -90,8 +90,8 @@ char* write_number(char* to, double v) {
 
 // Text laid out in place: room for the longest text the values can make is made first, then
 // the text is written through a pointer, without the call and the length check per piece that
-// std::string's appends have (they were a fifth of the worker's own time per result, perf of
-// BM_sweep_overhead); the string is cut to what was written at the end.
+// std::string's appends have (a worker's hot path: BM_sweep_overhead); the string is cut to
+// what was written at the end.
 class Cursor {
  public:
   Cursor(std::string& out, std::size_t room) : out_(out) {

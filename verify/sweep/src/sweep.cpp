@@ -67,8 +67,8 @@ class SignalScope {
 
 // results.jsonl, appended whole lines at a time: the lines of each read from a worker are
 // gathered and written with one system call after it, so that a kill loses only what is in
-// flight (stdio's 4 KiB buffer had cost a write every seven lines, most of the parent's system
-// calls). Every write is checked: the first failure (a full disk) stops the sweep. On an
+// flight (stdio's 4 KiB buffer would cost a write every few lines, a system call each). Every
+// write is checked: the first failure (a full disk) stops the sweep. On an
 // exception's path the lines gathered are still written, as far as they go.
 class ResultsFile {
  public:

@@ -51,12 +51,12 @@ int result_pipe_bytes(int jobs) {
 
 // A worker: reads batches of tasks, "first count" a line, and answers each task with one line,
 // its status ('1' ok, '0' not) and then its results line without the case's part, which the
-// parent adds (a case id and four numbers: made here, they were a fifth of the sweep's own cost
-// per result, BM_sweep_overhead, and a quarter of the bytes). Lines are written together (at the
-// batch's end, past 256 KiB, or once the methods have run 5 ms since the last write: their own
-// wall times, summed, so that no clock is read for it), since every write and the wake-up
-// of the parent it causes cost the fastest methods as much as a few results; a crash or hang
-// therefore loses the lines not yet written, and the parent runs those tasks again one at a
+// parent adds (a case id and four numbers, which the parent has: made there, they cost the
+// worker no time and the pipe no bytes). Lines are written together (at the batch's end, past
+// 256 KiB, or once the methods have run 5 ms since the last write: their own wall times,
+// summed, so that no clock is read for it), since every write and the wake-up of the parent it
+// causes is a fixed cost that the fastest methods would otherwise pay per result; a crash or
+// hang therefore loses the lines not yet written, and the parent runs those tasks again one at a
 // time (WorkerPool::lose). Nothing may unwind out of it into the parent's code: any exception
 // ends the process (exit code 3), which the parent records as the task's crash.
 [[noreturn]] void worker_main(int task_fd, int result_fd, const Grid& grid,
@@ -211,9 +211,9 @@ void WorkerPool::record_lost(std::size_t task, Status status, const std::string&
 // docs/performance.md),
 // and fewer as the end nears (a quarter of a fair share), so that no worker holds the last
 // tasks while the others idle. Each worker holds two batches, so that the next one is already
-// in its pipe when it ends one (with one, it idled for the parent's read, record and answer
-// after every batch: about an eighth of the fastest methods' sweep). The suspects of a lost
-// batch go out first, one at a time; then the batches a lost worker never started.
+// in its pipe when it ends one (with one, it would idle for the parent's read, record and answer
+// after every batch). The suspects of a lost batch go out first, one at a time; then the
+// batches a lost worker never started.
 void WorkerPool::dispatch() {
   constexpr std::size_t max_batch = 256, depth = 2;
   for (auto& w : workers_) {

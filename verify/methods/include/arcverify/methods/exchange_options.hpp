@@ -14,8 +14,8 @@ struct ExchangeOptions {
   // along v(t_f) = 0, and |a| with |theta2|): a point whose certified max |a|/Phi is below
   // 1 - active_tol is not optimal, whatever the solver said [-].
   double active_tol = 1e-8;
-  // Add the start point's worst tau as a node before the first solve (README, Speed: it saves
-  // Ipopt a re-solve; SLSQP then stops on roundoff on a few velocity-peak cases).
+  // Add the start point's worst tau as a node before the first solve (it saves Ipopt a re-solve,
+  // docs/performance.md; SLSQP then stops on roundoff on a few velocity-peak cases).
   bool start_exchange = false;
   // Uniform tau samples (tau = 1 among them) for the a-priori scale U of the variables.
   int scale_samples = 8;
