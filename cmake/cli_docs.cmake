@@ -61,8 +61,9 @@ if(WHAT STREQUAL "completion")
 elseif(WHAT STREQUAL "man")
   set(man_sections "[SUBCOMMANDS]\n")
   add_sections()
-  string(APPEND man_sections "[SEE ALSO]\nThe README.md of the source tree: what each method computes, "
-                        "the formats of a run, the candidate protocol.\n")
+  string(APPEND man_sections "[SEE ALSO]\nIn the source tree, docs/reference.md: every command, "
+                        "option, result field and tolerance, the formats of a run; docs/design.md: "
+                        "what each method computes, the candidate protocol.\n")
   file(WRITE ${OUT}.include "${man_sections}")
   execute_process(COMMAND ${HELP2MAN} --no-info --no-discard-stderr --section=1
                           "--name=cross-verification of the optimal arc trajectory"

@@ -71,6 +71,7 @@ if [ -n "$man_page" ]; then
       fail "the man page does not mention $option"
   done
   grep -q '^\.TH ARCVERIFY "1"' "$man_page" || fail "the man page has no .TH ARCVERIFY 1 header"
+  grep -qF 'docs/reference.md' "$man_page" || fail "the man page's SEE ALSO does not name docs/reference.md"
 fi
 
 if [ "$failures" -gt 0 ]; then
