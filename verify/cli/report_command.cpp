@@ -18,7 +18,9 @@ int report_and_exit(const reports::ReportOptions& options) {
   for (const auto& v : r.candidate_verdicts) std::cout << "  " << v << "\n";
   for (const auto& f : r.files) std::cout << "  " << f << "\n";
   if (r.stale_findings > 0) {
-    std::cout << "  " << r.stale_findings << " registry entries matched nothing (stale)\n";
+    std::cout << "  " << r.stale_findings
+              << " registry entries matched nothing where their method ran (stale; report.md's "
+                 "Known findings names them)\n";
   }
   // An incomplete sweep is not a pass, whatever the registry says of its missing results.
   return r.new_flags == 0 && r.missing == 0 ? exit_code::ok : exit_code::new_flags;
@@ -36,7 +38,7 @@ void add_report_command(CLI::App& app, std::function<int()>& run) {
       app.add_subcommand("report",
                          "Compare a sweep's results with certified; write report.md, report.html, "
                          "results.csv, summary.json, junit.xml. Exit 0: no new flag, 1: new flags. "
-                         "The rows wait in a temporary file in TMPDIR (about 0.5 KB a result)");
+                         "The rows wait in a temporary file in TMPDIR (one record a result)");
   cmd->add_option("dir", o->results_dir, "sweep directory (results.jsonl, manifest.json)")
       ->required();
   cmd->add_option("--out", o->out_dir, "where the documents go (default: the sweep directory)");
