@@ -163,6 +163,9 @@ BOOST_AUTO_TEST_CASE(grid_files_past_their_bounds_are_refused) {
       {"option value in a grid",
        grid("option", std::string(one_case) + "[options.nlopt_slsqp]\nalgorithm = \"FOO\"\n"),
        "options.nlopt_slsqp.algorithm"},
+      {"method of an options table",
+       grid("typo", std::string(one_case) + "[options.ipopot]\ntol = 1e-12\n"),
+       "options.ipopot: unknown method 'ipopot'; known: all, closed_form"},
       {"timeout", grid("timeout", std::string(one_case) + "[run]\ncase_timeout_s = -1\n"),
        "run.case_timeout_s"},
   };

@@ -189,11 +189,26 @@ void parse_run(Grid& grid, const toml::table& run) {
   }
 }
 
+// The METHOD of [options.METHOD] and [tolerances.METHOD]: refused as run.methods refuses one,
+// with the list of methods.
+void require_method(const std::string& source, const toml::node& node, const std::string& key,
+                    const std::string& m) {
+  if (find_method(m)) return;
+  try {
+    parse_method_list(m);
+  } catch (const InvalidInput& e) {
+    grid_error(source, node, key, e.what());
+  }
+  grid_error(source, node, key,
+             "'" + m + "' is not one method: options and tolerances are per method");
+}
+
 void parse_options(Grid& grid, const toml::table& options) {
   for (const auto& [method, table] : options) {
     const std::string m(method.str());
     const auto* t = table.as_table();
     if (!t) grid_error(grid.source, table, "options." + m, "must be a table");
+    require_method(grid.source, table, "options." + m, m);
     for (const auto& [key, value] : *t) {
       const std::string k(key.str());
       try {
@@ -254,7 +269,7 @@ void parse_tolerances(Grid& grid, const toml::table& tolerances) {
     const std::string m(method.str());
     const auto* t = table.as_table();
     if (!t) grid_error(grid.source, table, "tolerances." + m, "must be a table");
-    if (!find_method(m)) grid_error(grid.source, table, "tolerances." + m, "unknown method");
+    require_method(grid.source, table, "tolerances." + m, m);
     ToleranceOverride o;
     for (const auto& [key, value] : *t) {
       const std::string k(key.str());
