@@ -53,10 +53,6 @@ bool certainly_le(const Ball& a, const Ball& b) {
   return arb_le(a.get(), b.get()) != 0;
 }
 
-bool certainly_ge(const Ball& a, const Ball& b) {
-  return arb_ge(a.get(), b.get()) != 0;
-}
-
 bool certainly_gt(const Ball& a, const Ball& b) {
   return arb_gt(a.get(), b.get()) != 0;
 }

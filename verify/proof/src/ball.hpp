@@ -33,9 +33,8 @@ Ball operator/(const Ball& a, long k);
 Ball power(const Ball& base, unsigned long exponent);
 // The ball holding every point of [lo, hi].
 Ball interval(double lo, double hi);
-// Certainly a <= b (every point of a below every point of b), certainly a >= b.
+// Certainly a <= b (every point of a below every point of b).
 bool certainly_le(const Ball& a, const Ball& b);
-bool certainly_ge(const Ball& a, const Ball& b);
 // Certainly a > b (every point of a above every point of b).
 bool certainly_gt(const Ball& a, const Ball& b);
 

@@ -25,7 +25,6 @@ class Formulation {
   int degree() const { return n_; }
   double kappa() const { return kappa_; }
   int node_count() const { return static_cast<int>(nodes_.size()); }
-  double node_tau(int j) const { return nodes_[j].tau; }
   bool has_node(double tau) const;
   void add_node(double tau);
 
