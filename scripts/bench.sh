@@ -8,8 +8,8 @@
 #   bash scripts/bench.sh [BUILD_DIR]       (default: build; a Release build of this checkout)
 #
 # How long it takes on the machine of docs/performance.md is said there (section 6, the
-# 3,000,000-result report, runs only with BENCH_BIG: see there). Scratch goes to a temporary directory that is removed however
-# the script ends.
+# 3,000,000-result report, runs only with BENCH_BIG: see there). Scratch goes to a temporary
+# directory that is removed however the script ends.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
@@ -102,12 +102,12 @@ echo "## 4. The sweep against its methods' own rate (closed_form + certified, pr
 # order (BM_grid_method, ARCVERIFY_BENCH_GRID), on each vCPU in turn (taskset), then the sweep,
 # whose worker's vCPU is sampled while it runs, then the benchmark again: the two vCPUs of this
 # machine can differ in speed for minutes at a time (the host's other load; docs/performance.md,
-# The machine), and each drifts within seconds, so the sweep is held against the mean of the benchmark just
-# before and just after it on its worker's vCPU. The medians of the rounds are printed. Each
-# round's sweep is also held against the methods' own wall times in it, measured in the worker
-# itself. Last, the sweep's own cost per result without its methods (BM_sweep_overhead: the same
-# sweep with each method replaced by a replay of their results), which is what a change to the
-# sweep moves.
+# The machine), and each drifts within seconds, so the sweep is held against the mean of the
+# benchmark just before and just after it on its worker's vCPU. The medians of the rounds are
+# printed. Each round's sweep is also held against the methods' own wall times in it, measured
+# in the worker itself. Last, the sweep's own cost per result without its methods
+# (BM_sweep_overhead: the same sweep with each method replaced by a replay of their results),
+# which is what a change to the sweep moves.
 cat >"$scratch/fast.toml" <<'TOML'
 [grid]
 n = { range = [3, 22] }
@@ -134,7 +134,7 @@ print(round(len(rows) / sum(1 / b["items_per_second"] for b in rows)))' "$scratc
   done
 }
 # The vCPU of each child of process $1, every 0.1 s until it ends, with shell builtins only:
-# a `ps` a sample would itself slow the sweep it watches.
+# a `ps` for each sample would itself slow the sweep it watches.
 mkfifo "$scratch/tick"
 exec {tick}<>"$scratch/tick"
 watch_worker_vcpu() {
