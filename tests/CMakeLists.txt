@@ -153,8 +153,8 @@ add_test(NAME nightly_recipes
                  ${CMAKE_CURRENT_BINARY_DIR}/nightly_recipes)
 set_tests_properties(nightly_recipes PROPERTIES LABELS fast TIMEOUT 60)
 
-# The README's main job on the built-in default grid (2,160 cases x 12 methods, 15-18 s on
-# 2 cores): a clean run must exit 0 with every method and every erratum in the report.
+# The README's main job on the built-in default grid (2,160 cases x 12 methods; its time is
+# docs/performance.md's): a clean run must exit 0 with every method and every erratum in the report.
 add_test(NAME default_run
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:arcverify>
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/default_run -P ${CMAKE_CURRENT_SOURCE_DIR}/default_run.cmake)
@@ -189,6 +189,15 @@ add_test(NAME readme_tour_catches_a_wrong_command
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/doc_commands_plant.sh ${CMAKE_SOURCE_DIR}
                  ${CMAKE_BINARY_DIR})
 set_tests_properties(readme_tour_catches_a_wrong_command PROPERTIES LABELS "fast;docs" TIMEOUT 300)
+
+# Every citation of docs/design.md in the tracked tree (§N, §N.M, §8 rule N; how a bare § is read:
+# docs/design.md §8) names a section that exists, and that check can fail: planted citations of
+# sections and a rule that do not exist are each named by file and line.
+add_test(NAME design_citations COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/design-citations)
+add_test(NAME design_citations_catches_a_bad_one
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/design_citations_plant.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(design_citations design_citations_catches_a_bad_one PROPERTIES
+                     LABELS "fast;docs" TIMEOUT 60)
 
 # docs/evidence.md's quick sections are what today's code gives (scripts/evidence --check re-runs
 # them: seeded families, the default grid, the best-possible grid, the paper, the bad input; it

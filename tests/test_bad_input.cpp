@@ -1,7 +1,7 @@
 // Bad input everywhere (docs/reference.md, Bad input): the command line, grid files, results,
 // manifests and registries. Each entry of the table is one input tried; each must exit 2 before
 // anything runs, with one line on stderr that names the value and what is allowed, nothing on
-// stdout, and nothing written. The README's table of bad inputs is this table.
+// stdout, and nothing written. docs/reference.md's table of bad inputs is this table.
 #define BOOST_TEST_MODULE bad_input
 #include <fmt/format.h>
 
@@ -163,6 +163,9 @@ BOOST_AUTO_TEST_CASE(grid_files_past_their_bounds_are_refused) {
       {"option value in a grid",
        grid("option", std::string(one_case) + "[options.nlopt_slsqp]\nalgorithm = \"FOO\"\n"),
        "options.nlopt_slsqp.algorithm"},
+      {"method of an options table",
+       grid("typo", std::string(one_case) + "[options.ipopot]\ntol = 1e-12\n"),
+       "options.ipopot: unknown method 'ipopot'; known: all, closed_form"},
       {"timeout", grid("timeout", std::string(one_case) + "[run]\ncase_timeout_s = -1\n"),
        "run.case_timeout_s"},
   };
