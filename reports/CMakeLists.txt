@@ -1,28 +1,40 @@
-# Documents from comparisons: the report (Markdown and HTML from one document model, with
-# gnuplot SVG plots), summary.json, results.csv, junit.xml, the baseline diff, the paper, and
-# the trend over the history store.
+# Documents from comparisons (docs/design.md §3, §4.6), one target with a folder per concept:
+#   document/    the one document model (Markdown and HTML), gnuplot's SVG plots, text formats
+#   run_report/  the run's report: its document, summary.json, results.csv, junit.xml, the
+#                baseline diff, the candidates' verdicts, the best possible, each flag's command
+#   triage/      the bisection of a flag's edge along kappa, re-running the method in process
+#   profiles/    the performance and accuracy profiles and their section
+#   trend/       the trend over the history store
+#   reproduce/   the reproduction report of a bundle
+#   paper/       the paper's reproduction
+# Public headers: include/arcverify/reports/. A folder's headers are private to the room; each
+# folder is on the room's include path, so a source names another concept's header by its name.
 find_package(Boost 1.74 REQUIRED COMPONENTS iostreams filesystem system)
+set(ARCVERIFY_REPORT_FOLDERS document run_report triage profiles trend reproduce paper)
 arcverify_library(reports SOURCES
-  src/report.cpp
-  src/report_document.cpp
-  src/best_possible_section.cpp
-  src/profiles.cpp
-  src/profiles_section.cpp
-  src/summary_json.cpp
-  src/candidate_verdicts.cpp
-  src/baseline.cpp
-  src/results_csv.cpp
-  src/flag_reproduce_command.cpp
-  src/triage.cpp
-  src/junit.cpp
-  src/paper.cpp
-  src/reproduce_report.cpp
-  src/document.cpp
-  src/plot_cells.cpp
-  src/plots.cpp
-  src/trend_plot.cpp
-  src/trend_report.cpp
+  document/document.cpp
+  document/plot_cells.cpp
+  document/plots.cpp
+  run_report/report.cpp
+  run_report/report_document.cpp
+  run_report/best_possible_section.cpp
+  run_report/summary_json.cpp
+  run_report/candidate_verdicts.cpp
+  run_report/baseline.cpp
+  run_report/results_csv.cpp
+  run_report/flag_reproduce_command.cpp
+  run_report/junit.cpp
+  triage/triage.cpp
+  profiles/profiles.cpp
+  profiles/profiles_section.cpp
+  trend/trend_plot.cpp
+  trend/trend_report.cpp
+  reproduce/reproduce_report.cpp
+  paper/paper.cpp
   PUBLIC arcverify::verify
   PRIVATE fmt::fmt Boost::iostreams Boost::filesystem Boost::system)
+foreach(folder ${ARCVERIFY_REPORT_FOLDERS})
+  target_include_directories(arcverify_reports PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/${folder})
+endforeach()
 target_compile_definitions(arcverify_reports PRIVATE
   ARCVERIFY_REGISTRY="${CMAKE_CURRENT_SOURCE_DIR}/known_findings.toml")

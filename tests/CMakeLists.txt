@@ -75,15 +75,21 @@ add_dependencies(test_candidates arcverify closed_form_c)
 target_compile_definitions(test_candidates PRIVATE
                            ARCVERIFY_C_CANDIDATE="$<TARGET_FILE:closed_form_c>")
 arcverify_test(test_profiles arcverify::reports)
-# the report's profiles are internal to reports/src
-target_include_directories(test_profiles PRIVATE ${CMAKE_SOURCE_DIR}/reports/src)
-# The table of checks through JUnit, the report and summary.json (their headers in reports/src)
+# the report's profiles are internal to reports/profiles
+target_include_directories(test_profiles PRIVATE ${CMAKE_SOURCE_DIR}/reports/profiles)
+# The table of checks through JUnit, the report and summary.json (their headers in
+# reports/run_report, with the document model's in reports/document)
 arcverify_test(test_checks arcverify::reports)
-target_include_directories(test_checks PRIVATE ${CMAKE_SOURCE_DIR}/reports/src)
+target_include_directories(test_checks PRIVATE ${CMAKE_SOURCE_DIR}/reports/run_report
+                                               ${CMAKE_SOURCE_DIR}/reports/document
+                                               ${CMAKE_SOURCE_DIR}/reports/triage
+                                               ${CMAKE_SOURCE_DIR}/reports/profiles)
 # solve --check, reproduce commands and the triage, on a planted candidate; the triage's clock,
-# internal to reports/src
+# internal to reports/triage
 arcverify_test(test_triage arcverify::reports)
-target_include_directories(test_triage PRIVATE ${CMAKE_SOURCE_DIR}/reports/src)
+target_include_directories(test_triage PRIVATE ${CMAKE_SOURCE_DIR}/reports/triage
+                                               ${CMAKE_SOURCE_DIR}/reports/run_report
+                                               ${CMAKE_SOURCE_DIR}/reports/document)
 add_dependencies(test_triage arcverify)
 arcverify_test(test_history arcverify::reports SQLite::SQLite3)
 add_dependencies(test_history arcverify)

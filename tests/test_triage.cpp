@@ -21,7 +21,7 @@ namespace {
 const std::string source = ARCVERIFY_SOURCE_DIR;
 const std::string planted_script = source + "/tests/candidates/scaled_above.py";
 constexpr double kappa0 = 123.456;
-// The triage's promise (reports/src/triage.hpp, triage_limit::edge_rel).
+// The triage's promise (reports/triage/triage.hpp, triage_limit::edge_rel).
 constexpr double edge_rel = 1e-6;
 
 // The planted candidate as --candidate takes it: `script` run by python3 with kappa0, 1.001.

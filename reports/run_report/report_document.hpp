@@ -10,8 +10,8 @@
 #include "arcverify/results/manifest.hpp"
 #include "baseline.hpp"
 #include "document.hpp"
-#include "profiles.hpp"
 #include "flag_reproduce_command.hpp"
+#include "profiles.hpp"
 #include "triage.hpp"
 
 namespace arcverify::reports {
