@@ -1,6 +1,6 @@
-// The performance and accuracy profiles (reports/profiles/profiles.hpp) against hand-derived curves:
-// a method that fails everything is 0 everywhere, one that is always fastest is 1 at tau = 1,
-// every curve and band is monotone and inside [0, 1], and a small case set's values by hand.
+// The performance and accuracy profiles (reports/profiles/profiles.hpp) against hand-derived
+// curves: a method that fails everything is 0 everywhere, one that is always fastest is 1 at tau =
+// 1, every curve and band is monotone and inside [0, 1], and a small case set's values by hand.
 #define BOOST_TEST_MODULE profiles
 #include <boost/test/unit_test.hpp>
 
