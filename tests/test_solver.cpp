@@ -461,6 +461,33 @@ BOOST_AUTO_TEST_CASE(bad_input_rejected_naming_the_value) {
   BOOST_CHECK_THROW(certified({4, 1, 1, 0}), InvalidInput);
 }
 
+// kappa = phi tf^2 / c wherever the validator takes the problem, though phi tf or phi tf^2
+// overflows: 1e300 * 1e20 / 1e200 = 1e120 and 1e305 * 1e10 / 1e200 = 1e115.
+// Where the plain expression stays normal, the two agree bit for bit.
+BOOST_AUTO_TEST_CASE(kappa_does_not_overflow_where_the_validator_takes_the_problem) {
+  const Problem huge{3, 1e10, 1e300, 1e200};
+  const Problem wide{3, 1e5, 1e305, 1e200};
+  BOOST_CHECK_NO_THROW(validate(huge));
+  BOOST_CHECK_NO_THROW(validate(wide));
+  BOOST_TEST(rel_diff(kappa(huge), 1e120) <= exact_fraction);
+  BOOST_TEST(rel_diff(kappa(wide), 1e115) <= exact_fraction);
+  std::mt19937_64 rng(test::family_seed());
+  std::uniform_real_distribution<double> exponent(-30.0, 30.0);
+  for (int i = 0; i < 1000; ++i) {
+    const Problem p{3, std::pow(10.0, exponent(rng)), std::pow(10.0, exponent(rng)),
+                    std::pow(10.0, exponent(rng))};
+    const double plain = p.phi * p.tf * p.tf / p.c;
+    BOOST_TEST(kappa(p) == plain, describe(p));
+  }
+  // The case: kappa = 1e120, n = 3: theta2 = min(sqrt(kappa) 2, kappa/2) = 2e60 (the
+  // velocity peak), lambda2 = 2e60 / tf^2 = 2e40, s_max = c theta2 / 3.
+  const TwoTermPoint point = closed_form(huge);
+  BOOST_TEST(rel_diff(point.lambda2, 2e40) <= exact_fraction);
+  BOOST_TEST(rel_diff(point.s_max, 1e200 * 2e60 / 3.0) <= exact_fraction);
+  BOOST_TEST(to_string(point.active_bound) == to_string(ActiveBound::velocity_peak));
+  BOOST_TEST(point.derived.max_accel.ratio <= 1.0 + tol::closed_form_feasibility);
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 // v(t_f) = c theta'(t_f) = c (n lambda1 t_f^(n-1) + (n-1) lambda2 t_f^(n-2)), away from rest:

@@ -42,7 +42,16 @@ int checked_degree(double n) {
 }
 
 double kappa(const Problem& problem) {
-  return problem.phi * problem.tf * problem.tf / problem.c;
+  // phi tf tf / c on the mantissas (each in [0.5, 1): no product or quotient can overflow or
+  // underflow), the binary exponents added apart. Scaling by powers of two is exact, so wherever
+  // the plain expression stays within the normal range the two round alike, bit for bit.
+  int e_phi = 0;
+  int e_tf = 0;
+  int e_c = 0;
+  const double m_phi = std::frexp(problem.phi, &e_phi);
+  const double m_tf = std::frexp(problem.tf, &e_tf);
+  const double m_c = std::frexp(problem.c, &e_c);
+  return std::ldexp(m_phi * m_tf * m_tf / m_c, e_phi + 2 * e_tf - e_c);
 }
 
 void validate(const Problem& p) {
