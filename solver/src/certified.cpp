@@ -14,8 +14,11 @@ namespace arcverify {
 namespace {
 
 // The largest feasible theta2 at any single tau bounds the optimum: seed the upper bound from a
-// uniform sample (no assumption about which points bind).
+// uniform sample (no assumption about which points bind). At least 2n points: the velocity peak
+// is about 1/n wide, and a coarser sample can start the rounds so far above the optimum that the
+// certified maximum's critical polynomial (its cube of n theta1 tau + (n-1) theta2) overflows.
 double sampled_upper_bound(int n, double kap, int samples) {
+  samples = std::max(samples, 2 * n);
   double upper = std::numeric_limits<double>::infinity();
   for (int i = 1; i <= samples; ++i) {
     upper = std::min(upper, largest_feasible_theta2_at(n, kap, static_cast<double>(i) / samples));

@@ -15,7 +15,7 @@ namespace arcverify {
 struct CertifiedOptions {
   double lower_step = 0.0;  // relative step below the upper bound for the lower end [-]
   int max_rounds = 0;       // cutting rounds before giving up
-  int samples = 0;          // uniform tau samples that seed the upper bound
+  int samples = 0;          // uniform tau samples that seed the upper bound (at least 2n)
 };
 CertifiedOptions default_certified_options();
 
