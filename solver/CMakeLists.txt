@@ -7,6 +7,7 @@ arcverify_library(solver SOURCES
   src/trajectory.cpp
   src/derived.cpp
   src/certified_max.cpp
+  src/accel_rounding.cpp
   src/closed_form.cpp
   src/paper_printed.cpp
   src/certified.cpp

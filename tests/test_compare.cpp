@@ -27,6 +27,7 @@
 #include "arcverify/solver/errata.hpp"
 #include "arcverify/solver/physical_limit.hpp"
 #include "order_statistics.hpp"
+#include "test_support.hpp"
 
 using namespace arcverify;
 
@@ -742,6 +743,115 @@ BOOST_AUTO_TEST_CASE(an_entry_is_stale_only_if_its_method_ran_inside_its_where) 
   const auto matched = compare({exact_row(example, reference_method()), failed}, {}, registry);
   BOOST_TEST(!matched.registry.at(0).stale);
   BOOST_TEST(matched.registry.at(0).matched == 1);
+}
+
+// A result that says ok with a non-finite lambda1, lambda2 or s_max is never ok: the status
+// check flags it, and a reference like that is no reference (its case's reference check fires).
+BOOST_AUTO_TEST_CASE(an_ok_result_with_a_non_finite_number_is_flagged_never_ok) {
+  const std::string& ref = reference_method();
+  using Field = double MethodResult::*;
+  const std::pair<Field, const char*> fields[] = {{&MethodResult::lambda1, "lambda1"},
+                                                  {&MethodResult::lambda2, "lambda2"},
+                                                  {&MethodResult::s_max, "s_max"}};
+  for (const auto& [field, name] : fields) {
+    for (const double bad : {INFINITY, -INFINITY, NAN}) {
+      BOOST_TEST_CONTEXT(name << " = " << bad) {
+        for (const char* method : {"closed_form", "ipopt"}) {
+          ResultRow row = exact_row(example, method);
+          row.result.*field = bad;
+          const auto flags = flags_of({exact_row(example, ref), row});
+          BOOST_TEST(flagged(flags, method, "status"));
+          for (const auto& f : flags) {
+            if (f.kind == CheckKind::status) {
+              BOOST_TEST(f.detail.find(std::string("ok with a non-finite ") + name) == 0u,
+                         f.detail);
+            }
+          }
+        }
+        ResultRow reference = exact_row(example, ref);
+        reference.result.*field = bad;
+        BOOST_TEST(
+            flagged(flags_of({reference, exact_row(example, "closed_form")}), ref, "reference"));
+      }
+    }
+  }
+  // A bound answers with s_max alone (its lambda1 and lambda2 are NaN by design).
+  ResultRow limit{case_id(example), example,
+                  run_method(*find_method("physical_limit"), example, {})};
+  BOOST_TEST_REQUIRE(std::isnan(limit.result.lambda2));
+  BOOST_TEST(!flagged(flags_of({exact_row(example, ref), limit}), "physical_limit", "status"));
+  limit.result.s_max = INFINITY;
+  BOOST_TEST(flagged(flags_of({exact_row(example, ref), limit}), "physical_limit", "status"));
+}
+
+// At large n the judged numbers' own rounding is n-fold (docs/design.md §5): the end-velocity and
+// feasibility checks charge check_tol::judged_rounding_ulps on the terms, so a correct result
+// earns no flag there, and a planted error past the tolerance beyond that rounding fires (2x)
+// while one inside it does not (0.5x). Hand-derived at rest with theta2 = kappa/(n-1) (kappa = 1:
+// the end deceleration binds): v(t_f)'s terms n|theta1| + (n-1)|theta2| = 2(n-1) theta2 against
+// s_max = c theta2/n give 2n(n-1) u; at tau = 1, Q = 0 and P's terms (n-1)(2n-3) theta2 against
+// kappa give (2n-3) u, and the ratio itself u more: (2n-2) u, with u = judged_rounding_ulps eps.
+BOOST_AUTO_TEST_CASE(at_large_n_rounding_earns_no_flag_and_moves_the_boundary_by_itself_alone) {
+  const Problem p{4649, 1.0, 1.0, 1.0};
+  const double u = check_tol::judged_rounding_ulps * DBL_EPSILON;
+  const double n = p.n;
+  const double velocity_rounding = 2.0 * n * (n - 1.0) * u;
+  const double accel_rounding = (2.0 * n - 2.0) * u;
+  const ResultRow closed{case_id(p), p, run_method(*find_method("closed_form"), p, {})};
+  BOOST_TEST(flags_of({exact_row(p, reference_method()), closed}).empty());
+  const double feasibility = effective_tolerance("closed_form", {}).feasibility;
+  for (const double factor : {2.0, 0.5}) {
+    BOOST_TEST_CONTEXT("at " << factor << " x the tolerance beyond the rounding") {
+      ResultRow moving = exact_row(p, "closed_form");
+      moving.result.end_velocity =
+          (velocity_rounding + factor * check_tol::end_velocity_rel) * moving.result.s_max / p.tf;
+      BOOST_TEST(flagged(flags_of({exact_row(p, reference_method()), moving}), "closed_form",
+                         "end_velocity") == (factor > 1));
+      ResultRow over = exact_row(p, "closed_form");
+      over.result.max_accel_ratio = 1.0 + accel_rounding + factor * feasibility;
+      over.result.max_accel_at = p.tf;
+      BOOST_TEST(flagged(flags_of({exact_row(p, reference_method()), over}), "closed_form",
+                         "infeasible") == (factor > 1));
+    }
+  }
+}
+
+// closed_form and certified earn no flag over the whole documented range: n 3..5000, kappa
+// 1e-150..1e150 (invalid draws redrawn). Size and seed from the command line:
+// test_compare -- --count 500 --seed 7 (docs/evidence.md runs the large family).
+BOOST_AUTO_TEST_CASE(closed_form_and_certified_earn_no_flag_over_the_widest_box) {
+  const long long count = test::family_count(6);
+  std::mt19937_64 rng(test::family_seed());
+  int redraws = 0;
+  long long flags = 0;
+  double worst_end_velocity = 0.0, worst_violation = -1.0;  // as computed, before the charge
+  int largest_n = 0;
+  for (long long i = 0; i < count; ++i) {
+    const Problem p =
+        test::random_problem(rng, 3, limits::n_max, limits::kappa_min, limits::kappa_max, &redraws);
+    largest_n = std::max(largest_n, p.n);
+    std::vector<ResultRow> rows;
+    for (const char* method : {"certified", "closed_form"}) {
+      rows.push_back({case_id(p), p, run_method(*find_method(method), p, {})});
+    }
+    const Comparison cmp = compare(rows, {}, {});
+    for (const auto& row : cmp.rows) {
+      worst_end_velocity = std::max(worst_end_velocity, row.errors.end_velocity_rel);
+      worst_violation = std::max(worst_violation, row.errors.violation);
+    }
+    flags += static_cast<long long>(cmp.flags.size());
+    BOOST_TEST_CONTEXT(test::describe(p)) {
+      BOOST_TEST(cmp.flags.empty());
+      for (const auto& f : cmp.flags) {
+        BOOST_TEST_MESSAGE(f.method << " " << check_name(f.kind) << " " << f.size << " "
+                                    << f.detail);
+      }
+    }
+  }
+  BOOST_TEST_MESSAGE("widest box: "
+                     << count << " cases (" << redraws << " redraws), largest n " << largest_n
+                     << ", " << flags << " flags; as computed: worst |v(t_f)| t_f / s_max "
+                     << worst_end_velocity << ", worst violation " << worst_violation);
 }
 
 // Last (Boost.Test runs a file's cases in order): every kind of the table was raised by the

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "arcverify/solver/accel_rounding.hpp"
 #include "arcverify/solver/tolerances.hpp"
 
 namespace arcverify {
@@ -133,18 +134,7 @@ AccelMax certified_max_accel_ratio(int n, double kappa, ScaledCoefficients k) {
       best_index = i;
     }
   }
-  // Rounding: P and Q are each a power times a linear factor whose terms may cancel; charge
-  // accel_rounding_ulps units of roundoff to the sum of the terms' magnitudes, then propagate
-  // through sqrt(P^2 + Q^4): d <= |dP| + 2 |Q| |dQ|.
-  const double u = tol::accel_rounding_ulps * std::numeric_limits<double>::epsilon();
-  const double tau = best.tau;
-  const double a = n * k.theta1;
-  const double p_terms =
-      (n - 1.0) * std::pow(tau, n - 3) * (std::abs(a * tau) + (n - 2.0) * std::abs(k.theta2));
-  const double q_terms =
-      std::pow(tau, n - 2) * (std::abs(a * tau) + (n - 1.0) * std::abs(k.theta2));
-  const double q = normalized_derivatives(n, k, tau).q;
-  double bound = (u * p_terms + 2.0 * std::abs(q) * u * q_terms) / kappa + u * best.ratio;
+  double bound = accel_rounding_bound(n, kappa, k, best.tau, best.ratio, tol::accel_rounding_ulps);
   // A maximum inside a root bracket lies between neighbouring candidates at most
   // tol::root_bracket_width apart; charge the difference of the values at the neighbours.
   for (const std::size_t j : {best_index - 1, best_index + 1}) {

@@ -40,6 +40,9 @@ constexpr std::array<ToleranceSpec, tolerance_name_count> tolerances{{
      "solver/tolerances.hpp", "the closed form against the certified optimum"},
     {T::certified_interval_width, "certified_interval_width", false, tol::certified_interval_width,
      "solver/tolerances.hpp", "the certified reference interval's relative width"},
+    {T::judged_rounding_ulps, "judged_rounding_ulps", false, check_tol::judged_rounding_ulps,
+     "compare/check_tolerances.hpp",
+     "unit roundoffs charged on the terms of a two-term result's v(t_f), P and Q"},
 }};
 
 constexpr std::array<CheckSpec, check_kind_count> checks{{
@@ -83,14 +86,14 @@ constexpr std::array<CheckSpec, check_kind_count> checks{{
     {CheckKind::infeasible,
      "infeasible",
      t::reference | t::subject | t::optimizer | t::bound,
-     {T::feasibility},
-     "",
+     {T::feasibility, T::judged_rounding_ulps},
+     "a two-term result's excess beyond the rounding judged_rounding_ulps charges on P and Q",
      "the certified maximum of |a|/phi over [0, t_f] exceeds 1"},
     {CheckKind::end_velocity,
      "end_velocity",
      t::reference | t::subject | t::optimizer,
-     {T::end_velocity_rel},
-     "",
+     {T::end_velocity_rel, T::judged_rounding_ulps},
+     "the excess beyond the rounding judged_rounding_ulps charges on v(t_f)",
      "the end condition v(t_f) = 0 fails"},
     {CheckKind::consistency,
      "consistency",
@@ -147,7 +150,7 @@ constexpr std::array<CheckSpec, check_kind_count> checks{{
 // the enum without its entry (or the reverse) fails here.
 static_assert(checks.size() == check_kind_count);
 static_assert(static_cast<std::size_t>(CheckKind::transcription_gap) + 1 == check_kind_count);
-static_assert(static_cast<std::size_t>(T::certified_interval_width) + 1 == tolerance_name_count);
+static_assert(static_cast<std::size_t>(T::judged_rounding_ulps) + 1 == tolerance_name_count);
 constexpr bool in_enum_order() {
   for (std::size_t i = 0; i < checks.size(); ++i) {
     if (static_cast<std::size_t>(checks[i].kind) != i) return false;

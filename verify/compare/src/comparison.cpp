@@ -4,12 +4,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string_view>
 #include <unordered_map>
 
 #include "arcverify/compare/check_tolerances.hpp"
 #include "arcverify/methods/catalogue.hpp"
+#include "arcverify/solver/accel_rounding.hpp"
 #include "arcverify/solver/errata.hpp"
 #include "arcverify/solver/tolerances.hpp"
 #include "bound_checks.hpp"
@@ -47,6 +49,28 @@ void check_errata_row(RowUnderTest& t) {
   }
 }
 
+// What the rounding of a two-term result's numbers can account for (docs/design.md §5): its
+// coefficients are doubles, each the rounded end of a few operations, scaled and evaluated again
+// by the judge, and v(t_f) and P, Q are sums of terms up to n times their value, so
+// check_tol::judged_rounding_ulps is charged on the terms' magnitudes. A check fires only past
+// its tolerance beyond this; its size is that excess.
+struct JudgedRounding {
+  double end_velocity_rel = 0.0;  // on |v(t_f)| t_f / s_max(certified) [-]
+  double violation = 0.0;         // on the certified max |a|/Phi [-]
+};
+
+JudgedRounding judged_rounding(const ResultRow& row, double reference_s_max) {
+  const Problem& p = row.problem;
+  const auto& r = row.result;
+  const ScaledCoefficients k = scale(p, {r.lambda1, r.lambda2});
+  const double u = check_tol::judged_rounding_ulps * std::numeric_limits<double>::epsilon();
+  // v(t_f) = c (n theta1 + (n-1) theta2) / t_f (docs/design.md §1).
+  const double terms = p.n * std::abs(k.theta1) + (p.n - 1.0) * std::abs(k.theta2);
+  return {u * terms * p.c / std::abs(reference_s_max),
+          accel_rounding_bound(p.n, kappa(p), k, r.max_accel_at / p.tf, r.max_accel_ratio,
+                               check_tol::judged_rounding_ulps)};
+}
+
 void check_against_reference(RowUnderTest& t, const MethodResult& ref, const MethodTolerance& tol) {
   const auto& r = t.row.result;
   const auto& e = t.errors;
@@ -56,10 +80,13 @@ void check_against_reference(RowUnderTest& t, const MethodResult& ref, const Met
     t.flag(CheckKind::lambda1_error, "", e.lambda1_rel, tol.s_max_rel);
   if (!(e.lambda2_rel <= tol.s_max_rel))
     t.flag(CheckKind::lambda2_error, "", e.lambda2_rel, tol.s_max_rel);
-  if (!(e.violation <= tol.feasibility))
-    t.flag(CheckKind::infeasible, "", e.violation, tol.feasibility);
-  if (!(e.end_velocity_rel <= check_tol::end_velocity_rel)) {
-    t.flag(CheckKind::end_velocity, "", e.end_velocity_rel, check_tol::end_velocity_rel);
+  const JudgedRounding rounding = judged_rounding(t.row, ref.s_max);
+  const double violation = e.violation - rounding.violation;
+  if (!(violation <= tol.feasibility))
+    t.flag(CheckKind::infeasible, "", violation, tol.feasibility);
+  const double end_velocity = e.end_velocity_rel - rounding.end_velocity_rel;
+  if (!(end_velocity <= check_tol::end_velocity_rel)) {
+    t.flag(CheckKind::end_velocity, "", end_velocity, check_tol::end_velocity_rel);
   }
   // A candidate does not say which bound binds (unknown): nothing to compare.
   if (has_role(r.method, MethodRole::subject) && r.active_bound != ActiveBound::unknown &&
@@ -95,12 +122,36 @@ void flag_unproved(RowUnderTest& t, std::string_view marker) {
          why == std::string::npos ? r.message : r.message.substr(why + marker.size()), NAN, NAN);
 }
 
+// The fields of an ok result that are not finite, "" when none: such a result is never ok
+// (a bound answers with s_max alone; its lambda1 and lambda2 are NaN by design).
+std::string non_finite_fields(const MethodResult& r) {
+  std::string out;
+  const auto add = [&](const char* name, double value) {
+    if (!std::isfinite(value)) out += (out.empty() ? "" : ", ") + std::string(name);
+  };
+  if (!has_role(r.method, MethodRole::bound)) {
+    add("lambda1", r.lambda1);
+    add("lambda2", r.lambda2);
+  }
+  add("s_max", r.s_max);
+  return out;
+}
+
+// Why a result is not ok: its status and message, or the fields an ok status leaves
+// non-finite; "" when it is ok.
+std::string not_ok_reason(const MethodResult& r) {
+  if (r.status != Status::ok) return std::string(to_string(r.status)) + ": " + r.message;
+  const std::string fields = non_finite_fields(r);
+  return fields.empty() ? "" : "ok with a non-finite " + fields + ": " + r.message;
+}
+
 // The reference's own flags: none for its case, or an interval resting on the rounding model.
 // False when there is nothing more to judge.
 bool check_reference_row(RowUnderTest& t, const MethodResult* ref) {
   const auto& r = t.row.result;
   if (!ref) {
-    t.flag(CheckKind::reference, std::string(to_string(r.status)) + ": " + r.message, NAN, NAN);
+    const std::string why = not_ok_reason(r);
+    t.flag(CheckKind::reference, why.empty() ? "no result for its case" : why, NAN, NAN);
     return false;
   }
   flag_unproved(t, interval_not_proved);
@@ -125,8 +176,8 @@ void check_row(RowUnderTest& t, const MethodResult* ref, const ToleranceOverride
     check_errata_row(t);
     return;
   }
-  if (r.status != Status::ok) {
-    t.flag(CheckKind::status, std::string(to_string(r.status)) + ": " + r.message, NAN, NAN);
+  if (const std::string why = not_ok_reason(r); !why.empty()) {
+    t.flag(CheckKind::status, why, NAN, NAN);
     return;
   }
   // Another problem than the reference's: the bound checks judge it (bound_checks.hpp); its own
@@ -337,7 +388,7 @@ bool ResultIntake::add(const ResultRow& row) {
   const auto& r = row.result;
   if (role == MethodRole::reference) {
     references_[c] =
-        Reference{r.s_max, r.lambda1, r.lambda2, r.active_bound, r.status == Status::ok, m};
+        Reference{r.s_max, r.lambda1, r.lambda2, r.active_bound, not_ok_reason(r).empty(), m};
   }
   if (role == MethodRole::bound) bound_rows_.emplace_back(on_disk_->size(), row);
   on_disk_->append(row);

@@ -5,6 +5,11 @@ namespace arcverify::check_tol {
 
 // |v(t_f)| t_f / s_max(certified): the end condition v(t_f) = 0, relative to the distance.
 inline constexpr double end_velocity_rel = 1e-9;
+// Units of roundoff (machine epsilon) that the end-velocity and feasibility checks charge on the
+// summed term magnitudes of v(t_f), P and Q of a two-term result: its coefficients are doubles,
+// each the end of a few rounded operations, then scaled and evaluated by the judge, and those
+// terms reach n times the value, so at large n rounding alone could pass a tolerance.
+inline constexpr double judged_rounding_ulps = 4.0;
 // Spread of lambda2 t_f^(n-1) over cases with equal (n, kappa), for the reference and the
 // subject: both are exact up to rounding.
 inline constexpr double consistency_exact = 1e-12;

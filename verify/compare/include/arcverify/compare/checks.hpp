@@ -66,8 +66,9 @@ enum class ToleranceName : std::uint8_t {
   claim_rel,
   closed_form_vs_certified,
   certified_interval_width,
+  judged_rounding_ulps,
 };
-inline constexpr std::size_t tolerance_name_count = 10;
+inline constexpr std::size_t tolerance_name_count = 11;
 
 struct ToleranceSpec {
   ToleranceName name;
