@@ -7,6 +7,7 @@
 #include "arcverify/candidates/candidate_table.hpp"
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/methods/method_options.hpp"
+#include "arcverify/methods/method_takes.hpp"
 
 namespace arcverify::cli {
 
@@ -34,6 +35,7 @@ SolvedCase solve_case(const SolveRequest& request) {
   }
   OptionOverrides overrides;
   for (const auto& o : request.options) add_override(overrides, o);
+  for (const auto& name : names) check_method_takes(*find_method(name), problem, overrides);
   solved.results.reserve(names.size());
   for (const auto& name : names) {
     solved.results.push_back(run_method(*find_method(name), problem, overrides));

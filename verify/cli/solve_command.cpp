@@ -91,6 +91,14 @@ void print_table(const Problem& problem, const std::vector<MethodResult>& result
 }
 
 int solve(const SolveArgs& args) {
+  if (!args.check.on && !args.check.tolerances.empty()) {
+    throw InvalidInput("--tolerance '" + args.check.tolerances.front() +
+                       "': needs --check (it sets a tolerance of the check)");
+  }
+  if (!args.check.on && !args.check.registry.empty()) {
+    throw InvalidInput("--registry '" + args.check.registry +
+                       "': needs --check (it names the check's known findings)");
+  }
   SolveRequest request = args.request;
   request.with_reference = args.check.on;  // the comparison needs the case's reference
   const SolvedCase solved = solve_case(request);

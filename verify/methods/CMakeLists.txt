@@ -3,6 +3,7 @@
 # verify/candidates, above it.
 arcverify_library(methods SOURCES
   src/catalogue.cpp
+  src/method_takes.cpp
   src/interval_verdict.cpp
   src/method_options.cpp
   src/method_tolerances.cpp

@@ -187,6 +187,15 @@ ExchangeRun run_exchange(GeneralFormulation& f, Eigen::VectorXd start, Eigen::Ve
 
 }  // namespace
 
+void check_general_case(const Problem& problem, int degree_option) {
+  if (degree_option == 0 && problem.n > limits::general_degree_max) {
+    throw InvalidInput(
+        fmt::format("degree {} (the case's n): the general family takes {}..{}; "
+                    "give the option degree",
+                    problem.n, limits::general_degree_min, limits::general_degree_max));
+  }
+}
+
 MethodResult solve_general(const Problem& problem, const GeneralOptions& options,
                            const GeneralInnerSolve& solve, const GeneralInnerSolve* seed) {
   try {
@@ -194,13 +203,12 @@ MethodResult solve_general(const Problem& problem, const GeneralOptions& options
   } catch (const InvalidInput& e) {
     return invalid_result("", e);  // run_method names the method
   }
-  const int degree = options.degree == 0 ? problem.n : options.degree;
-  if (degree > limits::general_degree_max) {
-    return invalid_result(
-        "", InvalidInput(fmt::format("degree {} (the case's n): the general family takes 3..{}; "
-                                     "give the option degree",
-                                     degree, limits::general_degree_max)));
+  try {
+    check_general_case(problem, options.degree);
+  } catch (const InvalidInput& e) {
+    return invalid_result("", e);
   }
+  const int degree = options.degree == 0 ? problem.n : options.degree;
   const double kappa = arcverify::kappa(problem);
   // The certified maximum to a tenth of the feasibility tolerance (in h): tighter costs pieces
   // where h is nearly flat (high degree approaching the cruise), and buys nothing.

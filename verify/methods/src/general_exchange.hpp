@@ -47,6 +47,9 @@ struct GeneralOptions {
 Options general_option_list(const GeneralOptions& defaults);
 GeneralOptions general_options_from(const Options& o);
 void check_general_options(const Options& o);
+// Refuses a case whose degree (the option, or the case's n) the general family cannot take:
+// InvalidInput naming the degree and the family's range (MethodSpec::takes).
+void check_general_case(const Problem& problem, int degree_option);
 
 // Fills everything but method, options and wall time. s_max is the bracket's lower end.
 // With a seed, the seed's exchange runs first and solve's continues from its last point, nodes
