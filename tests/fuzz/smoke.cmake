@@ -12,7 +12,7 @@ if(NOT EXISTS ${BIN}/tests/fuzz/fuzz_grid)
   message(FATAL_ERROR "fuzz: ${BIN} has no fuzz targets (tests/sanitized_tree.cmake builds them)")
 endif()
 
-foreach(name grid results manifest registry candidate)
+foreach(name grid results manifest registry candidate problem)
   set(scratch ${BIN}/corpus-${name})
   file(REMOVE_RECURSE ${scratch})
   file(MAKE_DIRECTORY ${scratch})
