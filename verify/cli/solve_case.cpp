@@ -35,7 +35,11 @@ SolvedCase solve_case(const SolveRequest& request) {
   }
   OptionOverrides overrides;
   for (const auto& o : request.options) add_override(overrides, o);
-  for (const auto& name : names) check_method_takes(*find_method(name), problem, overrides);
+  // A method named that cannot take the case is refused; under "all" it is run, and its result
+  // says invalid without solving, as in a sweep.
+  if (request.methods != "all") {
+    for (const auto& name : names) check_method_takes(*find_method(name), problem, overrides);
+  }
   solved.results.reserve(names.size());
   for (const auto& name : names) {
     solved.results.push_back(run_method(*find_method(name), problem, overrides));

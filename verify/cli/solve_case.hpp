@@ -28,8 +28,8 @@ struct SolvedCase {
 };
 
 // Throws InvalidInput (naming the value and what is allowed) for a case outside the domain, an
-// unknown method, a bad option override, a method that cannot take the case (naming its range)
-// or a candidate that cannot start or greet.
+// unknown method, a bad option override, a method named that cannot take the case (naming its
+// range; under "all" its result is invalid) or a candidate that cannot start or greet.
 SolvedCase solve_case(const SolveRequest& request);
 
 // solve_case as `arcverify solve --format json` prints it: {"case": ..., "results": [...]}.
