@@ -24,6 +24,7 @@
 #include <thread>
 
 #include "arcverify/methods/method_tolerances.hpp"
+#include "arcverify/results/run_outputs.hpp"
 #include "arcverify/sweep/grid.hpp"
 #include "compare_results.hpp"
 #include "test_support.hpp"
@@ -155,6 +156,43 @@ BOOST_AUTO_TEST_CASE(a_bundle_is_one_directory_that_sha256sum_checks) {
   BOOST_TEST(env["build"]["vector_features"]["fp_contract"] == "off");
   BOOST_TEST(env["versions"] == json::parse(slurp(b.run + "/manifest.json"))["versions"]);
   BOOST_TEST(slurp(dir + "/README.md").find("arcverify reproduce run.tar.gz") != std::string::npos);
+}
+
+// The table of outputs (arcverify/results/run_outputs.hpp) is what the run writes, the bundle
+// carries and both commands' help lists: every entry is in each, so an entry added to the table
+// is checked here too. profiles.csv, which bundles and the help once left out, by name.
+BOOST_AUTO_TEST_CASE(every_output_of_the_table_is_written_bundled_and_in_the_help) {
+  using arcverify::InBundle;
+  using arcverify::OutputWriter;
+  const Bundled& b = bundled();
+  TempDir t;
+  const std::string dir = unpack(b.archive, t.path);
+  const std::string readme = slurp(dir + "/README.md");
+  const auto report_help = run_arcverify("report --help");
+  const auto bundle_help = run_arcverify("bundle --help");
+  std::size_t by_report = 0;
+  for (const auto& o : arcverify::run_output_table()) {
+    const std::string name(o.name);
+    BOOST_TEST(fs::is_regular_file(b.run + "/" + name), name << " not written by run");
+    for (const auto* help : {&report_help.out, &bundle_help.out}) {
+      BOOST_TEST(help->find(name + " ") != std::string::npos, name << " not in: " << *help);
+      BOOST_TEST(help->find(std::string(o.help)) != std::string::npos, o.help);
+    }
+    if (o.bundle != InBundle::no) {
+      BOOST_TEST_REQUIRE(fs::is_regular_file(dir + "/" + name), name << " not in the bundle");
+      BOOST_TEST(slurp(dir + "/" + name) == slurp(b.run + "/" + name), name << " changed");
+      BOOST_TEST(readme.find("- `" + name + "`: " + std::string(o.help)) != std::string::npos,
+                 name << " not in README.md: " << readme);
+    }
+    by_report += o.writer == OutputWriter::report ? 1 : 0;
+  }
+  // report.md, report.html, results.csv, summary.json, junit.xml, profiles.csv
+  BOOST_TEST(by_report == 6u);
+  BOOST_TEST(report_help.out.find("write summary.json, report.md, report.html, results.csv, "
+                                  "junit.xml, profiles.csv.") != std::string::npos,
+             report_help.out);
+  BOOST_TEST(slurp(dir + "/profiles.csv").rfind("method,profile,x,fraction,lo,hi\n", 0) == 0u);
+  BOOST_TEST(occurrences(slurp(dir + "/SHA256SUMS"), "  profiles.csv\n") == 1u);
 }
 
 BOOST_AUTO_TEST_CASE(bundle_then_reproduce_on_the_same_machine_reproduces) {

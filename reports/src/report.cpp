@@ -8,6 +8,7 @@
 #include "arcverify/compare/comparison.hpp"
 #include "arcverify/results/atomic_file.hpp"
 #include "arcverify/results/result_line.hpp"
+#include "arcverify/results/run_outputs.hpp"
 
 #include "arcverify/sweep/grid.hpp"
 #include "arcverify/sweep/manifest.hpp"
@@ -97,6 +98,37 @@ std::vector<Plot> draw_plots(const Comparison& cmp, const std::vector<ProfileCur
   return plots;
 }
 
+// What the report's files are made from.
+struct ReportFiles {
+  const Document& doc;
+  const Summary& summary;
+  const Comparison& cmp;
+  const ReproduceContext& reproduce;
+  const std::vector<ProfileCurve>& curves;
+};
+
+// One entry of the table of outputs (run_outputs.hpp): a file the table says the report writes.
+void write_output(RunOutput output, const std::string& path, const ReportFiles& f) {
+  switch (output) {
+    case RunOutput::summary:
+      return write_summary(path, f.summary);
+    case RunOutput::report_md:
+      return write_text_atomically(path, to_markdown(f.doc));
+    case RunOutput::report_html:
+      return write_text_atomically(path, to_html(f.doc));
+    case RunOutput::results_csv:
+      return write_results_csv(path, f.cmp, f.reproduce);
+    case RunOutput::junit:
+      return write_text_atomically(path, junit_xml(f.cmp));
+    case RunOutput::profiles:
+      return write_text_atomically(path, profiles_csv(f.curves));
+    case RunOutput::manifest:
+    case RunOutput::results:
+      break;
+  }
+  throw std::logic_error("the report does not write " + std::string(run_output_spec(output).name));
+}
+
 }  // namespace
 
 std::string default_registry_path() {
@@ -151,15 +183,13 @@ ReportOutcome write_report(const ReportOptions& options) {
   const Document doc =
       report_document({cmp, manifest, outcome.verdict, registry_path, plots, outcome.plot_problem,
                        baseline, base.source, overrides, curves, reproduce, triage});
-  write_text_atomically(out_dir + "/report.md", to_markdown(doc));
-  write_text_atomically(out_dir + "/report.html", to_html(doc));
-  write_summary(out_dir + "/summary.json", summary);
-  write_results_csv(out_dir + "/results.csv", cmp, reproduce);
-  write_text_atomically(out_dir + "/junit.xml", junit_xml(cmp));
-  write_text_atomically(out_dir + "/profiles.csv", profiles_csv(curves));
-  for (const char* f :
-       {"report.md", "report.html", "results.csv", "summary.json", "junit.xml", "profiles.csv"}) {
-    outcome.files.push_back(out_dir + "/" + f);
+  // Every file of the table of outputs that the report writes, in the table's order.
+  const ReportFiles files{doc, summary, cmp, reproduce, curves};
+  for (const RunOutputSpec& o : run_output_table()) {
+    if (o.writer != OutputWriter::report) continue;
+    const std::string path = out_dir + "/" + std::string(o.name);
+    write_output(o.output, path, files);
+    outcome.files.push_back(path);
   }
   return outcome;
 }

@@ -2,6 +2,7 @@
 #include <memory>
 
 #include "arcverify/bundle/bundle.hpp"
+#include "arcverify/results/run_outputs.hpp"
 #include "commands.hpp"
 
 namespace arcverify::cli {
@@ -17,9 +18,10 @@ void add_bundle_command(CLI::App& app, std::function<int()>& run) {
   auto a = std::make_shared<BundleArgs>();
   CLI::App* cmd = app.add_subcommand(
       "bundle",
-      "Pack a finished, reported run as one checked archive (manifest, results, report, "
+      "Pack a finished, reported run as one checked archive (the files marked bundled below, "
       "environment.json, README.md, SHA256SUMS) for `arcverify reproduce`. Exit 0: written, 2: "
       "refused");
+  cmd->footer(run_outputs_text());
   cmd->add_option("RUN_DIR", a->run_dir, "the run's directory (its --out)")->required();
   cmd->add_option("--out", a->out, "the archive to write, FILE.tar.gz (must not exist)")
       ->required();

@@ -2,6 +2,7 @@
 #include <iostream>
 #include <memory>
 
+#include "arcverify/results/run_outputs.hpp"
 #include "commands.hpp"
 
 namespace arcverify::cli {
@@ -32,11 +33,12 @@ void add_baseline_db_options(CLI::App* cmd, reports::ReportOptions& o) {
 
 void add_report_command(CLI::App& app, std::function<int()>& run) {
   auto o = std::make_shared<reports::ReportOptions>();
-  CLI::App* cmd =
-      app.add_subcommand("report",
-                         "Compare a sweep's results with certified; write report.md, report.html, "
-                         "results.csv, summary.json, junit.xml. Exit 0: no new flag, 1: new flags. "
-                         "The rows wait in a temporary file in TMPDIR (about 0.5 KB a result)");
+  CLI::App* cmd = app.add_subcommand(
+      "report", "Compare a sweep's results with certified; write " +
+                    run_output_names(OutputWriter::report) +
+                    ". Exit 0: no new flag, 1: new flags. "
+                    "The rows wait in a temporary file in TMPDIR (about 0.5 KB a result)");
+  cmd->footer(run_outputs_text());
   cmd->add_option("dir", o->results_dir, "sweep directory (results.jsonl, manifest.json)")
       ->required();
   cmd->add_option("--out", o->out_dir, "where the documents go (default: the sweep directory)");

@@ -1,7 +1,7 @@
 # The run records: a method's run (MethodResult: status, options, timing, claims), the result
 # line (its fields, its document and reader, its writer as text), the manifest and the summary,
-# case ids, the one JSON-lines reader, atomic files, the build's git revision. Depends on solver
-# only.
+# the table of a run's output files, case ids, the one JSON-lines reader, atomic files, the
+# build's git revision. Depends on solver only.
 arcverify_library(results SOURCES
   src/method_result.cpp
   src/result_fields.cpp
@@ -10,6 +10,7 @@ arcverify_library(results SOURCES
   src/result_line_writer.cpp
   src/manifest.cpp
   src/summary.cpp
+  src/run_outputs.cpp
   src/record_fields.cpp
   src/jsonl.cpp
   src/atomic_file.cpp

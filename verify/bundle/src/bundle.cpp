@@ -9,6 +9,7 @@
 #include "arcverify/bundle/environment.hpp"
 #include "arcverify/bundle/sha256sums.hpp"
 #include "arcverify/results/atomic_file.hpp"
+#include "arcverify/results/run_outputs.hpp"
 #include "arcverify/sweep/manifest.hpp"
 #include "scratch_directory.hpp"
 
@@ -48,10 +49,11 @@ Manifest check_run(const std::string& run_dir) {
                        ": the run is incomplete (--resume completes it); only a "
                        "finished run can be bundled");
   }
-  for (const char* f : {"results.jsonl", "summary.json", "report.md"}) {
-    if (!fs::is_regular_file(run_dir + "/" + f)) {
+  for (const RunOutputSpec& o : run_output_table()) {
+    if (o.bundle == InBundle::required &&
+        !fs::is_regular_file(run_dir + "/" + std::string(o.name))) {
       throw InvalidInput(
-          fmt::format("{}: no {} (run `arcverify report {}` first)", run_dir, f, run_dir));
+          fmt::format("{}: no {} (run `arcverify report {}` first)", run_dir, o.name, run_dir));
     }
   }
   const Json summary = read_json_file(run_dir + "/summary.json");
@@ -70,7 +72,18 @@ Manifest check_run(const std::string& run_dir) {
   return manifest;
 }
 
-std::string run_readme(const Manifest& m, const std::string& top) {
+// The README's line for each file of the table of outputs that is in the bundle.
+std::string file_lines(const std::vector<ArchiveMember>& members) {
+  std::string out;
+  for (const ArchiveMember& member : members) {
+    for (const RunOutputSpec& o : run_output_table()) {
+      if (o.name == member.name) out += fmt::format("- `{}`: {}\n", o.name, o.help);
+    }
+  }
+  return out;
+}
+
+std::string run_readme(const Manifest& m, const std::string& top, const std::string& files) {
   std::string candidates;
   for (const auto& c : m.candidates) {
     candidates += fmt::format("- `{}`: `{}`\n", c.value("name", "?"),
@@ -82,9 +95,7 @@ std::string run_readme(const Manifest& m, const std::string& top) {
       "{cases} cases x {methods} methods, shard {k}/{n}, run on {host} from {start} to {end} by\n\n"
       "    {command}\n\n"
       "## Files\n\n"
-      "- `manifest.json`: what ran (the grid text, methods, options, seeds, candidates, versions)\n"
-      "- `results.jsonl`: one line per (case, method), as the sweep wrote them\n"
-      "- `summary.json`, `report.md`, `report.html`, `results.csv`, `junit.xml`: its report\n"
+      "{files}"
       "- `environment.json`: the machine and the build (CPU, vector features, glibc, kernel, OS, "
       "compiler flags)\n"
       "- `SHA256SUMS`: every other file's SHA-256\n\n"
@@ -102,7 +113,7 @@ std::string run_readme(const Manifest& m, const std::string& top) {
       "differs beyond tolerance; 1: something does (named on stdout). Wall times are never "
       "compared.\n\n"
       "{candidate_heading}{candidates}",
-      fmt::arg("top", top), fmt::arg("version", m.version("arcverify")),
+      fmt::arg("top", top), fmt::arg("files", files), fmt::arg("version", m.version("arcverify")),
       fmt::arg("revision", m.version("git_revision")), fmt::arg("source", m.grid.source),
       fmt::arg("hash", m.grid.hash), fmt::arg("cases", m.grid.cases),
       fmt::arg("methods", m.methods.size()), fmt::arg("k", m.shard.k), fmt::arg("n", m.shard.n),
@@ -160,10 +171,11 @@ BundleOutcome pack(std::vector<ArchiveMember> members, const Json& environment,
 
 }  // namespace
 
-const std::vector<std::string>& run_files() {
-  static const std::vector<std::string> files{"manifest.json", "results.jsonl", "summary.json",
-                                              "report.md",     "report.html",   "results.csv",
-                                              "junit.xml"};
+std::vector<std::string> run_files() {
+  std::vector<std::string> files;
+  for (const RunOutputSpec& o : run_output_table()) {
+    if (o.bundle != InBundle::no) files.emplace_back(o.name);
+  }
   return files;
 }
 
@@ -192,8 +204,9 @@ BundleOutcome bundle_run(const std::string& run_dir, const std::string& out) {
     if (fs::is_regular_file(run_dir + "/" + f)) members.push_back({run_dir + "/" + f, f});
   }
   const std::string top = bundle_top(out);
-  return pack(members, environment_json(manifest.versions), run_readme(manifest, top),
-              epoch_of(manifest.end.value_or("")), out);
+  return pack(members, environment_json(manifest.versions),
+              run_readme(manifest, top, file_lines(members)), epoch_of(manifest.end.value_or("")),
+              out);
 }
 
 BundleOutcome bundle_paper(const std::vector<std::string>& files, const std::string& verdict,

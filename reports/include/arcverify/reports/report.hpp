@@ -1,6 +1,7 @@
 #pragma once
-// Documents from results and flags: report.md, report.html (self-contained, inline SVG plots),
-// results.csv, summary.json, junit.xml, the baseline diff; and the paper reproduction.
+// Documents from results and flags: every file the table of outputs says the report writes
+// (arcverify/results/run_outputs.hpp: summary.json, report.md, report.html with inline SVG plots,
+// results.csv, junit.xml, profiles.csv), the baseline diff; and the paper reproduction.
 #include <string>
 #include <vector>
 
@@ -21,8 +22,8 @@ struct ReportOutcome {
   long long stale_findings = 0;
   long long missing = 0;  // (case, method) of the grid with no result: the sweep is incomplete
   bool plots_written = false;
-  std::string plot_problem;  // why there are no plots
-  std::vector<std::string> files;
+  std::string plot_problem;                     // why there are no plots
+  std::vector<std::string> files;               // the paths written, in the table of outputs' order
   std::string verdict;                          // one line
   std::vector<std::string> candidate_verdicts;  // "candidate NAME: PASS: ..." per candidate
 };

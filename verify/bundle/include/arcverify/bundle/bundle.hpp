@@ -1,8 +1,8 @@
 #pragma once
 // `arcverify bundle`: a finished run as one archive a stranger can check and re-run. Inside, one
-// directory named after the archive (run.tar.gz holds run/): the run's manifest.json,
-// results.jsonl, summary.json and report files, environment.json (environment.hpp), a README.md
-// saying how to reproduce it, and SHA256SUMS over every other file.
+// directory named after the archive (run.tar.gz holds run/): every file of the table of outputs
+// that a bundle carries (manifest.json, results.jsonl, the report's files), environment.json
+// (environment.hpp), a README.md saying how to reproduce it, and SHA256SUMS over every other file.
 #include <string>
 #include <vector>
 
@@ -14,8 +14,9 @@ struct BundleOutcome {
   std::vector<std::string> files;  // the names under it, SHA256SUMS last
 };
 
-// The files of a run a bundle carries (when present; the first three and report.md must be).
-const std::vector<std::string>& run_files();
+// The files of a run a bundle carries, from the table of outputs (arcverify/results/
+// run_outputs.hpp): each when present, those it marks required always.
+std::vector<std::string> run_files();
 
 // Packs RUN_DIR into OUT (a name ending in .tar.gz or .tgz). Refuses with InvalidInput, before
 // anything is written: OUT existing or not so named, a RUN_DIR that is missing, has no report
