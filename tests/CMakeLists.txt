@@ -155,6 +155,14 @@ add_test(NAME default_run
 set_tests_properties(default_run PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS long
                      FIXTURES_SETUP default_grid_run)
 
+# Only verify/results reads a run record by key (docs/design.md §4.3), and that check can fail: a
+# key read planted in a copy of the tree is caught, naming the file, the line and the key.
+add_test(NAME record_reads
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/record_reads.py ${CMAKE_SOURCE_DIR})
+add_test(NAME record_reads_catches_a_planted_read
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/record_reads.py --planted ${CMAKE_SOURCE_DIR})
+set_tests_properties(record_reads record_reads_catches_a_planted_read PROPERTIES LABELS fast)
+
 # docs/reference.md's generated tables are those of the built binary (scripts/doc-tables), and
 # that check can fail: a copy with one block edited must be caught, naming the block.
 add_test(NAME docs_current

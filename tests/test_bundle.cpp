@@ -24,6 +24,8 @@
 #include <thread>
 
 #include "arcverify/methods/method_tolerances.hpp"
+#include "arcverify/results/case_id.hpp"
+#include "arcverify/results/result_line.hpp"
 #include "arcverify/results/run_outputs.hpp"
 #include "arcverify/sweep/grid.hpp"
 #include "compare_results.hpp"
@@ -442,8 +444,13 @@ methods = ["closed_form", "certified"]
 )";
 constexpr double closed_form_s_max_rel = arcverify::tol::method::closed_form.s_max_rel;
 
-std::string result_line(const std::string& id, const std::string& method, double s_max) {
-  return json{{"case_id", id}, {"method", method}, {"status", "ok"}, {"s_max", s_max}}.dump();
+// A result line as the sweep writes it (verify/results), its s_max set, every other number 0.
+std::string line_of(const arcverify::Problem& problem, const std::string& method, double s_max) {
+  arcverify::MethodResult r;
+  r.method = method;
+  r.status = arcverify::Status::ok;
+  r.s_max = s_max;
+  return arcverify::result_line(arcverify::case_id(problem), problem, r).dump();
 }
 
 struct StreamFiles {
@@ -456,19 +463,19 @@ struct StreamFiles {
     for (std::size_t c = 0; c < grid.cases.size(); ++c) {
       for (const std::string& m : grid.methods) {
         const double s = 1.0 + static_cast<double>(c);
-        recorded.push_back(result_line(grid.cases[c].id(), m, s));
+        recorded.push_back(line_of(grid.cases[c].problem, m, s));
         const bool cf = m == "closed_form";
         if (cf && c == 4) continue;
         const double rel = cf && c == 10   ? 2 * closed_form_s_max_rel
                            : cf && c == 13 ? 0.5 * closed_form_s_max_rel
                                            : 0.0;
-        now.push_back(result_line(grid.cases[c].id(), m, s * (1 + rel)));
+        now.push_back(line_of(grid.cases[c].problem, m, s * (1 + rel)));
       }
     }
     recorded.erase(recorded.begin() + std::ptrdiff_t{7 * 2 + 1});
     // Results of no pair of the grid, on both sides: passed over.
-    recorded.push_back(result_line("n9_tf1_phi1_c1", "closed_form", 1.0));
-    now.push_back(result_line(grid.cases[0].id(), "ipopt", 1.0));
+    recorded.push_back(line_of({9, 1.0, 1.0, 1.0}, "closed_form", 1.0));
+    now.push_back(line_of(grid.cases[0].problem, "ipopt", 1.0));
   }
   // The lines written to NAME, shuffled by a fixed seed when `shuffle`; `tail` appended as is.
   std::string write(const std::string& name, std::vector<std::string> lines, bool shuffle,
@@ -556,7 +563,7 @@ BOOST_AUTO_TEST_CASE(a_torn_last_line_is_absent_and_a_pair_twice_is_refused) {
   const std::string rec = f.write("recorded.jsonl", f.recorded, false);
   // The now side's last line torn off in the middle (a kill): that pair counts missing.
   std::vector<std::string> lines = f.now;
-  const std::string last = lines.back() == result_line(f.grid.cases[0].id(), "ipopt", 1.0)
+  const std::string last = lines.back() == line_of(f.grid.cases[0].problem, "ipopt", 1.0)
                                ? lines[lines.size() - 2]
                                : lines.back();
   lines.erase(std::find(lines.begin(), lines.end(), last));

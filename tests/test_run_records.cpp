@@ -88,7 +88,16 @@ BOOST_AUTO_TEST_CASE(its_manifest_reads_field_for_field) {
   BOOST_TEST(*m.end == j["end"].get<std::string>());
   BOOST_TEST(m.complete);
   BOOST_TEST(m.resumed.empty());
-  BOOST_TEST(m.candidates[0]["hello"]["name"].get<std::string>() == "closed_form.py");
+  BOOST_TEST(m.candidates[0].name == j["candidates"][0]["name"].get<std::string>());
+  BOOST_TEST(m.candidates[0].command ==
+             j["candidates"][0]["command"].get<std::vector<std::string>>());
+  BOOST_TEST(m.candidates[0].case_timeout_s == 10.0);
+  BOOST_TEST(m.candidates[0].cwd == "examples/candidates");
+  BOOST_TEST(m.candidates[0].protocol.value_or(0) == 1);
+  BOOST_TEST_REQUIRE(m.candidates[0].hello.has_value());
+  BOOST_TEST(m.candidates[0].hello->name == "closed_form.py");
+  BOOST_TEST(m.candidates[0].hello->version == "1.0");
+  BOOST_TEST(!m.candidates[0].hello_timeout_s.has_value());
   BOOST_TEST_REQUIRE(m.results.has_value());
   BOOST_TEST(m.results->lines == 10);
   BOOST_TEST(m.results->expected == 10);
@@ -127,7 +136,7 @@ BOOST_AUTO_TEST_CASE(its_summary_reads_field_for_field) {
   BOOST_TEST(s.registry.size() == j["registry"].size());
   BOOST_TEST(s.tolerances == j["tolerances"]);
   BOOST_TEST(s.manifest.grid.hash == j["manifest"]["grid"]["hash"].get<std::string>());
-  BOOST_TEST(s.baseline.is_null());
+  BOOST_TEST(!s.baseline.has_value());
   BOOST_TEST_REQUIRE(s.plots.has_value());
   BOOST_TEST(s.plots->written == j["plots"]["written"].get<long long>());
 }
@@ -163,6 +172,59 @@ BOOST_AUTO_TEST_CASE(it_still_reports) {
 
 BOOST_AUTO_TEST_SUITE_END()
 
+// tests/data/baseline_run (its grid.toml says how it was made): a run and its report against a
+// baseline as arcverify 0.2.0 wrote them before the baseline diff and the candidates were typed,
+// with every part of summary.json an older reader kept as raw JSON (the baseline's flags and
+// per-method changes, each flag's reproduce, the triage and its limits).
+BOOST_AUTO_TEST_SUITE(baseline_run_directory)
+
+const std::string baseline_run = std::string(ARCVERIFY_SOURCE_DIR) + "/tests/data/baseline_run";
+
+BOOST_AUTO_TEST_CASE(its_records_read_and_write_back_its_bytes) {
+  for (const char* name : {"summary.json", "base/summary.json"}) {
+    const std::string path = baseline_run + "/" + name;
+    BOOST_TEST(file_text(summary_json(read_summary(path))) == slurp(path), name);
+  }
+  const std::string manifest = baseline_run + "/manifest.json";
+  BOOST_TEST(file_text(manifest_json(read_manifest(manifest))) == slurp(manifest));
+}
+
+BOOST_AUTO_TEST_CASE(its_baseline_reads_field_for_field) {
+  const Json j = Json::parse(slurp(baseline_run + "/summary.json"));
+  const Summary s = read_summary(baseline_run + "/summary.json");
+  BOOST_TEST_REQUIRE(s.baseline.has_value());
+  const Json& b = j["baseline"];
+  BOOST_TEST(s.baseline->source == "base");
+  BOOST_TEST(s.baseline->appeared_flags.size() == b["appeared"].get<std::size_t>());
+  BOOST_TEST(s.baseline->vanished_flags.size() == b["vanished"].get<std::size_t>());
+  BOOST_TEST(!s.baseline->appeared_flags.empty());
+  BOOST_TEST(!s.baseline->vanished_flags.empty());
+  BOOST_TEST(s.baseline->appeared_flags[0].method == "nlopt_slsqp");
+  BOOST_TEST(s.baseline->vanished_flags[0].method == "ipopt");
+  BOOST_TEST_REQUIRE(s.baseline->methods.size() == b["methods"].size());
+  const auto& [name, ipopt] = s.baseline->methods[2];
+  BOOST_TEST(name == "ipopt");
+  BOOST_TEST(ipopt.ok_now == b["methods"]["ipopt"]["ok_now"].get<long long>());
+  BOOST_TEST(ipopt.median_time_ratio == b["methods"]["ipopt"]["median_time_ratio"].get<double>());
+  BOOST_TEST(ipopt.accuracy_regression == b["methods"]["ipopt"]["accuracy_regression"].get<bool>());
+  BOOST_TEST_REQUIRE(s.flags[0].reproduce.has_value());
+  BOOST_TEST(*s.flags[0].reproduce == j["flags"][0]["reproduce"]);
+  BOOST_TEST(s.triage.has_value());
+}
+
+// `report` on it now, against its baseline, from its directory (so that the baseline is named
+// as it was): the same summary.json, byte for byte, as 0.2.0 wrote.
+BOOST_AUTO_TEST_CASE(it_reports_the_same_summary_bytes) {
+  TempDir t;
+  const Run r =
+      run_program("/bin/sh", "-c 'cd " + baseline_run + " && exec " + ARCVERIFY_EXE +
+                                 " report . --baseline base --out " + t.path + "/report'");
+  BOOST_TEST(r.exit_code == 1, r.out << r.err);  // the tolerance too tight to pass
+  BOOST_TEST(slurp(t.path + "/report/summary.json") == slurp(baseline_run + "/summary.json"));
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
 BOOST_AUTO_TEST_SUITE(round_trips)
 
 // Writer -> reader -> writer gives the same bytes, with every optional part present.
@@ -182,7 +244,17 @@ BOOST_AUTO_TEST_CASE(a_merged_resumed_manifest_with_a_candidate) {
   m.end = std::nullopt;  // killed
   m.complete = false;
   m.resumed = {"2026-12-17T23:10:00Z", "2026-12-17T23:20:00Z"};
-  m.candidates = Json::array({{{"name", "mine"}, {"command", {"python3", "m.py"}}}});
+  // One candidate as a sweep records it, one by hand without the optional keys but with
+  // hello_timeout_s, which no sweep writes.
+  m.candidates = {{"mine",
+                   {"python3", "m.py"},
+                   2.5,
+                   std::nullopt,
+                   {{"SEED", "1"}},
+                   "",
+                   1,
+                   Manifest::RecordedCandidate::Hello{"m", "0.1"}},
+                  {"bare", {"./b"}, 1.0, 3.0, {}, "/tmp", std::nullopt, std::nullopt}};
   m.results = Manifest::ResultCount{5, 21};
   m.merged_from = std::vector<Manifest::MergedShard>{
       {"1/2", "a", "h1", "2026-12-17T22:00:00Z", "2026-12-17T22:30:00Z"},
@@ -198,6 +270,15 @@ BOOST_AUTO_TEST_CASE(a_merged_resumed_manifest_with_a_candidate) {
   BOOST_TEST(back.merged_from->at(0).end.value_or("") == "2026-12-17T22:30:00Z");
   BOOST_TEST(!back.merged_from->at(1).end.has_value());
   BOOST_TEST(back.results->expected == 21);
+  BOOST_TEST_REQUIRE(back.candidates.size() == 2u);
+  BOOST_TEST(back.candidates[0].env == m.candidates[0].env);
+  BOOST_TEST(back.candidates[0].hello->version == "0.1");
+  BOOST_TEST(back.candidates[1].hello_timeout_s.value_or(0) == 3.0);
+  BOOST_TEST(!back.candidates[1].protocol.has_value());
+  BOOST_TEST(!back.candidates[1].hello.has_value());
+  const Json written = Json::parse(text);
+  BOOST_TEST(!written["candidates"][0].contains("hello_timeout_s"));
+  BOOST_TEST(!written["candidates"][1].contains("hello"));
   // Without the parts a run adds at its end, none is written.
   m.results.reset();
   m.merged_from.reset();
@@ -248,7 +329,13 @@ BOOST_AUTO_TEST_CASE(a_summary_with_a_baseline_and_numbers_json_has_no_words_for
   s.manifest.grid = {"default", "h", 2, "[grid]\n"};
   s.manifest.methods = {"zeta", "alpha"};
   s.manifest.start = "2026-12-17T23:00:00Z";
-  s.baseline = {{"source", "old"}, {"appeared", 1}, {"appeared_flags", Json::array()}};
+  Summary::MethodChange change;
+  change.median_time_ratio = 2.5;
+  change.worst_error_before = 1e-300;
+  change.ok_before = 3;
+  change.ok_now = 1;
+  change.speed_regression = true;
+  s.baseline = Summary::BaselineChange{"old", {s.flags[0]}, {}, {{"zeta", change}}};
   s.plots = Summary::Plots{0, "gnuplot not found"};
   const std::string text = file_text(summary_json(s));
   const Summary back = summary_from_json(Json::parse(text), "round trip");
@@ -259,10 +346,24 @@ BOOST_AUTO_TEST_CASE(a_summary_with_a_baseline_and_numbers_json_has_no_words_for
   BOOST_TEST(std::isnan(back.flags[1].size));
   BOOST_TEST(back.flags[0].over_bound == "a-finding");
   BOOST_TEST(back.flags[0].problem.n == 4);
-  BOOST_TEST(back.baseline == s.baseline);
+  BOOST_TEST_REQUIRE(back.baseline.has_value());
+  BOOST_TEST(back.baseline->source == "old");
+  BOOST_TEST(back.baseline->appeared_flags.size() == 1u);
+  BOOST_TEST(back.baseline->appeared_flags[0].over_bound == "a-finding");
+  BOOST_TEST(back.baseline->vanished_flags.empty());
+  BOOST_TEST_REQUIRE(back.baseline->methods.size() == 1u);
+  BOOST_TEST(back.baseline->methods[0].second.median_time_ratio == 2.5);
+  BOOST_TEST(std::isnan(back.baseline->methods[0].second.worst_error_ratio));
+  BOOST_TEST(back.baseline->methods[0].second.worst_error_before == 1e-300);
+  BOOST_TEST(back.baseline->methods[0].second.ok_before == 3);
+  BOOST_TEST(back.baseline->methods[0].second.speed_regression);
+  BOOST_TEST(!back.baseline->methods[0].second.accuracy_regression);
+  const Json written = Json::parse(text);
+  BOOST_TEST(written["baseline"]["appeared"] == 1);  // the counts, from the lists
+  BOOST_TEST(written["baseline"]["vanished"] == 0);
   BOOST_TEST(back.plots->problem == "gnuplot not found");
   // Without baseline and plots (a summary before the report adds them), neither is written.
-  s.baseline = nullptr;
+  s.baseline.reset();
   s.plots.reset();
   const Json bare = summary_json(s);
   BOOST_TEST(!bare.contains("baseline"));

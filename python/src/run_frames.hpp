@@ -2,7 +2,7 @@
 // A run's records and the history store as columns for pandas (arcverify.read_results,
 // read_summary, history), each through the suite's own reader: results.jsonl through
 // scan_results (the one JSON-lines reader, its torn-tail rule and its duplicate check),
-// summary.json through read_json_file, the store through HistoryStore.
+// summary.json through read_summary (the typed Summary), the store through HistoryStore.
 #include <pybind11/pybind11.h>
 
 #include <string>

@@ -10,12 +10,12 @@ std::vector<CandidateVerdict> candidate_verdicts(const Comparison& cmp, const Ma
   std::vector<CandidateVerdict> out;
   for (const auto& c : manifest.candidates) {
     CandidateVerdict v;
-    v.name = c.value("name", "");
-    const Json hello = c.value("hello", Json::object());
-    v.says = hello.value("name", "") + " " + hello.value("version", "");
-    for (const auto& word : c.value("command", Json::array())) {
+    v.name = c.name;
+    const auto hello = c.hello.value_or(Manifest::RecordedCandidate::Hello{});
+    v.says = hello.name + " " + hello.version;
+    for (const auto& word : c.command) {
       if (!v.command.empty()) v.command += ' ';
-      v.command += word.get<std::string>();
+      v.command += word;
     }
     const auto summary = cmp.methods.find(v.name);
     v.results = summary == cmp.methods.end() ? 0 : summary->second.results;

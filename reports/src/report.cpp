@@ -167,15 +167,8 @@ ReportOutcome write_report(const ReportOptions& options) {
 
   Summary summary = summary_of(cmp, manifest, outcome.verdict, overrides);
   add_reproduce_and_triage(summary, cmp, reproduce, triage);
-  const BaselineDiff baseline = diff_baseline(base, summary_json(summary));
-  if (baseline.present) {
-    summary.baseline = {{"source", base.source},
-                        {"appeared", baseline.appeared.size()},
-                        {"vanished", baseline.vanished.size()},
-                        {"appeared_flags", baseline.appeared},
-                        {"vanished_flags", baseline.vanished},
-                        {"methods", baseline.methods}};
-  }
+  const BaselineDiff baseline = diff_baseline(base, summary);
+  summary.baseline = baseline;
   const std::vector<ProfileCurve> curves = profiles(profile_input(cmp));
   const std::vector<Plot> plots = draw_plots(cmp, curves, outcome);
   summary.plots = Summary::Plots{static_cast<long long>(plots.size()), outcome.plot_problem};

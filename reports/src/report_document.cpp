@@ -186,37 +186,36 @@ void plots_section(Document& doc, const ReportInputs& in) {
   }
 }
 
-std::string ratio_text(const Json& j) {
-  return j.is_number() ? fmt::format("{:.2f}", j.get<double>()) : "-";
+std::string ratio_text(double ratio) {
+  return std::isfinite(ratio) ? fmt::format("{:.2f}", ratio) : "-";
 }
 
 void baseline_section(Document& doc, const BaselineDiff& baseline, const std::string& dir) {
-  if (!baseline.present) return;
+  if (!baseline) return;
   doc.heading("Changes since the baseline");
   doc.paragraph(fmt::format("Baseline `{}`: {} flags appeared, {} vanished.", dir,
-                            baseline.appeared.size(), baseline.vanished.size()));
+                            baseline->appeared_flags.size(), baseline->vanished_flags.size()));
   Table changes{
       {"method", "ok before → now", "worst error before → now", "median time ratio", "regression"},
       {}};
-  auto text = [](const Json& j) { return j.is_number() ? sci(j.get<double>()) : std::string("-"); };
-  for (const auto& [m, c] : baseline.methods.items()) {
+  auto text = [](double v) { return std::isfinite(v) ? sci(v) : std::string("-"); };
+  for (const auto& [m, c] : baseline->methods) {
     std::string regression;
-    if (c["accuracy_regression"].get<bool>()) regression += "accuracy ";
-    if (c["speed_regression"].get<bool>()) regression += "speed";
-    changes.rows.push_back({m, c["ok_before"].dump() + " → " + c["ok_now"].dump(),
-                            text(c["worst_error_before"]) + " → " + text(c["worst_error_now"]),
-                            ratio_text(c["median_time_ratio"]),
+    if (c.accuracy_regression) regression += "accuracy ";
+    if (c.speed_regression) regression += "speed";
+    changes.rows.push_back({m, fmt::format("{} → {}", c.ok_before, c.ok_now),
+                            text(c.worst_error_before) + " → " + text(c.worst_error_now),
+                            ratio_text(c.median_time_ratio),
                             regression.empty() ? "none" : regression});
   }
   doc.table(changes);
-  for (const auto& [title, list] :
-       {std::pair{"Appeared", &baseline.appeared}, std::pair{"Vanished", &baseline.vanished}}) {
+  for (const auto& [title, list] : {std::pair{"Appeared", &baseline->appeared_flags},
+                                    std::pair{"Vanished", &baseline->vanished_flags}}) {
     if (list->empty()) continue;
     Table t{{"case", "method", "kind", "detail", "known"}, {}};
     for (std::size_t i = 0; i < list->size() && i < kListedFlags; ++i) {
-      const Json& f = (*list)[i];
-      t.rows.push_back({f["case_id"], f["method"], f["kind"], f["detail"],
-                        f["known"].get<bool>() ? "known" : "new"});
+      const Summary::Flag& f = (*list)[i];
+      t.rows.push_back({f.case_id, f.method, f.kind, f.detail, f.known ? "known" : "new"});
     }
     doc.heading(title, 3);
     doc.table(t);
@@ -267,10 +266,7 @@ void tolerances_section(Document& doc, const ReportInputs& in) {
 // The manifest as written, its grid text and method options shown apart.
 void manifest_section(Document& doc, const Manifest& manifest) {
   doc.heading("Manifest");
-  Json shown = manifest_json(manifest);
-  shown.erase("options");
-  shown["grid"].erase("text");
-  doc.preformatted(shown.dump(2));
+  doc.preformatted(manifest_shown_json(manifest).dump(2));
   if (!manifest.grid.text.empty()) {
     doc.heading("Grid", 3);
     doc.preformatted(manifest.grid.text);

@@ -10,6 +10,7 @@
 #include "arcverify/bundle/sha256sums.hpp"
 #include "arcverify/results/atomic_file.hpp"
 #include "arcverify/results/run_outputs.hpp"
+#include "arcverify/results/summary.hpp"
 #include "arcverify/sweep/manifest.hpp"
 #include "scratch_directory.hpp"
 
@@ -56,14 +57,13 @@ Manifest check_run(const std::string& run_dir) {
           fmt::format("{}: no {} (run `arcverify report {}` first)", run_dir, o.name, run_dir));
     }
   }
-  const Json summary = read_json_file(run_dir + "/summary.json");
-  if (summary.value("verdict", "").rfind("INCOMPLETE", 0) == 0) {
+  const Summary summary = read_summary(run_dir + "/summary.json");
+  if (summary.verdict.rfind("INCOMPLETE", 0) == 0) {
     throw InvalidInput(run_dir +
                        ": its report says INCOMPLETE; only a finished run can be bundled");
   }
-  const Json reported = summary.value("manifest", Json::object());
-  if (reported.value("start", "") != manifest.start ||
-      reported.value("grid", Json::object()).value("hash", "") != manifest.grid.hash) {
+  if (summary.manifest.start != manifest.start ||
+      summary.manifest.grid.hash != manifest.grid.hash) {
     throw InvalidInput(run_dir +
                        ": summary.json reports another run than manifest.json (run "
                        "`arcverify report " +
@@ -86,8 +86,7 @@ std::string file_lines(const std::vector<ArchiveMember>& members) {
 std::string run_readme(const Manifest& m, const std::string& top, const std::string& files) {
   std::string candidates;
   for (const auto& c : m.candidates) {
-    candidates += fmt::format("- `{}`: `{}`\n", c.value("name", "?"),
-                              c.value("command", Json::array()).dump());
+    candidates += fmt::format("- `{}`: `{}`\n", c.name, Json(c.command).dump());
   }
   return fmt::format(
       "# arcverify bundle {top}\n\n"

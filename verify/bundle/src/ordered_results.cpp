@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "arcverify/results/jsonl.hpp"
+#include "arcverify/results/result_line.hpp"
 
 namespace arcverify::bundle::detail {
 
@@ -77,8 +78,8 @@ void OrderedResults::cut_runs(std::size_t run_bytes) {
     bytes = 0;
   };
   scan_jsonl(path_, [&](const std::string& text, const Json& j, long long) {
-    const std::uint64_t at =
-        positions_.position(j.at("case_id").get<std::string>(), j.at("method").get<std::string>());
+    const ResultKey key = key_of_line(j);
+    const std::uint64_t at = positions_.position(key.case_id, key.method);
     if (at == not_here) return;
     lines.push_back({at, text});
     bytes += text.size();

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "arcverify/compare/check_tolerances.hpp"
+#include "arcverify/results/result_line.hpp"
 
 namespace arcverify::bundle::detail {
 namespace {
@@ -60,7 +61,7 @@ std::string text_of(const Json& j) {
 }
 
 FieldDifference judge(const std::string& field, const Json& a, const Json& b,
-                      const MethodTolerance& tol, const Json& recorded) {
+                      const MethodTolerance& tol, const ResultRow& recorded) {
   FieldDifference d{field, text_of(a), text_of(b), "must be equal", true};
   switch (rule_of(field)) {
     case Rule::relative: {
@@ -78,8 +79,8 @@ FieldDifference judge(const std::string& field, const Json& a, const Json& b,
       break;
     }
     case Rule::end_velocity: {
-      const double tf = number_of(recorded.value("case", Json::object()).value("tf", Json()));
-      const double s_max = std::abs(number_of(recorded.value("s_max", Json())));
+      const double tf = recorded.problem.tf;
+      const double s_max = std::abs(recorded.result.s_max);
       const double change = largest_change(
                                 a, b, +[](double) { return 1.0; }) *
                             tf / s_max;
@@ -98,6 +99,15 @@ FieldDifference judge(const std::string& field, const Json& a, const Json& b,
   return d;
 }
 
+// The recorded line as verify/results reads it: the case and the fields a rule needs.
+ResultRow typed_row(const Json& line) {
+  try {
+    return row_from_line(line);
+  } catch (const std::exception& e) {
+    throw InvalidInput(std::string("not a result line: ") + e.what());
+  }
+}
+
 }  // namespace
 
 std::string tolerance_name(const std::string& method, const MethodTolerance& tolerance) {
@@ -110,20 +120,19 @@ ResultDifference match_results(const Json& recorded, const Json& now,
   if (!recorded.is_object() || !now.is_object()) {
     throw InvalidInput("a result line is not a JSON object");
   }
-  ResultDifference out{
-      recorded.value("case_id", ""), recorded.value("method", ""), Agreement::identical, "", {}};
+  const ResultRow row = typed_row(recorded);
+  ResultDifference out{row.case_id, row.result.method, Agreement::identical, "", {}};
   out.tolerance = tolerance_name(out.method, tolerance);
   const Json absent;  // null: a field one side lacks
   for (const auto& [field, value] : recorded.items()) {
     if (field == "wall_time_s") continue;
     const auto it = now.find(field);
     const Json& other = it == now.end() ? absent : *it;
-    if (!same_value(value, other))
-      out.fields.push_back(judge(field, value, other, tolerance, recorded));
+    if (!same_value(value, other)) out.fields.push_back(judge(field, value, other, tolerance, row));
   }
   for (const auto& [field, value] : now.items()) {
     if (field != "wall_time_s" && !recorded.contains(field)) {
-      out.fields.push_back(judge(field, absent, value, tolerance, recorded));
+      out.fields.push_back(judge(field, absent, value, tolerance, row));
     }
   }
   if (!out.fields.empty()) {

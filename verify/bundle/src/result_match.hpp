@@ -16,8 +16,10 @@
 
 namespace arcverify::bundle::detail {
 
-// Both lines parsed as JSON objects (the caller's scan has read them once already). Throws
-// InvalidInput for a line that is not a result line.
+// Both lines parsed as JSON objects (the caller's scan has read them once already); the fields
+// are compared as the JSON holds them, and what a rule needs of the recorded line (its case,
+// method, t_f, s_max) is read by verify/results' reader. Throws InvalidInput for a line that is
+// not a result line.
 ResultDifference match_results(const Json& recorded, const Json& now,
                                const MethodTolerance& tolerance);
 

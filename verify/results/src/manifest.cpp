@@ -71,6 +71,34 @@ std::optional<std::vector<Manifest::MergedShard>> merged_from(const Fields& m) {
   return out;
 }
 
+Manifest::RecordedCandidate candidate_from(const Fields& c) {
+  Manifest::RecordedCandidate r;
+  r.name = c.text("name");
+  r.command = strings_of(c, "command", true);
+  r.case_timeout_s = c.at("case_timeout_s", Kind::number).get<double>();
+  if (const Json* t = c.find("hello_timeout_s", Kind::number)) r.hello_timeout_s = t->get<double>();
+  const Fields env = c.object("env");
+  for (const auto& [name, value] : env.json().items()) r.env.emplace_back(name, env.text(name));
+  r.cwd = c.text("cwd");
+  if (const Json* p = c.find("protocol", Kind::integer)) r.protocol = p->get<long long>();
+  if (c.find("hello", Kind::object)) {
+    const Fields h = c.object("hello");
+    r.hello = Manifest::RecordedCandidate::Hello{h.text_or("name", ""), h.text_or("version", "")};
+  }
+  return r;
+}
+
+std::vector<Manifest::RecordedCandidate> candidates_from(const Fields& m) {
+  std::vector<Manifest::RecordedCandidate> out;
+  const Json* list = m.find("candidates", Kind::array);
+  if (!list) return out;
+  for (const auto& entry : *list) {
+    if (!entry.is_object()) m.refuse("candidates", "must hold objects");
+    out.push_back(candidate_from(Fields(entry, m.where(), m.path("candidates[]"))));
+  }
+  return out;
+}
+
 // Keys no reader requires: absent in hand-made or older manifests, then their defaults.
 void read_optional_keys(const Fields& m, Manifest& out) {
   out.tool = m.text_or("tool", out.tool);
@@ -80,10 +108,7 @@ void read_optional_keys(const Fields& m, Manifest& out) {
   if (const Json* t = m.find("case_timeout_s", Kind::number)) out.case_timeout_s = t->get<double>();
   if (const Json* c = m.find("complete", Kind::boolean)) out.complete = c->get<bool>();
   out.resumed = strings_of(m, "resumed", false);
-  if (const auto it = m.json().find("candidates"); it != m.json().end()) {
-    if (!it->is_array()) throw InvalidInput(m.where() + ": candidates: must be an array");
-    out.candidates = *it;
-  }
+  out.candidates = candidates_from(m);
   if (m.find("results", Kind::object)) {
     const Fields r = m.object("results");
     out.results = Manifest::ResultCount{r.integer("lines"), r.integer("expected")};
@@ -144,7 +169,27 @@ Json merged_json(const std::vector<Manifest::MergedShard>& shards) {
   return out;
 }
 
+Json candidates_json(const std::vector<Manifest::RecordedCandidate>& candidates) {
+  Json out = Json::array();
+  for (const auto& c : candidates) out.push_back(candidate_json(c));
+  return out;
+}
+
 }  // namespace
+
+// The keys in the order grid_candidates has always written them; the optional ones only when
+// the record had them.
+Json candidate_json(const Manifest::RecordedCandidate& c) {
+  Json env = Json::object();
+  for (const auto& [name, value] : c.env) env[name] = value;
+  Json j{{"name", c.name}, {"command", c.command}, {"case_timeout_s", c.case_timeout_s}};
+  if (c.hello_timeout_s) j["hello_timeout_s"] = *c.hello_timeout_s;
+  j["env"] = env;
+  j["cwd"] = c.cwd;
+  if (c.protocol) j["protocol"] = *c.protocol;
+  if (c.hello) j["hello"] = {{"name", c.hello->name}, {"version", c.hello->version}};
+  return j;
+}
 
 // The keys in the order the manifest has always had them; results and merged_from are added
 // at the end of a run and by a merge.
@@ -170,10 +215,17 @@ Json manifest_json(const Manifest& m) {
          {"end", or_null(m.end)},
          {"complete", m.complete},
          {"resumed", m.resumed},
-         {"candidates", m.candidates}};
+         {"candidates", candidates_json(m.candidates)}};
   if (m.results) j["results"] = {{"lines", m.results->lines}, {"expected", m.results->expected}};
   if (m.merged_from) j["merged_from"] = merged_json(*m.merged_from);
   return j;
+}
+
+Json manifest_shown_json(const Manifest& manifest) {
+  Json shown = manifest_json(manifest);
+  shown.erase("options");
+  shown["grid"].erase("text");
+  return shown;
 }
 
 void write_manifest(const std::string& path, const Manifest& manifest) {

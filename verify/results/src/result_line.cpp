@@ -16,6 +16,10 @@ Json result_line(const std::string& id, const Problem& problem, const MethodResu
   return j;
 }
 
+ResultKey key_of_line(const Json& j) {
+  return {j.at("case_id").get<std::string>(), j.at("method").get<std::string>()};
+}
+
 ResultRow row_from_line(const Json& j) {
   return {j.at("case_id").get<std::string>(), case_from_json(j.at("case")), result_from_json(j)};
 }

@@ -59,6 +59,19 @@ Summary::Finding finding_from(const Fields& f) {
           f.at("stale", Kind::boolean).get<bool>()};
 }
 
+Summary::MethodChange change_from(const Fields& f) {
+  Summary::MethodChange c;
+  c.median_time_ratio = f.number("median_time_ratio");
+  c.worst_error_ratio = f.number("worst_error_ratio");
+  c.worst_error_before = f.number("worst_error_before");
+  c.worst_error_now = f.number("worst_error_now");
+  c.ok_before = f.integer("ok_before");
+  c.ok_now = f.integer("ok_now");
+  c.speed_regression = f.at("speed_regression", Kind::boolean).get<bool>();
+  c.accuracy_regression = f.at("accuracy_regression", Kind::boolean).get<bool>();
+  return c;
+}
+
 // Each element of the array at `key` an object, read by `read`.
 template <class Read>
 auto objects_of(const Fields& s, const std::string& key, Read read) {
@@ -66,6 +79,18 @@ auto objects_of(const Fields& s, const std::string& key, Read read) {
   for (const auto& entry : s.at(key, Kind::array)) {
     if (!entry.is_object()) s.refuse(key, "must hold objects");
     out.push_back(read(Fields(entry, s.where(), s.path(key + "[]"))));
+  }
+  return out;
+}
+
+Summary::BaselineChange baseline_from(const Fields& b) {
+  Summary::BaselineChange out;
+  out.source = b.text("source");
+  out.appeared_flags = objects_of(b, "appeared_flags", flag_from);
+  out.vanished_flags = objects_of(b, "vanished_flags", flag_from);
+  const Fields methods = b.object("methods");
+  for (const auto& [name, change] : methods.json().items()) {
+    out.methods.emplace_back(name, change_from(methods.object(name)));
   }
   return out;
 }
@@ -90,7 +115,9 @@ Summary summary_from_json(const Json& j, const std::string& where) {
   out.manifest = manifest_from_json(s.at("manifest", Kind::object), where, "manifest.");
   if (const Json* triage = s.find("triage", Kind::array)) out.triage = *triage;
   if (const Json* limits = s.find("triage_limits", Kind::object)) out.triage_limits = *limits;
-  if (const auto it = j.find("baseline"); it != j.end()) out.baseline = *it;
+  if (const auto it = j.find("baseline"); it != j.end() && !it->is_null()) {
+    out.baseline = baseline_from(s.object("baseline"));
+  }
   if (s.find("plots", Kind::object)) {
     const Fields p = s.object("plots");
     out.plots = Summary::Plots{p.integer("written"), p.text("problem")};
@@ -140,6 +167,34 @@ Json finding_json(const Summary::Finding& k) {
           {"stale", k.stale}};
 }
 
+Json flags_json(const std::vector<Summary::Flag>& flags) {
+  Json out = Json::array();
+  for (const auto& f : flags) out.push_back(flag_json(f));
+  return out;
+}
+
+Json change_json(const Summary::MethodChange& c) {
+  return {{"median_time_ratio", number(c.median_time_ratio)},
+          {"worst_error_ratio", number(c.worst_error_ratio)},
+          {"worst_error_before", number(c.worst_error_before)},
+          {"worst_error_now", number(c.worst_error_now)},
+          {"ok_before", c.ok_before},
+          {"ok_now", c.ok_now},
+          {"speed_regression", c.speed_regression},
+          {"accuracy_regression", c.accuracy_regression}};
+}
+
+Json baseline_json(const Summary::BaselineChange& b) {
+  Json methods = Json::object();
+  for (const auto& [name, change] : b.methods) methods[name] = change_json(change);
+  return {{"source", b.source},
+          {"appeared", b.appeared_flags.size()},
+          {"vanished", b.vanished_flags.size()},
+          {"appeared_flags", flags_json(b.appeared_flags)},
+          {"vanished_flags", flags_json(b.vanished_flags)},
+          {"methods", methods}};
+}
+
 }  // namespace
 
 Json summary_json(const Summary& s) {
@@ -151,9 +206,7 @@ Json summary_json(const Summary& s) {
   Json methods = Json::object();
   for (const auto& [name, figures] : s.methods) methods[name] = figures_json(figures);
   j["methods"] = methods;
-  Json flags = Json::array();
-  for (const auto& f : s.flags) flags.push_back(flag_json(f));
-  j["flags"] = flags;
+  j["flags"] = flags_json(s.flags);
   Json registry = Json::array();
   for (const auto& k : s.registry) registry.push_back(finding_json(k));
   j["registry"] = registry;
@@ -161,7 +214,7 @@ Json summary_json(const Summary& s) {
   j["manifest"] = manifest_json(s.manifest);
   if (s.triage) j["triage"] = *s.triage;
   if (s.triage_limits) j["triage_limits"] = *s.triage_limits;
-  if (!s.baseline.is_null()) j["baseline"] = s.baseline;
+  if (s.baseline) j["baseline"] = baseline_json(*s.baseline);
   if (s.plots) j["plots"] = {{"written", s.plots->written}, {"problem", s.plots->problem}};
   return j;
 }

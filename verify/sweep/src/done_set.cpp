@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "arcverify/results/jsonl.hpp"
+#include "arcverify/results/result_line.hpp"
 
 namespace arcverify::detail {
 
@@ -19,8 +20,8 @@ DoneSet load_done(const std::string& path) {
   DoneSet done;
   if (!std::filesystem::exists(path)) return done;
   const JsonlScan scan = scan_jsonl(path, [&](const std::string&, const Json& j, long long) {
-    done.keys.insert(
-        task_key(j.at("case_id").get<std::string>(), j.at("method").get<std::string>()));
+    const ResultKey key = key_of_line(j);
+    done.keys.insert(task_key(key.case_id, key.method));
   });
   done.lines = scan.lines;
   if (scan.torn_tail) std::filesystem::resize_file(path, scan.complete_bytes);

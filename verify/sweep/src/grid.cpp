@@ -291,7 +291,8 @@ void refresh_hash(Grid& grid) {
   j["tolerances"] = tolerances;
   j["case_timeout_s"] = grid.case_timeout_s;
   Json candidates = Json::array();
-  for (const auto& c : grid.candidates) candidates.push_back(candidate_json(c, {}));
+  for (const auto& c : grid.candidates)
+    candidates.push_back(candidate_json(candidate_record(c, {})));
   if (!grid.candidates.empty()) j["candidates"] = candidates;  // older grids hash as before
   Json variants = Json::array();
   for (const auto& v : grid.variants) variants.push_back({v.name, v.base, v.assignments});

@@ -86,32 +86,34 @@ std::vector<CandidateSpec> detail::parse_candidates(const std::string& source,
   return out;
 }
 
-Json candidate_json(const CandidateSpec& spec, const CandidateHello& hello) {
-  Json env = Json::object();
-  for (const auto& [k, v] : spec.env) env[k] = v;
-  return {{"name", spec.name},
-          {"command", spec.command},
-          {"case_timeout_s", spec.case_timeout_s},
-          {"env", env},
-          {"cwd", spec.cwd},
-          {"protocol", candidate_protocol_version},
-          {"hello", {{"name", hello.name}, {"version", hello.version}}}};
+Manifest::RecordedCandidate candidate_record(const CandidateSpec& spec,
+                                             const CandidateHello& hello) {
+  Manifest::RecordedCandidate r;
+  r.name = spec.name;
+  r.command = spec.command;
+  r.case_timeout_s = spec.case_timeout_s;
+  r.env = spec.env;
+  r.cwd = spec.cwd;
+  r.protocol = candidate_protocol_version;
+  r.hello = Manifest::RecordedCandidate::Hello{hello.name, hello.version};
+  return r;
 }
 
-CandidateSpec candidate_from_json(const Json& j, const std::string& where) {
+CandidateSpec candidate_from_record(const Manifest::RecordedCandidate& r,
+                                    const std::string& where) {
+  CandidateSpec spec;
+  spec.name = r.name;
   try {
-    CandidateSpec spec;
-    spec.name = j.at("name").get<std::string>();
     check_candidate_name(spec.name);
-    spec.command = j.at("command").get<std::vector<std::string>>();
-    spec.case_timeout_s = j.at("case_timeout_s").get<double>();
-    spec.hello_timeout_s = j.value("hello_timeout_s", spec.hello_timeout_s);
-    for (const auto& [k, v] : j.at("env").items()) spec.env.emplace_back(k, v.get<std::string>());
-    spec.cwd = j.at("cwd").get<std::string>();
-    return spec;
-  } catch (const Json::exception& e) {
-    throw InvalidInput(where + ": candidates: not a candidate record: " + e.what());
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(where + ": candidates: " + e.what());
   }
+  spec.command = r.command;
+  spec.case_timeout_s = r.case_timeout_s;
+  spec.hello_timeout_s = r.hello_timeout_s.value_or(spec.hello_timeout_s);
+  spec.env = r.env;
+  spec.cwd = r.cwd;
+  return spec;
 }
 
 }  // namespace arcverify

@@ -81,11 +81,12 @@ ToolVersions tool_versions() {
 
 namespace {
 
-Json candidates_json(const Grid& grid) {
-  Json out = Json::array();
+std::vector<Manifest::RecordedCandidate> candidate_records(const Grid& grid) {
+  std::vector<Manifest::RecordedCandidate> out;
   for (const auto& c : grid.candidates) {
     const auto hello = grid.hellos.find(c.name);
-    out.push_back(candidate_json(c, hello == grid.hellos.end() ? CandidateHello{} : hello->second));
+    out.push_back(
+        candidate_record(c, hello == grid.hellos.end() ? CandidateHello{} : hello->second));
   }
   return out;
 }
@@ -105,7 +106,7 @@ Manifest new_manifest(const Grid& grid, const SweepOptions& options) {
   m.jobs = options.jobs;
   m.host = host_name();
   m.start = utc_now();
-  m.candidates = candidates_json(grid);
+  m.candidates = candidate_records(grid);
   return m;
 }
 
@@ -119,13 +120,11 @@ Grid recorded_grid(const Manifest& manifest, const std::string& where) {
   }
   // Candidates from the command line are not in the grid text: the manifest has them all.
   for (const auto& c : manifest.candidates) {
-    const CandidateSpec spec = candidate_from_json(c, where);
+    const CandidateSpec spec = candidate_from_record(c, where);
     const bool in_text = std::any_of(grid.candidates.begin(), grid.candidates.end(),
                                      [&](const CandidateSpec& g) { return g.name == spec.name; });
     if (!in_text) add_grid_candidate(grid, spec);
-    if (c.contains("hello") && c["hello"].is_object()) {
-      grid.hellos[spec.name] = {c["hello"].value("name", ""), c["hello"].value("version", "")};
-    }
+    if (c.hello) grid.hellos[spec.name] = {c.hello->name, c.hello->version};
   }
   set_methods(grid, manifest.methods);
   if (grid.hash != manifest.grid.hash) {
@@ -136,7 +135,7 @@ Grid recorded_grid(const Manifest& manifest, const std::string& where) {
 }
 
 void register_run_candidates(const Manifest& manifest, const std::string& where) {
-  for (const auto& c : manifest.candidates) add_candidate(candidate_from_json(c, where));
+  for (const auto& c : manifest.candidates) add_candidate(candidate_from_record(c, where));
 }
 
 void check_resumable(const Manifest& manifest, const Grid& grid, const SweepOptions& options) {

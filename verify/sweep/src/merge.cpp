@@ -9,6 +9,7 @@
 
 #include "arcverify/results/atomic_file.hpp"
 #include "arcverify/results/jsonl.hpp"
+#include "arcverify/results/result_line.hpp"
 #include "arcverify/sweep/grid.hpp"
 #include "arcverify/sweep/manifest.hpp"
 
@@ -69,8 +70,7 @@ std::vector<std::string> collect_lines(const std::vector<std::string>& dirs,
   std::vector<bool> seen(order.size(), false);
   for (const auto& d : dirs) {
     scan_jsonl(d + "/results.jsonl", [&](const std::string& text, const Json& j, long long) {
-      const std::string case_id = j.at("case_id").get<std::string>();
-      const std::string method = j.at("method").get<std::string>();
+      const auto [case_id, method] = key_of_line(j);
       const auto it = order.find(case_id + '\x1f' + method);
       if (it == order.end()) {
         throw InvalidInput(fmt::format("case {} method {} is not in the grid", case_id, method));

@@ -32,6 +32,20 @@ struct Manifest {
     long long lines = 0;     // in results.jsonl when the run ended
     long long expected = 0;  // (case, method) pairs of this shard
   };
+  struct RecordedCandidate {  // one declared external candidate (docs/design.md §6)
+    struct Hello {            // what it said when it started
+      std::string name, version;
+    };
+    std::string name;
+    std::vector<std::string> command;  // argv, run without a shell
+    double case_timeout_s = 0.0;       // [s]
+    // [s]; no writer records it (a run uses the candidate's default), a hand-made one may.
+    std::optional<double> hello_timeout_s;
+    std::vector<std::pair<std::string, std::string>> env;  // added to its environment
+    std::string cwd;                                       // empty: the current directory
+    std::optional<long long> protocol;                     // the protocol version it spoke
+    std::optional<Hello> hello;
+  };
   struct MergedShard {  // one shard of a merge
     std::string shard;  // "K/N"
     std::string dir, host, start;
@@ -48,14 +62,14 @@ struct Manifest {
   Json overrides = Json::object();   // method -> only what --option or [options] changed
   double case_timeout_s = 60.0;      // per case and method [s]
   RecordedShard shard;
-  int jobs = 1;                        // worker processes of the last (re)start
-  std::string host;                    // where it ran
-  std::string start;                   // UTC, ISO 8601 (2026-12-15T01:02:03Z)
-  std::optional<std::string> end;      // UTC; null while running or when killed
-  bool complete = false;               // every (case, method) of the shard was written
-  std::vector<std::string> resumed;    // UTC of each --resume
-  Json candidates = Json::array();     // one record per external candidate (grid_candidates)
-  std::optional<ResultCount> results;  // set when the run ended
+  int jobs = 1;                               // worker processes of the last (re)start
+  std::string host;                           // where it ran
+  std::string start;                          // UTC, ISO 8601 (2026-12-15T01:02:03Z)
+  std::optional<std::string> end;             // UTC; null while running or when killed
+  bool complete = false;                      // every (case, method) of the shard was written
+  std::vector<std::string> resumed;           // UTC of each --resume
+  std::vector<RecordedCandidate> candidates;  // in the grid's order
+  std::optional<ResultCount> results;         // set when the run ended
   std::optional<std::vector<MergedShard>> merged_from;  // set by merge
 
   // The version of `library`, or "?" when the manifest has none.
@@ -74,6 +88,11 @@ Manifest manifest_from_json(const Json& j, const std::string& where,
 Manifest read_manifest(const std::string& path);
 
 Json manifest_json(const Manifest& manifest);
+// One candidate's record as the manifest holds it (and the grid's hash covers it).
+Json candidate_json(const Manifest::RecordedCandidate& candidate);
+// The manifest as the report shows it: manifest_json without the methods' options and the grid's
+// text, which the report shows apart.
+Json manifest_shown_json(const Manifest& manifest);
 // Atomically (atomic_file.hpp).
 void write_manifest(const std::string& path, const Manifest& manifest);
 

@@ -18,7 +18,16 @@ struct ResultRow {
   MethodResult result;
 };
 
+// Which (case, method) a result line is of, for a reader that needs no more of it (a merge, a
+// resume, a sort).
+struct ResultKey {
+  std::string case_id;
+  std::string method;
+};
+
 Json result_line(const std::string& case_id, const Problem& problem, const MethodResult& result);
+// Throws (nlohmann's exceptions) for a line without a string case_id and method.
+ResultKey key_of_line(const Json& line);
 // Throws (nlohmann's exceptions) for a line without the fields of the contract.
 ResultRow row_from_line(const Json& line);
 

@@ -55,6 +55,22 @@ struct Summary {
     long long exceeded = 0;
     bool stale = false;  // matched nothing
   };
+  struct MethodChange {  // one method's change since the baseline (docs/design.md §4.7)
+    double median_time_ratio = nan;  // now / before; NaN when either is absent or before is 0
+    double worst_error_ratio = nan;  // the same for the worst error
+    double worst_error_before = nan;
+    double worst_error_now = nan;
+    long long ok_before = 0;
+    long long ok_now = 0;
+    bool speed_regression = false;     // by reports' regression thresholds
+    bool accuracy_regression = false;  // likewise
+  };
+  struct BaselineChange {
+    std::string source;                // the baseline: "DIR", or "FILE run ID" of a store
+    std::vector<Flag> appeared_flags;  // in this report, not in the baseline
+    std::vector<Flag> vanished_flags;  // in the baseline, not in this report
+    std::vector<std::pair<std::string, MethodChange>> methods;  // this report's, the baseline's too
+  };
   struct Plots {
     long long written = 0;
     std::string problem;  // why some are missing; empty when all were drawn
@@ -75,8 +91,8 @@ struct Summary {
   // absent in summaries before 0.2.
   std::optional<Json> triage;
   std::optional<Json> triage_limits;
-  // The change since a baseline, as the report's baseline diff wrote it; null: no baseline.
-  Json baseline = nullptr;
+  // The change since a baseline; absent (or null on disk): the report had no baseline.
+  std::optional<BaselineChange> baseline;
   std::optional<Plots> plots;
 };
 

@@ -8,13 +8,17 @@
 //   cwd = "examples/candidates"        # optional: where it runs
 // A grid file with [candidates] runs those commands, as a Makefile does.
 #include "arcverify/candidates/candidate_spec.hpp"
+#include "arcverify/results/manifest.hpp"
 #include "arcverify/results/result_fields.hpp"
 
 namespace arcverify {
 
-// The manifest's record of a candidate: its spec and what its hello said.
-Json candidate_json(const CandidateSpec& spec, const CandidateHello& hello);
-// Throws InvalidInput naming the manifest key that is wrong.
-CandidateSpec candidate_from_json(const Json& j, const std::string& where);
+// The manifest's record of a candidate (verify/results writes and reads it): its spec and what
+// its hello said.
+Manifest::RecordedCandidate candidate_record(const CandidateSpec& spec,
+                                             const CandidateHello& hello);
+// The spec a record declares; throws InvalidInput naming `where` for a name that cannot be one.
+CandidateSpec candidate_from_record(const Manifest::RecordedCandidate& record,
+                                    const std::string& where);
 
 }  // namespace arcverify
