@@ -96,7 +96,7 @@ json summary_json_of(const Night& night) {
              {"allowed", 5},
              {"exceeded", 0},
              {"stale", false}}}},
-          {"tolerances", json::object()},
+          {"tolerances", {{"methods", json::object()}}},  // as a report writes it, at least
           {"manifest", manifest}};
 }
 

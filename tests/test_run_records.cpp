@@ -134,7 +134,13 @@ BOOST_AUTO_TEST_CASE(its_summary_reads_field_for_field) {
   BOOST_TEST(error.tolerance == 1e-17);
   BOOST_TEST(error.size == j["flags"][2]["size"].get<double>());
   BOOST_TEST(s.registry.size() == j["registry"].size());
-  BOOST_TEST(s.tolerances == j["tolerances"]);
+  BOOST_TEST_REQUIRE(s.tolerances.methods.size() == j["tolerances"]["methods"].size());
+  BOOST_TEST(s.tolerances.methods[3].first == "nlopt_slsqp");
+  BOOST_TEST(s.tolerances.methods[3].second.s_max_rel == 1e-17);  // the grid's override
+  BOOST_TEST_REQUIRE(s.tolerances.constants.size() == 3u);        // 0.1.0 wrote three
+  BOOST_TEST(s.tolerances.constants[0].first == "end_velocity_rel");
+  BOOST_TEST(s.tolerances.constants[0].second == j["tolerances"]["end_velocity_rel"].get<double>());
+  BOOST_TEST(!s.tolerances.checks.has_value());  // and no checks
   BOOST_TEST(s.manifest.grid.hash == j["manifest"]["grid"]["hash"].get<std::string>());
   BOOST_TEST(!s.baseline.has_value());
   BOOST_TEST_REQUIRE(s.plots.has_value());
@@ -208,8 +214,19 @@ BOOST_AUTO_TEST_CASE(its_baseline_reads_field_for_field) {
   BOOST_TEST(ipopt.median_time_ratio == b["methods"]["ipopt"]["median_time_ratio"].get<double>());
   BOOST_TEST(ipopt.accuracy_regression == b["methods"]["ipopt"]["accuracy_regression"].get<bool>());
   BOOST_TEST_REQUIRE(s.flags[0].reproduce.has_value());
-  BOOST_TEST(*s.flags[0].reproduce == j["flags"][0]["reproduce"]);
-  BOOST_TEST(s.triage.has_value());
+  BOOST_TEST(s.flags[0].reproduce->command.value_or("") ==
+             j["flags"][0]["reproduce"].get<std::string>());
+  BOOST_TEST_REQUIRE(s.triage.has_value());
+  BOOST_TEST_REQUIRE(s.triage->size() == j["triage"].size());
+  BOOST_TEST(s.triage->at(0).method == j["triage"][0]["method"].get<std::string>());
+  BOOST_TEST(s.triage->at(0).edges == j["triage"][0]["edges"].get<std::vector<double>>());
+  BOOST_TEST(s.triage->at(0).solves == j["triage"][0]["solves"].get<long long>());
+  BOOST_TEST_REQUIRE(s.triage_limits.has_value());
+  BOOST_TEST(s.triage_limits->total_budget_s == 120.0);
+  BOOST_TEST(s.triage_limits->groups_found == j["triage_limits"]["groups_found"].get<long long>());
+  BOOST_TEST_REQUIRE(s.tolerances.checks.has_value());
+  BOOST_TEST(s.tolerances.checks->size() == j["tolerances"]["checks"].size());
+  BOOST_TEST(s.tolerances.constants.size() == j["tolerances"].size() - 2);
 }
 
 // `report` on it now, against its baseline, from its directory (so that the baseline is named
@@ -325,7 +342,16 @@ BOOST_AUTO_TEST_CASE(a_summary_with_a_baseline_and_numbers_json_has_no_words_for
               "",
               std::nullopt}};
   s.registry = {{"a-finding", "why", 1, "at most 1", 1, 1, false}};
-  s.tolerances = {{"methods", {{"zeta", {{"s_max_rel", 1e-8}}}}}, {"end_velocity_rel", 1e-9}};
+  s.tolerances = {{{"zeta", {1e-8, Summary::nan}}},
+                  {{"end_velocity_rel", 1e-9}, {"bound_rounding", 1e-12}},
+                  std::vector<std::pair<std::string, std::vector<std::string>>>{
+                      {"status", {}}, {"infeasible", {"feasibility"}}}};
+  s.flags[0].reproduce = Summary::Reproduce{"arcverify solve --n 4 --check"};
+  s.flags[1].reproduce = Summary::Reproduce{std::nullopt};
+  s.triage = std::vector<Summary::TriageGroup>{
+      {"zeta", "s_max_error", 4, 5.0, 1.0, {0.25, 1e300}, 7, ""},
+      {"zeta", "infeasible", 3, 0.5, 2.0, {}, 0, "not bisected: past the limit"}};
+  s.triage_limits = Summary::TriageLimits{20, 40, 8, 1e-6, 10.0, 120.0, true, 2, 1};
   s.manifest.grid = {"default", "h", 2, "[grid]\n"};
   s.manifest.methods = {"zeta", "alpha"};
   s.manifest.start = "2026-12-17T23:00:00Z";
@@ -362,6 +388,18 @@ BOOST_AUTO_TEST_CASE(a_summary_with_a_baseline_and_numbers_json_has_no_words_for
   BOOST_TEST(written["baseline"]["appeared"] == 1);  // the counts, from the lists
   BOOST_TEST(written["baseline"]["vanished"] == 0);
   BOOST_TEST(back.plots->problem == "gnuplot not found");
+  BOOST_TEST(std::isnan(back.tolerances.methods[0].second.feasibility));
+  BOOST_TEST(back.tolerances.constants[1].first == "bound_rounding");
+  BOOST_TEST_REQUIRE(back.tolerances.checks.has_value());
+  BOOST_TEST(back.tolerances.checks->at(1).second == std::vector<std::string>{"feasibility"});
+  BOOST_TEST(back.flags[0].reproduce->command.value_or("") == "arcverify solve --n 4 --check");
+  BOOST_TEST(!back.flags[1].reproduce->command.has_value());  // null: no one solve can
+  BOOST_TEST(written["flags"][1]["reproduce"].is_null());
+  BOOST_TEST_REQUIRE(back.triage.has_value());
+  BOOST_TEST(back.triage->at(0).edges == (std::vector<double>{0.25, 1e300}));
+  BOOST_TEST(back.triage->at(1).note == "not bisected: past the limit");
+  BOOST_TEST(back.triage_limits->budget_spent);
+  BOOST_TEST(back.triage_limits->not_bisectable_flags == 1);
   // Without baseline and plots (a summary before the report adds them), neither is written.
   s.baseline.reset();
   s.plots.reset();

@@ -48,7 +48,7 @@ Summary summary_of(const Comparison& cmp, const Manifest& manifest, const std::s
     summary.registry.push_back(
         {k.id, k.reason, k.matched, bound_text(k), k.allowed, k.exceeded, k.stale});
   }
-  summary.tolerances = tolerances_json(overrides);
+  summary.tolerances = tolerances_from_json(tolerances_json(overrides), "the table of checks");
   summary.manifest = manifest;
   return summary;
 }

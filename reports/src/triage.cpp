@@ -248,29 +248,24 @@ void add_reproduce_and_triage(Summary& summary, const Comparison& cmp,
   auto& flags = summary.flags;
   for (std::size_t i = 0; i < cmp.flags.size() && i < flags.size(); ++i) {
     const std::string command = reproduce_command(cmp.flags[i], context);
-    flags[i].reproduce = command.empty() ? Json() : Json(command);
+    flags[i].reproduce =
+        Summary::Reproduce{command.empty() ? std::nullopt : std::optional(command)};
   }
-  Json groups = Json::array();
+  std::vector<Summary::TriageGroup> groups;
   for (const auto& g : triage.groups) {
-    groups.push_back({{"method", g.method},
-                      {"kind", g.kind},
-                      {"n", g.n},
-                      {"tf", g.tf},
-                      {"c", g.c},
-                      {"edges", g.edges},
-                      {"solves", g.solves},
-                      {"note", g.note}});
+    groups.push_back({g.method, g.kind, g.n, g.tf, g.c, g.edges, g.solves, g.note});
   }
   summary.triage = groups;
-  summary.triage_limits = Json{{"groups", triage_limit::groups},
-                               {"solves_per_edge", triage_limit::solves_per_edge},
-                               {"edges_per_group", triage_limit::edges_per_group},
-                               {"edge_rel", triage_limit::edge_rel},
-                               {"solve_budget_s", triage.budget.solve_s},
-                               {"total_budget_s", triage.budget.total_s},
-                               {"budget_spent", triage.budget_spent},
-                               {"groups_found", triage.groups_found},
-                               {"not_bisectable_flags", triage.not_bisectable}};
+  summary.triage_limits =
+      Summary::TriageLimits{static_cast<long long>(triage_limit::groups),
+                            triage_limit::solves_per_edge,
+                            static_cast<long long>(triage_limit::edges_per_group),
+                            triage_limit::edge_rel,
+                            triage.budget.solve_s,
+                            triage.budget.total_s,
+                            triage.budget_spent,
+                            static_cast<long long>(triage.groups_found),
+                            static_cast<long long>(triage.not_bisectable)};
 }
 
 void triage_section(Document& doc, const Triage& triage) {

@@ -45,7 +45,10 @@ Summary::Flag flag_from(const Fields& f) {
   flag.known = f.at("known", Kind::boolean).get<bool>();
   flag.finding = f.text("finding");
   flag.over_bound = f.text("over_bound");
-  if (const Json* command = f.find("reproduce", Kind::string_or_null)) flag.reproduce = *command;
+  if (const Json* command = f.find("reproduce", Kind::string_or_null)) {
+    flag.reproduce = Summary::Reproduce{
+        command->is_null() ? std::nullopt : std::optional(command->get<std::string>())};
+  }
   return flag;
 }
 
@@ -83,6 +86,62 @@ auto objects_of(const Fields& s, const std::string& key, Read read) {
   return out;
 }
 
+Summary::TriageGroup triage_group_from(const Fields& f) {
+  Summary::TriageGroup g;
+  g.method = f.text("method");
+  g.kind = f.text("kind");
+  g.n = f.integer("n");
+  g.tf = f.number("tf");
+  g.c = f.number("c");
+  for (const auto& edge : f.at("edges", Kind::array)) {
+    if (!edge.is_number()) f.refuse("edges", "must hold numbers");
+    g.edges.push_back(edge.get<double>());
+  }
+  g.solves = f.integer("solves");
+  g.note = f.text("note");
+  return g;
+}
+
+Summary::TriageLimits triage_limits_from(const Fields& f) {
+  Summary::TriageLimits l;
+  l.groups = f.integer("groups");
+  l.solves_per_edge = f.integer("solves_per_edge");
+  l.edges_per_group = f.integer("edges_per_group");
+  l.edge_rel = f.number("edge_rel");
+  l.solve_budget_s = f.number("solve_budget_s");
+  l.total_budget_s = f.number("total_budget_s");
+  l.budget_spent = f.at("budget_spent", Kind::boolean).get<bool>();
+  l.groups_found = f.integer("groups_found");
+  l.not_bisectable_flags = f.integer("not_bisectable_flags");
+  return l;
+}
+
+Summary::Tolerances tolerances_from(const Fields& t) {
+  Summary::Tolerances out;
+  const Fields methods = t.object("methods");
+  for (const auto& [name, tolerance] : methods.json().items()) {
+    const Fields m = methods.object(name);
+    out.methods.emplace_back(
+        name, Summary::Tolerances::PerMethod{m.number("s_max_rel"), m.number("feasibility")});
+  }
+  for (const auto& [key, value] : t.json().items()) {
+    if (key != "methods" && key != "checks") out.constants.emplace_back(key, t.number(key));
+  }
+  if (t.find("checks", Kind::object)) {
+    const Fields checks = t.object("checks");
+    out.checks.emplace();
+    for (const auto& [check, keys] : checks.json().items()) {
+      std::vector<std::string> names;
+      for (const auto& k : checks.at(check, Kind::array)) {
+        if (!k.is_string()) checks.refuse(check, "must hold strings");
+        names.push_back(k.get<std::string>());
+      }
+      out.checks->emplace_back(check, names);
+    }
+  }
+  return out;
+}
+
 Summary::BaselineChange baseline_from(const Fields& b) {
   Summary::BaselineChange out;
   out.source = b.text("source");
@@ -111,10 +170,12 @@ Summary summary_from_json(const Json& j, const std::string& where) {
   }
   out.flags = objects_of(s, "flags", flag_from);
   out.registry = objects_of(s, "registry", finding_from);
-  out.tolerances = s.at("tolerances", Kind::object);
+  out.tolerances = tolerances_from(s.object("tolerances"));
   out.manifest = manifest_from_json(s.at("manifest", Kind::object), where, "manifest.");
-  if (const Json* triage = s.find("triage", Kind::array)) out.triage = *triage;
-  if (const Json* limits = s.find("triage_limits", Kind::object)) out.triage_limits = *limits;
+  if (s.find("triage", Kind::array)) out.triage = objects_of(s, "triage", triage_group_from);
+  if (s.find("triage_limits", Kind::object)) {
+    out.triage_limits = triage_limits_from(s.object("triage_limits"));
+  }
   if (const auto it = j.find("baseline"); it != j.end() && !it->is_null()) {
     out.baseline = baseline_from(s.object("baseline"));
   }
@@ -123,6 +184,11 @@ Summary summary_from_json(const Json& j, const std::string& where) {
     out.plots = Summary::Plots{p.integer("written"), p.text("problem")};
   }
   return out;
+}
+
+Summary::Tolerances tolerances_from_json(const Json& j, const std::string& where) {
+  if (!j.is_object()) throw InvalidInput(where + ": tolerances must be a JSON object");
+  return tolerances_from(Fields(j, where, "tolerances."));
 }
 
 Summary read_summary(const std::string& path) {
@@ -157,7 +223,7 @@ Json flag_json(const Summary::Flag& f) {
          {"known", f.known},
          {"finding", f.finding},
          {"over_bound", f.over_bound}};
-  if (f.reproduce) j["reproduce"] = *f.reproduce;
+  if (f.reproduce) j["reproduce"] = f.reproduce->command ? Json(*f.reproduce->command) : Json();
   return j;
 }
 
@@ -165,6 +231,51 @@ Json finding_json(const Summary::Finding& k) {
   return {{"id", k.id},       {"reason", k.reason},   {"matched", k.matched},
           {"bound", k.bound}, {"allowed", k.allowed}, {"exceeded", k.exceeded},
           {"stale", k.stale}};
+}
+
+Json triage_json(const std::vector<Summary::TriageGroup>& groups) {
+  Json out = Json::array();
+  for (const auto& g : groups) {
+    Json edges = Json::array();
+    for (const double e : g.edges) edges.push_back(number(e));
+    out.push_back({{"method", g.method},
+                   {"kind", g.kind},
+                   {"n", g.n},
+                   {"tf", number(g.tf)},
+                   {"c", number(g.c)},
+                   {"edges", edges},
+                   {"solves", g.solves},
+                   {"note", g.note}});
+  }
+  return out;
+}
+
+Json triage_limits_json(const Summary::TriageLimits& l) {
+  return {{"groups", l.groups},
+          {"solves_per_edge", l.solves_per_edge},
+          {"edges_per_group", l.edges_per_group},
+          {"edge_rel", number(l.edge_rel)},
+          {"solve_budget_s", number(l.solve_budget_s)},
+          {"total_budget_s", number(l.total_budget_s)},
+          {"budget_spent", l.budget_spent},
+          {"groups_found", l.groups_found},
+          {"not_bisectable_flags", l.not_bisectable_flags}};
+}
+
+// "methods", then the constants in the order they were read or made, then "checks".
+Json tolerances_json(const Summary::Tolerances& t) {
+  Json methods = Json::object();
+  for (const auto& [name, m] : t.methods) {
+    methods[name] = {{"s_max_rel", number(m.s_max_rel)}, {"feasibility", number(m.feasibility)}};
+  }
+  Json out{{"methods", methods}};
+  for (const auto& [key, value] : t.constants) out[key] = number(value);
+  if (t.checks) {
+    Json checks = Json::object();
+    for (const auto& [check, keys] : *t.checks) checks[check] = keys;
+    out["checks"] = checks;
+  }
+  return out;
 }
 
 Json flags_json(const std::vector<Summary::Flag>& flags) {
@@ -210,10 +321,10 @@ Json summary_json(const Summary& s) {
   Json registry = Json::array();
   for (const auto& k : s.registry) registry.push_back(finding_json(k));
   j["registry"] = registry;
-  j["tolerances"] = s.tolerances;
+  j["tolerances"] = tolerances_json(s.tolerances);
   j["manifest"] = manifest_json(s.manifest);
-  if (s.triage) j["triage"] = *s.triage;
-  if (s.triage_limits) j["triage_limits"] = *s.triage_limits;
+  if (s.triage) j["triage"] = triage_json(*s.triage);
+  if (s.triage_limits) j["triage_limits"] = triage_limits_json(*s.triage_limits);
   if (s.baseline) j["baseline"] = baseline_json(*s.baseline);
   if (s.plots) j["plots"] = {{"written", s.plots->written}, {"problem", s.plots->problem}};
   return j;

@@ -31,6 +31,9 @@ struct Summary {
     double tolerance_s_max = nan;        // relative
     double tolerance_feasibility = nan;  // on |a|/Phi - 1
   };
+  struct Reproduce {
+    std::optional<std::string> command;  // `solve ... --check`; none (null) where one solve cannot
+  };
   struct Flag {
     std::string case_id;
     Problem problem;
@@ -42,9 +45,9 @@ struct Summary {
     bool known = false;      // a known finding expects it
     std::string finding;     // that finding's id; empty: a new flag
     std::string over_bound;  // a finding matched it past its bound (then new); else empty
-    // The shell command that re-runs its case and method and judges it (`solve ... --check`),
-    // null where one solve cannot (docs/design.md §4.6); absent in summaries before 0.2.
-    std::optional<Json> reproduce;
+    // The shell command that re-runs its case and method and judges it (docs/design.md §4.6);
+    // absent in summaries before 0.2.
+    std::optional<Reproduce> reproduce;
   };
   struct Finding {  // a known finding of the registry and its matches in this run
     std::string id;
@@ -71,6 +74,37 @@ struct Summary {
     std::vector<Flag> vanished_flags;  // in the baseline, not in this report
     std::vector<std::pair<std::string, MethodChange>> methods;  // this report's, the baseline's too
   };
+  struct TriageGroup {  // one group of new flags, bisected along kappa (docs/design.md §4.6)
+    std::string method, kind;
+    long long n = 0;
+    double tf = nan;            // [s]
+    double c = nan;             // [m]
+    std::vector<double> edges;  // kappa where the verdict changes, ascending
+    long long solves = 0;       // probes the group needed
+    std::string note;           // why it was cut or not bisected; empty when every edge was found
+  };
+  struct TriageLimits {    // the triage's bounds and what they cut
+    long long groups = 0;  // groups bisected at most
+    long long solves_per_edge = 0;
+    long long edges_per_group = 0;
+    double edge_rel = nan;        // an edge's bracket, relative to kappa
+    double solve_budget_s = nan;  // [s]
+    double total_budget_s = nan;  // [s]
+    bool budget_spent = false;    // the overall budget cut it
+    long long groups_found = 0;
+    long long not_bisectable_flags = 0;
+  };
+  // The tolerances the comparison used, as verify/compare's table of checks gives them.
+  struct Tolerances {
+    struct PerMethod {
+      double s_max_rel = nan;    // relative
+      double feasibility = nan;  // on |a|/Phi - 1
+    };
+    std::vector<std::pair<std::string, PerMethod>> methods;
+    std::vector<std::pair<std::string, double>> constants;  // every named constant, by its key
+    // Each check and the keys of the tolerances it is judged by; absent in summaries before 0.2.
+    std::optional<std::vector<std::pair<std::string, std::vector<std::string>>>> checks;
+  };
   struct Plots {
     long long written = 0;
     std::string problem;  // why some are missing; empty when all were drawn
@@ -83,14 +117,11 @@ struct Summary {
   std::vector<std::pair<std::string, MethodFigures>> methods;  // in the report's order
   std::vector<Flag> flags;
   std::vector<Finding> registry;
-  // The tolerances the comparison used: made by the report (verify/compare's checks), kept
-  // here as the JSON object it wrote.
-  Json tolerances = Json::object();
+  Tolerances tolerances;
   Manifest manifest;
-  // The triage of the new flags and its limits, as the report wrote them (docs/design.md §4.6);
-  // absent in summaries before 0.2.
-  std::optional<Json> triage;
-  std::optional<Json> triage_limits;
+  // The triage of the new flags and its limits (docs/design.md §4.6); absent before 0.2.
+  std::optional<std::vector<TriageGroup>> triage;
+  std::optional<TriageLimits> triage_limits;
   // The change since a baseline; absent (or null on disk): the report had no baseline.
   std::optional<BaselineChange> baseline;
   std::optional<Plots> plots;
@@ -105,6 +136,9 @@ Summary summary_from_json(const Json& j, const std::string& where);
 Summary read_summary(const std::string& path);
 
 Json summary_json(const Summary& summary);
+// summary.json's "tolerances" as verify/compare's tolerances_json makes it, read as the summary
+// reads it: InvalidInput naming `where` and the first bad key.
+Summary::Tolerances tolerances_from_json(const Json& j, const std::string& where);
 // One method's figures as summary.json's "methods" holds them (the writer's own keys).
 Json figures_json(const Summary::MethodFigures& figures);
 // Atomically (atomic_file.hpp).
