@@ -3,9 +3,9 @@
 // leaves in its directory, with what writes it, whether a bundle carries it and its help line.
 // The report writes its files by entry (an exhaustive switch over RunOutput,
 // reports/run_report/report.cpp), the bundle packs and describes the entries it carries
-// (verify/bundle), and `arcverify report
-// --help` and `bundle --help` list them, so an output cannot be half-added: an enum value needs
-// its entry (a static_assert on the table's size) and the report's word on how it is written.
+// (verify/bundle), and `arcverify report --help` and `bundle --help` list them, so an output
+// cannot be half-added: an enum value needs its entry (a static_assert on the table's size) and
+// the report's word on how it is written.
 #include <array>
 #include <cstddef>
 #include <cstdint>
