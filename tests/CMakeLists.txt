@@ -131,6 +131,23 @@ add_test(NAME install_consumer
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_consumer.cmake)
 set_tests_properties(install_consumer PROPERTIES TIMEOUT 300 LABELS long)
 
+# The release tarball (scripts/dist) unpacked where git finds no repository, built, and its fast
+# tests run there: a whole second build, so outside CI, where asked for:
+#   cmake -B build -DARCVERIFY_RELEASE_TESTS=ON && ctest --test-dir build -R release_tarball
+option(ARCVERIFY_RELEASE_TESTS "define the release_tarball test (label long)" OFF)
+if(ARCVERIFY_RELEASE_TESTS)
+  set(launchers)
+  foreach(lang C CXX)
+    if(CMAKE_${lang}_COMPILER_LAUNCHER)
+      list(APPEND launchers -DCMAKE_${lang}_COMPILER_LAUNCHER=${CMAKE_${lang}_COMPILER_LAUNCHER})
+    endif()
+  endforeach()
+  add_test(NAME release_tarball
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/release/release_tarball.sh ${CMAKE_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/release_tarball ${PROJECT_VERSION} ${launchers})
+  set_tests_properties(release_tarball PROPERTIES LABELS long TIMEOUT 7200 RUN_SERIAL TRUE)
+endif()
+
 # scripts/nightly.sh three times on one store, the third night with a planted regression: the
 # trend must mark it and the night must exit 1 (tests/nightly/three_nights.sh says what else).
 add_test(NAME nightly_three_nights
@@ -334,10 +351,25 @@ add_test(NAME mutants_apply_fires
                  --list ${CMAKE_CURRENT_SOURCE_DIR}/mutations/stale.toml)
 set_tests_properties(mutants_apply mutants_apply_fires PROPERTIES LABELS fast TIMEOUT 60)
 set_tests_properties(mutants_apply_fires PROPERTIES WILL_FAIL TRUE)
-# and the harness's copy of the tree is the tree: what is no longer tracked leaves it
-add_test(NAME mutate_scratch_in_sync
-         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/mutate_scratch_in_sync.py ${CMAKE_SOURCE_DIR})
-set_tests_properties(mutate_scratch_in_sync PROPERTIES LABELS fast TIMEOUT 60)
+# and the harness's copy of the tree is the tree: what is no longer tracked leaves it. Its file list
+# is git's or, in a release tarball, the MANIFEST that scripts/dist writes from git's; the test
+# release_manifest holds the two (and REVISION, the revision's stand-in) equal: from a clone it
+# makes a tarball and reads it back, in a release it reads the release. A tree with neither (a
+# bare `git archive`) has no list to copy: no such tests there, a configure error under CI=true.
+include(${CMAKE_SOURCE_DIR}/cmake/source_tree.cmake)
+arcverify_source_tree(${CMAKE_SOURCE_DIR} arcverify_tree)
+if(arcverify_tree STREQUAL "none")
+  arcverify_missing_tool("${CMAKE_SOURCE_DIR} is neither a git work tree nor a release with "
+                         "MANIFEST and REVISION (scripts/dist makes one): no mutate_scratch_in_sync "
+                         "or release_manifest test")
+else()
+  add_test(NAME mutate_scratch_in_sync
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/mutate_scratch_in_sync.py ${CMAKE_SOURCE_DIR})
+  add_test(NAME release_manifest
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/release/release_manifest.py
+                   ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/release_manifest)
+  set_tests_properties(mutate_scratch_in_sync release_manifest PROPERTIES LABELS fast TIMEOUT 60)
+endif()
 
 # The mutation harness (label mutation, outside CI: a rebuild and the room's suites per mutant,
 # every fast test for a survivor; scripts/mutate --report FILE.json keeps the score):

@@ -1,6 +1,7 @@
 """scripts/mutate's copy of the tree is the tree: a file that is not tracked (one deleted since
 the last run, say) is removed from the copy, the copy's build directory is kept, and every
-tracked file is there with its bytes. Usage: python3 mutate_scratch_in_sync.py SOURCE_DIR"""
+tracked file is there with its bytes, and the copy, no git checkout, has a release's MANIFEST
+and REVISION (scripts/dist) in place of git. Usage: python3 mutate_scratch_in_sync.py SOURCE_DIR"""
 import importlib.machinery
 import importlib.util
 import os
@@ -34,6 +35,12 @@ with tempfile.TemporaryDirectory(prefix="arcverify-mutate.") as dest:
         with open(os.path.join(source, rel), "rb") as a, open(os.path.join(dest, rel), "rb") as b:
             if a.read() != b.read():
                 problems.append(f"{rel} differs from the tree")
+    with open(os.path.join(dest, "MANIFEST")) as f:
+        if f.read().splitlines() != sorted(set(files) | {"MANIFEST", "REVISION"}):
+            problems.append("the copy's MANIFEST is not the tree's list")
+    with open(os.path.join(dest, "REVISION")) as f:
+        if f.read().strip() != mutate.revision():
+            problems.append(f"the copy's REVISION is not {mutate.revision()}")
     if "README.md" not in files or not files:
         problems.append("the tree's list lacks README.md")
     if problems:

@@ -1,9 +1,17 @@
 # Writes git_revision.hpp with the source tree's revision, at every build, rewriting the file
-# only when the revision changed (so nothing rebuilds needlessly).
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${SRC}
-                OUTPUT_VARIABLE rev OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-execute_process(COMMAND git status --porcelain --untracked-files=no WORKING_DIRECTORY ${SRC}
-                OUTPUT_VARIABLE dirty OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+# only when the revision changed (so nothing rebuilds needlessly). From a git work tree, git's
+# (with -dirty for uncommitted changes to tracked files); from a release tarball, its REVISION
+# file (scripts/dist writes it); else "unknown" (cmake/source_tree.cmake says which tree is which).
+include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/source_tree.cmake)
+arcverify_source_tree(${SRC} tree)
+if(tree STREQUAL "git")
+  execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${SRC}
+                  OUTPUT_VARIABLE rev OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  execute_process(COMMAND git status --porcelain --untracked-files=no WORKING_DIRECTORY ${SRC}
+                  OUTPUT_VARIABLE dirty OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+elseif(tree STREQUAL "release")
+  file(STRINGS ${SRC}/REVISION rev LIMIT_COUNT 1 REGEX "^[0-9a-f]+(-dirty)?$")
+endif()
 if(NOT rev)
   set(rev "unknown")
 elseif(dirty)
