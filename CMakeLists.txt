@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(arcverify VERSION 0.2.0 LANGUAGES C CXX)
+project(arcverify VERSION 0.3.0 LANGUAGES C CXX)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -111,6 +111,8 @@ endif()
 # The man page (help2man, from the command's own --help) and the bash completion.
 include(cmake/man_page.cmake)
 include(cmake/install.cmake)
+# The Debian package (cpack -G DEB from the build tree).
+include(cmake/package.cmake)
 
 # The example candidates of docs/design.md §6 (the C one is built; the Python ones run as they are).
 add_subdirectory(examples/candidates)

@@ -20,7 +20,7 @@ add_custom_command(OUTPUT ${ARCVERIFY_COMPLETION}
   VERBATIM)
 add_custom_target(arcverify_completion ALL DEPENDS ${ARCVERIFY_COMPLETION})
 install(FILES ${ARCVERIFY_COMPLETION} DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
-        RENAME arcverify)
+        RENAME arcverify COMPONENT arcverify)
 
 if(HELP2MAN)
   set(ARCVERIFY_MAN_PAGE ${CMAKE_BINARY_DIR}/arcverify.1)

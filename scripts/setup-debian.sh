@@ -47,6 +47,9 @@ packages=(
   systemd python3-yaml
   # the pages' test: report.html, trend.html and paper.html laid out in headless Chromium
   chromium
+  # the Debian package's test (cpack -G DEB): dpkg-shlibdeps computes its dependencies, lintian
+  # judges it
+  dpkg-dev lintian
 )
 
 missing=()

@@ -131,6 +131,24 @@ add_test(NAME install_consumer
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/install_consumer.cmake)
 set_tests_properties(install_consumer PROPERTIES TIMEOUT 300 LABELS long)
 
+# The Debian package (cmake/package.cmake): cpack -G DEB from this tree, its contents and
+# dependencies checked, lintian without an error, extracted with dpkg-deb -x into a scratch root
+# whose arcverify, man page, completion and Python module are used from there. Its tools are
+# dpkg-dev's and lintian (scripts/setup-debian.sh); it packages the man page and the module.
+find_program(ARCVERIFY_DPKG_SHLIBDEPS dpkg-shlibdeps)
+find_program(ARCVERIFY_LINTIAN lintian)
+if(ARCVERIFY_SANITIZE OR ARCVERIFY_FUZZ)
+  # a sanitized tree is no release: the package is the main tree's
+elseif(ARCVERIFY_DPKG_SHLIBDEPS AND ARCVERIFY_LINTIAN AND ARCVERIFY_PYTHON AND HELP2MAN)
+  add_test(NAME deb_package
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/release/deb_package.sh ${CMAKE_BINARY_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/deb_package ${PROJECT_VERSION})
+  set_tests_properties(deb_package PROPERTIES LABELS long TIMEOUT 600)
+else()
+  arcverify_missing_tool("dpkg-shlibdeps (dpkg-dev), lintian, the Python module or help2man is "
+                         "missing: no deb_package test")
+endif()
+
 # The release tarball (scripts/dist) unpacked where git finds no repository, built, and its fast
 # tests run there: a whole second build, so outside CI, where asked for:
 #   cmake -B build -DARCVERIFY_RELEASE_TESTS=ON && ctest --test-dir build -R release_tarball
