@@ -142,7 +142,7 @@ if(ARCVERIFY_SANITIZE OR ARCVERIFY_FUZZ)
 elseif(ARCVERIFY_DPKG_SHLIBDEPS AND ARCVERIFY_LINTIAN AND ARCVERIFY_PYTHON AND HELP2MAN)
   add_test(NAME deb_package
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/release/deb_package.sh ${CMAKE_BINARY_DIR}
-                   ${CMAKE_CURRENT_BINARY_DIR}/deb_package ${PROJECT_VERSION})
+                   ${CMAKE_CURRENT_BINARY_DIR}/deb_package ${PROJECT_VERSION} ${PYTHON_EXECUTABLE})
   set_tests_properties(deb_package PROPERTIES LABELS long TIMEOUT 600)
 else()
   arcverify_missing_tool("dpkg-shlibdeps (dpkg-dev), lintian, the Python module or help2man is "

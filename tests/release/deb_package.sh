@@ -4,9 +4,10 @@
 # (dpkg-shlibdeps's libraries beside python3 and gnuplot), lintian without an error, then
 # extracted (dpkg-deb -x) into a scratch root and used from there: `arcverify --version`, `arcverify
 # solve` of the paper's example, `import arcverify`, the man page and the completion.
-# Usage: deb_package.sh BUILD_DIR WORK_DIR VERSION
+# PYTHON is the python3 the module was built for (the package's python3 dependency).
+# Usage: deb_package.sh BUILD_DIR WORK_DIR VERSION PYTHON
 set -euo pipefail
-build=$1 work=$2 version=$3
+build=$1 work=$2 version=$3 python=$4
 rm -rf "$work" && mkdir -p "$work"
 fail() { echo "deb_package: $*" >&2; exit 1; }
 
@@ -26,9 +27,7 @@ for f in usr/bin/arcverify usr/share/man/man1/arcverify.1.gz \
          usr/share/doc/arcverify/copyright usr/share/doc/arcverify/changelog.gz \
          usr/share/doc/arcverify/CHANGELOG.md.gz usr/share/doc/arcverify/README.md \
          usr/share/doc/arcverify/design.md usr/share/doc/arcverify/examples/candidates/closed_form.py; do
-  # shellcheck disable=SC2053  # $f may be a glob (the module's ABI tag)
-  grep -qx "\./$f" "$work/contents" || grep -q "^\./${f//\*/.*}$" "$work/contents" ||
-    fail "the package lacks /$f"
+  grep -qx "\./${f//\*/.*}" "$work/contents" || fail "the package lacks /$f"  # * : the ABI tag
 done
 if grep -E '^\./(usr/local|build|_CPack)|CMakeCache|\.pyc$|/arcverify\.1$' "$work/contents"; then
   fail "the package holds the above, which is no installed file of it"
@@ -48,7 +47,7 @@ exe=$root/usr/bin/arcverify
 said=$("$exe" --version)
 [[ $said == "arcverify $version ("* ]] || fail "the packaged arcverify --version says: $said"
 "$exe" solve --n 5 --tf 5 --phi 1 --c 1 --method closed_form,certified --format json >"$work/solve.json"
-python3 - "$work/solve.json" <<'EOF' || fail "the packaged arcverify solve of the paper's example"
+"$python" - "$work/solve.json" <<'EOF' || fail "the packaged arcverify solve of the paper's example"
 import json, sys
 rows = json.load(open(sys.argv[1]))
 rows = rows if isinstance(rows, list) else rows["results"]
@@ -57,7 +56,7 @@ got = {r["method"]: r["s_max"] for r in rows}
 assert set(got) == {"closed_form", "certified"}, got
 assert all(abs(s - 1.25) <= 1e-12 for s in got.values()), got
 EOF
-PYTHONPATH=$root/$py/.. PYTHONDONTWRITEBYTECODE=1 python3 -c "
+PYTHONPATH=$root/$py/.. PYTHONDONTWRITEBYTECODE=1 "$python" -c "
 import arcverify, sys
 assert arcverify.__file__.startswith('$root/'), arcverify.__file__
 r = arcverify.solve(5, 5, 1, 1, methods=['closed_form'])[0]
@@ -65,7 +64,9 @@ assert abs(r['s_max'] - 1.25) <= 1e-12, r
 " || fail "import arcverify from the package's python3 path"
 man -l "$root/usr/share/man/man1/arcverify.1.gz" 2>/dev/null | grep -q "arcverify solve" ||
   fail "the packaged man page does not render with arcverify solve in it"
-# shellcheck disable=SC1090
-bash -c "source '$root/usr/share/bash-completion/completions/arcverify' && complete -p arcverify" \
-  >/dev/null || fail "the packaged completion defines no completion for arcverify"
+# bash-completion loads the file on demand; sourced by hand, it must complete a subcommand
+completed=$(bash -c 'source "$1" && f=$(complete -p arcverify | sed -E "s/.*-F ([^ ]+).*/\1/") &&
+  COMP_WORDS=(arcverify so) COMP_CWORD=1 && $f arcverify so arcverify && echo "${COMPREPLY[*]}"' \
+  bash "$root/usr/share/bash-completion/completions/arcverify") || true
+[ "$completed" = solve ] || fail "the packaged completion completes \"arcverify so\" to \"$completed\""
 echo "deb_package: $(basename "$deb"), $(wc -l <"$work/contents") entries, lintian: $(grep -cE '^[EW]: ' "$work/lintian.log" || true) warnings"
