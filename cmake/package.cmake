@@ -80,5 +80,9 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "${depends}")
 set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)
 set(CPACK_STRIP_FILES ON)
-set(CPACK_SOURCE_GENERATOR "")  # the source release is scripts/dist's, from git
 include(CPack)
+
+# The source release is scripts/dist's (from git, with MANIFEST and REVISION), not CPack's:
+#   cmake --build build --target dist   ->  build/arcverify-VERSION.tar.gz
+add_custom_target(dist COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/dist --out ${CMAKE_BINARY_DIR}
+                  COMMENT "the release tarball (scripts/dist)" VERBATIM)
