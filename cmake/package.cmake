@@ -7,7 +7,8 @@
 # the copyright file and the Debian changelog (cmake/debian/). What `cmake --install` alone puts
 # in place (the man page as it is, the module in ARCVERIFY_PYTHON_INSTALL_DIR) is not in it.
 # Its shared-library dependencies are dpkg-shlibdeps's (dpkg-dev); python3 of the module's
-# version and gnuplot (the plots) are added, pandas (the module's readers) recommended.
+# version and gnuplot (the plots) are added, pandas (the module's readers) recommended, and what
+# a project building on the library needs suggested.
 set(ARCVERIFY_DEBIAN_DIR ${CMAKE_SOURCE_DIR}/cmake/debian)
 file(STRINGS ${ARCVERIFY_DEBIAN_DIR}/changelog changelog_head LIMIT_COUNT 1)
 if(NOT changelog_head MATCHES "^arcverify \\(${PROJECT_VERSION}\\) ")
@@ -78,6 +79,8 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "${depends}")
+# find_package(arcverify) needs what the solver's headers include (arcverifyConfig.cmake.in)
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "libboost-dev, libeigen3-dev")
 set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)
 set(CPACK_STRIP_FILES ON)
 include(CPack)
