@@ -1,4 +1,4 @@
-# The Debian package, made by CPack from the build tree (docs/design.md §9, "A release"):
+# The Debian package, made by CPack from the build tree (docs/design.md §9, "The Debian package"):
 #   cd build && cpack -G DEB        ->  build/arcverify_VERSION_ARCH.deb
 # It holds the install component `arcverify` (the command, the solver library with its headers
 # and CMake package, the bash completion, the docs and examples; cmake/install.cmake) and the
