@@ -339,14 +339,8 @@ void BM_sweep_overhead(benchmark::State& state, const arcverify::Grid& grid) {
     const auto* spec = arcverify::find_method(method);
     const std::string name = "replay_" + method;
     if (!arcverify::find_method(name)) {
-      arcverify::add_method({name,
-                             "bench only: replays " + method,
-                             arcverify::MethodRole::printed,
-                             std::nullopt,
-                             spec->defaults,
-                             replay_of(*spec, grid),
-                             {},
-                             std::nullopt});
+      arcverify::add_method({name, "bench only: replays " + method, arcverify::MethodRole::printed,
+                             std::nullopt, spec->options, replay_of(*spec, grid), std::nullopt});
     }
     if (grid.options.count(method)) replay.options[name] = grid.options.at(method);
     names.push_back(name);

@@ -30,6 +30,8 @@ add_dependencies(test_cli arcverify)
 arcverify_test(test_optimizers arcverify::verify arcverify::proof)
 # and the general polynomial's internal exchange (verify/methods/src/general_exchange.hpp)
 target_include_directories(test_optimizers PRIVATE ${CMAKE_SOURCE_DIR}/verify/methods/src)
+# every method's option table: each row's range at its ends, the defaults as results echo them
+arcverify_test(test_method_options arcverify::verify)
 # Ipopt's CPU clock, internal to verify/methods/src
 arcverify_test(test_coarse_cpu_clock arcverify::verify)
 target_include_directories(test_coarse_cpu_clock PRIVATE ${CMAKE_SOURCE_DIR}/verify/methods/src)

@@ -34,7 +34,6 @@ MethodSpec faulty(const char* name, const char* description, const char* key, lo
             if (p.n == option_int(o, key)) fault(o);
             return find_method("closed_form")->run(p, {});
           },
-          {},
           std::nullopt};
 }
 
@@ -86,7 +85,6 @@ int main(int argc, char** argv) {
                 r.message = inheritable_descriptors();
                 return r;
               },
-              {},
               std::nullopt});
   // closed_form, ARCVERIFY_FAULT_SLOW_MS milliseconds slower per case (default 0): a planted
   // speed regression that changes no result and no grid hash (the nightly test).
@@ -100,7 +98,6 @@ int main(int argc, char** argv) {
                   std::this_thread::sleep_for(std::chrono::milliseconds(std::atoi(ms)));
                 return find_method("closed_form")->run(p, {});
               },
-              {},
               std::nullopt});
   return cli::run_cli(argc, argv);
 }

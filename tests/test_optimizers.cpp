@@ -365,7 +365,7 @@ BOOST_AUTO_TEST_CASE(a_seed_that_fails_leaves_the_whole_exchange_to_the_solver) 
   const Problem example{5, 5.0, 1.0, 1.0};
   GeneralOptions options;
   options.degree = 7;
-  const Options slsqp_options = general_slsqp_solver_defaults();
+  const GeneralSlsqpOptions slsqp_options;
   const GeneralInnerSolve slsqp = [&](const GeneralFormulation& f, const Eigen::VectorXd& start,
                                       const Eigen::VectorXd&) {
     return general_slsqp_solve(slsqp_options, f, start);

@@ -6,6 +6,7 @@ arcverify_library(methods SOURCES
   src/method_takes.cpp
   src/interval_verdict.cpp
   src/method_options.cpp
+  src/option_table.cpp
   src/method_tolerances.cpp
   src/exchange_options.cpp
   src/formulation.cpp

@@ -54,7 +54,6 @@ void add_candidate(const CandidateSpec& spec) {
        tol::method::closed_form,
        {},
        [name](const Problem& p, const Options&) { return run_candidate(*find_candidate(name), p); },
-       {},
        std::nullopt});
 }
 

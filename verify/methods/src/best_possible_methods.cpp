@@ -51,7 +51,6 @@ std::vector<MethodSpec> best_possible_methods() {
                      tol::method::physical_limit,
                      {},
                      [](const Problem& p, const Options&) { return run_physical_limit(p); },
-                     {},
                      BoundKind::limit});
   methods.push_back(general_poly_method());
   methods.push_back(general_poly_slsqp_method());

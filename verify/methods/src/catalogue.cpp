@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
-#include <climits>
 #include <exception>
 #include <stdexcept>
 #include <utility>
@@ -18,12 +17,31 @@
 namespace arcverify {
 namespace {
 
-// Integers past int's range are clamped, so that validate_options names them.
-CertifiedOptions certified_options_from(const Options& o) {
-  auto as_int = [&](const char* key) {
-    return static_cast<int>(std::clamp<long long>(option_int(o, key), INT_MIN, INT_MAX));
-  };
-  return {option_double(o, "lower_step"), as_int("max_rounds"), as_int("samples")};
+// The certified method's options: the solver's (certified.hpp) and whether to prove.
+struct CertifiedMethodOptions {
+  double lower_step = default_certified_options().lower_step;  // [-], relative
+  int max_rounds = default_certified_options().max_rounds;
+  int samples = default_certified_options().samples;
+  bool prove = true;  // the interval proved in ball arithmetic (docs/design.md §2.5)
+};
+
+// The ranges are the solver's own (validate_options, certified.hpp).
+const std::vector<OptionField<CertifiedMethodOptions>>& certified_fields() {
+  using C = CertifiedMethodOptions;
+  static const std::vector<OptionField<C>> fields = [] {
+    std::vector<OptionField<C>> f{
+        number_option("lower_step", &C::lower_step, 0.0, tol::certified_interval_width / 4,
+                      "each round's lower end lies this far below the upper bound (relative)"),
+        number_option("max_rounds", &C::max_rounds, 1, limits::certified_max_rounds,
+                      "cutting rounds before giving up (status failed)"),
+        number_option("samples", &C::samples, 1, limits::certified_samples,
+                      "uniform tau samples of the first upper bound (at least 2n are taken)"),
+        number_option("prove", &C::prove, 0, 1,
+                      "1: the interval proved in ball arithmetic (Arb); 0: left out")};
+    f[0].row.min_open = true;
+    return f;
+  }();
+  return fields;
 }
 
 // The reference's interval proved in ball arithmetic (docs/design.md §2.5) and said in the result
@@ -76,10 +94,11 @@ MethodResult run_paper_printed(const Problem& p) {
 
 // The bracket as the reference's run record: failed (with the reason) when no lower end was
 // certified, the binding points in the message, then the proof when option prove is 1.
-MethodResult run_certified(const Problem& p, const Options& o) {
+MethodResult run_certified(const Problem& p, const Options& given) {
+  const CertifiedMethodOptions o = read_options(certified_fields(), given);
   CertifiedOptimum optimum;
   try {
-    optimum = certified(p, certified_options_from(o));
+    optimum = certified(p, {o.lower_step, o.max_rounds, o.samples});
   } catch (const InvalidInput& e) {
     return invalid_result("", e);
   }
@@ -97,7 +116,7 @@ MethodResult run_certified(const Problem& p, const Options& o) {
     where += (where.empty() ? "" : ", ") + std::to_string(tau);
   }
   r.message += "; binding at tau = " + where;
-  if (option_int(o, "prove") != 0) attach_proof(p, r);
+  if (o.prove) attach_proof(p, r);
   return r;
 }
 
@@ -109,7 +128,6 @@ std::vector<MethodSpec> closed_methods() {
                      tol::method::closed_form,
                      {},
                      [](const Problem& p, const Options&) { return run_closed_form(p); },
-                     {},
                      std::nullopt});
   methods.push_back({"paper_printed",
                      "eqs. (8a)-(10) exactly as printed",
@@ -117,22 +135,10 @@ std::vector<MethodSpec> closed_methods() {
                      std::nullopt,
                      {},
                      [](const Problem& p, const Options&) { return run_paper_printed(p); },
-                     {},
                      std::nullopt});
-  const auto certified_defaults = default_certified_options();
-  methods.push_back({"certified",
-                     "certified optimum of the two-term problem, as an interval",
-                     MethodRole::reference,
-                     tol::method::certified,
-                     {{"lower_step", certified_defaults.lower_step},
-                      {"max_rounds", static_cast<long long>(certified_defaults.max_rounds)},
-                      {"samples", static_cast<long long>(certified_defaults.samples)},
-                      {"prove", 1LL}},
-                     run_certified,
-                     [](const Options& o) {
-                       validate_options(certified_options_from(o));
-                       require_between(o, "prove", 0, 1);
-                     },
+  methods.push_back({"certified", "certified optimum of the two-term problem, as an interval",
+                     MethodRole::reference, tol::method::certified,
+                     option_table(certified_fields(), CertifiedMethodOptions{}), run_certified,
                      std::nullopt});
   return methods;
 }

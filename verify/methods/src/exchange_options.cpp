@@ -2,40 +2,36 @@
 
 #include <cfloat>
 
-#include "arcverify/methods/method_options.hpp"
-
 namespace arcverify {
+namespace {
 
-Options exchange_option_list(const ExchangeOptions& o) {
-  return {{"nodes", static_cast<long long>(o.nodes)},
-          {"max_rounds", static_cast<long long>(o.max_rounds)},
-          {"start", o.start},
-          {"start_exchange", o.start_exchange ? 1LL : 0LL},
-          {"feasibility_tol", o.feasibility_tol},
-          {"active_tol", o.active_tol},
-          {"scale_samples", static_cast<long long>(o.scale_samples)}};
+const std::vector<OptionField<ExchangeOptions>>& exchange_fields() {
+  using E = ExchangeOptions;
+  static const std::vector<OptionField<E>> fields{
+      number_option("nodes", &E::nodes, 2, 100000, "initial uniform tau nodes, both ends included"),
+      number_option("max_rounds", &E::max_rounds, 1, 10000, "solves of the exchange at most"),
+      number_option("start", &E::start, DBL_MIN, 1.0,
+                    "first point: theta2 = start * U, at rest at the end [-]"),
+      number_option("start_exchange", &E::start_exchange, 0, 1,
+                    "1: the start point's worst tau is a node before the first solve"),
+      number_option("feasibility_tol", &E::feasibility_tol, 0.0, 1.0,
+                    "certified max |a|/Phi may exceed 1 by this [-]"),
+      number_option("active_tol", &E::active_tol, 0.0, 1.0,
+                    "a point whose certified max |a|/Phi is below 1 - active_tol is not optimal "
+                    "[-]"),
+      number_option("scale_samples", &E::scale_samples, 1, 100000,
+                    "uniform tau samples for the a-priori scale U of the variables")};
+  return fields;
+}
+
+}  // namespace
+
+OptionTable exchange_option_table(const ExchangeOptions& defaults) {
+  return option_table(exchange_fields(), defaults);
 }
 
 ExchangeOptions exchange_options_from(const Options& o) {
-  ExchangeOptions e;
-  e.nodes = static_cast<int>(option_int(o, "nodes"));
-  e.max_rounds = static_cast<int>(option_int(o, "max_rounds"));
-  e.start = option_double(o, "start");
-  e.start_exchange = option_int(o, "start_exchange") != 0;
-  e.feasibility_tol = option_double(o, "feasibility_tol");
-  e.active_tol = option_double(o, "active_tol");
-  e.scale_samples = static_cast<int>(option_int(o, "scale_samples"));
-  return e;
-}
-
-void check_exchange_options(const Options& o) {
-  require_between(o, "nodes", 2, 100000);
-  require_between(o, "max_rounds", 1, 10000);
-  require_between(o, "start", DBL_MIN, 1.0);
-  require_between(o, "start_exchange", 0, 1);
-  require_between(o, "feasibility_tol", 0.0, 1.0);
-  require_between(o, "active_tol", 0.0, 1.0);
-  require_between(o, "scale_samples", 1, 100000);
+  return read_options(exchange_fields(), o);
 }
 
 }  // namespace arcverify

@@ -14,30 +14,34 @@
 
 namespace arcverify::detail {
 
-Options general_option_list(const GeneralOptions& d) {
-  return {{"degree", static_cast<long long>(d.degree)},
-          {"nodes", static_cast<long long>(d.nodes)},
-          {"max_rounds", static_cast<long long>(d.max_rounds)},
-          {"feasibility_tol", d.feasibility_tol},
-          {"bracket_tol", d.bracket_tol}};
+namespace {
+
+const std::vector<OptionField<GeneralOptions>>& general_fields() {
+  using G = GeneralOptions;
+  static const std::vector<OptionField<G>> fields = [] {
+    std::vector<OptionField<G>> f{
+        number_option("degree", &G::degree, limits::general_degree_min, limits::general_degree_max,
+                      "the polynomial's degree m; 0: the case's n"),
+        number_option("nodes", &G::nodes, 0, 100000, "initial uniform nodes; 0: 4 (m - 2) + 9"),
+        number_option("max_rounds", &G::max_rounds, 1, 100000, "solves of the exchange at most"),
+        number_option("feasibility_tol", &G::feasibility_tol, 0.0, 1e-2,
+                      "certified max |a|/Phi - 1 that ends the exchange [-]"),
+        number_option("bracket_tol", &G::bracket_tol, 0.0, 1.0,
+                      "(upper - lower) / lower of the bracket of an ok result [-]")};
+    f[0].row.or_value = 0;
+    return f;
+  }();
+  return fields;
+}
+
+}  // namespace
+
+OptionTable general_option_table(const GeneralOptions& defaults) {
+  return option_table(general_fields(), defaults);
 }
 
 GeneralOptions general_options_from(const Options& o) {
-  auto as_int = [&](const char* key) {
-    return static_cast<int>(std::clamp<long long>(option_int(o, key), INT_MIN, INT_MAX));
-  };
-  return {as_int("degree"), as_int("nodes"), as_int("max_rounds"),
-          option_double(o, "feasibility_tol"), option_double(o, "bracket_tol")};
-}
-
-void check_general_options(const Options& o) {
-  if (option_int(o, "degree") != 0) {
-    require_between(o, "degree", limits::general_degree_min, limits::general_degree_max);
-  }
-  require_between(o, "nodes", 0, 100000);
-  require_between(o, "max_rounds", 1, 100000);
-  require_between(o, "feasibility_tol", 0.0, 1e-2);
-  require_between(o, "bracket_tol", 0.0, 1.0);
+  return read_options(general_fields(), o);
 }
 
 namespace {

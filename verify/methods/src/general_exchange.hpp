@@ -9,6 +9,7 @@
 #include <string>
 
 #include "arcverify/methods/method_options.hpp"
+#include "arcverify/methods/option_table.hpp"
 #include "arcverify/results/method_result.hpp"
 #include "arcverify/solver/problem.hpp"
 #include "general_formulation.hpp"
@@ -43,10 +44,10 @@ struct GeneralOptions {
   double bracket_tol = 1e-3;
 };
 
-// The options every general-polynomial method takes, with defaults, and reading them back.
-Options general_option_list(const GeneralOptions& defaults);
+// The rows every general-polynomial method's option table starts with, with `defaults` (the
+// method's own), and reading them back from a complete option set.
+OptionTable general_option_table(const GeneralOptions& defaults);
 GeneralOptions general_options_from(const Options& o);
-void check_general_options(const Options& o);
 // Refuses a case whose degree (the option, or the case's n) the general family cannot take:
 // InvalidInput naming the degree and the family's range (MethodSpec::takes).
 void check_general_case(const Problem& problem, int degree_option);

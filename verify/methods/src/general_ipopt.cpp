@@ -2,7 +2,10 @@
 // It only translates; the exchange and the bracket are general_exchange's.
 #include <IpTNLP.hpp>
 
+#include <climits>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "adapters.hpp"
 #include "dense_kkt_solver.hpp"
@@ -127,18 +130,50 @@ class GeneralTnlp final : public Ipopt::TNLP {
   bool finalized_ = false;
 };
 
+// general_poly's own options (the exchange's are GeneralOptions).
+struct GeneralIpoptOptions {
+  double tol = 1e-11;          // Ipopt's tol and constr_viol_tol [-]
+  int max_iter = 500;          // Ipopt's max_iter per solve
+  double max_time_s = 10.0;    // Ipopt's max_cpu_time per solve [s]
+  double mu_init = 1e-4;       // Ipopt's mu_init of the first (cold) solve
+  bool warm_start = true;      // from the second round: the last optimum and its multipliers
+  double warm_mu_init = 1e-9;  // mu_init of a warm solve: the start is near its optimum
+  bool seed_slsqp = true;      // SLSQP's exchange finds the nodes first (general_poly_method)
+  std::string linear_solver = "auto";  // dense LAPACK for small KKT systems (dense_kkt_solver.hpp)
+};
+
+const std::vector<OptionField<GeneralIpoptOptions>>& general_ipopt_fields() {
+  using G = GeneralIpoptOptions;
+  static const std::vector<OptionField<G>> fields{
+      number_option("tol", &G::tol, 1e-300, 1.0, "Ipopt's tol and constr_viol_tol [-]"),
+      number_option("max_iter", &G::max_iter, 0, INT_MAX, "Ipopt's max_iter: iterations per solve"),
+      number_option("max_time_s", &G::max_time_s, 1e-300, 1e20,
+                    "Ipopt's max_cpu_time: CPU time per solve [s]"),
+      number_option("mu_init", &G::mu_init, 1e-300, 1e20, "Ipopt's mu_init of a cold solve"),
+      number_option("warm_start", &G::warm_start, 0, 1,
+                    "1: from the second round, warm from the last optimum and its multipliers"),
+      number_option("warm_mu_init", &G::warm_mu_init, 1e-300, 1e20,
+                    "Ipopt's mu_init of a warm solve"),
+      number_option("seed_slsqp", &G::seed_slsqp, 0, 1,
+                    "1: SLSQP's exchange finds the nodes, Ipopt solves on them from its point"),
+      choice_option("linear_solver", &G::linear_solver,
+                    {kkt_solver_choices[0], kkt_solver_choices[1]},
+                    "the KKT solver: auto (dense LAPACK for small systems, else MUMPS) or mumps")};
+  return fields;
+}
+
 // general_poly's options: warm from the second round of the exchange.
-void configure(Ipopt::OptionsList& opts, const Options& o, const GeneralFormulation& f,
+void configure(Ipopt::OptionsList& opts, const GeneralIpoptOptions& o, const GeneralFormulation& f,
                const Eigen::VectorXd& start_mu) {
-  opts.SetNumericValue("tol", option_double(o, "tol"));
-  opts.SetNumericValue("constr_viol_tol", option_double(o, "tol"));
+  opts.SetNumericValue("tol", o.tol);
+  opts.SetNumericValue("constr_viol_tol", o.tol);
   opts.SetNumericValue("acceptable_tol", 1e-8);
   opts.SetNumericValue("bound_relax_factor", 0.0);
-  opts.SetIntegerValue("max_iter", static_cast<int>(option_int(o, "max_iter")));
-  opts.SetNumericValue("max_cpu_time", option_double(o, "max_time_s"));
+  opts.SetIntegerValue("max_iter", o.max_iter);
+  opts.SetNumericValue("max_cpu_time", o.max_time_s);
   // Warm: each exchange round starts at the last optimum, where a small barrier suffices.
   opts.SetStringValue("mu_strategy", "monotone");
-  opts.SetNumericValue("mu_init", option_double(o, "mu_init"));
+  opts.SetNumericValue("mu_init", o.mu_init);
   opts.SetStringValue("nlp_scaling_method", "none");
   opts.SetIntegerValue("mumps_mem_percent", 1000);
   // The variables are O(1) by construction (general_formulation), so MUMPS's own scaling of
@@ -148,21 +183,20 @@ void configure(Ipopt::OptionsList& opts, const Options& o, const GeneralFormulat
   opts.SetIntegerValue("mumps_scaling", 0);
   opts.SetIntegerValue("mumps_permuting_scaling", 0);
   opts.SetIntegerValue("min_refinement_steps", 0);
-  choose_kkt_solver(opts, kkt_dimension(f.size(), 0, f.node_count()),
-                    option_string(o, "linear_solver"));
+  choose_kkt_solver(opts, kkt_dimension(f.size(), 0, f.node_count()), o.linear_solver);
   // From the second round: the last optimum and its multipliers, pushed off the bounds only
   // a little (warm_start_*), with a small barrier.
-  const bool warm = start_mu.size() == f.node_count() && option_int(o, "warm_start") != 0;
+  const bool warm = start_mu.size() == f.node_count() && o.warm_start;
   opts.SetStringValue("warm_start_init_point", warm ? "yes" : "no");
   if (warm) {
-    opts.SetNumericValue("mu_init", option_double(o, "warm_mu_init"));
+    opts.SetNumericValue("mu_init", o.warm_mu_init);
     opts.SetNumericValue("warm_start_bound_push", 1e-9);
     opts.SetNumericValue("warm_start_slack_bound_push", 1e-9);
     opts.SetNumericValue("warm_start_mult_bound_push", 1e-9);
   }
 }
 
-GeneralInnerOutcome solve_once(const Options& o, const GeneralFormulation& f,
+GeneralInnerOutcome solve_once(const GeneralIpoptOptions& o, const GeneralFormulation& f,
                                const Eigen::VectorXd& start, const Eigen::VectorXd& start_mu) {
   Ipopt::SmartPtr<GeneralTnlp> tnlp;
   const IpoptRun run = run_ipopt_on(
@@ -178,44 +212,31 @@ GeneralInnerOutcome solve_once(const Options& o, const GeneralFormulation& f,
 }  // namespace
 
 MethodSpec general_poly_method() {
-  Options defaults = general_option_list({});
-  const Options own{{"tol", 1e-11},       {"max_iter", 500LL},
-                    {"max_time_s", 10.0}, {"mu_init", 1e-4},
-                    {"warm_start", 1LL},  {"warm_mu_init", 1e-9},
-                    {"seed_slsqp", 1LL},  {"linear_solver", std::string("auto")}};
-  defaults.insert(defaults.end(), own.begin(), own.end());
+  OptionTable options = general_option_table({});
+  const OptionTable own = option_table(general_ipopt_fields(), GeneralIpoptOptions{});
+  options.insert(options.end(), own.begin(), own.end());
   return {"general_poly",
           "best polynomial of degree m (default n) at rest at both ends: Ipopt, exchange "
           "(seeded by SLSQP's), bracket [scaled feasible, dual]",
           MethodRole::bound,
           tol::method::general_poly,
-          defaults,
-          [](const Problem& p, const Options& o) {
+          options,
+          [](const Problem& p, const Options& given) {
+            const GeneralIpoptOptions o = read_options(general_ipopt_fields(), given);
             const GeneralInnerSolve ipopt =
                 [&](const GeneralFormulation& f, const Eigen::VectorXd& start,
                     const Eigen::VectorXd& start_mu) { return solve_once(o, f, start, start_mu); };
             // Ipopt pays 6 to 20 interior-point iterations a round however close its start,
             // SLSQP a few evaluations: SLSQP's exchange finds the nodes, Ipopt solves on them
             // from its point and gives the multipliers of the bracket's dual end.
-            const Options slsqp_options = general_slsqp_solver_defaults();
+            const GeneralSlsqpOptions slsqp_options;
             const GeneralInnerSolve slsqp = [&](const GeneralFormulation& f,
                                                 const Eigen::VectorXd& start,
                                                 const Eigen::VectorXd&) {
               return general_slsqp_solve(slsqp_options, f, start);
             };
-            return solve_general(p, general_options_from(o), ipopt,
-                                 option_int(o, "seed_slsqp") != 0 ? &slsqp : nullptr);
-          },
-          [](const Options& o) {
-            check_general_options(o);
-            require_between(o, "tol", 1e-300, 1.0);
-            require_int_at_least(o, "max_iter", 0);
-            require_between(o, "max_time_s", 1e-300, 1e20);
-            require_between(o, "mu_init", 1e-300, 1e20);
-            require_between(o, "warm_start", 0, 1);
-            require_between(o, "warm_mu_init", 1e-300, 1e20);
-            require_between(o, "seed_slsqp", 0, 1);
-            require_one_of(o, "linear_solver", {kkt_solver_choices[0], kkt_solver_choices[1]});
+            return solve_general(p, general_options_from(given), ipopt,
+                                 o.seed_slsqp ? &slsqp : nullptr);
           },
           BoundKind::polynomial};
 }

@@ -32,14 +32,21 @@ void constraints(unsigned m, double* result, unsigned n, const double* x, double
   }
 }
 
-}  // namespace
-
-Options general_slsqp_solver_defaults() {
-  return {
-      {"ftol_rel", 1e-14}, {"constraint_tol", 1e-12}, {"maxeval", 2000LL}, {"max_time_s", 10.0}};
+const std::vector<OptionField<GeneralSlsqpOptions>>& general_slsqp_fields() {
+  using G = GeneralSlsqpOptions;
+  static const std::vector<OptionField<G>> fields{
+      number_option("ftol_rel", &G::ftol_rel, 0.0, 1.0, "NLopt's ftol_rel, and its xtol_rel [-]"),
+      number_option("constraint_tol", &G::constraint_tol, 0.0, 1.0,
+                    "NLopt's tolerance of each node constraint [-]"),
+      number_option("maxeval", &G::maxeval, 1, 1e9, "NLopt's maxeval: evaluations per solve"),
+      number_option("max_time_s", &G::max_time_s, 1e-300, 1e20,
+                    "NLopt's maxtime: time per solve [s]")};
+  return fields;
 }
 
-GeneralInnerOutcome general_slsqp_solve(const Options& o, const GeneralFormulation& f,
+}  // namespace
+
+GeneralInnerOutcome general_slsqp_solve(const GeneralSlsqpOptions& o, const GeneralFormulation& f,
                                         const Eigen::VectorXd& start) {
   GeneralInnerOutcome out;
   const auto n = static_cast<unsigned>(f.size());
@@ -48,12 +55,12 @@ GeneralInnerOutcome general_slsqp_solve(const Options& o, const GeneralFormulati
     nlopt::opt opt(nlopt::LD_SLSQP, n);
     opt.set_min_objective(objective, const_cast<GeneralFormulation*>(&f));
     const std::vector<double> tolerances(static_cast<std::size_t>(f.node_count()),
-                                         option_double(o, "constraint_tol"));
+                                         o.constraint_tol);
     opt.add_inequality_mconstraint(constraints, const_cast<GeneralFormulation*>(&f), tolerances);
-    opt.set_ftol_rel(option_double(o, "ftol_rel"));
-    opt.set_xtol_rel(option_double(o, "ftol_rel"));
-    opt.set_maxeval(static_cast<int>(option_int(o, "maxeval")));
-    opt.set_maxtime(option_double(o, "max_time_s"));
+    opt.set_ftol_rel(o.ftol_rel);
+    opt.set_xtol_rel(o.ftol_rel);
+    opt.set_maxeval(o.maxeval);
+    opt.set_maxtime(o.max_time_s);
     double value = 0.0;
     nlopt::result code = nlopt::FAILURE;
     try {
@@ -83,26 +90,20 @@ MethodSpec general_poly_slsqp_method() {
   // end more than a certificate of optimality.
   GeneralOptions own_defaults;
   own_defaults.bracket_tol = 0.1;
-  Options defaults = general_option_list(own_defaults);
-  const Options own = general_slsqp_solver_defaults();
-  defaults.insert(defaults.end(), own.begin(), own.end());
+  OptionTable options = general_option_table(own_defaults);
+  const OptionTable own = option_table(general_slsqp_fields(), GeneralSlsqpOptions{});
+  options.insert(options.end(), own.begin(), own.end());
   return {"general_poly_slsqp",
           "the same degree-m problem through NLopt SLSQP: an independent bracket",
           MethodRole::bound,
           tol::method::general_poly,
-          defaults,
-          [](const Problem& p, const Options& o) {
+          options,
+          [](const Problem& p, const Options& given) {
+            const GeneralSlsqpOptions o = read_options(general_slsqp_fields(), given);
             return solve_general(
-                p, general_options_from(o),
+                p, general_options_from(given),
                 [&](const GeneralFormulation& f, const Eigen::VectorXd& start,
                     const Eigen::VectorXd&) { return general_slsqp_solve(o, f, start); });
-          },
-          [](const Options& o) {
-            check_general_options(o);
-            require_between(o, "ftol_rel", 0.0, 1.0);
-            require_between(o, "constraint_tol", 0.0, 1.0);
-            require_between(o, "maxeval", 1, 1e9);
-            require_between(o, "max_time_s", 1e-300, 1e20);
           },
           BoundKind::polynomial};
 }

@@ -8,12 +8,15 @@
 
 namespace arcverify::detail {
 
-// The solver's own options and their defaults: ftol_rel (also xtol_rel), constraint_tol,
-// maxeval, max_time_s.
-Options general_slsqp_solver_defaults();
-// SLSQP on f's nodes from start, with o's values of those options. SLSQP has no multipliers:
-// the result's mu is empty.
-GeneralInnerOutcome general_slsqp_solve(const Options& o, const GeneralFormulation& f,
+// The solver's own options (general_poly_slsqp's; general_poly's seed takes the defaults).
+struct GeneralSlsqpOptions {
+  double ftol_rel = 1e-14;        // NLopt's ftol_rel, and its xtol_rel [-]
+  double constraint_tol = 1e-12;  // NLopt's tolerance of each node constraint [-]
+  int maxeval = 2000;             // evaluations per solve
+  double max_time_s = 10.0;       // NLopt's maxtime per solve [s]
+};
+// SLSQP on f's nodes from start. SLSQP has no multipliers: the result's mu is empty.
+GeneralInnerOutcome general_slsqp_solve(const GeneralSlsqpOptions& o, const GeneralFormulation& f,
                                         const Eigen::VectorXd& start);
 
 }  // namespace arcverify::detail

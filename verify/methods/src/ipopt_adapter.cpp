@@ -4,8 +4,10 @@
 #include <IpTNLP.hpp>
 
 #include <cfloat>
+#include <climits>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "adapters.hpp"
 #include "arcverify/methods/exchange.hpp"
@@ -132,23 +134,67 @@ class ArcTnlp final : public Ipopt::TNLP {
   bool finalized_ = false;
 };
 
-// The ipopt method's options, each from its option of the same name.
-void configure(Ipopt::OptionsList& opts, const Options& o, const Formulation& formulation) {
-  opts.SetNumericValue("tol", option_double(o, "tol"));
-  opts.SetNumericValue("constr_viol_tol", option_double(o, "constr_viol_tol"));
-  opts.SetNumericValue("acceptable_tol", option_double(o, "acceptable_tol"));
-  opts.SetNumericValue("bound_relax_factor", option_double(o, "bound_relax_factor"));
-  opts.SetIntegerValue("max_iter", static_cast<int>(option_int(o, "max_iter")));
-  opts.SetNumericValue("max_cpu_time", option_double(o, "max_time_s"));
-  opts.SetStringValue("mu_strategy", option_string(o, "mu_strategy"));
-  opts.SetNumericValue("mu_init", option_double(o, "mu_init"));
-  opts.SetStringValue("nlp_scaling_method", option_string(o, "nlp_scaling_method"));
-  opts.SetIntegerValue("mumps_mem_percent", static_cast<int>(option_int(o, "mumps_mem_percent")));
-  choose_kkt_solver(opts, kkt_dimension(2, 1, formulation.node_count()),
-                    option_string(o, "linear_solver"));
+// The ipopt method's own options, each Ipopt's option of the same name but max_time_s (its
+// max_cpu_time) and linear_solver (choose_kkt_solver); the exchange's are ExchangeOptions.
+struct IpoptOptions {
+  double tol = 1e-12;               // Ipopt's tol: the scaled NLP error of convergence
+  double constr_viol_tol = 1e-13;   // Ipopt's constr_viol_tol: absolute constraint violation
+  double acceptable_tol = 1e-9;     // Ipopt's acceptable_tol: an "acceptable" stop
+  double bound_relax_factor = 0.0;  // Ipopt's: 0, no relaxation of the (absent) bounds
+  int max_iter = 200;               // Ipopt's max_iter: iterations per solve
+  double max_time_s = 10.0;         // Ipopt's max_cpu_time per solve [s]
+  std::string mu_strategy = "monotone";
+  double mu_init = 1e-6;  // the start is feasible and interior: a small barrier suffices
+  std::string nlp_scaling_method = "none";  // the shared formulation is O(1) by construction
+  int mumps_mem_percent = 1000;             // MUMPS's extra workspace, for the larger KKT systems
+  std::string linear_solver = "auto";  // dense LAPACK for small KKT systems (dense_kkt_solver.hpp)
+};
+
+// Ipopt's own domains (its options reference), so that a bad value is refused before a run
+// instead of ending every solve with an option error.
+const std::vector<OptionField<IpoptOptions>>& ipopt_fields() {
+  using I = IpoptOptions;
+  static const std::vector<OptionField<I>> fields{
+      number_option("tol", &I::tol, DBL_MIN, 1e20, "Ipopt's tol: convergence tolerance [-]"),
+      number_option("constr_viol_tol", &I::constr_viol_tol, DBL_MIN, 1e20,
+                    "Ipopt's constr_viol_tol: allowed constraint violation [-]"),
+      number_option("acceptable_tol", &I::acceptable_tol, DBL_MIN, 1e20,
+                    "Ipopt's acceptable_tol: tolerance of an acceptable stop [-]"),
+      number_option("bound_relax_factor", &I::bound_relax_factor, 0.0, 1e20,
+                    "Ipopt's bound_relax_factor: relaxation of the bounds [-]"),
+      number_option("max_iter", &I::max_iter, 0, INT_MAX, "Ipopt's max_iter: iterations per solve"),
+      number_option("max_time_s", &I::max_time_s, DBL_MIN, 1e20,
+                    "Ipopt's max_cpu_time: CPU time per solve [s]"),
+      choice_option("mu_strategy", &I::mu_strategy, {"monotone", "adaptive"},
+                    "Ipopt's mu_strategy: the barrier parameter's update"),
+      number_option("mu_init", &I::mu_init, DBL_MIN, 1e20,
+                    "Ipopt's mu_init: the first barrier parameter (the start is interior)"),
+      choice_option("nlp_scaling_method", &I::nlp_scaling_method,
+                    {"none", "user-scaling", "gradient-based", "equilibration-based"},
+                    "Ipopt's nlp_scaling_method (the formulation is O(1) already)"),
+      number_option("mumps_mem_percent", &I::mumps_mem_percent, 0, INT_MAX,
+                    "Ipopt's mumps_mem_percent: MUMPS's extra workspace [%]"),
+      choice_option("linear_solver", &I::linear_solver,
+                    {kkt_solver_choices[0], kkt_solver_choices[1]},
+                    "the KKT solver: auto (dense LAPACK for small systems, else MUMPS) or mumps")};
+  return fields;
 }
 
-InnerOutcome solve_once(const Options& o, const Formulation& formulation,
+void configure(Ipopt::OptionsList& opts, const IpoptOptions& o, const Formulation& formulation) {
+  opts.SetNumericValue("tol", o.tol);
+  opts.SetNumericValue("constr_viol_tol", o.constr_viol_tol);
+  opts.SetNumericValue("acceptable_tol", o.acceptable_tol);
+  opts.SetNumericValue("bound_relax_factor", o.bound_relax_factor);
+  opts.SetIntegerValue("max_iter", o.max_iter);
+  opts.SetNumericValue("max_cpu_time", o.max_time_s);
+  opts.SetStringValue("mu_strategy", o.mu_strategy);
+  opts.SetNumericValue("mu_init", o.mu_init);
+  opts.SetStringValue("nlp_scaling_method", o.nlp_scaling_method);
+  opts.SetIntegerValue("mumps_mem_percent", o.mumps_mem_percent);
+  choose_kkt_solver(opts, kkt_dimension(2, 1, formulation.node_count()), o.linear_solver);
+}
+
+InnerOutcome solve_once(const IpoptOptions& o, const Formulation& formulation,
                         const std::array<double, 2>& start) {
   Ipopt::SmartPtr<ArcTnlp> tnlp;
   const IpoptRun run = run_ipopt_on(
@@ -166,23 +212,6 @@ ExchangeOptions ipopt_exchange_defaults() {
   return e;
 }
 
-// Ipopt's own domains (its options reference), so that a bad value is refused before a run
-// instead of ending every solve with an option error.
-void check_ipopt_options(const Options& o) {
-  check_exchange_options(o);
-  for (const char* key : {"tol", "constr_viol_tol", "acceptable_tol", "mu_init"}) {
-    require_between(o, key, DBL_MIN, 1e20);
-  }
-  require_between(o, "bound_relax_factor", 0.0, 1e20);
-  require_int_at_least(o, "max_iter", 0);
-  require_between(o, "max_time_s", DBL_MIN, 1e20);
-  require_one_of(o, "mu_strategy", {"monotone", "adaptive"});
-  require_one_of(o, "nlp_scaling_method",
-                 {"none", "user-scaling", "gradient-based", "equilibration-based"});
-  require_int_at_least(o, "mumps_mem_percent", 0);
-  require_one_of(o, "linear_solver", {kkt_solver_choices[0], kkt_solver_choices[1]});
-}
-
 }  // namespace
 
 std::string ipopt_version() {
@@ -190,31 +219,22 @@ std::string ipopt_version() {
 }
 
 MethodSpec ipopt_method() {
-  Options defaults = exchange_option_list(ipopt_exchange_defaults());
-  const Options own{{"tol", 1e-12},
-                    {"constr_viol_tol", 1e-13},
-                    {"acceptable_tol", 1e-9},
-                    {"bound_relax_factor", 0.0},
-                    {"max_iter", 200LL},
-                    {"max_time_s", 10.0},
-                    {"mu_strategy", std::string("monotone")},
-                    {"mu_init", 1e-6},
-                    {"nlp_scaling_method", std::string("none")},
-                    {"mumps_mem_percent", 1000LL},
-                    {"linear_solver", std::string("auto")}};
-  defaults.insert(defaults.end(), own.begin(), own.end());
+  OptionTable options = exchange_option_table(ipopt_exchange_defaults());
+  const OptionTable own = option_table(ipopt_fields(), IpoptOptions{});
+  options.insert(options.end(), own.begin(), own.end());
   return {"ipopt",
           "Ipopt 3.11 interior point, exact Hessian, two variables with the equality; a dense "
           "KKT solver (LAPACK) for small systems",
           MethodRole::optimizer,
           tol::method::ipopt,
-          defaults,
+          options,
           [](const Problem& p, const Options& o) {
-            return solve_with_exchange(
-                p, exchange_options_from(o),
-                [&](const Formulation& f, const auto& start) { return solve_once(o, f, start); });
+            const IpoptOptions ipopt = read_options(ipopt_fields(), o);
+            return solve_with_exchange(p, exchange_options_from(o),
+                                       [&](const Formulation& f, const auto& start) {
+                                         return solve_once(ipopt, f, start);
+                                       });
           },
-          check_ipopt_options,
           std::nullopt};
 }
 

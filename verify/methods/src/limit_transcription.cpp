@@ -9,9 +9,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "adapters.hpp"
@@ -189,26 +191,50 @@ double max_ratio(const Transcription& t, const std::vector<double>& y) {
   return std::sqrt(worst) / t.kappa() * (1.0 + 8 * std::numeric_limits<double>::epsilon());
 }
 
-// limit_transcription's options, each from its option of the same name.
-void configure(Ipopt::OptionsList& opts, const Options& o) {
-  opts.SetNumericValue("tol", option_double(o, "tol"));
-  opts.SetNumericValue("constr_viol_tol", option_double(o, "tol"));
+struct TranscriptionOptions {
+  int intervals = 200;       // N: u piecewise constant on N intervals
+  double tol = 1e-10;        // Ipopt's tol and constr_viol_tol [-]
+  int max_iter = 1000;       // Ipopt's max_iter
+  double max_time_s = 30.0;  // Ipopt's max_cpu_time [s]
+  // Monotone from 1e-2: with adaptive, Ipopt can end in restoration or at its iteration limit on
+  // this problem (at kappa = 9 and 16, for two).
+  std::string mu_strategy = "monotone";
+  double mu_init = 1e-2;
+};
+
+const std::vector<OptionField<TranscriptionOptions>>& transcription_fields() {
+  using T = TranscriptionOptions;
+  static const std::vector<OptionField<T>> fields{
+      number_option("intervals", &T::intervals, 2, 1e6, "N: u piecewise constant on N intervals"),
+      number_option("tol", &T::tol, 1e-300, 1.0, "Ipopt's tol and constr_viol_tol [-]"),
+      number_option("max_iter", &T::max_iter, 0, INT_MAX, "Ipopt's max_iter"),
+      number_option("max_time_s", &T::max_time_s, 1e-300, 1e20, "Ipopt's max_cpu_time [s]"),
+      choice_option("mu_strategy", &T::mu_strategy, {"monotone", "adaptive"},
+                    "Ipopt's mu_strategy: the barrier parameter's update"),
+      number_option("mu_init", &T::mu_init, 1e-300, 1e20, "Ipopt's mu_init")};
+  return fields;
+}
+
+void configure(Ipopt::OptionsList& opts, const TranscriptionOptions& o) {
+  opts.SetNumericValue("tol", o.tol);
+  opts.SetNumericValue("constr_viol_tol", o.tol);
   opts.SetNumericValue("bound_relax_factor", 0.0);
-  opts.SetIntegerValue("max_iter", static_cast<int>(option_int(o, "max_iter")));
-  opts.SetNumericValue("max_cpu_time", option_double(o, "max_time_s"));
-  opts.SetStringValue("mu_strategy", option_string(o, "mu_strategy"));
-  opts.SetNumericValue("mu_init", option_double(o, "mu_init"));
+  opts.SetIntegerValue("max_iter", o.max_iter);
+  opts.SetNumericValue("max_cpu_time", o.max_time_s);
+  opts.SetStringValue("mu_strategy", o.mu_strategy);
+  opts.SetNumericValue("mu_init", o.mu_init);
   opts.SetStringValue("nlp_scaling_method", "none");
 }
 
-MethodResult transcribe(const Problem& problem, const Options& o) {
+MethodResult transcribe(const Problem& problem, const Options& given) {
+  const TranscriptionOptions o = read_options(transcription_fields(), given);
   try {
     validate(problem);
   } catch (const InvalidInput& e) {
     return invalid_result("", e);  // run_method names the method
   }
   MethodResult r;
-  const int intervals = static_cast<int>(option_int(o, "intervals"));
+  const int intervals = o.intervals;
   const Transcription t(kappa(problem), intervals);
   Ipopt::SmartPtr<TranscriptionTnlp> tnlp;
   const IpoptRun run = run_ipopt_on(
@@ -248,23 +274,8 @@ MethodSpec limit_transcription_method() {
           "derivatives): a certified lower bound",
           MethodRole::bound,
           tol::method::limit_transcription,
-          {{"intervals", 200LL},
-           {"tol", 1e-10},
-           {"max_iter", 1000LL},
-           {"max_time_s", 30.0},
-           // Monotone from 1e-2: with adaptive, Ipopt can end in restoration or at its
-           // iteration limit on this problem (at kappa = 9 and 16, for two).
-           {"mu_strategy", std::string("monotone")},
-           {"mu_init", 1e-2}},
+          option_table(transcription_fields(), TranscriptionOptions{}),
           transcribe,
-          [](const Options& o) {
-            require_between(o, "intervals", 2, 1e6);
-            require_between(o, "tol", 1e-300, 1.0);
-            require_int_at_least(o, "max_iter", 0);
-            require_between(o, "max_time_s", 1e-300, 1e20);
-            require_one_of(o, "mu_strategy", {"monotone", "adaptive"});
-            require_between(o, "mu_init", 1e-300, 1e20);
-          },
           BoundKind::transcription};
 }
 

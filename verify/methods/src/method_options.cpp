@@ -1,15 +1,13 @@
 #include "arcverify/methods/method_options.hpp"
 
-#include <fmt/format.h>
-#include <fmt/ranges.h>
-
 #include <algorithm>
-#include <climits>
 #include <cmath>
 #include <exception>
 #include <stdexcept>
+#include <utility>
 
 #include "arcverify/methods/catalogue.hpp"
+#include "arcverify/methods/typed_override.hpp"
 
 namespace arcverify {
 namespace {
@@ -51,6 +49,47 @@ const OptionValue& typed_option(const Options& options, std::string_view key, st
 
 }  // namespace
 
+namespace {
+
+// The method and its row of `key`; InvalidInput "WHERE: ..." naming the unknown method or key.
+std::pair<const MethodSpec*, const OptionRow*> method_row(const std::string& method,
+                                                          const std::string& key,
+                                                          const std::string& where) {
+  const MethodSpec* spec = find_method(method);
+  if (!spec) throw InvalidInput(where + ": unknown method '" + method + "'");
+  const OptionRow* row = find_row(spec->options, key);
+  if (!row) {
+    std::string known;
+    for (const auto& r : spec->options) known += (known.empty() ? "" : ", ") + r.key;
+    throw InvalidInput(where + ": method " + method + " has no option '" + key +
+                       "'; it has: " + (known.empty() ? std::string("none") : known));
+  }
+  return {spec, row};
+}
+
+// Sets the override if the method's options with it pass check_options; else leaves
+// `overrides` as it was and throws "WHERE: why".
+void set_checked(OptionOverrides& overrides, const MethodSpec& spec, const std::string& key,
+                 const OptionValue& value, const std::string& where) {
+  OptionOverrides tried = overrides;
+  auto& list = tried[spec.name];
+  const auto it =
+      std::find_if(list.begin(), list.end(), [&](const auto& kv) { return kv.first == key; });
+  if (it != list.end()) {
+    it->second = value;
+  } else {
+    list.emplace_back(key, value);
+  }
+  try {
+    check_options(spec.options, merged_options(spec, tried), spec.name);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(where + ": " + e.what());
+  }
+  overrides = std::move(tried);
+}
+
+}  // namespace
+
 void add_override(OptionOverrides& overrides, std::string_view assignment) {
   const std::size_t eq = assignment.find('=');
   const std::size_t dot = assignment.find('.');
@@ -59,37 +98,34 @@ void add_override(OptionOverrides& overrides, std::string_view assignment) {
   }
   const std::string method(assignment.substr(0, dot));
   const std::string key(assignment.substr(dot + 1, eq - dot - 1));
-  const std::string_view value = assignment.substr(eq + 1);
-  const MethodSpec* spec = find_method(method);
-  if (!spec)
-    throw InvalidInput("option '" + std::string(assignment) + "': unknown method '" + method + "'");
-  const OptionValue* like = find_option(spec->defaults, key);
-  if (!like) {
-    std::string known;
-    for (const auto& [k, v] : spec->defaults) known += (known.empty() ? "" : ", ") + k;
-    throw InvalidInput("option '" + std::string(assignment) + "': method " + method +
-                       " has no option '" + key +
-                       "'; it has: " + (known.empty() ? std::string("none") : known));
+  const std::string where = "option '" + std::string(assignment) + "'";
+  const auto [spec, row] = method_row(method, key, where);
+  const OptionValue parsed = parse_like(row->value, assignment.substr(eq + 1), method + "." + key);
+  set_checked(overrides, *spec, key, parsed, where);
+}
+
+void add_override(OptionOverrides& overrides, std::string_view method, std::string_view key,
+                  const OptionValue& value) {
+  const std::string name = std::string(method) + "." + std::string(key);
+  const std::string where = "option '" + name + "'";
+  const auto [spec, row] = method_row(std::string(method), std::string(key), where);
+  OptionValue typed = value;
+  if (std::holds_alternative<double>(row->value) && std::holds_alternative<long long>(value)) {
+    typed = static_cast<double>(std::get<long long>(value));
   }
-  auto& list = overrides[method];
-  const OptionValue parsed = parse_like(*like, value, method + "." + key);
-  const auto it =
-      std::find_if(list.begin(), list.end(), [&](const auto& kv) { return kv.first == key; });
-  if (it != list.end()) {
-    it->second = parsed;
-  } else {
-    list.emplace_back(key, parsed);
+  const auto* d = std::get_if<double>(&typed);
+  if (typed.index() != row->value.index() || (d && !std::isfinite(*d))) {
+    throw InvalidInput(where + ": must be " +
+                       (std::holds_alternative<long long>(row->value) ? "an integer"
+                        : std::holds_alternative<double>(row->value)  ? "a finite number"
+                                                                      : "a string") +
+                       ", got " + value_text(value));
   }
-  if (!spec->check) return;
-  try {
-    spec->check(merged_options(*spec, overrides));
-  } catch (const InvalidInput& e) {
-    throw InvalidInput("option '" + std::string(assignment) + "': " + e.what());
-  }
+  set_checked(overrides, *spec, std::string(key), typed, where);
 }
 
 Options merged_options(const MethodSpec& spec, const OptionOverrides& overrides) {
-  Options merged = spec.defaults;
+  Options merged = default_options(spec.options);
   const auto it = overrides.find(spec.name);
   if (it == overrides.end()) return merged;
   for (const auto& [key, value] : it->second) {
@@ -110,31 +146,6 @@ long long option_int(const Options& options, std::string_view key) {
 
 std::string option_string(const Options& options, std::string_view key) {
   return std::get<std::string>(typed_option(options, key, 2, "a string"));
-}
-
-void require_between(const Options& options, std::string_view key, double lo, double hi) {
-  const OptionValue* v = find_option(options, key);
-  if (!v || std::holds_alternative<std::string>(*v)) {
-    throw std::logic_error("method option '" + std::string(key) + "' missing or not a number");
-  }
-  const double x = std::holds_alternative<long long>(*v)
-                       ? static_cast<double>(std::get<long long>(*v))
-                       : std::get<double>(*v);
-  if (!(x >= lo && x <= hi)) {
-    throw InvalidInput(fmt::format("{} must be in [{:g}, {:g}], got {:g}", key, lo, hi, x));
-  }
-}
-
-void require_int_at_least(const Options& options, std::string_view key, long long lo) {
-  require_between(options, key, static_cast<double>(lo), INT_MAX);
-}
-
-void require_one_of(const Options& options, std::string_view key,
-                    const std::vector<std::string>& allowed) {
-  const std::string value = option_string(options, key);
-  if (std::find(allowed.begin(), allowed.end(), value) != allowed.end()) return;
-  throw InvalidInput(
-      fmt::format("{} must be one of {}, got '{}'", key, fmt::join(allowed, ", "), value));
 }
 
 }  // namespace arcverify

@@ -38,7 +38,7 @@ void add_variant(const VariantSpec& spec) {
   OptionOverrides overrides;
   for (const auto& a : spec.assignments) add_override(overrides, spec.base + "." + a);
   MethodSpec variant = *base;
-  variant.defaults = merged_options(*base, overrides);
+  variant.options = with_defaults(base->options, merged_options(*base, overrides));
   variant.name = spec.name;
   std::string changed;
   for (const auto& a : spec.assignments) changed += (changed.empty() ? "" : ", ") + a;

@@ -4,6 +4,8 @@
 // The solve itself is nlopt_driver.hpp's.
 #include <algorithm>
 #include <cfloat>
+#include <climits>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -33,40 +35,80 @@ const std::vector<AlgorithmNeeds>& algorithm_needs() {
   return table;
 }
 
-// Every NLopt method's options but the algorithm's name.
-void check_common_options(const Options& o) {
-  check_exchange_options(o);
-  for (const char* key : {"constraint_tol", "ftol_rel", "xtol_rel", "local_ftol_rel",
-                          "local_xtol_rel", "restart_inactive"}) {
-    if (has_option(o, key)) require_between(o, key, 0.0, 1.0);
-  }
-  for (const char* key : {"max_time_s", "box", "initial_step"}) {
-    if (has_option(o, key)) require_between(o, key, DBL_MIN, 1e20);
-  }
-  require_int_at_least(o, "maxeval", 1);
-  require_between(o, "restarts", 0, 1000);
-  for (const char* key :
-       {"inner_maxeval", "dual_maxeval", "population", "seed", "population_up_to_degree"}) {
-    if (has_option(o, key)) require_int_at_least(o, key, 0);
-  }
-  if (has_option(o, "node_constraints")) require_one_of(o, "node_constraints", {"max", "each"});
+// Every option an NLopt method may carry but the exchange's: its allowed range or values and
+// meaning (NLopt's own domains, so that a bad value is refused before a run). The allowed
+// algorithms are the method's (allowed_algorithms).
+const OptionTable& nlopt_rows() {
+  auto number = [](const char* key, double min, double max, const char* meaning) {
+    OptionRow row;
+    row.key = key;
+    row.min = min;
+    row.max = max;
+    row.meaning = meaning;
+    return row;
+  };
+  auto choice = [](const char* key, std::vector<std::string> allowed, const char* meaning) {
+    OptionRow row;
+    row.key = key;
+    row.allowed = std::move(allowed);
+    row.meaning = meaning;
+    return row;
+  };
+  static const OptionTable rows{
+      number("restarts", 0, 1000, "fresh starts from a stalled point at most"),
+      number("restart_inactive", 0.0, 1.0,
+             "a stop with every node constraint below -restart_inactive is a stall [-]"),
+      choice("algorithm", {}, "the NLopt algorithm (one that takes this method's options)"),
+      choice("local_algorithm", {"LD_LBFGS", "LD_SLSQP", "LD_MMA", "LD_CCSAQ"},
+             "AUGLAG's local optimizer"),
+      number("constraint_tol", 0.0, 1.0, "NLopt's tolerance of each constraint [-]"),
+      number("ftol_rel", 0.0, 1.0, "NLopt's ftol_rel [-]"),
+      number("xtol_rel", 0.0, 1.0, "NLopt's xtol_rel [-]"),
+      number("local_ftol_rel", 0.0, 1.0, "the local optimizer's ftol_rel [-]"),
+      number("local_xtol_rel", 0.0, 1.0, "the local optimizer's xtol_rel [-]"),
+      number("maxeval", 1, INT_MAX, "NLopt's maxeval per solve (the local optimizer's too)"),
+      number("max_time_s", DBL_MIN, 1e20, "NLopt's maxtime per solve [s]"),
+      number("box", DBL_MIN, 1e20, "bounds of the scaled variables: y2 in [0, box] [-]"),
+      number("initial_step", DBL_MIN, 1e20, "NLopt's initial step of a derivative-free method [-]"),
+      number("inner_maxeval", 0, INT_MAX, "MMA's inner iterations (0: unlimited)"),
+      number("dual_maxeval", 0, INT_MAX, "MMA's dual subproblem's evaluations"),
+      choice("node_constraints", {"max", "each"},
+             "the nodes as one constraint, their maximum, or each apart"),
+      number("seed", 0, INT_MAX, "nlopt::srand before every solve of a global method"),
+      number("population", 0, INT_MAX, "ISRES's population (0: NLopt's 20 (n + 1))"),
+      number("population_up_to_degree", 0, INT_MAX,
+             "above this degree n the population is NLopt's (population_for_degree)")};
+  return rows;
 }
 
-std::function<void(const Options&)> options_check(NloptForm form) {
-  return [form](const Options& o) {
-    std::vector<std::string> allowed;
-    for (const auto& a : algorithm_needs()) {
-      const bool carried = std::all_of(a.keys.begin(), a.keys.end(),
-                                       [&](const char* key) { return has_option(o, key); });
-      if (carried && (a.takes_equality || form == NloptForm::one_variable))
-        allowed.emplace_back(a.name);
-    }
-    require_one_of(o, "algorithm", allowed);
-    if (has_option(o, "local_algorithm")) {
-      require_one_of(o, "local_algorithm", {"LD_LBFGS", "LD_SLSQP", "LD_MMA", "LD_CCSAQ"});
-    }
-    check_common_options(o);
-  };
+// A method's table: the exchange's rows, then each of `defaults` as a row of nlopt_rows() with
+// its value, the algorithm's row allowing `algorithms` and, where given, the local algorithm's
+// `local`.
+OptionTable nlopt_table(const ExchangeOptions& exchange, const Options& defaults,
+                        const std::vector<std::string>& algorithms,
+                        const std::vector<std::string>& local) {
+  OptionTable table = exchange_option_table(exchange);
+  for (const auto& [key, value] : defaults) {
+    const OptionRow* row = find_row(nlopt_rows(), key);
+    if (!row) throw std::logic_error("NLopt option '" + key + "' has no row in nlopt_rows");
+    table.push_back(*row);
+    table.back().value = value;
+    if (key == "algorithm") table.back().allowed = algorithms;
+    if (key == "local_algorithm" && !local.empty()) table.back().allowed = local;
+  }
+  return table;
+}
+
+// The algorithms a method whose options are `carried` may be switched to.
+std::vector<std::string> allowed_algorithms(const Options& carried, NloptForm form) {
+  std::vector<std::string> allowed;
+  for (const auto& a : algorithm_needs()) {
+    const bool has_all = std::all_of(a.keys.begin(), a.keys.end(),
+                                     [&](const char* key) { return has_option(carried, key); });
+    if (has_all && (a.takes_equality || form == NloptForm::one_variable))
+      allowed.emplace_back(a.name);
+  }
+  return allowed;
 }
 
 // ISRES's population of 25 (not NLopt's 20 (n + 1) = 40) spends the same evaluations in more
@@ -86,19 +128,22 @@ Options population_for_degree(const Options& o, int n) {
 
 // One NLopt method: its exchange options (the shared defaults with its departures), then the
 // restart options, then the algorithm's own.
+// `algorithms` and `local`: the allowed algorithm and local optimizer where the method fixes them
+// (nlopt:NAME); empty: any its options fit.
 MethodSpec make_method(const NloptShape& shape, MethodTolerance tolerance,
-                       const ExchangeOptions& exchange, Options algorithm_options) {
+                       const ExchangeOptions& exchange, Options algorithm_options,
+                       std::vector<std::string> algorithms = {},
+                       const std::vector<std::string>& local = {}) {
   // A stochastic global method is not restarted: its budget is its stop.
   const long long restarts = shape.maxeval_is_normal_stop ? 0 : 3;
-  Options defaults = exchange_option_list(exchange);
-  defaults.emplace_back("restarts", restarts);
-  defaults.emplace_back("restart_inactive", 1e-6);
+  Options defaults{{"restarts", restarts}, {"restart_inactive", 1e-6}};
   for (auto& option : algorithm_options) defaults.push_back(std::move(option));
+  if (algorithms.empty()) algorithms = allowed_algorithms(defaults, shape.form);
   return {shape.method,
           shape.description,
           MethodRole::optimizer,
           tolerance,
-          defaults,
+          nlopt_table(exchange, defaults, algorithms, local),
           [shape](const Problem& p, const Options& given) {
             const Options o = population_for_degree(given, p.n);
             return solve_with_exchange(p, exchange_options_from(o),
@@ -106,7 +151,6 @@ MethodSpec make_method(const NloptShape& shape, MethodTolerance tolerance,
                                          return nlopt_inner_solve(shape, o, f, start);
                                        });
           },
-          options_check(shape.form),
           std::nullopt};
 }
 
@@ -202,20 +246,15 @@ MethodSpec nlopt_algorithm_method(const std::string& method) {
   const NloptForm form = a->equality && a->gradient && !a->needs_local ? NloptForm::two_variables
                                                                        : NloptForm::one_variable;
   const Family family = family_of(*a);
-  MethodSpec spec = make_method({"", "", form, a->global}, family.tolerance, family.exchange,
-                                algorithm_defaults(*a));
+  // The method is its algorithm; its local optimizer one that takes its constraints.
+  MethodSpec spec =
+      make_method({"", "", form, a->global}, family.tolerance, family.exchange,
+                  algorithm_defaults(*a), {name}, local_algorithms(a->local_needs_inequality));
   spec.name = method;
   spec.description = std::string("NLopt ") + name + ", " +
                      (form == NloptForm::two_variables ? "two variables with the equality"
                                                        : "one variable after eliminating lambda1") +
                      (a->needs_local ? ", local optimizer by option local_algorithm" : "");
-  const bool local_inequality = a->local_needs_inequality;
-  spec.check = [local_inequality, name](const Options& o) {
-    require_one_of(o, "algorithm", {name});  // the method is its algorithm
-    if (has_option(o, "local_algorithm"))
-      require_one_of(o, "local_algorithm", local_algorithms(local_inequality));
-    check_common_options(o);
-  };
   return spec;
 }
 

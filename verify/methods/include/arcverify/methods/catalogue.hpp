@@ -1,6 +1,6 @@
 #pragma once
-// Every method arcverify runs, by name, with its role, its tolerance, its options and their
-// defaults. Callers ask a method's role, never compare its name.
+// Every method arcverify runs, by name, with its role, its tolerance and its option table. Callers
+// ask a method's role, never compare its name.
 #include <deque>
 #include <functional>
 #include <optional>
@@ -11,6 +11,7 @@
 #include "arcverify/methods/best_possible.hpp"
 #include "arcverify/methods/method_options.hpp"
 #include "arcverify/methods/method_tolerances.hpp"
+#include "arcverify/methods/option_table.hpp"
 #include "arcverify/results/method_result.hpp"
 #include "arcverify/solver/problem.hpp"
 
@@ -30,13 +31,12 @@ struct MethodSpec {
   std::string description;  // one line
   MethodRole role = MethodRole::optimizer;
   std::optional<MethodTolerance> tolerance;  // against the reference; none for `printed`
-  Options defaults;                          // every option the method takes, with its default
+  // Every option the method takes: its default, its allowed range or values and its meaning.
+  // Overrides are checked against it (check_options) before anything runs.
+  OptionTable options;
   // Runs the method with a complete option set (defaults merged with overrides). Never throws
   // for a valid problem: failures are statuses.
   std::function<MethodResult(const Problem&, const Options&)> run;
-  // Refuses an option set the method cannot run with (InvalidInput naming the option and what
-  // is allowed), before anything runs; empty: every value of the default's type is allowed.
-  std::function<void(const Options&)> check;
   // Role bound only: what it answers (best_possible.hpp).
   std::optional<BoundKind> bound;
 };

@@ -1,7 +1,7 @@
 #pragma once
 // The options of the exchange method (docs/design.md §2.6), defined once: every optimizer starts
 // from these defaults, states its own departures from them by name, and echoes all of them.
-#include "arcverify/results/method_result.hpp"
+#include "arcverify/methods/option_table.hpp"
 
 namespace arcverify {
 
@@ -21,12 +21,11 @@ struct ExchangeOptions {
   int scale_samples = 8;
 };
 
-// The options as echoed, in this order: nodes, max_rounds, start, start_exchange,
-// feasibility_tol, active_tol, scale_samples.
-Options exchange_option_list(const ExchangeOptions& options);
+// The exchange's rows of an optimizer's option table, with `defaults` (the method's own), in the
+// order echoed: nodes, max_rounds, start, start_exchange, feasibility_tol, active_tol,
+// scale_samples.
+OptionTable exchange_option_table(const ExchangeOptions& defaults);
 // Reads them back from a complete option set.
 ExchangeOptions exchange_options_from(const Options& options);
-// Refuses values the exchange method cannot run with (InvalidInput naming the option).
-void check_exchange_options(const Options& options);
 
 }  // namespace arcverify

@@ -4,8 +4,8 @@
 //   [variants.ipopt_adaptive]
 //   method = "ipopt"
 //   options = { mu_strategy = "adaptive" }
-// It keeps the base method's role, tolerance and check; its options are checked as the base's
-// would be, and -o NAME.key=value overrides them as for any method.
+// It keeps the base method's role, tolerance and option table (its defaults changed); its options
+// are checked as the base's would be, and -o NAME.key=value overrides them as for any method.
 #include <string>
 #include <vector>
 
