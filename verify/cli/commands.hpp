@@ -35,6 +35,7 @@ void add_history_command(CLI::App& app, std::function<int()>& run);
 void add_bundle_command(CLI::App& app, std::function<int()>& run);
 void add_reproduce_command(CLI::App& app, std::function<int()>& run);
 void add_checks_command(CLI::App& app, std::function<int()>& run);
+void add_options_command(CLI::App& app, std::function<int()>& run);
 void add_completion_command(CLI::App& app, std::function<int()>& run);
 
 // Shared by sweep and run (sweep_settings.cpp): each option declared once, here.
