@@ -50,65 +50,64 @@ Status to_status(nlopt::result r, bool maxeval_is_normal_stop) {
 
 // The problem on the node set (objective, constraints, bounds from the problem's own scale:
 // U bounds theta2*, so y2* <= 1 and y1* in [-1, 0]) and every stopping rule, all from options.
-void define_problem(nlopt::opt& opt, bool two_variables, const Options& o, const Formulation& f,
-                    NloptCallback& cb) {
+void define_problem(nlopt::opt& opt, bool two_variables, const NloptOptions& o,
+                    const Formulation& f, NloptCallback& cb) {
   const unsigned dim = two_variables ? 2 : 1;
-  const double box = option_double(o, "box");
+  const double box = o.box;
   opt.set_lower_bounds(std::vector<double>(dim, two_variables ? -box : 0.0));
   opt.set_upper_bounds(std::vector<double>(dim, box));
-  const std::vector<double> tolerances(f.node_count(), option_double(o, "constraint_tol"));
+  const std::vector<double> tolerances(f.node_count(), o.constraint_tol);
   if (two_variables) {
     opt.set_min_objective(nlopt_objective_2d, &cb);
-    opt.add_equality_constraint(nlopt_equality_2d, &cb, option_double(o, "constraint_tol"));
+    opt.add_equality_constraint(nlopt_equality_2d, &cb, o.constraint_tol);
     opt.add_inequality_mconstraint(nlopt_inequalities_2d, &cb, tolerances);
-  } else if (!takes_vector_constraints(*find_nlopt_algorithm(option_string(o, "algorithm")))) {
+  } else if (!takes_vector_constraints(*find_nlopt_algorithm(o.algorithm))) {
     opt.set_min_objective(nlopt_objective_1d, &cb);
     cb.nodes.clear();
     for (int j = 0; j < f.node_count(); ++j) cb.nodes.push_back({&cb, j});
     for (auto& ref : cb.nodes)
-      opt.add_inequality_constraint(nlopt_inequality_1d_scalar, &ref,
-                                    option_double(o, "constraint_tol"));
-  } else if (has_option(o, "node_constraints") && option_string(o, "node_constraints") == "max") {
+      opt.add_inequality_constraint(nlopt_inequality_1d_scalar, &ref, o.constraint_tol);
+  } else if (o.node_constraints == "max") {
     opt.set_min_objective(nlopt_objective_1d, &cb);
-    opt.add_inequality_constraint(nlopt_node_maximum_1d, &cb, option_double(o, "constraint_tol"));
+    opt.add_inequality_constraint(nlopt_node_maximum_1d, &cb, o.constraint_tol);
   } else {
     opt.set_min_objective(nlopt_objective_1d, &cb);
     opt.add_inequality_mconstraint(nlopt_inequalities_1d, &cb, tolerances);
   }
-  opt.set_ftol_rel(option_double(o, "ftol_rel"));
-  opt.set_xtol_rel(option_double(o, "xtol_rel"));
-  opt.set_maxeval(static_cast<int>(option_int(o, "maxeval")));
-  opt.set_maxtime(option_double(o, "max_time_s"));
+  opt.set_ftol_rel(o.ftol_rel);
+  opt.set_xtol_rel(o.xtol_rel);
+  opt.set_maxeval(o.maxeval);
+  opt.set_maxtime(o.max_time_s);
 }
 
 // What one algorithm needs beyond the common options, by what it is (nlopt_algorithms.hpp) and
 // the options its method carries.
 void set_algorithm_options(nlopt::opt& opt, const std::string& algorithm, unsigned dim,
-                           const Options& o) {
+                           const NloptOptions& o) {
   const NloptAlgorithm& a = *find_nlopt_algorithm(algorithm);
-  if (has_option(o, "initial_step")) {
-    opt.set_initial_step(std::vector<double>(dim, option_double(o, "initial_step")));
+  if (o.initial_step) {
+    opt.set_initial_step(std::vector<double>(dim, *o.initial_step));
   }
-  if (has_option(o, "inner_maxeval")) {
+  if (o.inner_maxeval) {
     // The MMA dual subproblem is itself an optimization; with the nodes apart
     // (node_constraints = each) it is degenerate at the switch and, left unbounded, takes
     // seconds.
-    opt.set_param("inner_maxeval", static_cast<double>(option_int(o, "inner_maxeval")));
-    opt.set_param("dual_maxeval", static_cast<double>(option_int(o, "dual_maxeval")));
+    opt.set_param("inner_maxeval", static_cast<double>(*o.inner_maxeval));
+    opt.set_param("dual_maxeval", static_cast<double>(o.dual_maxeval));
   }
   if (a.needs_local) {
-    nlopt::opt local(algorithm_by_name(option_string(o, "local_algorithm")), dim);
-    local.set_ftol_rel(option_double(o, "local_ftol_rel"));
-    local.set_xtol_rel(option_double(o, "local_xtol_rel"));
-    local.set_maxeval(static_cast<int>(option_int(o, "maxeval")));
+    nlopt::opt local(algorithm_by_name(o.local_algorithm), dim);
+    local.set_ftol_rel(o.local_ftol_rel);
+    local.set_xtol_rel(o.local_xtol_rel);
+    local.set_maxeval(o.maxeval);
     opt.set_local_optimizer(local);
   }
-  if (has_option(o, "seed")) {
+  if (o.seed) {
     // NLopt's generator is global: seed it right before each solve for reproducibility.
-    nlopt::srand(static_cast<unsigned long>(option_int(o, "seed")));
+    nlopt::srand(static_cast<unsigned long>(*o.seed));
   }
-  if (has_option(o, "population")) {
-    if (const long long population = option_int(o, "population"); population > 0) {
+  if (o.population) {
+    if (const int population = *o.population; population > 0) {
       opt.set_population(static_cast<unsigned>(population));
     }
   }
@@ -122,11 +121,11 @@ struct Stop {
 // A stop on roundoff or a failed line search leaves a usable x; a fresh start from there (new
 // quasi-Newton model, new penalty) usually gets past it. Up to `restarts` times.
 Stop optimize_with_restarts(nlopt::opt& opt, std::vector<double>& x, bool two_variables,
-                            const Options& o, const Formulation& f) {
+                            const NloptOptions& o, const Formulation& f) {
   Stop stop;
   double value = 0.0;
-  const long long restarts = option_int(o, "restarts");
-  for (long long attempt = 0; attempt <= restarts; ++attempt) {
+  const int restarts = o.restarts;
+  for (int attempt = 0; attempt <= restarts; ++attempt) {
     stop.thrown.clear();
     try {
       stop.code = opt.optimize(x, value);
@@ -142,14 +141,13 @@ Stop optimize_with_restarts(nlopt::opt& opt, std::vector<double>& x, bool two_va
     const bool stalled = stop.code == nlopt::ROUNDOFF_LIMITED || stop.code == nlopt::FAILURE;
     // A stop with every node constraint clearly inactive is a stall, not an optimum: at the
     // optimum of this problem some node binds.
-    if (!stalled && most_active(f, x, two_variables) >= -option_double(o, "restart_inactive"))
-      break;
+    if (!stalled && most_active(f, x, two_variables) >= -o.restart_inactive) break;
   }
   return stop;
 }
 
 // `stopped`, where given, receives NLopt's own result code (FAILURE if it never ran).
-InnerOutcome solve_once(const NloptShape& shape, const Options& o, const Formulation& f,
+InnerOutcome solve_once(const NloptShape& shape, const NloptOptions& o, const Formulation& f,
                         const std::array<double, 2>& start, nlopt::result* stopped = nullptr) {
   InnerOutcome out;
   NloptCallback cb{&f, 0, {}};
@@ -159,7 +157,7 @@ InnerOutcome solve_once(const NloptShape& shape, const Options& o, const Formula
       two_variables ? std::vector<double>{start[0], start[1]} : std::vector<double>{start[1]};
   Stop stop;
   try {
-    const std::string algorithm = option_string(o, "algorithm");
+    const std::string algorithm = o.algorithm;
     nlopt::opt opt(algorithm_by_name(algorithm), dim);
     define_problem(opt, two_variables, o, f, cb);
     set_algorithm_options(opt, algorithm, dim, o);
@@ -201,19 +199,16 @@ std::string nlopt_version() {
 // the maximum changes node; if that happens right at the optimum it creeps there (6 of 1,010
 // random cases: within 2e-9, but out of evaluations). From that point, the nodes apart finish
 // it in a few dozen evaluations; their degenerate dual (the switch) is not met on these cases.
-InnerOutcome nlopt_inner_solve(const NloptShape& shape, const Options& o, const Formulation& f,
+InnerOutcome nlopt_inner_solve(const NloptShape& shape, const NloptOptions& o, const Formulation& f,
                                const std::array<double, 2>& start) {
   nlopt::result code = nlopt::FAILURE;
   InnerOutcome first = solve_once(shape, o, f, start, &code);
-  const bool as_maximum =
-      has_option(o, "node_constraints") && option_string(o, "node_constraints") == "max";
+  const bool as_maximum = o.node_constraints == "max";
   if (!as_maximum || !first.point_usable || code != nlopt::MAXEVAL_REACHED) {
     return first;
   }
-  Options apart = o;
-  for (auto& [key, value] : apart) {
-    if (key == "node_constraints") value = std::string("each");
-  }
+  NloptOptions apart = o;
+  apart.node_constraints = "each";
   InnerOutcome second = solve_once(shape, apart, f, first.y);
   second.evaluations += first.evaluations;
   second.iterations += first.iterations;

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cfloat>
 #include <climits>
+#include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -35,53 +37,76 @@ const std::vector<AlgorithmNeeds>& algorithm_needs() {
   return table;
 }
 
-// Every option an NLopt method may carry but the exchange's: its allowed range or values and
-// meaning (NLopt's own domains, so that a bad value is refused before a run). The allowed
-// algorithms are the method's (allowed_algorithms).
-const OptionTable& nlopt_rows() {
-  auto number = [](const char* key, double min, double max, const char* meaning) {
-    OptionRow row;
-    row.key = key;
-    row.min = min;
-    row.max = max;
-    row.meaning = meaning;
-    return row;
+// A row bound to an optional field: set where the method carries the option.
+template <class T>
+OptionField<NloptOptions> optional_option(const char* key, std::optional<T> NloptOptions::*member,
+                                          double min, double max, const char* meaning) {
+  OptionField<NloptOptions> f;
+  f.row.key = key;
+  f.row.min = min;
+  f.row.max = max;
+  f.row.meaning = meaning;
+  f.set = [member](NloptOptions& s, const OptionValue& v) {
+    T value{};
+    if (!from_option_value(value, v)) return false;
+    s.*member = value;
+    return true;
   };
-  auto choice = [](const char* key, std::vector<std::string> allowed, const char* meaning) {
-    OptionRow row;
-    row.key = key;
-    row.allowed = std::move(allowed);
-    row.meaning = meaning;
-    return row;
-  };
-  static const OptionTable rows{
-      number("restarts", 0, 1000, "fresh starts from a stalled point at most"),
-      number("restart_inactive", 0.0, 1.0,
-             "a stop with every node constraint below -restart_inactive is a stall [-]"),
-      choice("algorithm", {}, "the NLopt algorithm (one that takes this method's options)"),
-      choice("local_algorithm", {"LD_LBFGS", "LD_SLSQP", "LD_MMA", "LD_CCSAQ"},
-             "AUGLAG's local optimizer"),
-      number("constraint_tol", 0.0, 1.0, "NLopt's tolerance of each constraint [-]"),
-      number("ftol_rel", 0.0, 1.0, "NLopt's ftol_rel [-]"),
-      number("xtol_rel", 0.0, 1.0, "NLopt's xtol_rel [-]"),
-      number("local_ftol_rel", 0.0, 1.0, "the local optimizer's ftol_rel [-]"),
-      number("local_xtol_rel", 0.0, 1.0, "the local optimizer's xtol_rel [-]"),
-      number("maxeval", 1, INT_MAX, "NLopt's maxeval per solve (the local optimizer's too)"),
-      number("max_time_s", DBL_MIN, 1e20, "NLopt's maxtime per solve [s]"),
-      number("box", DBL_MIN, 1e20, "bounds of the scaled variables: y2 in [0, box] [-]"),
-      number("initial_step", DBL_MIN, 1e20, "NLopt's initial step of a derivative-free method [-]"),
-      number("inner_maxeval", 0, INT_MAX, "MMA's inner iterations (0: unlimited)"),
-      number("dual_maxeval", 0, INT_MAX, "MMA's dual subproblem's evaluations"),
-      choice("node_constraints", {"max", "each"},
-             "the nodes as one constraint, their maximum, or each apart"),
-      number("seed", 0, INT_MAX, "nlopt::srand before every solve of a global method"),
-      number("population", 0, INT_MAX, "ISRES's population (0: NLopt's 20 (n + 1))"),
-      number("population_up_to_degree", 0, INT_MAX,
-             "above this degree n the population is NLopt's (population_for_degree)")};
-  return rows;
+  return f;
 }
 
-// A method's table: the exchange's rows, then each of `defaults` as a row of nlopt_rows() with
+// Every option an NLopt method may carry but the exchange's: its allowed range or values and
+// meaning (NLopt's own domains, so that a bad value is refused before a run), bound to
+// NloptOptions. The defaults are each method's; the allowed algorithms too (allowed_algorithms).
+const std::vector<OptionField<NloptOptions>>& nlopt_fields() {
+  using N = NloptOptions;
+  static const std::vector<OptionField<N>> fields = [] {
+    std::vector<OptionField<N>> f{
+        number_option("restarts", &N::restarts, 0, 1000,
+                      "fresh starts from a stalled point at most"),
+        number_option("restart_inactive", &N::restart_inactive, 0.0, 1.0,
+                      "a stop with every node constraint below -restart_inactive is a stall [-]"),
+        choice_option("algorithm", &N::algorithm, {},
+                      "the NLopt algorithm (one that takes this method's options)"),
+        choice_option("local_algorithm", &N::local_algorithm,
+                      {"LD_LBFGS", "LD_SLSQP", "LD_MMA", "LD_CCSAQ"}, "AUGLAG's local optimizer"),
+        number_option("constraint_tol", &N::constraint_tol, 0.0, 1.0,
+                      "NLopt's tolerance of each constraint [-]"),
+        number_option("ftol_rel", &N::ftol_rel, 0.0, 1.0, "NLopt's ftol_rel [-]"),
+        number_option("xtol_rel", &N::xtol_rel, 0.0, 1.0, "NLopt's xtol_rel [-]"),
+        number_option("local_ftol_rel", &N::local_ftol_rel, 0.0, 1.0,
+                      "the local optimizer's ftol_rel [-]"),
+        number_option("local_xtol_rel", &N::local_xtol_rel, 0.0, 1.0,
+                      "the local optimizer's xtol_rel [-]"),
+        number_option("maxeval", &N::maxeval, 1, INT_MAX,
+                      "NLopt's maxeval per solve (the local optimizer's too)"),
+        number_option("max_time_s", &N::max_time_s, DBL_MIN, 1e20, "NLopt's maxtime per solve [s]"),
+        number_option("box", &N::box, DBL_MIN, 1e20,
+                      "bounds of the scaled variables: [0, box], [-box, box] for two [-]"),
+        optional_option("initial_step", &N::initial_step, DBL_MIN, 1e20,
+                        "NLopt's initial step of a derivative-free method [-]"),
+        optional_option("inner_maxeval", &N::inner_maxeval, 0, INT_MAX,
+                        "MMA's inner iterations (0: unlimited)"),
+        number_option("dual_maxeval", &N::dual_maxeval, 0, INT_MAX,
+                      "MMA's dual subproblem's evaluations"),
+        optional_option<std::string>("node_constraints", &N::node_constraints, 0, 0,
+                                     "the nodes as one constraint, their maximum, or each apart"),
+        optional_option("seed", &N::seed, 0, INT_MAX,
+                        "nlopt::srand before every solve of a global method"),
+        optional_option("population", &N::population, 0, INT_MAX,
+                        "ISRES's population (0: NLopt's 20 (n + 1))"),
+        optional_option("population_up_to_degree", &N::population_up_to_degree, 0, INT_MAX,
+                        "above this degree n the population is NLopt's (population_for_degree)")};
+    // node_constraints is a string: its row allows values, not a range.
+    f[15].row.min = -HUGE_VAL;
+    f[15].row.max = HUGE_VAL;
+    f[15].row.allowed = {"max", "each"};
+    return f;
+  }();
+  return fields;
+}
+
+// A method's table: the exchange's rows, then each of `defaults` as a row of nlopt_fields() with
 // its value, the algorithm's row allowing `algorithms` and, where given, the local algorithm's
 // `local`.
 OptionTable nlopt_table(const ExchangeOptions& exchange, const Options& defaults,
@@ -89,9 +114,12 @@ OptionTable nlopt_table(const ExchangeOptions& exchange, const Options& defaults
                         const std::vector<std::string>& local) {
   OptionTable table = exchange_option_table(exchange);
   for (const auto& [key, value] : defaults) {
-    const OptionRow* row = find_row(nlopt_rows(), key);
-    if (!row) throw std::logic_error("NLopt option '" + key + "' has no row in nlopt_rows");
-    table.push_back(*row);
+    const auto& fields = nlopt_fields();
+    const auto field =
+        std::find_if(fields.begin(), fields.end(), [&](const auto& f) { return f.row.key == key; });
+    if (field == fields.end())
+      throw std::logic_error("NLopt option '" + key + "' has no row in nlopt_fields");
+    table.push_back(field->row);
     table.back().value = value;
     if (key == "algorithm") table.back().allowed = algorithms;
     if (key == "local_algorithm" && !local.empty()) table.back().allowed = local;
@@ -115,15 +143,8 @@ std::vector<std::string> allowed_algorithms(const Options& carried, NloptForm fo
 // generations, chosen on the default grid's time and worst error. At high degree it ends more
 // often with every node slack, so above population_up_to_degree (the last degree where it
 // stayed clean) the population is NLopt's. The figures behind both: docs/performance.md.
-Options population_for_degree(const Options& o, int n) {
-  if (!has_option(o, "population_up_to_degree") || n <= option_int(o, "population_up_to_degree")) {
-    return o;
-  }
-  Options wider = o;
-  for (auto& [key, value] : wider) {
-    if (key == "population") value = 0LL;
-  }
-  return wider;
+void population_for_degree(NloptOptions& o, int n) {
+  if (o.population_up_to_degree && n > *o.population_up_to_degree) o.population = 0;
 }
 
 // One NLopt method: its exchange options (the shared defaults with its departures), then the
@@ -145,8 +166,9 @@ MethodSpec make_method(const NloptShape& shape, MethodTolerance tolerance,
           tolerance,
           nlopt_table(exchange, defaults, algorithms, local),
           [shape](const Problem& p, const Options& given) {
-            const Options o = population_for_degree(given, p.n);
-            return solve_with_exchange(p, exchange_options_from(o),
+            NloptOptions o = nlopt_options_from(given);
+            population_for_degree(o, p.n);
+            return solve_with_exchange(p, exchange_options_from(given),
                                        [&](const Formulation& f, const auto& start) {
                                          return nlopt_inner_solve(shape, o, f, start);
                                        });
@@ -208,6 +230,18 @@ Options algorithm_defaults(const NloptAlgorithm& a) {
 }
 
 }  // namespace
+
+// Each option the set carries, into its field; the exchange's are exchange_options_from's.
+NloptOptions nlopt_options_from(const Options& o) {
+  NloptOptions s;
+  for (const auto& f : nlopt_fields()) {
+    const auto it =
+        std::find_if(o.begin(), o.end(), [&](const auto& kv) { return kv.first == f.row.key; });
+    if (it != o.end() && !f.set(s, it->second))
+      throw std::logic_error("NLopt option '" + f.row.key + "' of another type");
+  }
+  return s;
+}
 
 std::vector<std::string> nlopt_algorithm_method_names() {
   std::vector<std::string> out;
