@@ -136,7 +136,7 @@ BracketInputs bracket_inputs(const Problem& p) {
   using namespace arcverify::detail;
   const double kappa = arcverify::kappa(p);
   GeneralFormulation f(p.n, kappa, 4 * (p.n - 2) + 9);
-  const arcverify::Options options = general_slsqp_solver_defaults();
+  const GeneralSlsqpOptions options;
   Eigen::VectorXd y = f.start();
   arcverify::GeneralMax worst;
   for (int round = 0; round < 60; ++round) {

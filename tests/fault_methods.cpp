@@ -25,11 +25,15 @@ using namespace arcverify;
 
 MethodSpec faulty(const char* name, const char* description, const char* key, long long n,
                   std::function<void(const Options&)> fault) {
+  OptionRow row;
+  row.key = key;
+  row.value = n;
+  row.meaning = "the n of the cases it fails on";
   return {name,
           description,
           MethodRole::subject,
           tol::method::closed_form,
-          {{key, n}},
+          {row},
           [key = std::string(key), fault](const Problem& p, const Options& o) {
             if (p.n == option_int(o, key)) fault(o);
             return find_method("closed_form")->run(p, {});

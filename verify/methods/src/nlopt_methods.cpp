@@ -113,10 +113,11 @@ OptionTable nlopt_table(const ExchangeOptions& exchange, const Options& defaults
                         const std::vector<std::string>& algorithms,
                         const std::vector<std::string>& local) {
   OptionTable table = exchange_option_table(exchange);
-  for (const auto& [key, value] : defaults) {
+  for (const auto& option : defaults) {
+    const auto& [key, value] = option;
     const auto& fields = nlopt_fields();
-    const auto field =
-        std::find_if(fields.begin(), fields.end(), [&](const auto& f) { return f.row.key == key; });
+    const auto field = std::find_if(fields.begin(), fields.end(),
+                                    [&](const auto& f) { return f.row.key == option.first; });
     if (field == fields.end())
       throw std::logic_error("NLopt option '" + key + "' has no row in nlopt_fields");
     table.push_back(field->row);
