@@ -136,7 +136,7 @@ BracketInputs bracket_inputs(const Problem& p) {
   using namespace arcverify::detail;
   const double kappa = arcverify::kappa(p);
   GeneralFormulation f(p.n, kappa, 4 * (p.n - 2) + 9);
-  const arcverify::Options options = general_slsqp_solver_defaults();
+  const GeneralSlsqpOptions options;
   Eigen::VectorXd y = f.start();
   arcverify::GeneralMax worst;
   for (int round = 0; round < 60; ++round) {
@@ -339,14 +339,8 @@ void BM_sweep_overhead(benchmark::State& state, const arcverify::Grid& grid) {
     const auto* spec = arcverify::find_method(method);
     const std::string name = "replay_" + method;
     if (!arcverify::find_method(name)) {
-      arcverify::add_method({name,
-                             "bench only: replays " + method,
-                             arcverify::MethodRole::printed,
-                             std::nullopt,
-                             spec->defaults,
-                             replay_of(*spec, grid),
-                             {},
-                             std::nullopt});
+      arcverify::add_method({name, "bench only: replays " + method, arcverify::MethodRole::printed,
+                             std::nullopt, spec->options, replay_of(*spec, grid), std::nullopt});
     }
     if (grid.options.count(method)) replay.options[name] = grid.options.at(method);
     names.push_back(name);

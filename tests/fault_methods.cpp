@@ -25,16 +25,19 @@ using namespace arcverify;
 
 MethodSpec faulty(const char* name, const char* description, const char* key, long long n,
                   std::function<void(const Options&)> fault) {
+  OptionRow row;
+  row.key = key;
+  row.value = n;
+  row.meaning = "the n of the cases it fails on";
   return {name,
           description,
           MethodRole::subject,
           tol::method::closed_form,
-          {{key, n}},
+          {row},
           [key = std::string(key), fault](const Problem& p, const Options& o) {
             if (p.n == option_int(o, key)) fault(o);
             return find_method("closed_form")->run(p, {});
           },
-          {},
           std::nullopt};
 }
 
@@ -86,7 +89,6 @@ int main(int argc, char** argv) {
                 r.message = inheritable_descriptors();
                 return r;
               },
-              {},
               std::nullopt});
   // closed_form, ARCVERIFY_FAULT_SLOW_MS milliseconds slower per case (default 0): a planted
   // speed regression that changes no result and no grid hash (the nightly test).
@@ -100,7 +102,6 @@ int main(int argc, char** argv) {
                   std::this_thread::sleep_for(std::chrono::milliseconds(std::atoi(ms)));
                 return find_method("closed_form")->run(p, {});
               },
-              {},
               std::nullopt});
   return cli::run_cli(argc, argv);
 }

@@ -4,6 +4,10 @@
 // The solve itself is nlopt_driver.hpp's.
 #include <algorithm>
 #include <cfloat>
+#include <climits>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -33,80 +37,143 @@ const std::vector<AlgorithmNeeds>& algorithm_needs() {
   return table;
 }
 
-// Every NLopt method's options but the algorithm's name.
-void check_common_options(const Options& o) {
-  check_exchange_options(o);
-  for (const char* key : {"constraint_tol", "ftol_rel", "xtol_rel", "local_ftol_rel",
-                          "local_xtol_rel", "restart_inactive"}) {
-    if (has_option(o, key)) require_between(o, key, 0.0, 1.0);
-  }
-  for (const char* key : {"max_time_s", "box", "initial_step"}) {
-    if (has_option(o, key)) require_between(o, key, DBL_MIN, 1e20);
-  }
-  require_int_at_least(o, "maxeval", 1);
-  require_between(o, "restarts", 0, 1000);
-  for (const char* key :
-       {"inner_maxeval", "dual_maxeval", "population", "seed", "population_up_to_degree"}) {
-    if (has_option(o, key)) require_int_at_least(o, key, 0);
-  }
-  if (has_option(o, "node_constraints")) require_one_of(o, "node_constraints", {"max", "each"});
+// A row bound to an optional field: set where the method carries the option.
+template <class T>
+OptionField<NloptOptions> optional_option(const char* key, std::optional<T> NloptOptions::*member,
+                                          double min, double max, const char* meaning) {
+  OptionField<NloptOptions> f;
+  f.row.key = key;
+  f.row.min = min;
+  f.row.max = max;
+  f.row.meaning = meaning;
+  f.set = [member](NloptOptions& s, const OptionValue& v) {
+    T value{};
+    if (!from_option_value(value, v)) return false;
+    s.*member = value;
+    return true;
+  };
+  return f;
 }
 
-std::function<void(const Options&)> options_check(NloptForm form) {
-  return [form](const Options& o) {
-    std::vector<std::string> allowed;
-    for (const auto& a : algorithm_needs()) {
-      const bool carried = std::all_of(a.keys.begin(), a.keys.end(),
-                                       [&](const char* key) { return has_option(o, key); });
-      if (carried && (a.takes_equality || form == NloptForm::one_variable))
-        allowed.emplace_back(a.name);
-    }
-    require_one_of(o, "algorithm", allowed);
-    if (has_option(o, "local_algorithm")) {
-      require_one_of(o, "local_algorithm", {"LD_LBFGS", "LD_SLSQP", "LD_MMA", "LD_CCSAQ"});
-    }
-    check_common_options(o);
-  };
+// Every option an NLopt method may carry but the exchange's: its allowed range or values and
+// meaning (NLopt's own domains, so that a bad value is refused before a run), bound to
+// NloptOptions. The defaults are each method's; the allowed algorithms too (allowed_algorithms).
+const std::vector<OptionField<NloptOptions>>& nlopt_fields() {
+  using N = NloptOptions;
+  static const std::vector<OptionField<N>> fields = [] {
+    std::vector<OptionField<N>> f{
+        number_option("restarts", &N::restarts, 0, 1000,
+                      "fresh starts from a stalled point at most"),
+        number_option("restart_inactive", &N::restart_inactive, 0.0, 1.0,
+                      "a stop with every node constraint below -restart_inactive is a stall [-]"),
+        choice_option("algorithm", &N::algorithm, {},
+                      "the NLopt algorithm (one that takes this method's options)"),
+        choice_option("local_algorithm", &N::local_algorithm,
+                      {"LD_LBFGS", "LD_SLSQP", "LD_MMA", "LD_CCSAQ"}, "AUGLAG's local optimizer"),
+        number_option("constraint_tol", &N::constraint_tol, 0.0, 1.0,
+                      "NLopt's tolerance of each constraint [-]"),
+        number_option("ftol_rel", &N::ftol_rel, 0.0, 1.0, "NLopt's ftol_rel [-]"),
+        number_option("xtol_rel", &N::xtol_rel, 0.0, 1.0, "NLopt's xtol_rel [-]"),
+        number_option("local_ftol_rel", &N::local_ftol_rel, 0.0, 1.0,
+                      "the local optimizer's ftol_rel [-]"),
+        number_option("local_xtol_rel", &N::local_xtol_rel, 0.0, 1.0,
+                      "the local optimizer's xtol_rel [-]"),
+        number_option("maxeval", &N::maxeval, 1, INT_MAX,
+                      "NLopt's maxeval per solve (the local optimizer's too)"),
+        number_option("max_time_s", &N::max_time_s, DBL_MIN, 1e20, "NLopt's maxtime per solve [s]"),
+        number_option("box", &N::box, DBL_MIN, 1e20,
+                      "bounds of the scaled variables: [0, box], [-box, box] for two [-]"),
+        optional_option("initial_step", &N::initial_step, DBL_MIN, 1e20,
+                        "NLopt's initial step of a derivative-free method [-]"),
+        optional_option("inner_maxeval", &N::inner_maxeval, 0, INT_MAX,
+                        "MMA's inner iterations (0: unlimited)"),
+        number_option("dual_maxeval", &N::dual_maxeval, 0, INT_MAX,
+                      "MMA's dual subproblem's evaluations"),
+        optional_option<std::string>("node_constraints", &N::node_constraints, 0, 0,
+                                     "the nodes as one constraint, their maximum, or each apart"),
+        optional_option("seed", &N::seed, 0, INT_MAX,
+                        "nlopt::srand before every solve of a global method"),
+        optional_option("population", &N::population, 0, INT_MAX,
+                        "ISRES's population (0: NLopt's 20 (n + 1))"),
+        optional_option("population_up_to_degree", &N::population_up_to_degree, 0, INT_MAX,
+                        "above this degree n the population is NLopt's (population_for_degree)")};
+    // node_constraints is a string: its row allows values, not a range.
+    f[15].row.min = -HUGE_VAL;
+    f[15].row.max = HUGE_VAL;
+    f[15].row.allowed = {"max", "each"};
+    return f;
+  }();
+  return fields;
+}
+
+// A method's table: the exchange's rows, then each of `defaults` as a row of nlopt_fields() with
+// its value, the algorithm's row allowing `algorithms` and, where given, the local algorithm's
+// `local`.
+OptionTable nlopt_table(const ExchangeOptions& exchange, const Options& defaults,
+                        const std::vector<std::string>& algorithms,
+                        const std::vector<std::string>& local) {
+  OptionTable table = exchange_option_table(exchange);
+  for (const auto& option : defaults) {
+    const auto& [key, value] = option;
+    const auto& fields = nlopt_fields();
+    const auto field = std::find_if(fields.begin(), fields.end(),
+                                    [&](const auto& f) { return f.row.key == option.first; });
+    if (field == fields.end())
+      throw std::logic_error("NLopt option '" + key + "' has no row in nlopt_fields");
+    table.push_back(field->row);
+    table.back().value = value;
+    if (key == "algorithm") table.back().allowed = algorithms;
+    if (key == "local_algorithm" && !local.empty()) table.back().allowed = local;
+  }
+  return table;
+}
+
+// The algorithms a method whose options are `carried` may be switched to.
+std::vector<std::string> allowed_algorithms(const Options& carried, NloptForm form) {
+  std::vector<std::string> allowed;
+  for (const auto& a : algorithm_needs()) {
+    const bool has_all = std::all_of(a.keys.begin(), a.keys.end(),
+                                     [&](const char* key) { return has_option(carried, key); });
+    if (has_all && (a.takes_equality || form == NloptForm::one_variable))
+      allowed.emplace_back(a.name);
+  }
+  return allowed;
 }
 
 // ISRES's population of 25 (not NLopt's 20 (n + 1) = 40) spends the same evaluations in more
 // generations, chosen on the default grid's time and worst error. At high degree it ends more
 // often with every node slack, so above population_up_to_degree (the last degree where it
 // stayed clean) the population is NLopt's. The figures behind both: docs/performance.md.
-Options population_for_degree(const Options& o, int n) {
-  if (!has_option(o, "population_up_to_degree") || n <= option_int(o, "population_up_to_degree")) {
-    return o;
-  }
-  Options wider = o;
-  for (auto& [key, value] : wider) {
-    if (key == "population") value = 0LL;
-  }
-  return wider;
+void population_for_degree(NloptOptions& o, int n) {
+  if (o.population_up_to_degree && n > *o.population_up_to_degree) o.population = 0;
 }
 
 // One NLopt method: its exchange options (the shared defaults with its departures), then the
 // restart options, then the algorithm's own.
+// `algorithms` and `local`: the allowed algorithm and local optimizer where the method fixes them
+// (nlopt:NAME); empty: any its options fit.
 MethodSpec make_method(const NloptShape& shape, MethodTolerance tolerance,
-                       const ExchangeOptions& exchange, Options algorithm_options) {
+                       const ExchangeOptions& exchange, Options algorithm_options,
+                       std::vector<std::string> algorithms = {},
+                       const std::vector<std::string>& local = {}) {
   // A stochastic global method is not restarted: its budget is its stop.
   const long long restarts = shape.maxeval_is_normal_stop ? 0 : 3;
-  Options defaults = exchange_option_list(exchange);
-  defaults.emplace_back("restarts", restarts);
-  defaults.emplace_back("restart_inactive", 1e-6);
+  Options defaults{{"restarts", restarts}, {"restart_inactive", 1e-6}};
   for (auto& option : algorithm_options) defaults.push_back(std::move(option));
+  if (algorithms.empty()) algorithms = allowed_algorithms(defaults, shape.form);
   return {shape.method,
           shape.description,
           MethodRole::optimizer,
           tolerance,
-          defaults,
+          nlopt_table(exchange, defaults, algorithms, local),
           [shape](const Problem& p, const Options& given) {
-            const Options o = population_for_degree(given, p.n);
-            return solve_with_exchange(p, exchange_options_from(o),
+            NloptOptions o = nlopt_options_from(given);
+            population_for_degree(o, p.n);
+            return solve_with_exchange(p, exchange_options_from(given),
                                        [&](const Formulation& f, const auto& start) {
                                          return nlopt_inner_solve(shape, o, f, start);
                                        });
           },
-          options_check(shape.form),
           std::nullopt};
 }
 
@@ -165,6 +232,18 @@ Options algorithm_defaults(const NloptAlgorithm& a) {
 
 }  // namespace
 
+// Each option the set carries, into its field; the exchange's are exchange_options_from's.
+NloptOptions nlopt_options_from(const Options& o) {
+  NloptOptions s;
+  for (const auto& f : nlopt_fields()) {
+    const auto it =
+        std::find_if(o.begin(), o.end(), [&](const auto& kv) { return kv.first == f.row.key; });
+    if (it != o.end() && !f.set(s, it->second))
+      throw std::logic_error("NLopt option '" + f.row.key + "' of another type");
+  }
+  return s;
+}
+
 std::vector<std::string> nlopt_algorithm_method_names() {
   std::vector<std::string> out;
   for (const auto& a : nlopt_algorithms())
@@ -202,20 +281,15 @@ MethodSpec nlopt_algorithm_method(const std::string& method) {
   const NloptForm form = a->equality && a->gradient && !a->needs_local ? NloptForm::two_variables
                                                                        : NloptForm::one_variable;
   const Family family = family_of(*a);
-  MethodSpec spec = make_method({"", "", form, a->global}, family.tolerance, family.exchange,
-                                algorithm_defaults(*a));
+  // The method is its algorithm; its local optimizer one that takes its constraints.
+  MethodSpec spec =
+      make_method({"", "", form, a->global}, family.tolerance, family.exchange,
+                  algorithm_defaults(*a), {name}, local_algorithms(a->local_needs_inequality));
   spec.name = method;
   spec.description = std::string("NLopt ") + name + ", " +
                      (form == NloptForm::two_variables ? "two variables with the equality"
                                                        : "one variable after eliminating lambda1") +
                      (a->needs_local ? ", local optimizer by option local_algorithm" : "");
-  const bool local_inequality = a->local_needs_inequality;
-  spec.check = [local_inequality, name](const Options& o) {
-    require_one_of(o, "algorithm", {name});  // the method is its algorithm
-    if (has_option(o, "local_algorithm"))
-      require_one_of(o, "local_algorithm", local_algorithms(local_inequality));
-    check_common_options(o);
-  };
   return spec;
 }
 
