@@ -11,6 +11,7 @@
 #include "arcverify/candidates/candidate_table.hpp"
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/results/manifest.hpp"
+#include "arcverify/results/recorded_options.hpp"
 #include "arcverify/results/result_fields.hpp"
 #include "arcverify/results/summary.hpp"
 #include "arcverify/sweep/manifest.hpp"
@@ -18,6 +19,15 @@
 
 using namespace arcverify;
 using namespace arcverify::test;
+
+namespace {
+const OptionValue& option_value_of(const Options& options, const std::string& key) {
+  for (const auto& [k, v] : options) {
+    if (k == key) return v;
+  }
+  throw std::logic_error("no option " + key);
+}
+}  // namespace
 
 namespace {
 
@@ -466,4 +476,35 @@ BOOST_AUTO_TEST_CASE(a_results_proved_field_round_trips) {
   none.method = "closed_form";
   none.status = Status::ok;
   BOOST_TEST(!result_from_json(Json::parse(result_to_json(none).dump())).proved.has_value());
+}
+
+// A recorded option reads back typed (recorded_options.hpp): an integer, a number (a whole one
+// included: the writer keeps its ".0") and a string, each as the option's type, and the grid a
+// manifest records takes them without text; anything else is refused naming its key.
+BOOST_AUTO_TEST_CASE(recorded_options_read_back_typed) {
+  Grid grid = default_grid();
+  add_override(grid.options, "ipopt.tol=1e-10");
+  add_override(grid.options, "ipopt.max_iter=50");
+  add_override(grid.options, "ipopt.mu_strategy=adaptive");
+  add_override(grid.options, "ipopt.max_time_s=30");
+  refresh_hash(grid);
+  SweepOptions options;
+  options.out_dir = "unused";
+  const Manifest written = new_manifest(grid, options);
+  const Manifest m = manifest_from_json(manifest_json(written), "test");
+  const auto overrides = recorded_overrides(m, "test");
+  const Options& ipopt = overrides.at("ipopt");
+  BOOST_TEST_REQUIRE(ipopt.size() == 4u);
+  BOOST_TEST(std::get<double>(option_value_of(ipopt, "tol")) == 1e-10);
+  BOOST_TEST(std::get<long long>(option_value_of(ipopt, "max_iter")) == 50);
+  BOOST_TEST(std::get<std::string>(option_value_of(ipopt, "mu_strategy")) == "adaptive");
+  BOOST_TEST(std::get<double>(option_value_of(ipopt, "max_time_s")) == 30.0);
+  BOOST_TEST(recorded_grid(m, "test").hash == grid.hash);
+
+  Manifest bad = m;
+  bad.overrides["ipopt"]["tol"] = nlohmann::json::array({1});
+  BOOST_CHECK_EXCEPTION(
+      recorded_overrides(bad, "manifest.json"), InvalidInput, [](const InvalidInput& e) {
+        return std::string(e.what()).find("overrides.ipopt.tol") != std::string::npos;
+      });
 }

@@ -11,8 +11,10 @@
 #include "arcverify/candidates/candidate_table.hpp"
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/methods/library_versions.hpp"
+#include "arcverify/methods/typed_override.hpp"
 #include "arcverify/proof/interval_proof.hpp"
 #include "arcverify/results/git_revision.hpp"
+#include "arcverify/results/recorded_options.hpp"
 #include "arcverify/sweep/grid_candidates.hpp"
 
 namespace arcverify {
@@ -112,11 +114,9 @@ Manifest new_manifest(const Grid& grid, const SweepOptions& options) {
 
 Grid recorded_grid(const Manifest& manifest, const std::string& where) {
   Grid grid = parse_grid(manifest.grid.text, manifest.grid.source);
-  for (const auto& [method, options] : manifest.overrides.items()) {
-    for (const auto& [key, value] : options.items()) {
-      const std::string text = value.is_string() ? value.get<std::string>() : value.dump();
-      add_override(grid.options, method + "." + key + "=" + text);
-    }
+  // Typed, as recorded: no round-trip through "method.key=value" text.
+  for (const auto& [method, options] : recorded_overrides(manifest, where)) {
+    for (const auto& [key, value] : options) add_override(grid.options, method, key, value);
   }
   // Candidates from the command line are not in the grid text: the manifest has them all.
   for (const auto& c : manifest.candidates) {
