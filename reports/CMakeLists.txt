@@ -22,6 +22,7 @@ arcverify_library(reports SOURCES
   src/plots.cpp
   src/trend_plot.cpp
   src/trend_report.cpp
+  src/hunt_report.cpp
   PUBLIC arcverify::verify
   PRIVATE fmt::fmt Boost::iostreams Boost::filesystem Boost::system)
 target_compile_definitions(arcverify_reports PRIVATE

@@ -50,6 +50,7 @@ std::map<std::string, std::string> invocations(const Fixture& f) {
       {"history report", "history report --db " + f.db + " --out OUT"},
       {"bundle", "bundle " + f.run + " --out OUT"},
       {"reproduce", "reproduce -q " + f.bundle + " --out OUT"},
+      {"hunt", "hunt -q --grid " + f.grid + " --methods closed_form --evaluations 12 --out OUT"},
   };
 }
 

@@ -15,6 +15,7 @@ add_library(arcverify_cli
   bundle_command.cpp
   reproduce_command.cpp
   checks_command.cpp
+  hunt_command.cpp
   out_policy.cpp
 
   solve_case.cpp

@@ -33,6 +33,7 @@ std::unique_ptr<CLI::App> make_app(std::function<int()>& run) {
   add_reproduce_command(*app, run);
   add_checks_command(*app, run);
   add_completion_command(*app, run);
+  add_hunt_command(*app, run);
   return app;
 }
 

@@ -36,6 +36,7 @@ void add_bundle_command(CLI::App& app, std::function<int()>& run);
 void add_reproduce_command(CLI::App& app, std::function<int()>& run);
 void add_checks_command(CLI::App& app, std::function<int()>& run);
 void add_completion_command(CLI::App& app, std::function<int()>& run);
+void add_hunt_command(CLI::App& app, std::function<int()>& run);
 
 // Shared by sweep and run (sweep_settings.cpp): each option declared once, here.
 // --grid, --methods, -o and --candidate as given.

@@ -27,7 +27,8 @@ const std::set<std::string>& generated_names() {
       "results.jsonl",  "manifest.json",  ".arcverify.lock",  "report.md",       "report.html",
       "results.csv",    "summary.json",   "junit.xml",        "profiles.csv",    "mutation.json",
       "paper.md",       "paper.html",     "trend.md",         "trend.html",      "reproduce.md",
-      "reproduce.html", "reproduce.json", "environment.json", ".reproduce-sort", "recorded"};
+      "reproduce.html", "reproduce.json", "environment.json", ".reproduce-sort", "recorded",
+      "hunt.json",      "hunt.md",        "evaluations.jsonl"};
   return names;
 }
 
@@ -57,6 +58,7 @@ std::string command_with(std::string_view flag) {
 // Whether --resume of `rule`'s command can complete what --out holds.
 bool completable(const OutRule& rule, OutHolding holding) {
   if (!rule.resume) return false;
+  if (rule.command == "hunt") return holding == OutHolding::hunt;
   const bool run = holding == OutHolding::finished_run || holding == OutHolding::unfinished_run;
   return rule.command == "reproduce" ? run || holding == OutHolding::reproduction : run;
 }
@@ -137,6 +139,7 @@ OutHolding out_holding(const std::string& out) {
   if (has(dir, "report.html") || has(dir, "summary.json")) return OutHolding::report;
   if (has(dir, "paper.html")) return OutHolding::paper;
   if (has(dir, "trend.html")) return OutHolding::trend;
+  if (has(dir, "evaluations.jsonl")) return OutHolding::hunt;
   return OutHolding::other;
 }
 
@@ -158,6 +161,8 @@ std::string_view holding_name(OutHolding holding) {
       return "a trend report";
     case OutHolding::archive:
       return "a file";
+    case OutHolding::hunt:
+      return "a hunt";
     case OutHolding::other:
       return "files arcverify did not write";
   }

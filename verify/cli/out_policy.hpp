@@ -21,6 +21,7 @@ enum class OutHolding {
   report,          // report.html or summary.json without a run beside it
   paper,           // paper.html: what `arcverify paper` wrote
   trend,           // trend.html: what `arcverify history report` wrote
+  hunt,            // evaluations.jsonl: what `arcverify hunt` wrote (hunt.json once finished)
   archive,         // an existing file where an archive goes (bundle --out)
   other,           // anything else: files arcverify did not write
 };
@@ -44,6 +45,7 @@ inline constexpr std::array out_rules{
     OutRule{"history report", false, false, true, "trend.md, trend.html"},
     OutRule{"bundle", true, false, true, "the archive FILE.tar.gz"},
     OutRule{"reproduce", false, true, true, "the re-run and reproduce.md, .html, .json"},
+    OutRule{"hunt", false, true, true, "hunt.json, hunt.md and evaluations.jsonl"},
 };
 
 // The row of `command`; throws std::logic_error for a command not in the table.

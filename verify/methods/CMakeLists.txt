@@ -25,6 +25,7 @@ arcverify_library(methods SOURCES
   src/nlopt_algorithms.cpp
   src/library_versions.cpp
   src/named_variant.cpp
+  src/local_search.cpp
   PUBLIC arcverify::solver arcverify::results
   PRIVATE PkgConfig::IPOPT LAPACK::LAPACK NLopt::nlopt fmt::fmt arcverify::proof
           nlohmann_json::nlohmann_json)

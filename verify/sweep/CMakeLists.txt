@@ -12,6 +12,7 @@ arcverify_library(sweep SOURCES
   src/progress.cpp
   src/sweep.cpp
   src/merge.cpp
+  src/pool_rows.cpp
   PUBLIC arcverify::methods arcverify::candidates arcverify::results
   PRIVATE fmt::fmt tomlplusplus::tomlplusplus arcverify::proof)
 target_compile_definitions(arcverify_sweep PRIVATE ARCVERIFY_VERSION_STRING="${PROJECT_VERSION}")

@@ -1,0 +1,159 @@
+#include "evaluator.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+
+#include "arcverify/methods/catalogue.hpp"
+#include "arcverify/sweep/pool_rows.hpp"
+
+namespace arcverify::detail {
+namespace {
+
+Json case_json(const HuntCase& c) {
+  const Problem p = c.problem();
+  return {{"n", c.n}, {"tf", c.tf}, {"phi", p.phi}, {"c", c.c}, {"kappa", c.kappa}};
+}
+
+std::vector<std::string> verdict_methods(const Evaluation& e) {
+  std::vector<std::string> names;
+  for (const auto& v : e.verdicts) names.push_back(v.method);
+  return names;
+}
+
+}  // namespace
+
+Json hunt_header(const Grid& grid, const HuntOptions& options) {
+  return {{"hunt", 1},
+          {"seed", options.seed},
+          {"evaluations", options.evaluations},
+          {"methods", options.methods},
+          {"grid_hash", grid.hash}};
+}
+
+Json evaluation_json(const Evaluation& e) {
+  Json verdicts = Json::array();
+  for (const auto& v : e.verdicts) {
+    verdicts.push_back(
+        {{"method", v.method}, {"badness", v.badness}, {"kind", v.kind}, {"known", v.known}});
+  }
+  return {
+      {"i", e.index}, {"phase", e.phase}, {"case", case_json(e.hunt_case)}, {"verdicts", verdicts}};
+}
+
+Evaluation evaluation_from_json(const Json& j) {
+  Evaluation e;
+  e.index = j.at("i").get<long long>();
+  e.phase = j.at("phase").get<std::string>();
+  const Json& c = j.at("case");
+  e.hunt_case = {c.at("n").get<int>(), c.at("kappa").get<double>(), c.at("tf").get<double>(),
+                 c.at("c").get<double>()};
+  for (const auto& v : j.at("verdicts")) {
+    e.verdicts.push_back({v.at("method").get<std::string>(), v.at("badness").get<double>(),
+                          v.at("kind").get<std::string>(), v.at("known").get<bool>()});
+  }
+  return e;
+}
+
+Evaluator::Evaluator(const Grid& grid, const HuntOptions& options, std::vector<Evaluation> recorded,
+                     int out_fd)
+    : grid_(grid), options_(options), recorded_(std::move(recorded)), out_fd_(out_fd) {}
+
+bool Evaluator::exhausted() const {
+  if (counted_ >= options_.evaluations) return true;
+  if (options_.budget_s <= 0.0) return false;
+  const std::chrono::duration<double> spent = std::chrono::steady_clock::now() - start_;
+  return spent.count() >= options_.budget_s;
+}
+
+long long Evaluator::remaining() const {
+  return std::max(0LL, options_.evaluations - counted_);
+}
+
+// Each case's results, the reference's first: in process (one session per candidate, kept
+// open for the whole hunt) for one case or one job, else in the sweep's worker pool.
+std::vector<std::vector<MethodResult>> Evaluator::solve(const std::vector<HuntCase>& cases,
+                                                        const std::vector<std::string>& methods) {
+  std::vector<std::string> all{reference_method()};
+  all.insert(all.end(), methods.begin(), methods.end());
+  std::vector<std::vector<MethodResult>> results(cases.size());
+  if (options_.jobs <= 1 || cases.size() < 2) {
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+      for (const auto& m : all) {
+        results[i].push_back(run_method(*find_method(m), cases[i].problem(), grid_.options));
+      }
+    }
+    return results;
+  }
+  Grid batch = grid_;
+  batch.cases.clear();
+  for (const auto& c : cases) batch.cases.push_back({c.problem()});
+  batch.methods = all;
+  const auto rows =
+      run_in_pool(batch, std::min<int>(options_.jobs, static_cast<int>(cases.size())));
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    results[i / all.size()].push_back(rows[i].result);
+  }
+  return results;
+}
+
+void Evaluator::append(const Evaluation& e) {
+  const std::string line = evaluation_json(e).dump() + "\n";
+  std::size_t done = 0;
+  while (done < line.size()) {
+    const ssize_t w = ::write(out_fd_, line.data() + done, line.size() - done);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) throw std::runtime_error(std::string("evaluations.jsonl: ") + std::strerror(errno));
+    done += static_cast<std::size_t>(w);
+  }
+}
+
+std::vector<Evaluation> Evaluator::run(const std::vector<HuntCase>& cases,
+                                       const std::vector<std::string>& methods,
+                                       const std::string& phase, bool counted) {
+  std::vector<Evaluation> out;
+  std::size_t next = 0;
+  for (; next < cases.size() && replayed_ < recorded_.size(); ++next) {
+    if (counted && counted_ >= options_.evaluations) return out;
+    const Evaluation& r = recorded_[replayed_];
+    if (r.hunt_case.id() != cases[next].id() || verdict_methods(r) != methods || r.phase != phase) {
+      throw InvalidInput("--resume: evaluation " + std::to_string(r.index) +
+                         " of evaluations.jsonl is " + r.phase + " " + r.hunt_case.id() +
+                         ", but this hunt asks for " + phase + " " + cases[next].id() +
+                         ": another hunt (seed, grid, methods); resume it with its own");
+    }
+    out.push_back(r);
+    all_.push_back(r);
+    ++replayed_;
+    counted_ += counted ? 1 : 0;
+  }
+  // In chunks of a few cases per worker, so that --budget-s ends the phase within about one
+  // evaluation of each worker.
+  const std::size_t chunk = options_.jobs <= 1 ? 1 : 2 * static_cast<std::size_t>(options_.jobs);
+  while (next < cases.size()) {
+    if (counted && exhausted()) {
+      budget_cut_ = counted_ < options_.evaluations;
+      break;
+    }
+    std::size_t take = std::min(chunk, cases.size() - next);
+    if (counted) take = std::min<std::size_t>(take, static_cast<std::size_t>(remaining()));
+    const std::vector<HuntCase> batch(cases.begin() + static_cast<std::ptrdiff_t>(next),
+                                      cases.begin() + static_cast<std::ptrdiff_t>(next + take));
+    const auto results = solve(batch, methods);
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+      Evaluation e{static_cast<long long>(all_.size()), phase, batch[i],
+                   judge_case(batch[i].problem(), results[i], grid_.tolerances, options_.registry)};
+      append(e);
+      out.push_back(e);
+      all_.push_back(std::move(e));
+      counted_ += counted ? 1 : 0;
+    }
+    next += take;
+  }
+  return out;
+}
+
+}  // namespace arcverify::detail

@@ -1,0 +1,51 @@
+#pragma once
+// Internal to the hunt: judges batches of cases, in process or in the sweep's worker pool, and
+// streams each evaluation to DIR/evaluations.jsonl; on --resume it first replays what that file
+// holds, checking that the strategy asks for the same cases in the same order.
+#include <chrono>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "arcverify/hunt/hunt.hpp"
+#include "arcverify/results/result_fields.hpp"
+
+namespace arcverify::detail {
+
+class Evaluator {
+ public:
+  Evaluator(const Grid& grid, const HuntOptions& options, std::vector<Evaluation> recorded,
+            int out_fd);
+  // Judges each case with `methods` (the reference added); `counted`: part of --evaluations.
+  // Stops short (fewer results) when the budget ends, unless `counted` is false.
+  std::vector<Evaluation> run(const std::vector<HuntCase>& cases,
+                              const std::vector<std::string>& methods, const std::string& phase,
+                              bool counted = true);
+  bool exhausted() const;
+  long long counted() const { return counted_; }
+  long long remaining() const;
+  bool budget_cut() const { return budget_cut_; }
+  const std::vector<Evaluation>& all() const { return all_; }
+
+ private:
+  std::vector<std::vector<MethodResult>> solve(const std::vector<HuntCase>& cases,
+                                               const std::vector<std::string>& methods);
+  void append(const Evaluation& e);
+
+  const Grid& grid_;
+  const HuntOptions& options_;
+  std::vector<Evaluation> recorded_;
+  std::size_t replayed_ = 0;
+  int out_fd_;
+  long long counted_ = 0;
+  bool budget_cut_ = false;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  std::vector<Evaluation> all_;
+};
+
+// evaluations.jsonl: the first line the hunt's settings, then one evaluation a line.
+Json hunt_header(const Grid& grid, const HuntOptions& options);
+Json evaluation_json(const Evaluation& e);
+Evaluation evaluation_from_json(const Json& j);
+
+}  // namespace arcverify::detail
