@@ -74,6 +74,9 @@ arcverify_test(test_candidates arcverify::verify)
 add_dependencies(test_candidates arcverify closed_form_c)
 target_compile_definitions(test_candidates PRIVATE
                            ARCVERIFY_C_CANDIDATE="$<TARGET_FILE:closed_form_c>")
+# The hunt's planted faults (tests/candidates/planted_fault.py) found, shrunk and resumed
+arcverify_test(test_hunt arcverify::verify)
+add_dependencies(test_hunt arcverify)
 arcverify_test(test_profiles arcverify::reports)
 # the report's profiles are internal to reports/src
 target_include_directories(test_profiles PRIVATE ${CMAKE_SOURCE_DIR}/reports/src)

@@ -45,33 +45,48 @@ void raise(MethodVerdict& v, const Flag& f) {
 
 }  // namespace
 
-std::vector<MethodVerdict> judge_case(const Problem& problem,
-                                      const std::vector<MethodResult>& results,
-                                      const ToleranceOverrides& tolerances,
-                                      const std::vector<KnownFinding>& registry) {
+std::vector<std::vector<MethodVerdict>> judge_cases(const std::vector<JudgedCase>& cases,
+                                                    const ToleranceOverrides& tolerances,
+                                                    const std::vector<KnownFinding>& registry) {
   std::vector<ResultRow> rows;
-  const std::string id = case_id(problem);
-  for (const auto& r : results) rows.push_back({id, problem, r});
+  std::vector<std::size_t> case_of;  // row -> its case
+  for (std::size_t c = 0; c < cases.size(); ++c) {
+    const std::string id = case_id(cases[c].problem);
+    for (const auto& r : cases[c].results) {
+      rows.push_back({id, cases[c].problem, r});
+      case_of.push_back(c);
+    }
+  }
   const Comparison cmp = compare(rows, tolerances, registry);
-  std::vector<MethodVerdict> verdicts;
-  std::vector<std::size_t> row_of;  // verdict -> its row
+  std::vector<std::vector<MethodVerdict>> verdicts(cases.size());
+  std::vector<std::pair<std::size_t, std::size_t>> verdict_of(rows.size(), {SIZE_MAX, 0});
   std::size_t index = 0;
   for (const ComparedRow& row : cmp.rows) {
+    const std::size_t c = case_of[index];
     if (!has_role(row.result.method, MethodRole::reference)) {
-      verdicts.push_back(
+      verdict_of[index] = {c, verdicts[c].size()};
+      verdicts[c].push_back(
           {row.result.method, std::min(measured_badness(row, tolerances), 0.0), "", false});
-      row_of.push_back(index);
     }
     ++index;
   }
   for (const Flag& f : cmp.flags) {
-    if (f.kind == CheckKind::consistency) continue;  // compares cases, not this one
-    const bool of_reference = has_role(f.method, MethodRole::reference);
-    for (std::size_t v = 0; v < verdicts.size(); ++v) {
-      if (of_reference || row_of[v] == f.row) raise(verdicts[v], f);
+    if (f.kind == CheckKind::consistency) continue;  // compares cases, not one
+    const std::size_t c = case_of[f.row];
+    if (has_role(f.method, MethodRole::reference)) {
+      for (auto& v : verdicts[c]) raise(v, f);
+    } else {
+      raise(verdicts[c][verdict_of[f.row].second], f);
     }
   }
   return verdicts;
+}
+
+std::vector<MethodVerdict> judge_case(const Problem& problem,
+                                      const std::vector<MethodResult>& results,
+                                      const ToleranceOverrides& tolerances,
+                                      const std::vector<KnownFinding>& registry) {
+  return judge_cases({{problem, results}}, tolerances, registry).front();
 }
 
 }  // namespace arcverify

@@ -80,7 +80,7 @@ std::vector<std::vector<MethodResult>> Evaluator::solve(const std::vector<HuntCa
   std::vector<std::string> all{reference_method()};
   all.insert(all.end(), methods.begin(), methods.end());
   std::vector<std::vector<MethodResult>> results(cases.size());
-  if (options_.jobs <= 1 || cases.size() < 2) {
+  if (options_.jobs <= 1 || cases.size() <= 1) {
     for (std::size_t i = 0; i < cases.size(); ++i) {
       for (const auto& m : all) {
         results[i].push_back(run_method(*find_method(m), cases[i].problem(), grid_.options));
@@ -130,9 +130,10 @@ std::vector<Evaluation> Evaluator::run(const std::vector<HuntCase>& cases,
     ++replayed_;
     counted_ += counted ? 1 : 0;
   }
-  // In chunks of a few cases per worker, so that --budget-s ends the phase within about one
-  // evaluation of each worker.
-  const std::size_t chunk = options_.jobs <= 1 ? 1 : 2 * static_cast<std::size_t>(options_.jobs);
+  // In chunks of a few cases per worker (one comparison each), so that --budget-s ends the
+  // phase within about one evaluation of each worker; without a time budget, 32 cases a chunk.
+  const std::size_t per_job = options_.budget_s > 0.0 ? 1 : 32;
+  const std::size_t chunk = per_job * static_cast<std::size_t>(std::max(options_.jobs, 1));
   while (next < cases.size()) {
     if (counted && exhausted()) {
       budget_cut_ = counted_ < options_.evaluations;
@@ -142,10 +143,14 @@ std::vector<Evaluation> Evaluator::run(const std::vector<HuntCase>& cases,
     if (counted) take = std::min<std::size_t>(take, static_cast<std::size_t>(remaining()));
     const std::vector<HuntCase> batch(cases.begin() + static_cast<std::ptrdiff_t>(next),
                                       cases.begin() + static_cast<std::ptrdiff_t>(next + take));
-    const auto results = solve(batch, methods);
+    auto results = solve(batch, methods);
+    std::vector<JudgedCase> judged;
     for (std::size_t i = 0; i < batch.size(); ++i) {
-      Evaluation e{static_cast<long long>(all_.size()), phase, batch[i],
-                   judge_case(batch[i].problem(), results[i], grid_.tolerances, options_.registry)};
+      judged.push_back({batch[i].problem(), std::move(results[i])});
+    }
+    auto verdicts = judge_cases(judged, grid_.tolerances, options_.registry);
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+      Evaluation e{static_cast<long long>(all_.size()), phase, batch[i], std::move(verdicts[i])};
       append(e);
       out.push_back(e);
       all_.push_back(std::move(e));

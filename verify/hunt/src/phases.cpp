@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <set>
 #include <string>
 
 #include "arcverify/solver/closed_form.hpp"
@@ -49,6 +50,15 @@ std::vector<int> corner_ns(const HuntBox& box) {
 
 std::vector<HuntCase> corner_cases(const HuntBox& box, std::size_t cap) {
   std::vector<HuntCase> cases;
+  // The box's own corners: both ends of n, kappa, t_f and c.
+  for (const int n : {box.n_lo, box.n_hi}) {
+    for (const double kappa : {box.kappa_lo, box.kappa_hi}) {
+      for (const double tf : {box.tf_lo, box.tf_hi}) {
+        for (const double c : {box.c_lo, box.c_hi}) cases.push_back({n, kappa, tf, c});
+      }
+    }
+  }
+  // The edges: every n at kappa's ends, its switch and beside it, t_f and c at corners in turn.
   const double tfs[4] = {box.tf_lo, box.tf_hi, box.tf_lo, box.tf_hi};
   const double cs[4] = {box.c_lo, box.c_hi, box.c_hi, box.c_lo};
   std::size_t turn = 0;
@@ -65,8 +75,14 @@ std::vector<HuntCase> corner_cases(const HuntBox& box, std::size_t cap) {
     add(n, s * (1.0 - 1e-6));
     add(n, s * (1.0 + 1e-6));
   }
-  if (cases.size() > cap) cases.resize(cap);
-  return cases;
+  // A flat axis makes corners repeat: each case once.
+  std::vector<HuntCase> unique;
+  std::set<std::string> seen;
+  for (const auto& c : cases) {
+    if (seen.insert(c.id()).second) unique.push_back(c);
+  }
+  if (unique.size() > cap) unique.resize(cap);
+  return unique;
 }
 
 std::vector<HuntCase> fill_cases(const HuntBox& box, std::size_t count, HuntRandom& random) {

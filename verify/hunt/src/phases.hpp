@@ -20,9 +20,10 @@ class HuntRandom {
   std::uint64_t state_;
 };
 
-// Every n (or, past 64 values, 64 of them log-spaced, both ends included) at kappa's ends, at
-// its regime switch and 1e-6 beside it on both sides (where they lie in the box), t_f and c at
-// their corners in turn; the ends of n first, so that a cut keeps the extremes. At most `cap`.
+// The box's 16 corners; then every n (or, past 64 values, 64 of them log-spaced, both ends
+// included) at kappa's ends, at its regime switch and 1e-6 beside it on both sides (where they
+// lie in the box), t_f and c at their corners in turn; the ends of n first, so that a cut keeps
+// the extremes. Each case once, at most `cap`.
 std::vector<HuntCase> corner_cases(const HuntBox& box, std::size_t cap);
 
 // A Latin-hypercube sample of `count` points over (n, kappa, t_f, c): each axis cut into

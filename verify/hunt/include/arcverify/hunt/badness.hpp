@@ -44,4 +44,14 @@ std::vector<MethodVerdict> judge_case(const Problem& problem,
                                       const ToleranceOverrides& tolerances,
                                       const std::vector<KnownFinding>& registry);
 
+// The same for several cases in one comparison (one pass, one spill file), each case judged as
+// alone: the consistency check, which compares cases with each other, is left out.
+struct JudgedCase {
+  Problem problem;
+  std::vector<MethodResult> results;  // the reference's first
+};
+std::vector<std::vector<MethodVerdict>> judge_cases(const std::vector<JudgedCase>& cases,
+                                                    const ToleranceOverrides& tolerances,
+                                                    const std::vector<KnownFinding>& registry);
+
 }  // namespace arcverify
