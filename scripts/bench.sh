@@ -225,3 +225,16 @@ TOML
   verdict "  report peak RSS [MB]" "$((kb / 1024))" "<=" 500
   verdict "  report wall [s]" "$seconds" "<=" 120
 fi
+
+echo
+echo "## 7. The hunt against the sweep (closed_form + certified, prove = 0, the default box, --jobs 2)"
+# The same number of cases each: the default grid's 2160 swept, and a hunt of 2160 evaluations
+# (design.md §4.10), its refinement in process; cases judged per second of wall time.
+/usr/bin/time -f "%e" -o "$scratch/sweep_time.txt" "$exe" sweep -q --methods closed_form,certified \
+  -o certified.prove=0 --jobs 2 --out "$scratch/hunt_sweep" >/dev/null
+/usr/bin/time -f "%e" -o "$scratch/hunt_time.txt" "$exe" hunt -q --methods closed_form \
+  -o certified.prove=0 --evaluations 2160 --jobs 2 --out "$scratch/hunt" >/dev/null || true
+sweep_s=$(tail -n 1 "$scratch/sweep_time.txt")
+hunt_s=$(tail -n 1 "$scratch/hunt_time.txt")
+echo "  sweep 2160 cases in ${sweep_s} s; hunt 2160 evaluations in ${hunt_s} s"
+verdict "  hunt's rate / sweep's rate" "$(python3 -c "print($sweep_s / $hunt_s)")" ">=" 0.5

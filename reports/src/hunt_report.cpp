@@ -2,9 +2,14 @@
 
 #include <fmt/format.h>
 
+#include <optional>
+#include <sstream>
+
 #include "arcverify/results/atomic_file.hpp"
 #include "arcverify/results/shell_command.hpp"
+#include "document.hpp"
 #include "flag_reproduce_command.hpp"
+#include "plots.hpp"
 
 namespace arcverify::reports {
 namespace {
@@ -32,30 +37,80 @@ Json finding_json(const Finding& f, const ReproduceContext& context) {
       {"reproduce_original", reproduce_command(f.original.problem(), f.method, context)}};
 }
 
-std::string hunt_markdown(const HuntResult& hunt, const Json& doc) {
-  std::string md = fmt::format(
-      "# Hunt\n\nSeed {}, {} evaluations of at most {}{}, {:.1f} s. Box: n {}..{}, kappa "
-      "{:g}..{:g}, "
-      "t_f {:g}..{:g} s, c {:g}..{:g} m.\n\n| method | evaluations | best badness | findings |\n"
-      "| --- | --- | --- | --- |\n",
+// Badness over (n, kappa) of every point judged for `method`, the findings marked: where the
+// search looked, and what it found.
+std::optional<Plot> badness_plot(Plotter& plotter, const HuntResult& hunt, const MethodHunt& m) {
+  std::ostringstream points, found;
+  for (const auto& e : hunt.evaluated) {
+    for (const auto& v : e.verdicts) {
+      if (v.method == m.method) {
+        points << e.hunt_case.n << ' ' << e.hunt_case.kappa << ' ' << v.badness << '\n';
+      }
+    }
+  }
+  for (const auto& f : m.findings) found << f.original.n << ' ' << f.original.kappa << '\n';
+  std::ostringstream script;
+  script << "set logscale y\nset format y '10^{%L}'\nset grid\nset xlabel 'n'\n"
+            "set ylabel 'kappa = phi t_f^2 / c'\nset cblabel 'badness'\nset palette rgb 33,13,10\n"
+            "set key outside right\nplot '-' u 1:2:3 w p pt 7 ps 0.6 lc palette t 'evaluated'";
+  if (!m.findings.empty()) script << ", '-' w p pt 6 ps 3 lw 2 lc 'black' t 'finding'";
+  script << "\n" << points.str() << "e\n";
+  if (!m.findings.empty()) script << found.str() << "e\n";
+  auto svg = plotter.render(script.str(), 900, 450);
+  if (!svg) return std::nullopt;
+  return Plot{anchor_id("hunt-", m.method), "Badness of " + m.method + " over (n, kappa)",
+              "Every case the hunt judged for " + m.method +
+                  " (colour: badness, > 0 earns a flag; design.md §4.10); circled: its findings.",
+              *svg};
+}
+
+Document hunt_document(const HuntResult& hunt, const Json& doc) {
+  Document d;
+  d.title = "arcverify hunt";
+  d.html_name = "hunt.html";
+  d.paragraph(fmt::format(
+      "Seed {}, {} evaluations of at most {}{}, {:.1f} s. Box: n {}..{}, kappa {:g}..{:g}, t_f "
+      "{:g}..{:g} s, c {:g}..{:g} m. **{} new findings.**",
       hunt.seed, hunt.evaluations, hunt.evaluations_limit,
       hunt.budget_cut ? " (cut by --budget-s)" : "", hunt.wall_time_s, hunt.box.n_lo, hunt.box.n_hi,
       hunt.box.kappa_lo, hunt.box.kappa_hi, hunt.box.tf_lo, hunt.box.tf_hi, hunt.box.c_lo,
-      hunt.box.c_hi);
+      hunt.box.c_hi, hunt.new_findings()));
+  Table methods{{"method", "evaluations", "best badness", "findings"}, {}};
+  Table findings{{"method", "kind", "found at", "badness", "shrunk to", "reproduce"}, {}};
   for (const auto& m : hunt.methods) {
-    md += fmt::format("| {} | {} | {:.3g} | {} |\n", m.method, m.evaluations, m.best_badness,
-                      m.findings.size());
+    methods.rows.push_back({m.method, std::to_string(m.evaluations),
+                            fmt::format("{:.3g}", m.best_badness),
+                            std::to_string(m.findings.size())});
   }
   for (const auto& m : doc.at("methods")) {
     for (const auto& f : m.at("findings")) {
-      md += fmt::format("\n## {} {}{}\n\nFound at {}, badness {:.3g}; shrunk to {}.\n\n    {}\n",
-                        m.at("method").get<std::string>(), f.at("kind").get<std::string>(),
-                        f.at("known").get<bool>() ? " (known)" : "", f.at("case").dump(),
-                        f.at("badness").get<double>(), f.at("shrunk").at("case").dump(),
-                        f.at("reproduce").get<std::string>());
+      findings.rows.push_back(
+          {m.at("method").get<std::string>(),
+           f.at("kind").get<std::string>() + (f.at("known").get<bool>() ? " (known)" : ""),
+           f.at("case").dump(), fmt::format("{:.3g}", f.at("badness").get<double>()),
+           f.at("shrunk").at("case").dump(), f.at("reproduce").get<std::string>()});
     }
   }
-  return md;
+  d.heading("Methods");
+  d.table(methods);
+  d.heading("Findings");
+  if (findings.rows.empty()) {
+    d.paragraph("None: no case judged earned a flag.");
+  } else {
+    d.table(findings);
+  }
+  d.heading("Where it looked");
+  Plotter plotter;
+  for (const auto& m : hunt.methods) {
+    const auto plot = plotter.available() ? badness_plot(plotter, hunt, m) : std::nullopt;
+    if (plot) {
+      d.plot(*plot);
+    } else {
+      d.paragraph("No plot of " + m.method + ": " +
+                  (plotter.problem().empty() ? "gnuplot failed" : plotter.problem()) + ".");
+    }
+  }
+  return d;
 }
 
 }  // namespace
@@ -82,7 +137,9 @@ void write_hunt_report(const HuntResult& hunt, const Grid& grid, const std::stri
                     {"new_findings", hunt.new_findings()},
                     {"methods", methods}};
   write_json_atomically(out_dir + "/hunt.json", doc);
-  write_text_atomically(out_dir + "/hunt.md", hunt_markdown(hunt, doc));
+  const Document page = hunt_document(hunt, doc);
+  write_text_atomically(out_dir + "/hunt.md", to_markdown(page));
+  write_text_atomically(out_dir + "/hunt.html", to_html(page));
 }
 
 }  // namespace arcverify::reports

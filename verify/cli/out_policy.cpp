@@ -24,11 +24,11 @@ namespace fs = std::filesystem;
 // the trend's documents.
 const std::set<std::string>& generated_names() {
   static const std::set<std::string> names{
-      "results.jsonl",  "manifest.json",  ".arcverify.lock",  "report.md",       "report.html",
-      "results.csv",    "summary.json",   "junit.xml",        "profiles.csv",    "mutation.json",
-      "paper.md",       "paper.html",     "trend.md",         "trend.html",      "reproduce.md",
-      "reproduce.html", "reproduce.json", "environment.json", ".reproduce-sort", "recorded",
-      "hunt.json",      "hunt.md",        "evaluations.jsonl"};
+      "results.jsonl",  "manifest.json",  ".arcverify.lock",  "report.md",        "report.html",
+      "results.csv",    "summary.json",   "junit.xml",        "profiles.csv",     "mutation.json",
+      "paper.md",       "paper.html",     "trend.md",         "trend.html",       "reproduce.md",
+      "reproduce.html", "reproduce.json", "environment.json", ".reproduce-sort",  "recorded",
+      "hunt.json",      "hunt.md",        "hunt.html",        "evaluations.jsonl"};
   return names;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // A hunt's documents (docs/design.md §4.10): DIR/hunt.json (per method its evaluations, best
 // badness and findings, each with the flag's `reproduce` command, the same one function a
-// report's flags use, §4.6) and DIR/hunt.md.
+// report's flags use, §4.6), and DIR/hunt.md and hunt.html (one document: the methods, the
+// findings, and a plot per method of badness over (n, kappa), the findings marked).
 #include <string>
 
 #include "arcverify/hunt/hunt.hpp"
