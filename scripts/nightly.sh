@@ -4,7 +4,7 @@
 # step that tonight starts, or a mutant that survived; 2 bad input; 3 internal failure.
 #
 # Usage: scripts/nightly.sh [--grid FILE] [--root DIR] [--jobs N] [--fuzz SECONDS] [--mutate DAY]
-#                           [-- extra `arcverify run` args]
+#                           [--hunt SECONDS] [-- extra `arcverify run` args]
 #   --root DIR   where runs/<UTC stamp>/, history.sqlite and trend/ live (default: ./nightly)
 #   --fuzz S     also fuzz every reader S seconds with a fresh seed (CI replays a fixed one);
 #                a finding fails the night and says how to land its input in the seed corpus
@@ -12,11 +12,13 @@
 #                (date -u +%u: 1 Monday .. 7 Sunday) is D, or every night for D = daily; its
 #                report is the run's mutation.json, its score (caught of killable) the run's
 #                figure mutation_score in the store, before the trend; a survivor fails the night
+#   --hunt S     also hunt the grid's box for S seconds with a fresh seed (design.md §4.10),
+#                printed and kept in hunts/<UTC stamp>/hunt.json; a new finding fails the night
 #   ARCVERIFY    the arcverify executable (default: arcverify on PATH, else ./build/arcverify)
 #   MUTATE       the harness command (default: python3 scripts/mutate of this checkout)
 set -uo pipefail
 
-grid="" root="nightly" jobs="" fuzz="" mutate=""
+grid="" root="nightly" jobs="" fuzz="" mutate="" hunt=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --grid) grid="$2"; shift 2 ;;
@@ -25,7 +27,8 @@ while [ $# -gt 0 ]; do
     --fuzz) fuzz="$2"; shift 2 ;;
     --mutate) mutate="$2"; shift 2 ;;
     --) shift; break ;;
-    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
+    --hunt) hunt="$2"; shift 2 ;;
+    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
     *) echo "nightly.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -39,6 +42,10 @@ fi
 case "$mutate" in
   ''|daily|[1-7]) ;;
   *) echo "nightly.sh: --mutate '$mutate' is not a weekday 1..7 (date -u +%u) or daily" >&2; exit 2 ;;
+esac
+
+case "$hunt" in
+  ''|*[!0-9]*) [ -z "$hunt" ] || { echo "nightly.sh: --hunt '$hunt' is not a number of seconds" >&2; exit 2; } ;;
 esac
 
 mkdir -p "$root/runs" || exit 2
@@ -83,6 +90,22 @@ trend=$?
 echo "nightly.sh: trend exit $trend ($root/trend/trend.html)"
 [ "$trend" -ge 2 ] && exit "$trend"
 
+# A falsification search of the grid's box, a fresh seed each night (printed: a finding is
+# reproduced from hunt.json's commands, or the whole hunt again with its seed).
+hunted=0
+if [ -n "$hunt" ]; then
+  hunt_seed=$(( $(od -An -N4 -tu4 /dev/urandom) % 2147483647 + 1 ))
+  hunt_out="$root/hunts/$(basename "$out")"
+  hunt_args=(hunt --out "$hunt_out" --budget-s "$hunt" --evaluations 10000000 --seed "$hunt_seed" -q)
+  [ -n "$grid" ] && hunt_args+=(--grid "$grid")
+  echo "nightly.sh: hunting $hunt s, seed $hunt_seed ($hunt_out)"
+  "$arcverify" "${hunt_args[@]}"
+  hunt_exit=$?
+  echo "nightly.sh: hunt exit $hunt_exit (seed $hunt_seed, $hunt_out/hunt.json)"
+  [ "$hunt_exit" -ge 2 ] && exit "$hunt_exit"
+  [ "$hunt_exit" -ne 0 ] && hunted=1
+fi
+
 fuzzed=0
 if [ -n "$fuzz" ]; then
   case "$fuzz" in ''|*[!0-9]*) echo "nightly.sh: --fuzz '$fuzz' is not a number of seconds" >&2; exit 2 ;; esac
@@ -99,5 +122,6 @@ if [ -n "$fuzz" ]; then
     echo "nightly.sh: land it as a test: copy it into tests/fuzz/corpus/NAME/ (the smoke replays every seed)"
   fi
 fi
-[ "$verdict" -eq 0 ] && [ "$trend" -eq 0 ] && [ "$fuzzed" -eq 0 ] && [ "$mutated" -eq 0 ] && exit 0
+[ "$verdict" -eq 0 ] && [ "$trend" -eq 0 ] && [ "$fuzzed" -eq 0 ] && [ "$mutated" -eq 0 ] &&
+  [ "$hunted" -eq 0 ] && exit 0
 exit 1

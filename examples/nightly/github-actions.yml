@@ -18,7 +18,7 @@ jobs:
           restore-keys: arcverify-history-
       - run: bash scripts/setup-debian.sh
       - run: cmake -S . -B build -DCMAKE_BUILD_TYPE=Release && cmake --build build -j"$(nproc)"
-      - run: ARCVERIFY=build/arcverify scripts/nightly.sh --root nightly --mutate 7
+      - run: ARCVERIFY=build/arcverify scripts/nightly.sh --root nightly --mutate 7 --hunt 600
       - if: always()
         uses: actions/upload-artifact@v4
         with:

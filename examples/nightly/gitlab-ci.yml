@@ -10,7 +10,7 @@ arcverify-nightly:
   script:
     - bash scripts/setup-debian.sh
     - cmake -S . -B build -DCMAKE_BUILD_TYPE=Release && cmake --build build -j"$(nproc)"
-    - ARCVERIFY=build/arcverify scripts/nightly.sh --root nightly --mutate 7
+    - ARCVERIFY=build/arcverify scripts/nightly.sh --root nightly --mutate 7 --hunt 600
   artifacts:
     when: always
     reports:
