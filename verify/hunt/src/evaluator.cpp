@@ -111,9 +111,19 @@ void Evaluator::append(const Evaluation& e) {
   }
 }
 
-std::vector<Evaluation> Evaluator::run(const std::vector<HuntCase>& cases,
+std::vector<Evaluation> Evaluator::run(const std::vector<HuntCase>& asked,
                                        const std::vector<std::string>& methods,
                                        const std::string& phase, bool counted) {
+  // A point of the box whose coefficients leave the double-precision domain (validate) is no
+  // case: passed over, neither judged nor counted.
+  std::vector<HuntCase> cases;
+  for (const auto& c : asked) {
+    try {
+      validate(c.problem());
+      cases.push_back(c);
+    } catch (const InvalidInput&) {
+    }
+  }
   std::vector<Evaluation> out;
   std::size_t next = 0;
   for (; next < cases.size() && replayed_ < recorded_.size(); ++next) {

@@ -53,9 +53,9 @@ struct Refiner {
   // One evaluation of `method` at `c`; -inf once the budget is spent.
   double judge(const std::string& method, const HuntCase& c, bool& stop) {
     const auto e = evaluator.run({c}, {method}, "refine");
-    if (e.empty()) {
-      stop = true;
-      return -INFINITY;
+    if (e.empty()) {  // the budget is spent, or the point is outside the domain
+      stop = evaluator.exhausted();
+      return hunt_badness::floor_badness;
     }
     return e.front().verdicts.front().badness;
   }
@@ -124,7 +124,9 @@ void refine(const HuntBox& box, const HuntOptions& o, Evaluator& evaluator, Hunt
       16, evaluator.remaining() / (4 * std::max<std::size_t>(o.methods.size(), 1)));
   Refiner refiner{box, evaluator, per_search};
   std::map<std::string, std::set<std::string>> climbed;  // per method: the case ids started from
-  while (!evaluator.exhausted()) {
+  // A round that judges nothing (every start outside the domain) a hundred times ends it.
+  for (int idle = 0; !evaluator.exhausted() && idle < 100;) {
+    const long long before = evaluator.counted();
     for (const auto& m : o.methods) {
       if (evaluator.exhausted()) return;
       const Evaluation* start = nullptr;
@@ -139,6 +141,7 @@ void refine(const HuntBox& box, const HuntOptions& o, Evaluator& evaluator, Hunt
       climbed[m].insert(from.id());
       refiner.climb(m, from, b);
     }
+    idle = evaluator.counted() == before ? idle + 1 : 0;
   }
 }
 

@@ -16,6 +16,7 @@ struct Shrinker {
     if (left <= 0) return false;
     --left;
     const auto e = evaluator.run({c}, {method}, "shrink", false);
+    if (e.empty()) return false;  // outside the domain
     const MethodVerdict& v = e.front().verdicts.front();
     if (v.kind != kind || !(v.badness > 0.0)) return false;
     badness = v.badness;
