@@ -4,6 +4,7 @@
 // correct candidate and closed_form; the shrunk case reproduces with `solve --check`; a killed hunt
 // resumed ends as an uninterrupted one. The badness is tested at its boundary against certified.
 #define BOOST_TEST_MODULE hunt
+#include <algorithm>
 #include <boost/test/unit_test.hpp>
 #include <cmath>
 #include <cstdlib>
@@ -175,4 +176,21 @@ BOOST_AUTO_TEST_CASE(badness_is_positive_exactly_past_the_tolerance) {
     BOOST_TEST(v.badness == std::log10(factor), boost::test_tools::tolerance(1e-3));
     BOOST_TEST((v.kind == "lambda2_error") == (factor > 1.0), factor << ": " << v.kind);
   }
+}
+
+// The same seed and evaluations judge the same cases with the same verdicts whether the batches
+// run in process or in the sweep's worker pool.
+BOOST_AUTO_TEST_CASE(one_worker_or_two_the_same_hunt) {
+  TempDir dir;
+  std::string text[2];
+  for (int jobs = 1; jobs <= 2; ++jobs) {
+    const std::string out = dir.path + "/j" + std::to_string(jobs);
+    const auto r = run_arcverify("hunt -q --methods closed_form --evaluations 120 --jobs " +
+                                 std::to_string(jobs) + " --out " + out);
+    BOOST_TEST_REQUIRE(r.exit_code == 0, r.err);
+    std::ifstream in(out + "/evaluations.jsonl");
+    text[jobs - 1].assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  BOOST_TEST(std::count(text[0].begin(), text[0].end(), '\n') >= 121);
+  BOOST_TEST((text[0] == text[1]), "--jobs 2 judged other cases or other verdicts");
 }

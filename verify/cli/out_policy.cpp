@@ -65,7 +65,9 @@ bool completable(const OutRule& rule, OutHolding holding) {
 
 // The sentence after "--out DIR holds X": what to run instead.
 std::string advice(const OutRule& rule, OutHolding holding, const std::string& out) {
-  if (holding == OutHolding::unfinished_run && completable(rule, holding)) {
+  // A hunt without its hunt.json was stopped before its end, as an unfinished run is.
+  const bool unfinished_hunt = holding == OutHolding::hunt && !has(out, "hunt.json");
+  if ((holding == OutHolding::unfinished_run || unfinished_hunt) && completable(rule, holding)) {
     return "to complete it: " + command_with("--resume");
   }
   if (holding == OutHolding::other) {
