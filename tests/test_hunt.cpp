@@ -2,7 +2,8 @@
 // same on every machine): a narrow bump between the default grid's points (for 9 seeds of 10 or
 // more), a fault in one corner of the box, one within 1e-6 of one n's switch; no false alarm on a
 // correct candidate and closed_form; the shrunk case reproduces with `solve --check`; a killed hunt
-// resumed ends as an uninterrupted one. The badness is tested at its boundary against certified.
+// resumed ends as an uninterrupted one, and a resume of another hunt is refused; one worker or two
+// judge the same cases. The badness is tested at its boundary against certified.
 #define BOOST_TEST_MODULE hunt
 #include <algorithm>
 #include <boost/test/unit_test.hpp>
@@ -193,4 +194,21 @@ BOOST_AUTO_TEST_CASE(one_worker_or_two_the_same_hunt) {
   }
   BOOST_TEST(std::count(text[0].begin(), text[0].end(), '\n') >= 121);
   BOOST_TEST((text[0] == text[1]), "--jobs 2 judged other cases or other verdicts");
+}
+
+// --resume continues only the hunt the file holds: another seed is refused, the file untouched.
+BOOST_AUTO_TEST_CASE(resume_of_another_hunt_is_refused) {
+  TempDir dir;
+  const std::string out = dir.path + "/h", args = "hunt -q --methods closed_form --evaluations 20";
+  BOOST_TEST_REQUIRE(run_arcverify(args + " --seed 1 --out " + out).exit_code == 0);
+  fs::remove(out + "/hunt.json");
+  std::ifstream before(out + "/evaluations.jsonl");
+  const std::string text((std::istreambuf_iterator<char>(before)),
+                         std::istreambuf_iterator<char>());
+  const auto r = run_arcverify(args + " --seed 2 --out " + out + " --resume");
+  BOOST_TEST(r.exit_code == 2, r.err);
+  BOOST_TEST(r.err.find("another hunt's") != std::string::npos, r.err);
+  std::ifstream after(out + "/evaluations.jsonl");
+  BOOST_TEST((text == std::string((std::istreambuf_iterator<char>(after)),
+                                  std::istreambuf_iterator<char>())));
 }

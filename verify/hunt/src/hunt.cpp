@@ -154,16 +154,18 @@ namespace {
 std::vector<Evaluation> recorded_evaluations(const std::string& path, const Json& header) {
   std::vector<Evaluation> recorded;
   if (!std::filesystem::exists(path)) return recorded;
+  std::string foreign;  // the settings of another hunt, when the file is one's
   const JsonlScan scan = scan_jsonl(path, [&](const std::string&, const Json& j, long long line) {
     if (line == 1) {
-      if (j != header) {
-        throw InvalidInput("another hunt's (its settings " + j.dump() + ", this one's " +
-                           header.dump() + ")");
-      }
-      return;
+      if (j != header) foreign = j.dump();
+    } else if (foreign.empty()) {
+      recorded.push_back(detail::evaluation_from_json(j));
     }
-    recorded.push_back(detail::evaluation_from_json(j));
   });
+  if (!foreign.empty()) {
+    throw InvalidInput("another hunt's evaluations (its settings " + foreign + ", this one's " +
+                       header.dump() + ")");
+  }
   if (scan.torn_tail) std::filesystem::resize_file(path, scan.complete_bytes);
   if (scan.lines == 0) std::filesystem::remove(path);
   return recorded;
