@@ -78,15 +78,21 @@ target_compile_definitions(test_candidates PRIVATE
 arcverify_test(test_hunt arcverify::verify)
 add_dependencies(test_hunt arcverify)
 arcverify_test(test_profiles arcverify::reports)
-# the report's profiles are internal to reports/src
-target_include_directories(test_profiles PRIVATE ${CMAKE_SOURCE_DIR}/reports/src)
-# The table of checks through JUnit, the report and summary.json (their headers in reports/src)
+# the report's profiles are internal to reports/profiles
+target_include_directories(test_profiles PRIVATE ${CMAKE_SOURCE_DIR}/reports/profiles)
+# The table of checks through JUnit, the report and summary.json (their headers in
+# reports/run_report, with the document model's in reports/document)
 arcverify_test(test_checks arcverify::reports)
-target_include_directories(test_checks PRIVATE ${CMAKE_SOURCE_DIR}/reports/src)
+target_include_directories(test_checks PRIVATE ${CMAKE_SOURCE_DIR}/reports/run_report
+                                               ${CMAKE_SOURCE_DIR}/reports/document
+                                               ${CMAKE_SOURCE_DIR}/reports/triage
+                                               ${CMAKE_SOURCE_DIR}/reports/profiles)
 # solve --check, reproduce commands and the triage, on a planted candidate; the triage's clock,
-# internal to reports/src
+# internal to reports/triage
 arcverify_test(test_triage arcverify::reports)
-target_include_directories(test_triage PRIVATE ${CMAKE_SOURCE_DIR}/reports/src)
+target_include_directories(test_triage PRIVATE ${CMAKE_SOURCE_DIR}/reports/triage
+                                               ${CMAKE_SOURCE_DIR}/reports/run_report
+                                               ${CMAKE_SOURCE_DIR}/reports/document)
 add_dependencies(test_triage arcverify)
 arcverify_test(test_history arcverify::reports SQLite::SQLite3)
 add_dependencies(test_history arcverify)
@@ -163,6 +169,14 @@ add_test(NAME default_run
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/default_run -P ${CMAKE_CURRENT_SOURCE_DIR}/default_run.cmake)
 set_tests_properties(default_run PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS long
                      FIXTURES_SETUP default_grid_run)
+
+# Only verify/results reads a run record by key (docs/design.md §4.3), and that check can fail: a
+# key read planted in a copy of the tree is caught, naming the file, the line and the key.
+add_test(NAME record_reads
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/record_reads.py ${CMAKE_SOURCE_DIR})
+add_test(NAME record_reads_catches_a_planted_read
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/record_reads.py --planted ${CMAKE_SOURCE_DIR})
+set_tests_properties(record_reads record_reads_catches_a_planted_read PROPERTIES LABELS fast)
 
 # docs/reference.md's generated tables are those of the built binary (scripts/doc-tables), and
 # that check can fail: a copy with one block edited must be caught, naming the block.
