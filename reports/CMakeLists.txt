@@ -7,10 +7,11 @@
 #   trend/       the trend over the history store
 #   reproduce/   the reproduction report of a bundle
 #   paper/       the paper's reproduction
+#   hunt/        the hunt's documents: hunt.json, hunt.md, hunt.html (design.md §4.10)
 # Public headers: include/arcverify/reports/. A folder's headers are private to the room; each
 # folder is on the room's include path, so a source names another concept's header by its name.
 find_package(Boost 1.74 REQUIRED COMPONENTS iostreams filesystem system)
-set(ARCVERIFY_REPORT_FOLDERS document run_report triage profiles trend reproduce paper)
+set(ARCVERIFY_REPORT_FOLDERS document run_report triage profiles trend reproduce paper hunt)
 arcverify_library(reports SOURCES
   document/document.cpp
   document/plot_cells.cpp
@@ -31,6 +32,7 @@ arcverify_library(reports SOURCES
   trend/trend_report.cpp
   reproduce/reproduce_report.cpp
   paper/paper.cpp
+  hunt/hunt_report.cpp
   PUBLIC arcverify::verify
   PRIVATE fmt::fmt Boost::iostreams Boost::filesystem Boost::system)
 foreach(folder ${ARCVERIFY_REPORT_FOLDERS})

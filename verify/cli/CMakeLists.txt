@@ -16,6 +16,7 @@ add_library(arcverify_cli
   reproduce_command.cpp
   checks_command.cpp
   options_command.cpp
+  hunt_command.cpp
   out_policy.cpp
 
   solve_case.cpp

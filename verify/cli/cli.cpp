@@ -34,6 +34,7 @@ std::unique_ptr<CLI::App> make_app(std::function<int()>& run) {
   add_checks_command(*app, run);
   add_options_command(*app, run);
   add_completion_command(*app, run);
+  add_hunt_command(*app, run);
   return app;
 }
 

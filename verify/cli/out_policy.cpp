@@ -25,10 +25,11 @@ namespace fs = std::filesystem;
 // (a reproduction: the bundle's files under `recorded`, its own documents, its sort's scratch).
 const std::set<std::string>& generated_names() {
   static const std::set<std::string> names = [] {
-    std::set<std::string> n{".arcverify.lock",  "mutation.json",   "paper.md",
-                            "paper.html",       "trend.md",        "trend.html",
-                            "reproduce.md",     "reproduce.html",  "reproduce.json",
-                            "environment.json", ".reproduce-sort", "recorded"};
+    std::set<std::string> n{
+        ".arcverify.lock", "mutation.json",    "paper.md",        "paper.html",
+        "trend.md",        "trend.html",       "reproduce.md",    "reproduce.html",
+        "reproduce.json",  "environment.json", ".reproduce-sort", "recorded",
+        "hunt.json",       "hunt.md",          "hunt.html",       "evaluations.jsonl"};
     for (const auto& spec : run_output_table()) n.emplace(spec.name);
     return n;
   }();
@@ -61,13 +62,16 @@ std::string command_with(std::string_view flag) {
 // Whether --resume of `rule`'s command can complete what --out holds.
 bool completable(const OutRule& rule, OutHolding holding) {
   if (!rule.resume) return false;
+  if (rule.command == "hunt") return holding == OutHolding::hunt;
   const bool run = holding == OutHolding::finished_run || holding == OutHolding::unfinished_run;
   return rule.command == "reproduce" ? run || holding == OutHolding::reproduction : run;
 }
 
 // The sentence after "--out DIR holds X": what to run instead.
 std::string advice(const OutRule& rule, OutHolding holding, const std::string& out) {
-  if (holding == OutHolding::unfinished_run && completable(rule, holding)) {
+  // A hunt without its hunt.json was stopped before its end, as an unfinished run is.
+  const bool unfinished_hunt = holding == OutHolding::hunt && !has(out, "hunt.json");
+  if ((holding == OutHolding::unfinished_run || unfinished_hunt) && completable(rule, holding)) {
     return "to complete it: " + command_with("--resume");
   }
   if (holding == OutHolding::other) {
@@ -141,6 +145,7 @@ OutHolding out_holding(const std::string& out) {
   if (has(dir, "report.html") || has(dir, "summary.json")) return OutHolding::report;
   if (has(dir, "paper.html")) return OutHolding::paper;
   if (has(dir, "trend.html")) return OutHolding::trend;
+  if (has(dir, "evaluations.jsonl")) return OutHolding::hunt;
   return OutHolding::other;
 }
 
@@ -162,6 +167,8 @@ std::string_view holding_name(OutHolding holding) {
       return "a trend report";
     case OutHolding::archive:
       return "a file";
+    case OutHolding::hunt:
+      return "a hunt";
     case OutHolding::other:
       return "files arcverify did not write";
   }
