@@ -11,9 +11,11 @@
 #include <thread>
 
 #include "arcverify/history/history_store.hpp"
+#include "arcverify/history/run_comparison.hpp"
 #include "arcverify/history/schema.hpp"
 #include "arcverify/history/step_detection.hpp"
 #include "arcverify/history/trend.hpp"
+#include "arcverify/reports/site.hpp"
 #include "test_support.hpp"
 
 using namespace arcverify;
@@ -44,6 +46,7 @@ struct Night {
   double slsqp_time_s = 1e-3;
   long long slsqp_ok = 40;
   std::string ipopt = "3.11.9";
+  bool extra_new_flag = false;  // nlopt_slsqp bound_violation on case n5, with its reproduce
 };
 
 // A summary.json as `report` writes it, with the figures of the night: 40 cases, two methods
@@ -80,14 +83,23 @@ json summary_json_of(const Night& night) {
       {"complete", true},
       {"command", "arcverify run"},
       {"methods", {"nlopt_slsqp", "closed_form"}}};
-  return {{"verdict", "FAIL: 2 new flags (2 known)"},
-          {"new_flags", 2},
+  json flags = {flag, flag, new_flag, over_bound};
+  if (night.extra_new_flag) {
+    json extra = new_flag;
+    extra["case_id"] = "n5";
+    extra["kind"] = "bound_violation";
+    extra["reproduce"] = "arcverify solve --n 5 --tf 5 --phi 1 --c 1 --methods nlopt_slsqp --check";
+    flags.push_back(extra);
+  }
+  return {{"verdict", night.extra_new_flag ? "FAIL: 3 new flags (2 known)"
+                                           : "FAIL: 2 new flags (2 known)"},
+          {"new_flags", night.extra_new_flag ? 3 : 2},
           {"known_flags", 2},
           {"results", 80},
           {"methods",
            {{"closed_form", figures(40, 40, 1e-16, 5e-6)},
             {"nlopt_slsqp", figures(40, night.slsqp_ok, 1e-12, night.slsqp_time_s)}}},
-          {"flags", {flag, flag, new_flag, over_bound}},
+          {"flags", flags},
           {"registry",
            {{{"id", "slsqp-roundoff-at-switch"},
              {"reason", "SLSQP's round-off where the active bound switches"},
@@ -482,6 +494,149 @@ BOOST_AUTO_TEST_CASE(steps_regressions_and_library_changes_are_marked) {
   BOOST_TEST(last.latest_regressions == trend.latest_regressions);
   BOOST_TEST(build_trend(store, "g1", 2).latest_regressions.empty());
   BOOST_CHECK_THROW(build_trend(store, "nope", 0), InvalidInput);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// `history compare` on planted pairs of nights (docs/design.md §7), each against what was planted.
+BOOST_AUTO_TEST_SUITE(compare)
+
+struct Pair {
+  TempDir t;
+  std::string db = t.path + "/h.sqlite";
+  RunComparison c;
+  Pair(const Night& a, const Night& b) {
+    HistoryStore store(db, HistoryStore::Open::create);
+    const long long ia = store.add_run(summary_of(a), t.path + "/a").id;
+    const long long ib = store.add_run(summary_of(b), t.path + "/b").id;
+    c = compare_runs(store, ia, ib);
+  }
+  const FigureChange& figure(const std::string& method, Figure f) const {
+    for (const auto& x : c.figures)
+      if (x.method == method && x.figure == f) return x;
+    BOOST_FAIL("no figure " << method << " " << rule_of(f).name);
+    return c.figures.front();
+  }
+};
+
+// Night 2 loses 10 of nlopt_slsqp's 40 cases (ok rate 100 % -> 75 %) and gains a new flag of a
+// kind night 1 did not have: both are named, and the command exits 1 with both in its verdict.
+BOOST_AUTO_TEST_CASE(a_regression_and_a_new_flag_are_named_and_exit_1) {
+  Night b = night(2);
+  b.slsqp_ok = 30;
+  b.extra_new_flag = true;
+  const Pair p(night(1), b);
+  BOOST_TEST_REQUIRE(p.c.appeared.size() == 1u);
+  const auto& f = p.c.appeared[0];
+  BOOST_TEST(f.method == "nlopt_slsqp");
+  BOOST_TEST(f.kind == "bound_violation");
+  BOOST_TEST(f.finding.empty());
+  BOOST_TEST(f.count == 1);
+  BOOST_TEST(f.case_id == "n5");
+  BOOST_TEST(p.c.disappeared.empty());
+  BOOST_TEST(p.c.new_flags == std::vector<std::string>{"nlopt_slsqp bound_violation"});
+  BOOST_TEST(p.c.regressions == std::vector<std::string>{"nlopt_slsqp ok_rate"});
+  const auto& ok = p.figure("nlopt_slsqp", Figure::ok_rate);
+  BOOST_TEST(*ok.a == 1.0);
+  BOOST_TEST(*ok.b == 0.75);
+  BOOST_TEST(ok.regression);
+  BOOST_TEST(!p.figure("closed_form", Figure::ok_rate).step);
+  BOOST_TEST(p.c.verdict().rfind("COMPARE WORSE", 0) == 0, p.c.verdict());
+  const auto r = run_arcverify("history compare --db " + p.db + " 1 latest");
+  BOOST_TEST(r.exit_code == 1, r.out << r.err);
+  BOOST_TEST(r.out.find("bound_violation") != std::string::npos, r.out);
+  BOOST_TEST(r.out.find("reproduce: arcverify solve --n 5") != std::string::npos, r.out);
+  const auto j = run_arcverify("history compare --db " + p.db + " latest~1 latest --format json");
+  BOOST_TEST(j.exit_code == 1, j.err);
+  const auto parsed = json::parse(j.out);
+  BOOST_TEST(parsed["appeared"][0]["kind"] == "bound_violation");
+  BOOST_TEST(parsed["regressions"][0] == "nlopt_slsqp ok_rate");
+  BOOST_TEST(parsed["worse"] == true);
+}
+
+// The same pair the other way round is a recovery: the flag disappeared, the ok rate's step is an
+// improvement, and nothing is worse (exit 0).
+BOOST_AUTO_TEST_CASE(a_recovery_is_a_step_and_no_regression) {
+  Night a = night(1);
+  a.slsqp_ok = 30;
+  a.extra_new_flag = true;
+  const Pair p(a, night(2));
+  BOOST_TEST(p.c.appeared.empty());
+  BOOST_TEST_REQUIRE(p.c.disappeared.size() == 1u);
+  BOOST_TEST(p.c.disappeared[0].kind == "bound_violation");
+  const auto& ok = p.figure("nlopt_slsqp", Figure::ok_rate);
+  BOOST_TEST(ok.step);
+  BOOST_TEST(!ok.regression);
+  BOOST_TEST(!p.c.worse());
+  BOOST_TEST(p.c.verdict().rfind("COMPARE OK", 0) == 0, p.c.verdict());
+  BOOST_TEST(run_arcverify("history compare --db " + p.db + " 1 2").exit_code == 0);
+}
+
+// Ipopt 3.11.9 -> 3.14.4 and nothing else: a library difference, no step, exit 0.
+BOOST_AUTO_TEST_CASE(a_library_change_is_named_and_is_not_worse) {
+  Night b = night(2);
+  b.ipopt = "3.14.4";
+  const Pair p(night(1), b);
+  BOOST_TEST_REQUIRE(p.c.versions.size() == 1u);
+  BOOST_TEST(p.c.versions[0].name == "ipopt");
+  BOOST_TEST(p.c.versions[0].a == "3.11.9");
+  BOOST_TEST(p.c.versions[0].b == "3.14.4");
+  BOOST_TEST(!p.c.worse());
+  const auto r = run_arcverify("history compare --db " + p.db + " 1 2");
+  BOOST_TEST(r.exit_code == 0, r.err);
+  BOOST_TEST(r.out.find("ipopt            3.11.9 -> 3.14.4") != std::string::npos, r.out);
+}
+
+// Two nights with the same figures, flags and versions: SAME, no step anywhere.
+BOOST_AUTO_TEST_CASE(identical_runs_are_the_same) {
+  const Pair p(night(1), night(2));
+  BOOST_TEST(p.c.appeared.empty());
+  BOOST_TEST(p.c.disappeared.empty());
+  BOOST_TEST(p.c.versions.empty());
+  for (const auto& f : p.c.figures) BOOST_TEST(!f.step, f.method << " " << rule_of(f.figure).name);
+  BOOST_TEST(p.c.verdict().rfind("COMPARE SAME", 0) == 0, p.c.verdict());
+}
+
+// The pair's step rule at its boundary: median time's smallest step is a factor of 2. Twice as
+// slow is a regression; 1.9 times is not a step.
+BOOST_AUTO_TEST_CASE(the_step_rule_on_a_pair_fires_at_its_smallest_step_not_below) {
+  for (const double factor : {2.0, 1.9}) {
+    Night b = night(2);
+    b.slsqp_time_s = 1e-3 * factor;
+    const Pair p(night(1), b);
+    const auto& t = p.figure("nlopt_slsqp", Figure::median_time);
+    BOOST_TEST(t.step == (factor >= 2.0), "factor " << factor);
+    BOOST_TEST(t.regression == (factor >= 2.0), "factor " << factor);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(bad_runs_are_refused_with_exit_2) {
+  TempDir t;
+  const std::string db = t.path + "/h.sqlite";
+  {
+    HistoryStore store(db, HistoryStore::Open::create);
+    store.add_run(summary_of(night(1)), t.path + "/r1");
+    store.add_run(summary_of(night(2)), t.path + "/r2");
+    json other = summary_json_of(night(3));
+    other["manifest"]["grid"]["hash"] = "g2";
+    store.add_run(summary_from(other), t.path + "/r3");
+    BOOST_TEST(resolve_run(store, "latest") == 3);
+    BOOST_TEST(resolve_run(store, "latest~0") == 3);
+  }
+  struct Case {
+    std::string args, message;
+  };
+  for (const auto& c : std::vector<Case>{
+           {"1 latest~1", "the latest run's grid has 1 runs, so at most latest~0"},
+           {"1 abc", "run 'abc': must be a run id"},
+           {"1 latest~", "run 'latest~': must be a run id"},
+           {"1 9", "run 9: no such run"},
+           {"1 3", "are of different grids (g1, g2)"},
+           {"1 2 --format xml", "--format xml: must be text or json"}}) {
+    const auto r = run_arcverify("history compare --db " + db + " " + c.args);
+    BOOST_TEST(r.exit_code == 2, c.args << ": " << r.err);
+    BOOST_TEST(r.err.find(c.message) != std::string::npos, c.args << ": " << r.err);
+  }
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -12,6 +12,8 @@ add_library(arcverify_cli
   paper_command.cpp
   selftest_command.cpp
   history_command.cpp
+  history_compare_command.cpp
+  history_publish_command.cpp
   bundle_command.cpp
   reproduce_command.cpp
   checks_command.cpp

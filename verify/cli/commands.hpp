@@ -36,6 +36,10 @@ void add_bundle_command(CLI::App& app, std::function<int()>& run);
 void add_reproduce_command(CLI::App& app, std::function<int()>& run);
 void add_checks_command(CLI::App& app, std::function<int()>& run);
 void add_completion_command(CLI::App& app, std::function<int()>& run);
+// `history compare` and `history publish`, under `history` (history_compare_command.cpp,
+// history_publish_command.cpp).
+void add_history_compare_command(CLI::App* history, std::function<int()>& run);
+void add_history_publish_command(CLI::App* history, std::function<int()>& run);
 
 // Shared by sweep and run (sweep_settings.cpp): each option declared once, here.
 // --grid, --methods, -o and --candidate as given.

@@ -1,4 +1,5 @@
-// `arcverify history add|figure|report|list|show`: the store of past runs (docs/design.md §7).
+// `arcverify history add|figure|report|list|show` (compare, publish: files of their own): the store
+// of past runs (docs/design.md §7).
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -177,6 +178,9 @@ void add_history_command(CLI::App& app, std::function<int()>& run) {
   show->add_option("run", a->run, "the run's id (history list shows them)")->required();
   add_store_option(show, *a);
   show->callback([a, &run] { run = [a] { return show_run(*a); }; });
+
+  add_history_compare_command(cmd, run);
+  add_history_publish_command(cmd, run);
 }
 
 }  // namespace arcverify::cli

@@ -132,6 +132,7 @@ OutHolding out_holding(const std::string& out) {
   if (!fs::exists(dir, ec)) return OutHolding::absent;
   if (!fs::is_directory(dir, ec)) return OutHolding::archive;
   if (fs::is_empty(dir, ec)) return OutHolding::absent;
+  if (has(dir, "index.json") && has(dir, "regressions.xml")) return OutHolding::site;
   if (has(dir, "reproduce.json")) return OutHolding::reproduction;
   if (has(dir, "manifest.json") || has(dir, "results.jsonl")) return run_holding(dir);
   if (has(dir, "report.html") || has(dir, "summary.json")) return OutHolding::report;
@@ -156,6 +157,8 @@ std::string_view holding_name(OutHolding holding) {
       return "a paper reproduction";
     case OutHolding::trend:
       return "a trend report";
+    case OutHolding::site:
+      return "a published site";
     case OutHolding::archive:
       return "a file";
     case OutHolding::other:
@@ -179,6 +182,7 @@ void claim_out(std::string_view command, const std::string& out, const OutFlags&
   if (holding == OutHolding::archive) {
     throw InvalidInput("--out " + out + ": exists and is not a directory");
   }
+  if (rule.updates != OutHolding::absent && holding == rule.updates) return;
   if (flags.resume && completable(rule, holding)) return;
   if (flags.force && rule.force && holding != OutHolding::other) return replace_generated(out);
   throw InvalidInput(holds + (flags.resume ? ", nothing --resume can complete" : "") + "; " +

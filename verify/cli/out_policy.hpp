@@ -21,6 +21,7 @@ enum class OutHolding {
   report,          // report.html or summary.json without a run beside it
   paper,           // paper.html: what `arcverify paper` wrote
   trend,           // trend.html: what `arcverify history report` wrote
+  site,            // index.json and regressions.xml: what `arcverify history publish` wrote
   archive,         // an existing file where an archive goes (bundle --out)
   other,           // anything else: files arcverify did not write
 };
@@ -32,6 +33,9 @@ struct OutRule {
   bool resume;               // --resume completes what --out holds
   bool force;                // --force replaces what arcverify wrote there
   std::string_view what;     // what the command writes there, for the docs
+  // An --out holding this is the command's own and is updated in place (history publish: its
+  // site, rewriting only what changed); absent: none is.
+  OutHolding updates = OutHolding::absent;
 };
 
 inline constexpr std::array out_rules{
@@ -42,6 +46,10 @@ inline constexpr std::array out_rules{
             "the report (without --out: beside the run's results, replacing its earlier report)"},
     OutRule{"paper", false, false, true, "paper.md, paper.html"},
     OutRule{"history report", false, false, true, "trend.md, trend.html"},
+    OutRule{"history publish", false, false, false,
+            "a static site (index.html, series/, runs/, compare/, regressions.xml, index.json); "
+            "a site it published is updated in place, rewriting only the files that changed",
+            OutHolding::site},
     OutRule{"bundle", true, false, true, "the archive FILE.tar.gz"},
     OutRule{"reproduce", false, true, true, "the re-run and reproduce.md, .html, .json"},
 };
@@ -60,9 +68,10 @@ OutHolding out_holding(const std::string& out);
 std::string_view holding_name(OutHolding holding);
 
 // Applies the policy before any work. Returns normally when `out` may be written: absent or
-// empty, or `--resume` of what it holds, or `--force` (in which case what arcverify wrote there
-// has been removed, and nothing else was there). Throws InvalidInput otherwise, saying what
-// `out` holds and the command to run instead (the invocation with --resume or --force).
+// empty, or what the row updates in place, or `--resume` of what it holds, or `--force` (in which
+// case what arcverify wrote there has been removed, and nothing else was there). Throws
+// InvalidInput otherwise, saying what `out` holds and the command to run instead (the invocation
+// with --resume or --force).
 void claim_out(std::string_view command, const std::string& out, const OutFlags& flags);
 
 // The words this process was started with (argv), as run_cli saw them; the policy prints them

@@ -1,3 +1,4 @@
+#include <cstdlib>
 #include <memory>
 
 #include "arcverify/results/shell_command.hpp"
@@ -11,14 +12,21 @@ struct SweepArgs {
   GridArgs grid;
   std::string out;
   int jobs = 1;
-  std::string shard;  // empty: 1/1, or with --resume the recorded shard
+  std::string shard;  // empty: 1/1, or with --resume the recorded shard; auto: the engine's
+  int shard_count = 0;  // with --shard auto; 0: not given
   OutFlags out_flags;
   bool quiet = false;
 };
 
 int sweep_main(const SweepArgs& a) {
   check_jobs(a.jobs);
-  std::string shard = a.shard;
+  if (a.shard_count != 0 && a.shard != "auto")
+    throw InvalidInput("--shard-count " + std::to_string(a.shard_count) + ": goes with --shard auto");
+  if (a.shard_count < 0 || a.shard_count > limits::shards_max)
+    throw InvalidInput("--shard-count " + std::to_string(a.shard_count) + ": must be from 1 to " +
+                       std::to_string(limits::shards_max));
+  std::string shard =
+      a.shard == "auto" ? shard_from_environment(a.shard_count, ::getenv) : a.shard;
   Grid grid = sweep_grid(a.grid, a.out, a.out_flags.resume, shard);
   claim_out("sweep", a.out, a.out_flags);
   SweepOptions options;
@@ -44,7 +52,11 @@ void add_sweep_command(CLI::App& app, std::function<int()>& run) {
   add_jobs_option(cmd, args->jobs);
   cmd->add_option("--shard", args->shard,
                   "run slice K of N (1-based), e.g. 3/10; default 1/1, or with --resume the "
-                  "recorded one");
+                  "recorded one; auto: from the job engine's environment (Slurm array, "
+                  "Kubernetes Indexed Job, HTCondor: docs/design.md §4.4)");
+  cmd->add_option("--shard-count", args->shard_count,
+                  "with --shard auto: the number of shards where the engine does not say it "
+                  "(a Kubernetes Job's completions, HTCondor's queue N)");
   add_out_flags(cmd, "sweep", args->out_flags);
   cmd->add_flag("--quiet,-q", args->quiet, "no progress on stderr");
   cmd->callback([args, &run] { run = [args] { return sweep_main(*args); }; });

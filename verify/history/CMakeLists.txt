@@ -5,5 +5,6 @@ arcverify_library(history SOURCES
   src/history_store.cpp
   src/step_detection.cpp
   src/trend.cpp
+  src/run_comparison.cpp
   PUBLIC arcverify::results
   PRIVATE SQLite::SQLite3)

@@ -18,6 +18,8 @@ constexpr double tolerance_floor_divisor = 100.0;
 // timer's and the scheduler's noise (Google Benchmark measures those methods, not the night).
 constexpr double time_floor_s = 1e-4;
 
+}  // namespace
+
 std::optional<double> figure_value(const MethodFigures& m, Figure f) {
   switch (f) {
     case Figure::ok_rate:
@@ -37,13 +39,15 @@ std::optional<double> figure_value(const MethodFigures& m, Figure f) {
   return std::nullopt;
 }
 
+namespace {
+
 std::optional<double> run_figure_value(const RunDetail& d, const FigureRule& rule) {
   const auto it = d.figures.find(rule.name);
   return it == d.figures.end() ? std::nullopt : std::optional<double>(it->second);
 }
 
-// The floor below which values are the same: for errors and violations the method's
-// tolerance / 100.
+}  // namespace
+
 double floor_of(const MethodFigures& m, Figure f) {
   if (f == Figure::median_time) return time_floor_s;
   const auto tol = f == Figure::worst_error ? m.tolerance_s_max : m.tolerance_feasibility;
@@ -54,6 +58,12 @@ double to_scale(const FigureRule& rule, double v, double floor) {
   if (!rule.log_scale) return v;
   return std::log10(std::max(v, floor));
 }
+
+double run_figure_floor() {
+  return rounding_floor;
+}
+
+namespace {
 
 double from_scale(const FigureRule& rule, double y) {
   return rule.log_scale ? std::pow(10.0, y) : y;

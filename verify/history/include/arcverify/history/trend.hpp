@@ -79,4 +79,14 @@ Trend build_trend(HistoryStore& store, const std::string& grid_hash, int last);
 
 const FigureRule& rule_of(Figure f);
 
+// What the step rule compares (a trend's series and `history compare`'s pair alike): a method's
+// value of a method figure (nullopt: none to judge, as over no ok result), the floor below which
+// its values are the same (errors and violations: the method's tolerance / 100; median time:
+// 100 µs), and a value on the figure's scale (log10 of it at least the floor, where log_scale).
+std::optional<double> figure_value(const MethodFigures& m, Figure f);
+double floor_of(const MethodFigures& m, Figure f);
+double to_scale(const FigureRule& rule, double v, double floor);
+// The floor of a run figure's values (a share: rounding only).
+double run_figure_floor();
+
 }  // namespace arcverify::history

@@ -1,0 +1,27 @@
+#pragma once
+// The site's pages as documents (one model, rendered as HTML by document.hpp), and its feed and
+// index.json (docs/design.md §7). Links are relative to the page's own folder.
+#include <string>
+#include <vector>
+
+#include "../src/document.hpp"
+#include "site_model.hpp"
+
+namespace arcverify::reports {
+
+Document index_document(const std::vector<SiteSeries>& series,
+                        const std::vector<SiteRegression>& regressions);
+Document series_document(const SiteSeries& series, Plotter& plotter);
+// Run `i` of `series`; `has_report`: its report.html was copied into the site.
+Document run_document(const SiteSeries& series, std::size_t i, bool has_report);
+Document compare_document(const history::RunComparison& c);
+
+// regressions.xml: Atom 1.0 (RFC 4287), one entry per regression step, newest first; its
+// `updated` is the newest entry's (or run's), never the time of publishing.
+std::string atom_feed(const std::vector<SiteSeries>& series,
+                      const std::vector<SiteRegression>& regressions);
+Json site_json(const std::vector<SiteSeries>& series,
+               const std::vector<SiteRegression>& regressions,
+               const std::vector<std::string>& compare_pages);
+
+}  // namespace arcverify::reports
