@@ -145,6 +145,18 @@ add_test(NAME browser_pages
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/browser/pages.py $<TARGET_FILE:arcverify>
                  ${CMAKE_CURRENT_BINARY_DIR}/browser_pages)
 set_tests_properties(browser_pages PROPERTIES LABELS long TIMEOUT 900 RUN_SERIAL TRUE)
+# history publish's site of a 1,000-run store crawled from index.html and opened in Chromium.
+add_test(NAME browser_site
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/browser/site.py $<TARGET_FILE:arcverify>
+                 $<TARGET_FILE:test_history> ${CMAKE_CURRENT_BINARY_DIR}/browser_site)
+set_tests_properties(browser_site PROPERTIES LABELS long TIMEOUT 600 RUN_SERIAL TRUE)
+
+# The job-engine recipes (examples/kubernetes, examples/htcondor) and --shard auto, by
+# simulation: each task's command as the engine would run it, merged, SAME as unsharded.
+add_test(NAME engine_recipes
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/engines/engines.py $<TARGET_FILE:arcverify>
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/engine_recipes)
+set_tests_properties(engine_recipes PROPERTIES LABELS fast TIMEOUT 120)
 
 # The nightly recipes (examples/nightly): the systemd units verified, the cron line and the CI
 # files parsed, each running scripts/nightly.sh as the test above does.

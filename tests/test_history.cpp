@@ -7,7 +7,9 @@
 #include <sqlite3.h>
 #include <sys/wait.h>
 
+#include <array>
 #include <chrono>
+#include <regex>
 #include <thread>
 
 #include "arcverify/history/history_store.hpp"
@@ -91,8 +93,8 @@ json summary_json_of(const Night& night) {
     extra["reproduce"] = "arcverify solve --n 5 --tf 5 --phi 1 --c 1 --methods nlopt_slsqp --check";
     flags.push_back(extra);
   }
-  return {{"verdict", night.extra_new_flag ? "FAIL: 3 new flags (2 known)"
-                                           : "FAIL: 2 new flags (2 known)"},
+  return {{"verdict",
+           night.extra_new_flag ? "FAIL: 3 new flags (2 known)" : "FAIL: 2 new flags (2 known)"},
           {"new_flags", night.extra_new_flag ? 3 : 2},
           {"known_flags", 2},
           {"results", 80},
@@ -626,17 +628,170 @@ BOOST_AUTO_TEST_CASE(bad_runs_are_refused_with_exit_2) {
   struct Case {
     std::string args, message;
   };
-  for (const auto& c : std::vector<Case>{
-           {"1 latest~1", "the latest run's grid has 1 runs, so at most latest~0"},
-           {"1 abc", "run 'abc': must be a run id"},
-           {"1 latest~", "run 'latest~': must be a run id"},
-           {"1 9", "run 9: no such run"},
-           {"1 3", "are of different grids (g1, g2)"},
-           {"1 2 --format xml", "--format xml: must be text or json"}}) {
+  for (const auto& c :
+       std::vector<Case>{{"1 latest~1", "the latest run's grid has 1 runs, so at most latest~0"},
+                         {"1 abc", "run 'abc': must be a run id"},
+                         {"1 latest~", "run 'latest~': must be a run id"},
+                         {"1 9", "run 9: no such run"},
+                         {"1 3", "are of different grids (g1, g2)"},
+                         {"1 2 --format xml", "--format xml: must be text or json"}}) {
     const auto r = run_arcverify("history compare --db " + db + " " + c.args);
     BOOST_TEST(r.exit_code == 2, c.args << ": " << r.err);
     BOOST_TEST(r.err.find(c.message) != std::string::npos, c.args << ": " << r.err);
   }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// `history publish` (docs/design.md §7) over planted nights: night 3 loses 10 of nlopt_slsqp's
+// 40 cases and gains a new flag; night 4 confirms the level later.
+BOOST_AUTO_TEST_SUITE(publish)
+
+// Every href and src of every page names a file of the site (relative, nothing fetched).
+void every_link_resolves(const std::string& site) {
+  const std::regex link(R"re((href|src)="([^"#]*)(#[^"]*)?")re");
+  std::size_t pages = 0, links = 0;
+  for (const auto& e : fs::recursive_directory_iterator(site)) {
+    if (e.path().extension() != ".html") continue;
+    ++pages;
+    const std::string html = slurp(e.path().string());
+    for (std::sregex_iterator m(html.begin(), html.end(), link), end; m != end; ++m) {
+      const std::string target = (*m)[2];
+      if (target.empty()) continue;  // an in-page anchor
+      ++links;
+      BOOST_TEST(target.find(':') == std::string::npos, e.path() << ": " << target);
+      BOOST_TEST(fs::is_regular_file(e.path().parent_path() / target), e.path() << ": " << target);
+    }
+  }
+  BOOST_TEST(pages > 0u);
+  BOOST_TEST(links > pages);
+}
+
+BOOST_AUTO_TEST_CASE(the_site_shows_the_regression_and_republishing_rewrites_only_what_changed) {
+  TempDir t;
+  const std::string db = t.path + "/h.sqlite", site = t.path + "/site";
+  HistoryStore store(db, HistoryStore::Open::create);
+  for (int day = 1; day <= 3; ++day) {
+    Night n = night(day);
+    if (day == 3) n.slsqp_ok = 30, n.extra_new_flag = true;
+    store.add_run(summary_of(n), t.path + "/run" + std::to_string(day));
+  }
+  const auto first = run_arcverify("history publish --db " + db + " --out " + site);
+  BOOST_TEST(first.exit_code == 1, first.out << first.err);  // night 3 starts a regression step
+  BOOST_TEST(first.out.find("g1 nlopt_slsqp ok_rate") != std::string::npos, first.out);
+  const std::string index = slurp(site + "/index.html");
+  BOOST_TEST(index.find("TREND REGRESSION") != std::string::npos);
+  BOOST_TEST(index.find("nlopt_slsqp ok_rate at run 3") != std::string::npos);
+  BOOST_TEST(occurrences(index, "<svg") == 1u);
+  const std::string run3 = slurp(site + "/runs/3.html");
+  BOOST_TEST(run3.find("bound_violation") != std::string::npos);
+  BOOST_TEST(run3.find("arcverify solve --n 5 --tf 5") != std::string::npos);
+  BOOST_TEST(run3.find("href=\"../compare/2-3.html\"") != std::string::npos);
+  BOOST_TEST(run3.find("href=\"../compare/1-3.html\"") != std::string::npos);
+  const std::string cmp = slurp(site + "/compare/2-3.html");
+  BOOST_TEST(cmp.find("COMPARE WORSE") != std::string::npos);
+  // The section (the last mention; the contents list the headings first) names the new kind.
+  const auto appeared = cmp.rfind("Flags that appeared in B");
+  BOOST_TEST(cmp.find("bound_violation", appeared) < cmp.rfind("Flags that disappeared"));
+  const std::string feed = slurp(site + "/regressions.xml");
+  BOOST_TEST(occurrences(feed, "<entry>") == 1u);
+  BOOST_TEST(feed.find("<id>urn:arcverify:regression:g1:nlopt_slsqp:ok_rate:run-3</id>") !=
+             std::string::npos);
+  const auto j = json::parse(slurp(site + "/index.json"));
+  BOOST_TEST(j["series"][0]["runs"].size() == 3u);
+  BOOST_TEST(j["regressions"].size() == 1u);
+  every_link_resolves(site);
+
+  // The same store again: nothing written. A fourth night: only what it changes.
+  const auto again = run_arcverify("history publish --db " + db + " --out " + site);
+  BOOST_TEST(again.out.find("0 files written") != std::string::npos, again.out);
+  const auto run1_time = fs::last_write_time(site + "/runs/1.html");
+  Night n4 = night(4);
+  n4.slsqp_ok = 30, n4.extra_new_flag = true;
+  store.add_run(summary_of(n4), t.path + "/run4");
+  reports::SiteOptions o;
+  o.db = db;
+  o.out_dir = site;
+  const auto outcome = reports::publish_site(o);
+  // index.html, index.json, regressions.xml (its step no longer tentative), the series page,
+  // runs/4.html, compare/3-4.html and compare/1-4.html; every other page as it was.
+  BOOST_TEST(outcome.written == 7);
+  BOOST_TEST(outcome.unchanged == 6);
+  BOOST_TEST((fs::last_write_time(site + "/runs/1.html") == run1_time));
+  BOOST_TEST(outcome.latest_regressions.empty());
+  every_link_resolves(site);
+}
+
+BOOST_AUTO_TEST_CASE(publish_refuses_bad_input_with_exit_2_and_writes_nothing) {
+  TempDir t;
+  const std::string db = t.path + "/h.sqlite", site = t.path + "/site";
+  HistoryStore store(db, HistoryStore::Open::create);
+  store.add_run(summary_of(night(1)), t.path + "/run1");
+  struct Case {
+    std::string args, message;
+  };
+  for (const auto& c : std::vector<Case>{{"--compare 1-9", "--compare 1-9: run 9: no such run"},
+                                         {"--compare 1:2", "--compare 1:2: must be A-B"},
+                                         {"--runs-root " + t.path + "/none", "not a directory"}}) {
+    const auto r = run_arcverify("history publish --db " + db + " --out " + site + " " + c.args);
+    BOOST_TEST(r.exit_code == 2, c.args << ": " << r.err);
+    BOOST_TEST(r.err.find(c.message) != std::string::npos, c.args << ": " << r.err);
+    BOOST_TEST(!fs::exists(site), c.args);
+  }
+}
+
+// `-- --site DIR` on the command line: keep the thousand-run site there (tests/browser/site.py).
+std::string site_argument(const std::string& fallback) {
+  const auto& suite = boost::unit_test::framework::master_test_suite();
+  for (int i = 1; i + 1 < suite.argc; ++i)
+    if (std::string(suite.argv[i]) == "--site") return suite.argv[i + 1];
+  return fallback;
+}
+
+// A store of 1,000 runs over three series, added in process from generated summaries (a run
+// an hour; series g2 loses 10 of nlopt_slsqp's cases from its 200th run on), then published:
+// every run has its page and its comparison with its predecessor, the feed has the one planted
+// regression. The publish's time is printed (docs/performance.md), not asserted.
+BOOST_AUTO_TEST_CASE(a_thousand_runs_over_three_series_publish) {
+  TempDir t;
+  const std::string db = t.path + "/h.sqlite", site = site_argument(t.path + "/site");
+  fs::remove_all(site);
+  const long long count = argument("--count", 1000);
+  {
+    HistoryStore store(db, HistoryStore::Open::create);
+    for (long long i = 0; i < count; ++i) {
+      char start[32];
+      const std::time_t when = 1'798'761'600 + i * 3600;  // 2027-01-01 onwards, an hour apart
+      std::tm tm{};
+      gmtime_r(&when, &tm);
+      std::strftime(start, sizeof start, "%Y-%m-%dT%H:%M:%SZ", &tm);
+      Night n;
+      n.start = start;
+      const std::string grid = std::array<const char*, 3>{"g1", "g2", "g3"}[i % 3];
+      if (grid == "g2" && i / 3 >= 200) n.slsqp_ok = 30;
+      json j = summary_json_of(n);
+      j["manifest"]["grid"]["hash"] = grid;
+      store.add_run(summary_from(j), t.path + "/run" + std::to_string(i));
+    }
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  reports::SiteOptions o;
+  o.db = db;
+  o.out_dir = site;
+  const auto outcome = reports::publish_site(o);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::cout << "publish of " << count << " runs over 3 series: " << seconds << " s, "
+            << outcome.written << " files\n";
+  BOOST_TEST(outcome.runs == count);
+  BOOST_TEST(outcome.series == 3);
+  BOOST_TEST(outcome.regressions == 1);
+  // Per run its page, per run but a series' first its comparison with its predecessor and (but
+  // the second) with the first; per series its page; index.html, index.json, regressions.xml.
+  BOOST_TEST(outcome.written == count + (count - 3) + (count - 6) + 3 + 3);
+  BOOST_TEST(fs::is_regular_file(site + "/compare/" + std::to_string(count - 3) + "-" +
+                                 std::to_string(count) + ".html"));
+  BOOST_TEST(occurrences(slurp(site + "/regressions.xml"), "<entry>") == 1u);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -48,6 +48,7 @@ std::map<std::string, std::string> invocations(const Fixture& f) {
       {"report", "report " + f.run + " --out OUT"},
       {"paper", "paper --out OUT"},
       {"history report", "history report --db " + f.db + " --out OUT"},
+      {"history publish", "history publish --db " + f.db + " --out OUT"},
       {"bundle", "bundle " + f.run + " --out OUT"},
       {"reproduce", "reproduce -q " + f.bundle + " --out OUT"},
   };
@@ -95,6 +96,21 @@ BOOST_AUTO_TEST_CASE(every_row_refuses_replaces_and_resumes_as_its_table_says) {
 
       const auto before = listing(out);
       const auto again = run_arcverify(args);
+      if (rule.updates != arcverify::cli::OutHolding::absent) {
+        // Its own output is updated in place: the same store again changes no file; what is not
+        // its own (a trend report) is refused, untouched.
+        BOOST_TEST(wrote(again.exit_code), again.err);
+        BOOST_TEST((listing(out) == before), "an update from the same store rewrote a file");
+        const std::string trend = f.dir.path + "/trend-" + std::to_string(row);
+        BOOST_TEST_REQUIRE(
+            wrote(run_arcverify("history report --db " + f.db + " --out " + trend).exit_code));
+        const auto trend_before = listing(trend);
+        const auto refused = run_arcverify(with_out(it->second, trend));
+        BOOST_TEST(refused.exit_code == 2, refused.err);
+        BOOST_TEST(refused.err.find("holds a trend report") != std::string::npos, refused.err);
+        BOOST_TEST((listing(trend) == trend_before), "a refused command touched --out");
+        continue;
+      }
       BOOST_TEST(again.exit_code == 2, again.err);
       BOOST_TEST((listing(out) == before), "a refused command touched --out");
       BOOST_TEST(again.err.find("--out " + out) != std::string::npos, again.err);
@@ -125,7 +141,7 @@ BOOST_AUTO_TEST_CASE(force_replaces_only_what_arcverify_wrote) {
       TempDir out;
       write_file(out.path, "notes.txt", "mine\n");
       const std::string args = with_out(commands.at(std::string(rule.command)), out.path);
-      for (const char* flags : {"", " --force"}) {
+      for (const char* flags : {"", rule.force ? " --force" : ""}) {
         const auto r = run_arcverify(args + flags);
         BOOST_TEST(r.exit_code == 2, flags << ": " << r.err);
         BOOST_TEST(r.err.find("did not write") != std::string::npos, r.err);

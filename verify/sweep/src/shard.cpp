@@ -39,8 +39,8 @@ int whole_number(const std::string& what, const std::string& text) {
     used = 0;
   }
   if (text.empty() || used != text.size() || v < 0 || v > limits::shards_max)
-    throw InvalidInput("--shard auto: " + what + "='" + text + "': must be a whole number from 0 to " +
-                       std::to_string(limits::shards_max));
+    throw InvalidInput("--shard auto: " + what + "='" + text +
+                       "': must be a whole number from 0 to " + std::to_string(limits::shards_max));
   return static_cast<int>(v);
 }
 
