@@ -49,6 +49,11 @@ Document index_document(const std::vector<SiteSeries>& series,
                            run_page(t.runs.back().id), run_page(t.runs.back().id),
                            r ? run_page(r->run_id) : ""});
   }
+  doc.table(Table{{"for other tools", "file"},
+                  {{"the regressions as an Atom feed", "regressions.xml"},
+                   {"everything these pages show, as JSON", "index.json"}},
+                  {},
+                  {{"", "regressions.xml"}, {"", "index.json"}}});
   doc.heading("Series");
   doc.table(std::move(table));
   for (const auto& s : series) {

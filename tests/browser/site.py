@@ -9,14 +9,19 @@ publish/a_thousand_runs_over_three_series_publish, kept with `-- --site DIR`), t
     file of the site (no scheme, nothing outside), and every page of the site is reached;
   - opens one page of each kind (index, a series, a run, a comparison) with the probe of
     pages.py: every plot has a size, in-page links resolve, the browser fetched nothing;
+  - parses regressions.xml as Atom 1.0 (xml.etree, against RFC 4287's required elements:
+    feed/id, title, updated, author; each entry/id, title, updated, link), one entry per
+    regression step that index.json lists, ids unique, newest first;
   - prints the time index.html took to load (docs/performance.md keeps it) and fails past 2 s.
 Exits 1 naming the page and what failed; a missing Chromium fails.
 """
 import html.parser
+import json
 import os
 import subprocess
 import sys
 import urllib.parse
+import xml.etree.ElementTree as ET
 
 EXE, TEST_HISTORY, SCRATCH = sys.argv[1], sys.argv[2], sys.argv[3]
 sys.argv = [sys.argv[0], EXE, SCRATCH]
@@ -65,6 +70,35 @@ def crawl(site):
     return len(seen)
 
 
+ATOM = "{http://www.w3.org/2005/Atom}"
+
+
+def check_feed(site):
+    root = ET.parse(os.path.join(site, "regressions.xml")).getroot()
+    if root.tag != ATOM + "feed":
+        pages.fail(f"regressions.xml: root {root.tag}, not an Atom feed")
+    for name in ("id", "title", "updated", "author"):
+        if root.find(ATOM + name) is None:
+            pages.fail(f"regressions.xml: the feed has no {name}")
+    entries = root.findall(ATOM + "entry")
+    for e in entries:
+        for name in ("id", "title", "updated", "link"):
+            if e.find(ATOM + name) is None:
+                pages.fail(f"regressions.xml: an entry has no {name}")
+        href = e.find(ATOM + "link").get("href")
+        if not os.path.isfile(os.path.join(site, href)):
+            pages.fail(f"regressions.xml: an entry links to {href}, no file of the site")
+    with open(os.path.join(site, "index.json"), encoding="utf-8") as f:
+        steps = json.load(f)["regressions"]
+    ids = [e.find(ATOM + "id").text for e in entries]
+    if ids != [s["id"] for s in steps] or len(set(ids)) != len(ids):
+        pages.fail(f"regressions.xml: entries {ids} are not index.json's steps, newest first")
+    updated = [e.find(ATOM + "updated").text for e in entries]
+    if updated != sorted(updated, reverse=True):
+        pages.fail("regressions.xml: entries not newest first")
+    print(f"browser site: regressions.xml is Atom with {len(entries)} entries, one per step")
+
+
 def open_page(browser, page, name, plots_expected):
     found = pages.browse(browser, page, name)
     flat = [p for p in found["plots"] if p["width"] <= 0 or p["height"] <= 0]
@@ -91,6 +125,7 @@ def main():
     if made.returncode != 0:
         pages.fail(f"test_history could not make the site: {made.stdout}{made.stderr}")
     print(f"browser site: {crawl(site)} files reached from index.html, every link resolves")
+    check_feed(site)
     index_s = open_page(browser, os.path.join(site, "index.html"), "site-index", 3)
     open_page(browser, os.path.join(site, "series", "g2.html"), "site-series", 1)
     open_page(browser, os.path.join(site, "runs", "1000.html"), "site-run", 0)

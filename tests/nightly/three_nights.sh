@@ -67,4 +67,25 @@ if grep -Eq '(src|href)="(https?:)?//' "$html"; then fail "trend.html fetches fr
 runs=$("$arcverify" history list --db "$work/nightly/history.sqlite" | tail -n +2 | wc -l)
 [ "$runs" = 3 ] || fail "the store holds $runs runs, expected 3"
 grep -q "baseline" "$work/nightly/runs/"*/report.md || fail "no night was diffed against the last"
+
+# The three nights as a site (docs/design.md §7): the index shows the series' regression, run
+# 3's page links its own report, the comparison of runs 2 and 3 names the step, and the feed has
+# one entry, for it.
+site="$work/site"
+"$arcverify" history publish --db "$work/nightly/history.sqlite" --out "$site" \
+  --runs-root "$work/nightly/runs" >"$work/publish.log" 2>&1
+rc=$?
+cat "$work/publish.log"
+[ "$rc" = 1 ] || fail "publish exit $rc, expected 1 (the latest run starts a regression step)"
+grep -q "fault_slow median_time_s at run 3" "$site/index.html" || fail "the index shows no regression"
+grep -q 'href="../runs/3/report.html"' "$site/runs/3.html" || fail "run 3's page has no report link"
+[ -s "$site/runs/3/report.html" ] || fail "run 3's report.html was not copied into the site"
+grep -q "COMPARE WORSE: run 3 against run 2: regression fault_slow median_time_s" \
+  "$site/compare/2-3.html" || fail "compare/2-3.html does not name the regression"
+[ "$(grep -c '<entry>' "$site/regressions.xml")" = 1 ] || fail "the feed has other than one entry"
+grep -q "<id>urn:arcverify:regression:[^<]*:fault_slow:median_time_s:run-3</id>" \
+  "$site/regressions.xml" || fail "the feed's entry is not the planted step"
+for page in "$site"/index.html "$site"/*/*.html; do
+  xmllint --noout "$page" || fail "$page is not well-formed"
+done
 echo "three_nights: PASS"
