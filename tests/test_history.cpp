@@ -705,6 +705,11 @@ BOOST_AUTO_TEST_CASE(the_site_shows_the_regression_and_republishing_rewrites_onl
   // The same store again: nothing written. A fourth night: only what it changes.
   const auto again = run_arcverify("history publish --db " + db + " --out " + site);
   BOOST_TEST(again.out.find("0 files written") != std::string::npos, again.out);
+  // A page lost (as by a publish killed before it was written): the next publish writes it alone.
+  fs::remove(site + "/runs/2.html");
+  const auto mended = run_arcverify("history publish --db " + db + " --out " + site);
+  BOOST_TEST(mended.out.find(" 1 files written, 9 unchanged") != std::string::npos, mended.out);
+  BOOST_TEST(fs::is_regular_file(site + "/runs/2.html"));
   const auto run1_time = fs::last_write_time(site + "/runs/1.html");
   Night n4 = night(4);
   n4.slsqp_ok = 30, n4.extra_new_flag = true;

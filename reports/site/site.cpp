@@ -3,7 +3,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <set>
 #include <sstream>
 
 #include "arcverify/history/history_store.hpp"
@@ -87,26 +86,34 @@ struct Located {
   std::size_t index = 0;
 };
 
-void write_compare(SiteWriter& w, std::set<std::string>& pages, const Located& a,
-                   const Located& b) {
-  const std::string name =
-      compare_page(a.series->trend.runs[a.index].id, b.series->trend.runs[b.index].id);
-  if (!pages.insert(name).second) return;
+using ComparePairs = std::map<std::string, std::pair<Located, Located>>;  // by page name
+
+void add_pair(ComparePairs& pairs, const Located& a, const Located& b) {
+  pairs.emplace(compare_page(a.series->trend.runs[a.index].id, b.series->trend.runs[b.index].id),
+                std::pair<Located, Located>{a, b});
+}
+
+// Each run against its predecessor and against its series' first.
+void add_series_pairs(ComparePairs& pairs, const SiteSeries& s) {
+  for (std::size_t i = 1; i < s.trend.runs.size(); ++i) {
+    add_pair(pairs, {&s, i - 1}, {&s, i});
+    if (i > 1) add_pair(pairs, {&s, 0}, {&s, i});
+  }
+}
+
+void write_compare(SiteWriter& w, const std::string& name, const Located& a, const Located& b) {
   const auto c = history::compare_runs(a.series->details[a.index], a.series->summaries[a.index],
                                        b.series->details[b.index], b.series->summaries[b.index]);
   w.write(name, to_html(compare_document(c)));
 }
 
-void write_series(SiteWriter& w, const SiteSeries& s, const SiteOptions& o, Plotter& plotter,
-                  std::set<std::string>& compares) {
+void write_series(SiteWriter& w, const SiteSeries& s, const SiteOptions& o, Plotter& plotter) {
   w.write(series_page(s.trend.grid_hash), to_html(series_document(s, plotter)));
   for (std::size_t i = 0; i < s.trend.runs.size(); ++i) {
     const auto& r = s.trend.runs[i];
     const std::string report = report_of(o.runs_root, r);
     if (!report.empty()) w.write(run_report_copy(r.id), slurp(report));
     w.write(run_page(r.id), to_html(run_document(s, i, !report.empty())));
-    if (i > 0) write_compare(w, compares, {&s, i - 1}, {&s, i});
-    if (i > 1) write_compare(w, compares, {&s, 0}, {&s, i});
   }
 }
 
@@ -149,15 +156,20 @@ SiteOutcome publish_site(const SiteOptions& o) {
   const auto where = locate(series);
   check_requested(where, o);
   make_output_directory(o.out_dir);
+  ComparePairs pairs;
+  for (const auto& [a, b] : o.extra_compares) add_pair(pairs, where.at(a), where.at(b));
+  for (const auto& s : series) add_series_pairs(pairs, s);
+  std::vector<std::string> compare_names;
+  for (const auto& entry : pairs) compare_names.push_back(entry.first);
   SiteWriter w(o.out_dir, outcome);
-  std::set<std::string> compares;
-  for (const auto& [a, b] : o.extra_compares) write_compare(w, compares, where.at(a), where.at(b));
-  Plotter plotter;
-  for (const auto& s : series) write_series(w, s, o, plotter, compares);
+  // The index, its JSON and the feed first: a publish killed midway leaves a site this command
+  // recognises as its own (index.json, regressions.xml) and completes when run again.
+  w.write(site_marker, site_json(series, regressions, compare_names).dump(1) + "\n");
   w.write("regressions.xml", atom_feed(series, regressions));
   w.write("index.html", to_html(index_document(series, regressions)));
-  w.write(site_marker,
-          site_json(series, regressions, {compares.begin(), compares.end()}).dump(1) + "\n");
+  Plotter plotter;
+  for (const auto& s : series) write_series(w, s, o, plotter);
+  for (const auto& [name, pair] : pairs) write_compare(w, name, pair.first, pair.second);
   return outcome;
 }
 
