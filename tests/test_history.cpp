@@ -542,6 +542,7 @@ BOOST_AUTO_TEST_CASE(a_regression_and_a_new_flag_are_named_and_exit_1) {
   BOOST_TEST(*ok.a == 1.0);
   BOOST_TEST(*ok.b == 0.75);
   BOOST_TEST(ok.regression);
+  BOOST_TEST(ok.change_text() == "-25.00 pp");
   BOOST_TEST(!p.figure("closed_form", Figure::ok_rate).step);
   BOOST_TEST(p.c.verdict().rfind("COMPARE WORSE", 0) == 0, p.c.verdict());
   const auto r = run_arcverify("history compare --db " + p.db + " 1 latest");
@@ -609,6 +610,7 @@ BOOST_AUTO_TEST_CASE(the_step_rule_on_a_pair_fires_at_its_smallest_step_not_belo
     const auto& t = p.figure("nlopt_slsqp", Figure::median_time);
     BOOST_TEST(t.step == (factor >= 2.0), "factor " << factor);
     BOOST_TEST(t.regression == (factor >= 2.0), "factor " << factor);
+    BOOST_TEST(std::abs(*t.change() - factor) < 1e-12, "factor " << factor);
   }
 }
 

@@ -53,10 +53,10 @@ Document compare_document(const history::RunComparison& c) {
   doc.table(std::move(runs));
   flags_table(doc, "Flags that appeared in B", c.appeared);
   flags_table(doc, "Flags that disappeared from A", c.disappeared);
-  Table f{{"method", "figure", "A", "B", "step"}, {}};
+  Table f{{"method", "figure", "A", "B", "change", "step"}, {}};
   for (const auto& x : c.figures) {
     f.rows.push_back({x.method, history::rule_of(x.figure).name, figure_text(x.figure, x.a),
-                      figure_text(x.figure, x.b),
+                      figure_text(x.figure, x.b), x.change_text(),
                       x.regression ? "regression" : (x.step ? "improvement" : "–")});
   }
   doc.heading("Figures");

@@ -43,11 +43,13 @@ void print_comparison(const history::RunComparison& c) {
              c.a.started, c.a.revision, c.b.id, c.b.started, c.b.revision);
   print_flags("flags that appeared in B", c.appeared);
   print_flags("flags that disappeared from A", c.disappeared);
-  fmt::print("\n{:22} {:16} {:>12} {:>12}  {}\n", "method", "figure", "A", "B", "step");
+  fmt::print("\n{:22} {:16} {:>12} {:>12} {:>11}  {}\n", "method", "figure", "A", "B", "change",
+             "step");
   for (const auto& f : c.figures) {
     const auto& rule = history::rule_of(f.figure);
-    fmt::print("{:22} {:16} {:>12} {:>12}  {}\n", f.method, rule.name, value_text(rule, f.a),
-               value_text(rule, f.b), f.regression ? "regression" : (f.step ? "improvement" : "-"));
+    fmt::print("{:22} {:16} {:>12} {:>12} {:>11}  {}\n", f.method, rule.name, value_text(rule, f.a),
+               value_text(rule, f.b), f.change_text(),
+               f.regression ? "regression" : (f.step ? "improvement" : "-"));
   }
   fmt::print("\n");
   print_changes("library versions", c.versions);

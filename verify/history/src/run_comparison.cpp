@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <tuple>
 
@@ -112,6 +113,24 @@ std::map<std::string, std::string> environment_of(const Manifest& m) {
 }
 
 }  // namespace
+
+std::optional<double> FigureChange::change() const {
+  if (!a || !b) return std::nullopt;
+  if (!rule_of(figure).log_scale) return *b - *a;
+  if (!(*a > 0 && *b > 0)) return std::nullopt;
+  return *b / *a;
+}
+
+std::string FigureChange::change_text() const {
+  const auto c = change();
+  if (!c) return "-";
+  char buf[48];
+  if (rule_of(figure).log_scale)
+    std::snprintf(buf, sizeof buf, "x%.3g", *c);
+  else
+    std::snprintf(buf, sizeof buf, "%+.2f pp", 100 * *c);
+  return buf;
+}
 
 std::string RunComparison::verdict() const {
   const std::string pair =
@@ -226,6 +245,7 @@ Json comparison_json(const RunComparison& c) {
                        {"figure", rule_of(f.figure).name},
                        {"a", optional_number(f.a)},
                        {"b", optional_number(f.b)},
+                       {"change", optional_number(f.change())},
                        {"step", f.step},
                        {"regression", f.regression}});
   }

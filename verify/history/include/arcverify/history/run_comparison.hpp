@@ -29,6 +29,11 @@ struct FigureChange {
   // The figure's step rule on the pair: |B - A| on its scale (trend.hpp) at least its smallest
   // step. A regression is a step that makes it worse.
   bool step = false, regression = false;
+  // B against A on the figure's terms: B / A for a log-scale figure (errors, violations, time;
+  // nullopt unless both are positive), B - A for a share (ok rate, mutation score).
+  std::optional<double> change() const;
+  // "x2.00" or "-25.00 pp"; "-" without a change.
+  std::string change_text() const;
 };
 
 struct TextChange {
