@@ -24,6 +24,9 @@
 #include <thread>
 
 #include "arcverify/methods/method_tolerances.hpp"
+#include "arcverify/results/case_id.hpp"
+#include "arcverify/results/result_line.hpp"
+#include "arcverify/results/run_outputs.hpp"
 #include "arcverify/sweep/grid.hpp"
 #include "compare_results.hpp"
 #include "test_support.hpp"
@@ -155,6 +158,43 @@ BOOST_AUTO_TEST_CASE(a_bundle_is_one_directory_that_sha256sum_checks) {
   BOOST_TEST(env["build"]["vector_features"]["fp_contract"] == "off");
   BOOST_TEST(env["versions"] == json::parse(slurp(b.run + "/manifest.json"))["versions"]);
   BOOST_TEST(slurp(dir + "/README.md").find("arcverify reproduce run.tar.gz") != std::string::npos);
+}
+
+// The table of outputs (arcverify/results/run_outputs.hpp) is what the run writes, the bundle
+// carries and both commands' help lists: every entry is in each, so an entry added to the table
+// is checked here too. profiles.csv, which bundles and the help once left out, by name.
+BOOST_AUTO_TEST_CASE(every_output_of_the_table_is_written_bundled_and_in_the_help) {
+  using arcverify::InBundle;
+  using arcverify::OutputWriter;
+  const Bundled& b = bundled();
+  TempDir t;
+  const std::string dir = unpack(b.archive, t.path);
+  const std::string readme = slurp(dir + "/README.md");
+  const auto report_help = run_arcverify("report --help");
+  const auto bundle_help = run_arcverify("bundle --help");
+  std::size_t by_report = 0;
+  for (const auto& o : arcverify::run_output_table()) {
+    const std::string name(o.name);
+    BOOST_TEST(fs::is_regular_file(b.run + "/" + name), name << " not written by run");
+    for (const auto* help : {&report_help.out, &bundle_help.out}) {
+      BOOST_TEST(help->find(name + " ") != std::string::npos, name << " not in: " << *help);
+      BOOST_TEST(help->find(std::string(o.help)) != std::string::npos, o.help);
+    }
+    if (o.bundle != InBundle::no) {
+      BOOST_TEST_REQUIRE(fs::is_regular_file(dir + "/" + name), name << " not in the bundle");
+      BOOST_TEST(slurp(dir + "/" + name) == slurp(b.run + "/" + name), name << " changed");
+      BOOST_TEST(readme.find("- `" + name + "`: " + std::string(o.help)) != std::string::npos,
+                 name << " not in README.md: " << readme);
+    }
+    by_report += o.writer == OutputWriter::report ? 1 : 0;
+  }
+  // report.md, report.html, results.csv, summary.json, junit.xml, profiles.csv
+  BOOST_TEST(by_report == 6u);
+  BOOST_TEST(report_help.out.find("write summary.json, report.md, report.html, results.csv, "
+                                  "junit.xml, profiles.csv.") != std::string::npos,
+             report_help.out);
+  BOOST_TEST(slurp(dir + "/profiles.csv").rfind("method,profile,x,fraction,lo,hi\n", 0) == 0u);
+  BOOST_TEST(occurrences(slurp(dir + "/SHA256SUMS"), "  profiles.csv\n") == 1u);
 }
 
 BOOST_AUTO_TEST_CASE(bundle_then_reproduce_on_the_same_machine_reproduces) {
@@ -404,8 +444,13 @@ methods = ["closed_form", "certified"]
 )";
 constexpr double closed_form_s_max_rel = arcverify::tol::method::closed_form.s_max_rel;
 
-std::string result_line(const std::string& id, const std::string& method, double s_max) {
-  return json{{"case_id", id}, {"method", method}, {"status", "ok"}, {"s_max", s_max}}.dump();
+// A result line as the sweep writes it (verify/results), its s_max set, every other number 0.
+std::string line_of(const arcverify::Problem& problem, const std::string& method, double s_max) {
+  arcverify::MethodResult r;
+  r.method = method;
+  r.status = arcverify::Status::ok;
+  r.s_max = s_max;
+  return arcverify::result_line(arcverify::case_id(problem), problem, r).dump();
 }
 
 struct StreamFiles {
@@ -418,19 +463,19 @@ struct StreamFiles {
     for (std::size_t c = 0; c < grid.cases.size(); ++c) {
       for (const std::string& m : grid.methods) {
         const double s = 1.0 + static_cast<double>(c);
-        recorded.push_back(result_line(grid.cases[c].id(), m, s));
+        recorded.push_back(line_of(grid.cases[c].problem, m, s));
         const bool cf = m == "closed_form";
         if (cf && c == 4) continue;
         const double rel = cf && c == 10   ? 2 * closed_form_s_max_rel
                            : cf && c == 13 ? 0.5 * closed_form_s_max_rel
                                            : 0.0;
-        now.push_back(result_line(grid.cases[c].id(), m, s * (1 + rel)));
+        now.push_back(line_of(grid.cases[c].problem, m, s * (1 + rel)));
       }
     }
     recorded.erase(recorded.begin() + std::ptrdiff_t{7 * 2 + 1});
     // Results of no pair of the grid, on both sides: passed over.
-    recorded.push_back(result_line("n9_tf1_phi1_c1", "closed_form", 1.0));
-    now.push_back(result_line(grid.cases[0].id(), "ipopt", 1.0));
+    recorded.push_back(line_of({9, 1.0, 1.0, 1.0}, "closed_form", 1.0));
+    now.push_back(line_of(grid.cases[0].problem, "ipopt", 1.0));
   }
   // The lines written to NAME, shuffled by a fixed seed when `shuffle`; `tail` appended as is.
   std::string write(const std::string& name, std::vector<std::string> lines, bool shuffle,
@@ -518,7 +563,7 @@ BOOST_AUTO_TEST_CASE(a_torn_last_line_is_absent_and_a_pair_twice_is_refused) {
   const std::string rec = f.write("recorded.jsonl", f.recorded, false);
   // The now side's last line torn off in the middle (a kill): that pair counts missing.
   std::vector<std::string> lines = f.now;
-  const std::string last = lines.back() == result_line(f.grid.cases[0].id(), "ipopt", 1.0)
+  const std::string last = lines.back() == line_of(f.grid.cases[0].problem, "ipopt", 1.0)
                                ? lines[lines.size() - 2]
                                : lines.back();
   lines.erase(std::find(lines.begin(), lines.end(), last));

@@ -15,10 +15,8 @@ void flags_table(Document& doc, const std::string& title,
   }
   Table t{{"method", "kind", "status", "count", "a case", "reproduce"}, {}};
   for (const auto& f : flags) {
-    t.rows.push_back(
-        {f.method, f.kind, f.finding.empty() ? "new" : "known: " + f.finding,
-         std::to_string(f.count), f.case_id,
-         f.reproduce && f.reproduce->is_string() ? f.reproduce->get<std::string>() : ""});
+    t.rows.push_back({f.method, f.kind, f.finding.empty() ? "new" : "known: " + f.finding,
+                      std::to_string(f.count), f.case_id, f.reproduce.value_or("")});
   }
   doc.table(std::move(t));
 }

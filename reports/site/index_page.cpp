@@ -1,9 +1,9 @@
 // index.html and series/GRID.html: every series with its latest state; one series' trend.
 #include <fmt/format.h>
 
-#include "../src/trend_plot.hpp"
 #include "site_pages.hpp"
 #include "sparkline.hpp"
+#include "trend_plot.hpp"
 
 namespace arcverify::reports {
 namespace {

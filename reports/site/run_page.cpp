@@ -34,8 +34,8 @@ void figures_table(Document& doc, const history::RunDetail& d) {
 }
 
 std::string reproduce_of(const Summary::Flag& f) {
-  return f.reproduce && f.reproduce->is_string() ? f.reproduce->get<std::string>()
-                                                 : "(no single solve reproduces it)";
+  return f.reproduce && f.reproduce->command ? *f.reproduce->command
+                                             : "(no single solve reproduces it)";
 }
 
 void flags_sections(Document& doc, const Summary& s) {

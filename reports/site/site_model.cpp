@@ -50,7 +50,7 @@ std::string run_report_copy(long long id) {
 
 }  // namespace arcverify::reports
 
-#include "../src/text_format.hpp"
+#include "text_format.hpp"
 
 namespace arcverify::reports {
 

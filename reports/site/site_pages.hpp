@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "../src/document.hpp"
+#include "document.hpp"
 #include "site_model.hpp"
 
 namespace arcverify::reports {

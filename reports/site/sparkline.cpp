@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "../src/document.hpp"
+#include "document.hpp"
 
 namespace arcverify::reports {
 namespace {

@@ -27,8 +27,7 @@ void print_flags(const char* title, const std::vector<history::FlagChange>& flag
   for (const auto& f : flags) {
     fmt::print("  {:22} {:24} {:>6}  {}, e.g. case {}\n", f.method, f.kind, f.count,
                f.finding.empty() ? "new" : "known: " + f.finding, f.case_id);
-    if (f.reproduce && f.reproduce->is_string())
-      fmt::print("      reproduce: {}\n", f.reproduce->get<std::string>());
+    if (f.reproduce) fmt::print("      reproduce: {}\n", *f.reproduce);
   }
 }
 

@@ -10,6 +10,7 @@
 #include <system_error>
 
 #include "arcverify/results/manifest.hpp"
+#include "arcverify/results/run_outputs.hpp"
 #include "arcverify/results/shell_command.hpp"
 #include "arcverify/solver/problem.hpp"
 
@@ -18,16 +19,19 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Every name a command of the table writes into its --out; --force removes these and nothing
-// else. A run's: its records, its lock, its report and the night's mutation report; a
-// reproduction's: the same, the bundle's files (`recorded`) and its own documents; paper's and
-// the trend's documents.
+// Every name a command of the table writes into its --out; --force removes a directory of these
+// and nothing else. A run's outputs come from their table (run_outputs.hpp); beside them the
+// sweep's lock, the night's mutation report, and what paper, the trend and a reproduction write
+// (a reproduction: the bundle's files under `recorded`, its own documents, its sort's scratch).
 const std::set<std::string>& generated_names() {
-  static const std::set<std::string> names{
-      "results.jsonl",  "manifest.json",  ".arcverify.lock",  "report.md",       "report.html",
-      "results.csv",    "summary.json",   "junit.xml",        "profiles.csv",    "mutation.json",
-      "paper.md",       "paper.html",     "trend.md",         "trend.html",      "reproduce.md",
-      "reproduce.html", "reproduce.json", "environment.json", ".reproduce-sort", "recorded"};
+  static const std::set<std::string> names = [] {
+    std::set<std::string> n{".arcverify.lock",  "mutation.json",   "paper.md",
+                            "paper.html",       "trend.md",        "trend.html",
+                            "reproduce.md",     "reproduce.html",  "reproduce.json",
+                            "environment.json", ".reproduce-sort", "recorded"};
+    for (const auto& spec : run_output_table()) n.emplace(spec.name);
+    return n;
+  }();
   return names;
 }
 

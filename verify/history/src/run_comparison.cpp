@@ -19,7 +19,9 @@ std::map<FlagKey, FlagChange> flag_groups(const Summary& s) {
   for (const auto& f : s.flags) {
     const std::string finding = f.known ? f.finding : "";
     auto [it, fresh] = out.try_emplace({f.method, f.kind, finding});
-    if (fresh) it->second = {f.method, f.kind, finding, 0, f.case_id, f.reproduce};
+    if (fresh)
+      it->second = {f.method, f.kind,    finding,
+                    0,        f.case_id, f.reproduce ? f.reproduce->command : std::nullopt};
     ++it->second.count;
   }
   return out;
@@ -225,7 +227,7 @@ Json flags_json(const std::vector<FlagChange>& flags) {
                    {"finding", f.finding.empty() ? Json(nullptr) : Json(f.finding)},
                    {"count", f.count},
                    {"case_id", f.case_id},
-                   {"reproduce", f.reproduce.value_or(Json(nullptr))}});
+                   {"reproduce", f.reproduce ? Json(*f.reproduce) : Json(nullptr)}});
   }
   return out;
 }

@@ -15,10 +15,10 @@ namespace arcverify::history {
 // Flags of one (method, kind, status) that one run has and the other has not.
 struct FlagChange {
   std::string method, kind;
-  std::string finding;            // the known finding; empty: a new flag
-  long long count = 0;            // in the run that has them
-  std::string case_id;            // one of its cases (the first in the summary), for a reproduce
-  std::optional<Json> reproduce;  // that flag's reproduce command as the report wrote it
+  std::string finding;  // the known finding; empty: a new flag
+  long long count = 0;  // in the run that has them
+  std::string case_id;  // one of its cases (the first in the summary), for a reproduce
+  std::optional<std::string> reproduce;  // that case's reproduce command; none where no solve can
 };
 
 // One figure of one method (or of the run: method run_series_label) in A and in B.
