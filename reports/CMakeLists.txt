@@ -8,10 +8,11 @@
 #   reproduce/   the reproduction report of a bundle
 #   paper/       the paper's reproduction
 #   hunt/        the hunt's documents: hunt.json, hunt.md, hunt.html (design.md §4.10)
+#   site/        the history store as a static site (history publish)
 # Public headers: include/arcverify/reports/. A folder's headers are private to the room; each
 # folder is on the room's include path, so a source names another concept's header by its name.
 find_package(Boost 1.74 REQUIRED COMPONENTS iostreams filesystem system)
-set(ARCVERIFY_REPORT_FOLDERS document run_report triage profiles trend reproduce paper hunt)
+set(ARCVERIFY_REPORT_FOLDERS document run_report triage profiles trend reproduce paper hunt site)
 arcverify_library(reports SOURCES
   document/document.cpp
   document/plot_cells.cpp
@@ -33,6 +34,13 @@ arcverify_library(reports SOURCES
   reproduce/reproduce_report.cpp
   paper/paper.cpp
   hunt/hunt_report.cpp
+  site/site.cpp
+  site/site_model.cpp
+  site/sparkline.cpp
+  site/index_page.cpp
+  site/run_page.cpp
+  site/compare_page.cpp
+  site/atom_feed.cpp
   PUBLIC arcverify::verify
   PRIVATE fmt::fmt Boost::iostreams Boost::filesystem Boost::system)
 foreach(folder ${ARCVERIFY_REPORT_FOLDERS})

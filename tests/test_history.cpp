@@ -7,13 +7,17 @@
 #include <sqlite3.h>
 #include <sys/wait.h>
 
+#include <array>
 #include <chrono>
+#include <regex>
 #include <thread>
 
 #include "arcverify/history/history_store.hpp"
+#include "arcverify/history/run_comparison.hpp"
 #include "arcverify/history/schema.hpp"
 #include "arcverify/history/step_detection.hpp"
 #include "arcverify/history/trend.hpp"
+#include "arcverify/reports/site.hpp"
 #include "test_support.hpp"
 
 using namespace arcverify;
@@ -44,6 +48,7 @@ struct Night {
   double slsqp_time_s = 1e-3;
   long long slsqp_ok = 40;
   std::string ipopt = "3.11.9";
+  bool extra_new_flag = false;  // nlopt_slsqp bound_violation on case n5, with its reproduce
 };
 
 // A summary.json as `report` writes it, with the figures of the night: 40 cases, two methods
@@ -80,14 +85,23 @@ json summary_json_of(const Night& night) {
       {"complete", true},
       {"command", "arcverify run"},
       {"methods", {"nlopt_slsqp", "closed_form"}}};
-  return {{"verdict", "FAIL: 2 new flags (2 known)"},
-          {"new_flags", 2},
+  json flags = {flag, flag, new_flag, over_bound};
+  if (night.extra_new_flag) {
+    json extra = new_flag;
+    extra["case_id"] = "n5";
+    extra["kind"] = "bound_violation";
+    extra["reproduce"] = "arcverify solve --n 5 --tf 5 --phi 1 --c 1 --methods nlopt_slsqp --check";
+    flags.push_back(extra);
+  }
+  return {{"verdict",
+           night.extra_new_flag ? "FAIL: 3 new flags (2 known)" : "FAIL: 2 new flags (2 known)"},
+          {"new_flags", night.extra_new_flag ? 3 : 2},
           {"known_flags", 2},
           {"results", 80},
           {"methods",
            {{"closed_form", figures(40, 40, 1e-16, 5e-6)},
             {"nlopt_slsqp", figures(40, night.slsqp_ok, 1e-12, night.slsqp_time_s)}}},
-          {"flags", {flag, flag, new_flag, over_bound}},
+          {"flags", flags},
           {"registry",
            {{{"id", "slsqp-roundoff-at-switch"},
              {"reason", "SLSQP's round-off where the active bound switches"},
@@ -482,6 +496,309 @@ BOOST_AUTO_TEST_CASE(steps_regressions_and_library_changes_are_marked) {
   BOOST_TEST(last.latest_regressions == trend.latest_regressions);
   BOOST_TEST(build_trend(store, "g1", 2).latest_regressions.empty());
   BOOST_CHECK_THROW(build_trend(store, "nope", 0), InvalidInput);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// `history compare` on planted pairs of nights (docs/design.md §7), each against what was planted.
+BOOST_AUTO_TEST_SUITE(compare)
+
+struct Pair {
+  TempDir t;
+  std::string db = t.path + "/h.sqlite";
+  RunComparison c;
+  Pair(const Night& a, const Night& b) {
+    HistoryStore store(db, HistoryStore::Open::create);
+    const long long ia = store.add_run(summary_of(a), t.path + "/a").id;
+    const long long ib = store.add_run(summary_of(b), t.path + "/b").id;
+    c = compare_runs(store, ia, ib);
+  }
+  const FigureChange& figure(const std::string& method, Figure f) const {
+    for (const auto& x : c.figures)
+      if (x.method == method && x.figure == f) return x;
+    BOOST_FAIL("no figure " << method << " " << rule_of(f).name);
+    return c.figures.front();
+  }
+};
+
+// Night 2 loses 10 of nlopt_slsqp's 40 cases (ok rate 100 % -> 75 %) and gains a new flag of a
+// kind night 1 did not have: both are named, and the command exits 1 with both in its verdict.
+BOOST_AUTO_TEST_CASE(a_regression_and_a_new_flag_are_named_and_exit_1) {
+  Night b = night(2);
+  b.slsqp_ok = 30;
+  b.extra_new_flag = true;
+  const Pair p(night(1), b);
+  BOOST_TEST_REQUIRE(p.c.appeared.size() == 1u);
+  const auto& f = p.c.appeared[0];
+  BOOST_TEST(f.method == "nlopt_slsqp");
+  BOOST_TEST(f.kind == "bound_violation");
+  BOOST_TEST(f.finding.empty());
+  BOOST_TEST(f.count == 1);
+  BOOST_TEST(f.case_id == "n5");
+  BOOST_TEST(p.c.disappeared.empty());
+  BOOST_TEST(p.c.new_flags == std::vector<std::string>{"nlopt_slsqp bound_violation"});
+  BOOST_TEST(p.c.regressions == std::vector<std::string>{"nlopt_slsqp ok_rate"});
+  const auto& ok = p.figure("nlopt_slsqp", Figure::ok_rate);
+  BOOST_TEST(*ok.a == 1.0);
+  BOOST_TEST(*ok.b == 0.75);
+  BOOST_TEST(ok.regression);
+  BOOST_TEST(ok.change_text() == "-25.00 pp");
+  BOOST_TEST(!p.figure("closed_form", Figure::ok_rate).step);
+  BOOST_TEST(p.c.verdict().rfind("COMPARE WORSE", 0) == 0, p.c.verdict());
+  const auto r = run_arcverify("history compare --db " + p.db + " 1 latest");
+  BOOST_TEST(r.exit_code == 1, r.out << r.err);
+  BOOST_TEST(r.out.find("bound_violation") != std::string::npos, r.out);
+  BOOST_TEST(r.out.find("reproduce: arcverify solve --n 5") != std::string::npos, r.out);
+  const auto j = run_arcverify("history compare --db " + p.db + " latest~1 latest --format json");
+  BOOST_TEST(j.exit_code == 1, j.err);
+  const auto parsed = json::parse(j.out);
+  BOOST_TEST(parsed["appeared"][0]["kind"] == "bound_violation");
+  BOOST_TEST(parsed["regressions"][0] == "nlopt_slsqp ok_rate");
+  BOOST_TEST(parsed["worse"] == true);
+}
+
+// The same pair the other way round is a recovery: the flag disappeared, the ok rate's step is an
+// improvement, and nothing is worse (exit 0).
+BOOST_AUTO_TEST_CASE(a_recovery_is_a_step_and_no_regression) {
+  Night a = night(1);
+  a.slsqp_ok = 30;
+  a.extra_new_flag = true;
+  const Pair p(a, night(2));
+  BOOST_TEST(p.c.appeared.empty());
+  BOOST_TEST_REQUIRE(p.c.disappeared.size() == 1u);
+  BOOST_TEST(p.c.disappeared[0].kind == "bound_violation");
+  const auto& ok = p.figure("nlopt_slsqp", Figure::ok_rate);
+  BOOST_TEST(ok.step);
+  BOOST_TEST(!ok.regression);
+  BOOST_TEST(!p.c.worse());
+  BOOST_TEST(p.c.verdict().rfind("COMPARE OK", 0) == 0, p.c.verdict());
+  BOOST_TEST(run_arcverify("history compare --db " + p.db + " 1 2").exit_code == 0);
+}
+
+// Ipopt 3.11.9 -> 3.14.4 and nothing else: a library difference, no step, exit 0.
+BOOST_AUTO_TEST_CASE(a_library_change_is_named_and_is_not_worse) {
+  Night b = night(2);
+  b.ipopt = "3.14.4";
+  const Pair p(night(1), b);
+  BOOST_TEST_REQUIRE(p.c.versions.size() == 1u);
+  BOOST_TEST(p.c.versions[0].name == "ipopt");
+  BOOST_TEST(p.c.versions[0].a == "3.11.9");
+  BOOST_TEST(p.c.versions[0].b == "3.14.4");
+  BOOST_TEST(!p.c.worse());
+  const auto r = run_arcverify("history compare --db " + p.db + " 1 2");
+  BOOST_TEST(r.exit_code == 0, r.err);
+  BOOST_TEST(r.out.find("ipopt            3.11.9 -> 3.14.4") != std::string::npos, r.out);
+}
+
+// Two nights with the same figures, flags and versions: SAME, no step anywhere.
+BOOST_AUTO_TEST_CASE(identical_runs_are_the_same) {
+  const Pair p(night(1), night(2));
+  BOOST_TEST(p.c.appeared.empty());
+  BOOST_TEST(p.c.disappeared.empty());
+  BOOST_TEST(p.c.versions.empty());
+  for (const auto& f : p.c.figures) BOOST_TEST(!f.step, f.method << " " << rule_of(f.figure).name);
+  BOOST_TEST(p.c.verdict().rfind("COMPARE SAME", 0) == 0, p.c.verdict());
+}
+
+// The pair's step rule at its boundary: median time's smallest step is a factor of 2. Twice as
+// slow is a regression; 1.9 times is not a step.
+BOOST_AUTO_TEST_CASE(the_step_rule_on_a_pair_fires_at_its_smallest_step_not_below) {
+  for (const double factor : {2.0, 1.9}) {
+    Night b = night(2);
+    b.slsqp_time_s = 1e-3 * factor;
+    const Pair p(night(1), b);
+    const auto& t = p.figure("nlopt_slsqp", Figure::median_time);
+    BOOST_TEST(t.step == (factor >= 2.0), "factor " << factor);
+    BOOST_TEST(t.regression == (factor >= 2.0), "factor " << factor);
+    BOOST_TEST(std::abs(*t.change() - factor) < 1e-12, "factor " << factor);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(bad_runs_are_refused_with_exit_2) {
+  TempDir t;
+  const std::string db = t.path + "/h.sqlite";
+  {
+    HistoryStore store(db, HistoryStore::Open::create);
+    store.add_run(summary_of(night(1)), t.path + "/r1");
+    store.add_run(summary_of(night(2)), t.path + "/r2");
+    json other = summary_json_of(night(3));
+    other["manifest"]["grid"]["hash"] = "g2";
+    store.add_run(summary_from(other), t.path + "/r3");
+    BOOST_TEST(resolve_run(store, "latest") == 3);
+    BOOST_TEST(resolve_run(store, "latest~0") == 3);
+  }
+  struct Case {
+    std::string args, message;
+  };
+  for (const auto& c :
+       std::vector<Case>{{"1 latest~1", "the latest run's grid has 1 runs, so at most latest~0"},
+                         {"1 abc", "run 'abc': must be a run id"},
+                         {"1 latest~", "run 'latest~': must be a run id"},
+                         {"1 9", "run 9: no such run"},
+                         {"1 3", "are of different grids (g1, g2)"},
+                         {"1 2 --format xml", "--format xml: must be text or json"}}) {
+    const auto r = run_arcverify("history compare --db " + db + " " + c.args);
+    BOOST_TEST(r.exit_code == 2, c.args << ": " << r.err);
+    BOOST_TEST(r.err.find(c.message) != std::string::npos, c.args << ": " << r.err);
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// `history publish` (docs/design.md §7) over planted nights: night 3 loses 10 of nlopt_slsqp's
+// 40 cases and gains a new flag; night 4 confirms the level later.
+BOOST_AUTO_TEST_SUITE(publish)
+
+// Every href and src of every page names a file of the site (relative, nothing fetched).
+void every_link_resolves(const std::string& site) {
+  const std::regex link(R"re((href|src)="([^"#]*)(#[^"]*)?")re");
+  std::size_t pages = 0, links = 0;
+  for (const auto& e : fs::recursive_directory_iterator(site)) {
+    if (e.path().extension() != ".html") continue;
+    ++pages;
+    const std::string html = slurp(e.path().string());
+    for (std::sregex_iterator m(html.begin(), html.end(), link), end; m != end; ++m) {
+      const std::string target = (*m)[2];
+      if (target.empty()) continue;  // an in-page anchor
+      ++links;
+      BOOST_TEST(target.find(':') == std::string::npos, e.path() << ": " << target);
+      BOOST_TEST(fs::is_regular_file(e.path().parent_path() / target), e.path() << ": " << target);
+    }
+  }
+  BOOST_TEST(pages > 0u);
+  BOOST_TEST(links > pages);
+}
+
+BOOST_AUTO_TEST_CASE(the_site_shows_the_regression_and_republishing_rewrites_only_what_changed) {
+  TempDir t;
+  const std::string db = t.path + "/h.sqlite", site = t.path + "/site";
+  HistoryStore store(db, HistoryStore::Open::create);
+  for (int day = 1; day <= 3; ++day) {
+    Night n = night(day);
+    if (day == 3) n.slsqp_ok = 30, n.extra_new_flag = true;
+    store.add_run(summary_of(n), t.path + "/run" + std::to_string(day));
+  }
+  const auto first = run_arcverify("history publish --db " + db + " --out " + site);
+  BOOST_TEST(first.exit_code == 1, first.out << first.err);  // night 3 starts a regression step
+  BOOST_TEST(first.out.find("g1 nlopt_slsqp ok_rate") != std::string::npos, first.out);
+  const std::string index = slurp(site + "/index.html");
+  BOOST_TEST(index.find("TREND REGRESSION") != std::string::npos);
+  BOOST_TEST(index.find("nlopt_slsqp ok_rate at run 3") != std::string::npos);
+  BOOST_TEST(occurrences(index, "<svg") == 1u);
+  const std::string run3 = slurp(site + "/runs/3.html");
+  BOOST_TEST(run3.find("bound_violation") != std::string::npos);
+  BOOST_TEST(run3.find("arcverify solve --n 5 --tf 5") != std::string::npos);
+  BOOST_TEST(run3.find("href=\"../compare/2-3.html\"") != std::string::npos);
+  BOOST_TEST(run3.find("href=\"../compare/1-3.html\"") != std::string::npos);
+  const std::string cmp = slurp(site + "/compare/2-3.html");
+  BOOST_TEST(cmp.find("COMPARE WORSE") != std::string::npos);
+  // The section (the last mention; the contents list the headings first) names the new kind.
+  const auto appeared = cmp.rfind("Flags that appeared in B");
+  BOOST_TEST(cmp.find("bound_violation", appeared) < cmp.rfind("Flags that disappeared"));
+  const std::string feed = slurp(site + "/regressions.xml");
+  BOOST_TEST(occurrences(feed, "<entry>") == 1u);
+  BOOST_TEST(feed.find("<id>urn:arcverify:regression:g1:nlopt_slsqp:ok_rate:run-3</id>") !=
+             std::string::npos);
+  const auto j = json::parse(slurp(site + "/index.json"));
+  BOOST_TEST(j["series"][0]["runs"].size() == 3u);
+  BOOST_TEST(j["regressions"].size() == 1u);
+  every_link_resolves(site);
+
+  // The same store again: nothing written. A fourth night: only what it changes.
+  const auto again = run_arcverify("history publish --db " + db + " --out " + site);
+  BOOST_TEST(again.out.find("0 files written") != std::string::npos, again.out);
+  // A page lost (as by a publish killed before it was written): the next publish writes it alone.
+  fs::remove(site + "/runs/2.html");
+  const auto mended = run_arcverify("history publish --db " + db + " --out " + site);
+  BOOST_TEST(mended.out.find(" 1 files written, 9 unchanged") != std::string::npos, mended.out);
+  BOOST_TEST(fs::is_regular_file(site + "/runs/2.html"));
+  const auto run1_time = fs::last_write_time(site + "/runs/1.html");
+  Night n4 = night(4);
+  n4.slsqp_ok = 30, n4.extra_new_flag = true;
+  store.add_run(summary_of(n4), t.path + "/run4");
+  reports::SiteOptions o;
+  o.db = db;
+  o.out_dir = site;
+  const auto outcome = reports::publish_site(o);
+  // index.html, index.json, regressions.xml (its step no longer tentative), the series page,
+  // runs/4.html, compare/3-4.html and compare/1-4.html; every other page as it was.
+  BOOST_TEST(outcome.written == 7);
+  BOOST_TEST(outcome.unchanged == 6);
+  BOOST_TEST((fs::last_write_time(site + "/runs/1.html") == run1_time));
+  BOOST_TEST(outcome.latest_regressions.empty());
+  every_link_resolves(site);
+}
+
+BOOST_AUTO_TEST_CASE(publish_refuses_bad_input_with_exit_2_and_writes_nothing) {
+  TempDir t;
+  const std::string db = t.path + "/h.sqlite", site = t.path + "/site";
+  HistoryStore store(db, HistoryStore::Open::create);
+  store.add_run(summary_of(night(1)), t.path + "/run1");
+  struct Case {
+    std::string args, message;
+  };
+  for (const auto& c : std::vector<Case>{{"--compare 1-9", "--compare 1-9: run 9: no such run"},
+                                         {"--compare 1:2", "--compare 1:2: must be A-B"},
+                                         {"--runs-root " + t.path + "/none", "not a directory"}}) {
+    const auto r = run_arcverify("history publish --db " + db + " --out " + site + " " + c.args);
+    BOOST_TEST(r.exit_code == 2, c.args << ": " << r.err);
+    BOOST_TEST(r.err.find(c.message) != std::string::npos, c.args << ": " << r.err);
+    BOOST_TEST(!fs::exists(site), c.args);
+  }
+}
+
+// `-- --site DIR` on the command line: keep the thousand-run site there (tests/browser/site.py).
+std::string site_argument(const std::string& fallback) {
+  const auto& suite = boost::unit_test::framework::master_test_suite();
+  for (int i = 1; i + 1 < suite.argc; ++i)
+    if (std::string(suite.argv[i]) == "--site") return suite.argv[i + 1];
+  return fallback;
+}
+
+// A store of 1,000 runs over three series, added in process from generated summaries (a run
+// an hour; series g2 loses 10 of nlopt_slsqp's cases from its 200th run on), then published:
+// every run has its page and its comparison with its predecessor, the feed has the one planted
+// regression. The publish's time is printed (docs/performance.md), not asserted.
+BOOST_AUTO_TEST_CASE(a_thousand_runs_over_three_series_publish) {
+  TempDir t;
+  const std::string db = t.path + "/h.sqlite", site = site_argument(t.path + "/site");
+  fs::remove_all(site);
+  const long long count = argument("--count", 1000);
+  {
+    HistoryStore store(db, HistoryStore::Open::create);
+    for (long long i = 0; i < count; ++i) {
+      char start[32];
+      const std::time_t when = 1'798'761'600 + i * 3600;  // 2027-01-01 onwards, an hour apart
+      std::tm tm{};
+      gmtime_r(&when, &tm);
+      std::strftime(start, sizeof start, "%Y-%m-%dT%H:%M:%SZ", &tm);
+      Night n;
+      n.start = start;
+      const std::string grid = std::array<const char*, 3>{"g1", "g2", "g3"}[i % 3];
+      if (grid == "g2" && i / 3 >= 200) n.slsqp_ok = 30;
+      json j = summary_json_of(n);
+      j["manifest"]["grid"]["hash"] = grid;
+      store.add_run(summary_from(j), t.path + "/run" + std::to_string(i));
+    }
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  reports::SiteOptions o;
+  o.db = db;
+  o.out_dir = site;
+  const auto outcome = reports::publish_site(o);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::cout << "publish of " << count << " runs over 3 series: " << seconds << " s, "
+            << outcome.written << " files\n";
+  BOOST_TEST(outcome.runs == count);
+  BOOST_TEST(outcome.series == 3);
+  BOOST_TEST(outcome.regressions == 1);
+  // Per run its page, per run but a series' first its comparison with its predecessor and (but
+  // the second) with the first; per series its page; index.html, index.json, regressions.xml.
+  BOOST_TEST(outcome.written == count + (count - 3) + (count - 6) + 3 + 3);
+  BOOST_TEST(fs::is_regular_file(site + "/compare/" + std::to_string(count - 3) + "-" +
+                                 std::to_string(count) + ".html"));
+  BOOST_TEST(occurrences(slurp(site + "/regressions.xml"), "<entry>") == 1u);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
