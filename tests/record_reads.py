@@ -32,6 +32,10 @@ OTHER_DOCUMENTS = {
     "verify/compare/src/known_findings.cpp",
     # `solve --format json`'s document, made in the same process
     "python/src/module.cpp",
+    # the hunt's own records (docs/design.md §4.10): evaluations.jsonl's one writer and reader,
+    # and hunt.json's document, made in the same process, that its page is drawn from
+    "verify/hunt/src/evaluator.cpp",
+    "reports/hunt/hunt_report.cpp",
 }
 # Literals of the records' sources that are no key (a message's words, a status).
 KEY = re.compile(r'"([a-z][a-z0-9_]*)"')

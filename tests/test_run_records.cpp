@@ -240,12 +240,17 @@ BOOST_AUTO_TEST_CASE(its_baseline_reads_field_for_field) {
 }
 
 // `report` on it now, against its baseline, from its directory (so that the baseline is named
-// as it was): the same summary.json, byte for byte, as 0.2.0 wrote.
+// as it was), with the binary first on PATH (so that each flag's reproduce starts with a bare
+// `arcverify`: shell_command.hpp): the same summary.json, byte for byte, as the checked-in one.
+// That one is 0.2.0's with 0.3.0's one addition, the checks' `judged_rounding_ulps` among the
+// tolerances; an older version's bytes still read and write back (main_run_directory's
+// the_writers_give_back_its_bytes).
 BOOST_AUTO_TEST_CASE(it_reports_the_same_summary_bytes) {
   TempDir t;
-  const Run r =
-      run_program("/bin/sh", "-c 'cd " + baseline_run + " && exec " + ARCVERIFY_EXE +
-                                 " report . --baseline base --out " + t.path + "/report'");
+  const std::string bin = std::filesystem::path(ARCVERIFY_EXE).parent_path().string();
+  const Run r = run_program("/bin/sh", "-c 'cd " + baseline_run + " && PATH=" + bin +
+                                           ":$PATH exec arcverify report . --baseline base --out " +
+                                           t.path + "/report'");
   BOOST_TEST(r.exit_code == 1, r.out << r.err);  // the tolerance too tight to pass
   BOOST_TEST(slurp(t.path + "/report/summary.json") == slurp(baseline_run + "/summary.json"));
 }
