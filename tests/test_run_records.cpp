@@ -11,7 +11,6 @@
 #include "arcverify/candidates/candidate_table.hpp"
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/results/manifest.hpp"
-#include "arcverify/results/recorded_options.hpp"
 #include "arcverify/results/result_fields.hpp"
 #include "arcverify/results/summary.hpp"
 #include "arcverify/sweep/manifest.hpp"
@@ -86,8 +85,10 @@ BOOST_AUTO_TEST_CASE(its_manifest_reads_field_for_field) {
   BOOST_TEST(m.grid.text == slurp(main_run + "/grid.toml"));
   BOOST_TEST(m.methods == j["methods"].get<std::vector<std::string>>());
   BOOST_TEST(m.methods.back() == "closed_form_py");
-  BOOST_TEST(m.options == j["options"]);
-  BOOST_TEST(m.overrides["nlopt_slsqp"]["xtol_rel"].get<double>() == 1e-10);
+  BOOST_TEST(recorded_options_json(m.options) == j["options"]);
+  const Options* slsqp = recorded_for(m.overrides, "nlopt_slsqp");
+  BOOST_TEST_REQUIRE((slsqp && slsqp->size() == 1u));
+  BOOST_TEST(std::get<double>((*slsqp)[0].second) == 1e-10);
   BOOST_TEST(m.case_timeout_s == 30.0);
   BOOST_TEST(m.shard.k == 1);
   BOOST_TEST(m.shard.n == 1);
@@ -266,8 +267,8 @@ BOOST_AUTO_TEST_CASE(a_merged_resumed_manifest_with_a_candidate) {
   m.command = "arcverify merge a b --out c";
   m.grid = {"g.toml", "00ff00ff00ff00ff", 7, "[grid]\nn = [3]\n\"quoted\" = \"\\u00e9\"\n"};
   m.methods = {"certified", "closed_form", "mine"};
-  m.options = {{"certified", {{"samples", 32}, {"prove", 1}}}, {"closed_form", Json::object()}};
-  m.overrides = {{"ipopt", {{"tol", 1e-11}, {"mu_strategy", "adaptive"}}}};
+  m.options = {{"certified", {{"samples", 32LL}, {"prove", 1LL}}}, {"closed_form", {}}};
+  m.overrides = {{"ipopt", {{"mu_strategy", std::string("adaptive")}, {"tol", 1e-11}}}};
   m.case_timeout_s = 0.25;
   m.shard = {1, 1};
   m.jobs = 3;
@@ -483,9 +484,9 @@ BOOST_AUTO_TEST_CASE(a_results_proved_field_round_trips) {
   BOOST_TEST(!result_from_json(Json::parse(result_to_json(none).dump())).proved.has_value());
 }
 
-// A recorded option reads back typed (recorded_options.hpp): an integer, a number (a whole one
-// included: the writer keeps its ".0") and a string, each as the option's type, and the grid a
-// manifest records takes them without text; anything else is refused naming its key.
+// A recorded option reads back typed (manifest.hpp's RecordedOptions): an integer, a number (a
+// whole one included: the writer keeps its ".0") and a string, each as the option's type, and the
+// grid a manifest records takes them without text; anything else is refused naming its key.
 BOOST_AUTO_TEST_CASE(recorded_options_read_back_typed) {
   Grid grid = default_grid();
   add_override(grid.options, "ipopt.tol=1e-10");
@@ -495,21 +496,22 @@ BOOST_AUTO_TEST_CASE(recorded_options_read_back_typed) {
   refresh_hash(grid);
   SweepOptions options;
   options.out_dir = "unused";
-  const Manifest written = new_manifest(grid, options);
-  const Manifest m = manifest_from_json(manifest_json(written), "test");
-  const auto overrides = recorded_overrides(m, "test");
-  const Options& ipopt = overrides.at("ipopt");
+  Json j = manifest_json(new_manifest(grid, options));
+  const Manifest m = manifest_from_json(j, "test");
+  BOOST_TEST_REQUIRE(recorded_for(m.overrides, "ipopt"));
+  const Options& ipopt = *recorded_for(m.overrides, "ipopt");
   BOOST_TEST_REQUIRE(ipopt.size() == 4u);
   BOOST_TEST(std::get<double>(option_value_of(ipopt, "tol")) == 1e-10);
   BOOST_TEST(std::get<long long>(option_value_of(ipopt, "max_iter")) == 50);
   BOOST_TEST(std::get<std::string>(option_value_of(ipopt, "mu_strategy")) == "adaptive");
   BOOST_TEST(std::get<double>(option_value_of(ipopt, "max_time_s")) == 30.0);
+  BOOST_TEST_REQUIRE(recorded_for(m.options, "ipopt"));
+  BOOST_TEST(std::get<double>(option_value_of(*recorded_for(m.options, "ipopt"), "tol")) == 1e-10);
   BOOST_TEST(recorded_grid(m, "test").hash == grid.hash);
 
-  Manifest bad = m;
-  bad.overrides["ipopt"]["tol"] = nlohmann::json::array({1});
+  j["overrides"]["ipopt"]["tol"] = nlohmann::json::array({1});
   BOOST_CHECK_EXCEPTION(
-      recorded_overrides(bad, "manifest.json"), InvalidInput, [](const InvalidInput& e) {
+      manifest_from_json(j, "manifest.json"), InvalidInput, [](const InvalidInput& e) {
         return std::string(e.what()).find("overrides.ipopt.tol") != std::string::npos;
       });
 }

@@ -272,7 +272,7 @@ void manifest_section(Document& doc, const Manifest& manifest) {
     doc.preformatted(manifest.grid.text);
   }
   doc.heading("Method options", 3);
-  doc.preformatted(manifest.options.dump(2));
+  doc.preformatted(recorded_options_json(manifest.options).dump(2));
 }
 
 }  // namespace

@@ -16,7 +16,6 @@ arcverify_library(results SOURCES
   src/atomic_file.cpp
   src/output_directory.cpp
   src/shell_command.cpp
-  src/recorded_options.cpp
   PUBLIC arcverify::solver nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt)
 

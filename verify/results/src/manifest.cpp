@@ -49,13 +49,30 @@ void read_versions(const Fields& m, Manifest& out) {
   }
 }
 
-// Each value of `key` (when present) an object: method -> its options.
-Json options_of(const Fields& m, const std::string& key) {
+// Each value of `key` (when present) an object: method -> its options, each an integer, a
+// number or a string.
+RecordedOptions options_of(const Fields& m, const std::string& key) {
+  RecordedOptions out;
   const Json* all = m.find(key, Kind::object);
-  if (!all) return Json::object();
+  if (!all) return out;
   const Fields f(*all, m.where(), m.path(key));
-  for (const auto& [method, options] : all->items()) f.at(method, Kind::object);
-  return *all;
+  for (const auto& [method, options] : all->items()) {
+    f.at(method, Kind::object);
+    const Fields o(options, m.where(), m.path(key + "." + method));
+    Options& into = out.emplace_back(method, Options{}).second;
+    for (const auto& [name, value] : options.items()) {
+      if (value.is_number_integer()) {
+        into.emplace_back(name, value.get<long long>());
+      } else if (value.is_number_float()) {
+        into.emplace_back(name, value.get<double>());
+      } else if (value.is_string()) {
+        into.emplace_back(name, value.get<std::string>());
+      } else {
+        o.refuse(name, "must be an integer, a number or a string");
+      }
+    }
+  }
+  return out;
 }
 
 std::optional<std::vector<Manifest::MergedShard>> merged_from(const Fields& m) {
@@ -193,6 +210,19 @@ Json candidate_json(const Manifest::RecordedCandidate& c) {
 
 // The keys in the order the manifest has always had them; results and merged_from are added
 // at the end of a run and by a merge.
+const Options* recorded_for(const RecordedOptions& options, const std::string& method) {
+  for (const auto& [name, list] : options) {
+    if (name == method) return &list;
+  }
+  return nullptr;
+}
+
+Json recorded_options_json(const RecordedOptions& options) {
+  Json all = Json::object();
+  for (const auto& [method, list] : options) all[method] = options_to_json(list);
+  return all;
+}
+
 Json manifest_json(const Manifest& m) {
   Json versions = Json::object();
   for (const auto& [library, version] : m.versions) versions[library] = version;
@@ -205,8 +235,8 @@ Json manifest_json(const Manifest& m) {
            {"cases", m.grid.cases},
            {"text", m.grid.text}}},
          {"methods", m.methods},
-         {"options", m.options},
-         {"overrides", m.overrides},
+         {"options", recorded_options_json(m.options)},
+         {"overrides", recorded_options_json(m.overrides)},
          {"case_timeout_s", m.case_timeout_s},
          {"shard", {{"k", m.shard.k}, {"n", m.shard.n}}},
          {"jobs", m.jobs},

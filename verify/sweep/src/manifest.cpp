@@ -14,7 +14,6 @@
 #include "arcverify/methods/typed_override.hpp"
 #include "arcverify/proof/interval_proof.hpp"
 #include "arcverify/results/git_revision.hpp"
-#include "arcverify/results/recorded_options.hpp"
 #include "arcverify/sweep/grid_candidates.hpp"
 
 namespace arcverify {
@@ -46,18 +45,10 @@ std::string compiler() {
 #endif
 }
 
-Json method_options(const Grid& grid) {
-  Json all = Json::object();
-  for (const auto& m : grid.methods) {
-    all[m] = options_to_json(merged_options(*find_method(m), grid.options));
-  }
-  return all;
-}
-
-// Only what --option or [options] changed, as given: the grid's hash covers exactly these.
-Json overrides_json(const OptionOverrides& overrides) {
-  Json all = Json::object();
-  for (const auto& [method, list] : overrides) all[method] = options_to_json(list);
+RecordedOptions method_options(const Grid& grid) {
+  RecordedOptions all;
+  for (const auto& m : grid.methods)
+    all.emplace_back(m, merged_options(*find_method(m), grid.options));
   return all;
 }
 
@@ -102,7 +93,8 @@ Manifest new_manifest(const Grid& grid, const SweepOptions& options) {
   m.grid = {grid.source, grid.hash, static_cast<long long>(grid.cases.size()), grid.text};
   m.methods = grid.methods;
   m.options = method_options(grid);
-  m.overrides = overrides_json(grid.options);
+  // Only what --option or [options] changed, as given: the grid's hash covers exactly these.
+  m.overrides.assign(grid.options.begin(), grid.options.end());
   m.case_timeout_s = grid.case_timeout_s;
   m.shard = {options.shard.k, options.shard.n};
   m.jobs = options.jobs;
@@ -115,7 +107,7 @@ Manifest new_manifest(const Grid& grid, const SweepOptions& options) {
 Grid recorded_grid(const Manifest& manifest, const std::string& where) {
   Grid grid = parse_grid(manifest.grid.text, manifest.grid.source);
   // Typed, as recorded: no round-trip through "method.key=value" text.
-  for (const auto& [method, options] : recorded_overrides(manifest, where)) {
+  for (const auto& [method, options] : manifest.overrides) {
     for (const auto& [key, value] : options) add_override(grid.options, method, key, value);
   }
   // Candidates from the command line are not in the grid text: the manifest has them all.

@@ -17,6 +17,13 @@ namespace limits {
 inline constexpr int shards_max = 1000000;  // slices of one grid (a job array's size)
 }  // namespace limits
 
+// Method -> its options, typed as the catalogue's (an integer, a number, a string), in the order
+// written (the JSON keeps its keys' order); read back typed, so a resume or a report sets them
+// again without a round-trip through "method.key=value" text.
+using RecordedOptions = std::vector<std::pair<std::string, Options>>;
+// The options recorded for `method`, or null.
+const Options* recorded_for(const RecordedOptions& options, const std::string& method);
+
 struct Manifest {
   struct RecordedGrid {
     std::string source;   // the grid file as given, or "default"
@@ -58,8 +65,8 @@ struct Manifest {
   std::string command;  // the command line
   RecordedGrid grid;
   std::vector<std::string> methods;  // in the report's order
-  Json options = Json::object();     // method -> its effective options, as options_to_json
-  Json overrides = Json::object();   // method -> only what --option or [options] changed
+  RecordedOptions options;           // method -> its effective options
+  RecordedOptions overrides;         // method -> only what --option or [options] changed
   double case_timeout_s = 60.0;      // per case and method [s]
   RecordedShard shard;
   int jobs = 1;                               // worker processes of the last (re)start
@@ -88,6 +95,8 @@ Manifest manifest_from_json(const Json& j, const std::string& where,
 Manifest read_manifest(const std::string& path);
 
 Json manifest_json(const Manifest& manifest);
+// `options` or `overrides` as the manifest writes them.
+Json recorded_options_json(const RecordedOptions& options);
 // One candidate's record as the manifest holds it (and the grid's hash covers it).
 Json candidate_json(const Manifest::RecordedCandidate& candidate);
 // The manifest as the report shows it: manifest_json without the methods' options and the grid's
