@@ -321,7 +321,9 @@ BOOST_AUTO_TEST_CASE(a_merged_resumed_manifest_with_a_candidate) {
   BOOST_TEST(file_text(manifest_json(manifest_from_json(bare, "bare"))) == file_text(bare));
 }
 
-BOOST_AUTO_TEST_CASE(a_summary_with_a_baseline_and_numbers_json_has_no_words_for) {
+// A summary with every optional part and the numbers JSON has no words for (a subnormal, NaN,
+// 1e300, a sum that is no short decimal), methods out of alphabetical order.
+Summary summary_with_every_part() {
   Summary s;
   s.verdict = "FAIL: 1 new flags (1 known)";
   s.new_flags = 1;
@@ -379,6 +381,11 @@ BOOST_AUTO_TEST_CASE(a_summary_with_a_baseline_and_numbers_json_has_no_words_for
   change.speed_regression = true;
   s.baseline = Summary::BaselineChange{"old", {s.flags[0]}, {}, {{"zeta", change}}};
   s.plots = Summary::Plots{0, "gnuplot not found"};
+  return s;
+}
+
+BOOST_AUTO_TEST_CASE(a_summary_with_a_baseline_and_numbers_json_has_no_words_for) {
+  Summary s = summary_with_every_part();
   const std::string text = file_text(summary_json(s));
   const Summary back = summary_from_json(Json::parse(text), "round trip");
   BOOST_TEST(file_text(summary_json(back)) == text);
