@@ -124,7 +124,7 @@ BOOST_AUTO_TEST_CASE(every_row_refuses_replaces_and_resumes_as_its_table_says) {
         BOOST_TEST(wrote(forced.exit_code), forced.err);
         BOOST_TEST((listing(out) != before), "--force did not write");
       }
-      if (rule.resume) {
+      if (!rule.resumes.empty()) {
         const auto resumed = run_arcverify(args + " --resume");
         BOOST_TEST(wrote(resumed.exit_code), resumed.err);
         BOOST_TEST(run_arcverify(args + " --resume --force").exit_code == 2);

@@ -61,10 +61,7 @@ std::string command_with(std::string_view flag) {
 
 // Whether --resume of `rule`'s command can complete what --out holds.
 bool completable(const OutRule& rule, OutHolding holding) {
-  if (!rule.resume) return false;
-  if (rule.command == "hunt") return holding == OutHolding::hunt;
-  const bool run = holding == OutHolding::finished_run || holding == OutHolding::unfinished_run;
-  return rule.command == "reproduce" ? run || holding == OutHolding::reproduction : run;
+  return rule.resumes.has(holding);
 }
 
 // The sentence after "--out DIR holds X": what to run instead.
@@ -121,7 +118,7 @@ const OutRule& out_rule(std::string_view command) {
 
 void add_out_flags(CLI::App* cmd, std::string_view command, OutFlags& flags) {
   const OutRule& rule = out_rule(command);
-  if (rule.resume) {
+  if (!rule.resumes.empty()) {
     cmd->add_flag("--resume", flags.resume,
                   "complete what --out holds (a run stopped or killed): what is there is kept, "
                   "the rest is run");

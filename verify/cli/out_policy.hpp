@@ -6,6 +6,7 @@
 // `out_rules`, says which command allows which; reference.md's table is printed from it.
 #include <CLI/CLI.hpp>
 #include <array>
+#include <initializer_list>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -27,11 +28,29 @@ enum class OutHolding {
   other,           // anything else: files arcverify did not write
 };
 
+// A set of holdings: a column of the table.
+class OutHoldings {
+ public:
+  constexpr OutHoldings() = default;
+  constexpr OutHoldings(std::initializer_list<OutHolding> holdings) {
+    for (const OutHolding h : holdings) bits_ |= 1U << static_cast<unsigned>(h);
+  }
+  constexpr bool has(OutHolding h) const { return ((bits_ >> static_cast<unsigned>(h)) & 1U) != 0; }
+  constexpr bool empty() const { return bits_ == 0; }
+
+ private:
+  unsigned bits_ = 0;
+};
+
+// What --resume completes: a run (stopped, killed or finished) for run and sweep, a run or a
+// reproduction for reproduce, a hunt for hunt.
+inline constexpr OutHoldings resumes_run{OutHolding::finished_run, OutHolding::unfinished_run};
+
 // One row a command: what its --out is and which of --resume and --force it takes.
 struct OutRule {
   std::string_view command;  // as typed after `arcverify`: "run", "history report"
   bool is_archive;           // --out names a file (FILE.tar.gz), not a directory
-  bool resume;               // --resume completes what --out holds
+  OutHoldings resumes;       // what --resume completes; none: the command has no --resume
   bool force;                // --force replaces what arcverify wrote there
   std::string_view what;     // what the command writes there, for the docs
   // An --out holding this is the command's own and is updated in place (history publish: its
@@ -40,20 +59,30 @@ struct OutRule {
 };
 
 inline constexpr std::array out_rules{
-    OutRule{"run", false, true, true, "a run: results.jsonl, manifest.json and its report"},
-    OutRule{"sweep", false, true, true, "a run's results.jsonl and manifest.json"},
-    OutRule{"merge", false, false, true, "the merged run"},
-    OutRule{"report", false, false, true,
+    OutRule{"run", false, resumes_run, true, "a run: results.jsonl, manifest.json and its report"},
+    OutRule{"sweep", false, resumes_run, true, "a run's results.jsonl and manifest.json"},
+    OutRule{"merge", false, {}, true, "the merged run"},
+    OutRule{"report",
+            false,
+            {},
+            true,
             "the report (without --out: beside the run's results, replacing its earlier report)"},
-    OutRule{"paper", false, false, true, "paper.md, paper.html"},
-    OutRule{"history report", false, false, true, "trend.md, trend.html"},
-    OutRule{"history publish", false, false, false,
+    OutRule{"paper", false, {}, true, "paper.md, paper.html"},
+    OutRule{"history report", false, {}, true, "trend.md, trend.html"},
+    OutRule{"history publish",
+            false,
+            {},
+            false,
             "a static site (index.html, series/, runs/, compare/, regressions.xml, index.json); "
             "a site it published is updated in place, rewriting only the files that changed",
             OutHolding::site},
-    OutRule{"bundle", true, false, true, "the archive FILE.tar.gz"},
-    OutRule{"reproduce", false, true, true, "the re-run and reproduce.md, .html, .json"},
-    OutRule{"hunt", false, true, true, "hunt.json, hunt.md and evaluations.jsonl"},
+    OutRule{"bundle", true, {}, true, "the archive FILE.tar.gz"},
+    OutRule{"reproduce",
+            false,
+            {OutHolding::finished_run, OutHolding::unfinished_run, OutHolding::reproduction},
+            true,
+            "the re-run and reproduce.md, .html, .json"},
+    OutRule{"hunt", false, {OutHolding::hunt}, true, "hunt.json, hunt.md and evaluations.jsonl"},
 };
 
 // The row of `command`; throws std::logic_error for a command not in the table.
