@@ -614,6 +614,43 @@ BOOST_AUTO_TEST_CASE(the_step_rule_on_a_pair_fires_at_its_smallest_step_not_belo
   }
 }
 
+// A hunt's best badness on a pair (design.md §7): its smallest step is 1 on its own scale,
+// higher is worse, values below -2 are alike. +1.0 is a regression step, +0.9 is none; -5 to -3
+// is none (both at the floor), -3 to -1 is one (from the floor). A sweep's runs have no row.
+BOOST_AUTO_TEST_CASE(a_hunts_best_badness_steps_at_1_higher_worse_and_alike_below_minus_2) {
+  struct Badness {
+    double a, b;
+    bool step;
+  };
+  for (const Badness c : {Badness{0.2, 1.2, true}, Badness{0.2, 1.1, false},
+                          Badness{-5.0, -3.0, false}, Badness{-3.0, -1.0, true}}) {
+    RunDetail a, b;
+    a.run.id = 1;
+    b.run.id = 2;
+    MethodFigures m;
+    m.method = "p";
+    m.evaluations = 10;
+    m.best_badness = c.a;
+    a.methods = {m};
+    m.best_badness = c.b;
+    b.methods = {m};
+    const auto cmp = compare_runs(a, Summary{}, b, Summary{});
+    const auto f = std::find_if(cmp.figures.begin(), cmp.figures.end(), [](const FigureChange& x) {
+      return x.figure == Figure::best_badness;
+    });
+    BOOST_TEST_REQUIRE((f != cmp.figures.end()), c.a << " to " << c.b);
+    BOOST_TEST(f->step == c.step, c.a << " to " << c.b);
+    BOOST_TEST(f->regression == c.step, c.a << " to " << c.b);
+    BOOST_TEST(std::abs(*f->change() - (c.b - c.a)) < 1e-12);
+  }
+  RunDetail a, b;
+  MethodFigures sweep;
+  sweep.method = "closed_form";
+  a.methods = b.methods = {sweep};
+  for (const auto& f : compare_runs(a, Summary{}, b, Summary{}).figures)
+    BOOST_TEST((f.figure != Figure::best_badness), "a sweep's pair has a best badness row");
+}
+
 BOOST_AUTO_TEST_CASE(bad_runs_are_refused_with_exit_2) {
   TempDir t;
   const std::string db = t.path + "/h.sqlite";

@@ -112,7 +112,8 @@ Document trend_document(const Trend& t, const TrendOptions& o, Plotter& plotter,
       "runs, and a step is at least the figure's smallest step: ok rate 0.5 percentage points, "
       "worst error and worst violation a factor of 10 (values below the method's tolerance / "
       "100 count as that floor), median time a factor of 2 (times below 100 µs count as 100 µs), "
-      "the mutation score (recorded by `history figure`) 0.5 percentage points — "
+      "the mutation score (recorded by `history figure`) 0.5 percentage points, a hunt's best "
+      "badness 1 (a factor of 10 in its size; below -2 alike) — "
       "more where the series is noisier. "
       "One noisy night in the middle is never a step; a change at the latest run is a tentative "
       "step until the next run confirms it.");

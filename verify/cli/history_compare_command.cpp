@@ -18,7 +18,7 @@ struct CompareArgs {
 
 std::string value_text(const history::FigureRule& rule, const std::optional<double>& v) {
   if (!v) return "-";
-  if (!rule.log_scale) return fmt::format("{:.2f} %", 100 * *v);
+  if (!rule.log_scale && !rule.of_hunt) return fmt::format("{:.2f} %", 100 * *v);  // a share
   return fmt::format("{:.3g}", *v);
 }
 

@@ -78,7 +78,11 @@ void insert_methods(Database& db, long long id, const Summary& summary) {
   long long position = 0;
   for (const auto* entry : order) {
     const auto& [name, f] = *entry;
-    Statement s(db, "INSERT INTO method_figures VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+    Statement s(db,
+                "INSERT INTO method_figures(run_id, position, method, results, ok, worst_error, "
+                "median_error, worst_violation, median_time_s, total_time_s, new_flags, "
+                "known_flags, tolerance_s_max, tolerance_feasibility) "
+                "VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
     s.bind(1, id)
         .bind(2, position++)
         .bind(3, name)
@@ -116,6 +120,20 @@ void insert_flags(Database& db, long long id, const Summary& summary) {
     s.bind(1, id).bind(2, k.id);
     s.bind(3, k.matched).bind(4, k.allowed);
     s.bind(5, k.exceeded);
+    s.run();
+  }
+}
+
+// A hunt's part of its run: the methods' evaluations and best badness, and hunt.json.
+void insert_hunt(Database& db, long long id, const HuntFigures& hunt) {
+  Statement r(db, "UPDATE runs SET hunt = ? WHERE id = ?");
+  r.bind(1, hunt.document.dump()).bind(2, id);
+  r.run();
+  for (const auto& m : hunt.methods) {
+    Statement s(db,
+                "UPDATE method_figures SET evaluations = ?, best_badness = ? "
+                "WHERE run_id = ? AND method = ?");
+    s.bind(1, m.evaluations).bind(2, number(m.best_badness)).bind(3, id).bind(4, m.method);
     s.run();
   }
 }
@@ -182,6 +200,17 @@ HistoryStore::~HistoryStore() = default;
 
 HistoryStore::Added HistoryStore::add_run(const Summary& summary, const std::string& run_dir,
                                           const std::function<void()>& inside_transaction) {
+  return add(summary, run_dir, nullptr, inside_transaction);
+}
+
+HistoryStore::Added HistoryStore::add_hunt(const Summary& summary, const std::string& run_dir,
+                                           const HuntFigures& figures) {
+  return add(summary, run_dir, &figures, {});
+}
+
+HistoryStore::Added HistoryStore::add(const Summary& summary, const std::string& run_dir,
+                                      const HuntFigures* hunt,
+                                      const std::function<void()>& inside_transaction) {
   const std::string dir = std::filesystem::absolute(run_dir).lexically_normal().string();
   const std::string& started = summary.manifest.start;
   WriteTransaction t(*db_);
@@ -194,6 +223,7 @@ HistoryStore::Added HistoryStore::add_run(const Summary& summary, const std::str
   if (inside_transaction) inside_transaction();
   insert_methods(*db_, id, summary);
   insert_flags(*db_, id, summary);
+  if (hunt) insert_hunt(*db_, id, *hunt);
   t.commit();
   return {id, false};
 }
@@ -224,8 +254,9 @@ RunDetail HistoryStore::detail(long long id) {
   m.bind(1, id);
   while (m.step()) {
     d.methods.push_back({m.text(2), m.integer(3), m.integer(4), m.real(5), m.real(6), m.real(7),
-                         m.real(8), m.real(9), m.integer(10), m.integer(11), m.real(12),
-                         m.real(13)});
+                         m.real(8), m.real(9), m.integer(10), m.integer(11), m.real(12), m.real(13),
+                         m.is_null(14) ? std::nullopt : std::optional<long long>(m.integer(14)),
+                         m.real(15)});
   }
   Statement f(*db_,
               "SELECT method, kind, finding, over_bound, count FROM flag_counts "
@@ -267,6 +298,21 @@ Json HistoryStore::summary(long long id) {
                        " was stored before the store kept summaries (schema 1): it cannot be a "
                        "baseline");
   }
+  return Json::parse(s.text(0));
+}
+
+long long HistoryStore::latest_sweep_id() {
+  Statement s(*db_,
+              "SELECT id FROM runs WHERE hunt IS NULL ORDER BY started DESC, id DESC LIMIT 1");
+  if (!s.step()) throw InvalidInput(db_->path() + ": the history store has no run but hunts");
+  return s.integer(0);
+}
+
+std::optional<Json> HistoryStore::hunt(long long id) {
+  Statement s(*db_, "SELECT hunt FROM runs WHERE id = ?");
+  s.bind(1, id);
+  if (!s.step()) throw no_such_run(id, db_->path());
+  if (s.is_null(0)) return std::nullopt;
   return Json::parse(s.text(0));
 }
 

@@ -77,6 +77,7 @@ void compare_figures(RunComparison& c, const RunDetail& a, const RunDetail& b) {
       FigureChange f{method, rule.figure, {}, {}};
       if (ma) f.a = figure_value(*ma, rule.figure);
       if (mb) f.b = figure_value(*mb, rule.figure);
+      if (rule.of_hunt && !f.a && !f.b) continue;
       const MethodFigures& floors = mb ? *mb : *ma;
       judge(f, floor_of(ma ? *ma : floors, rule.figure), floor_of(floors, rule.figure));
       c.figures.push_back(f);
@@ -129,6 +130,8 @@ std::string FigureChange::change_text() const {
   char buf[48];
   if (rule_of(figure).log_scale)
     std::snprintf(buf, sizeof buf, "x%.3g", *c);
+  else if (rule_of(figure).of_hunt)
+    std::snprintf(buf, sizeof buf, "%+.3g", *c);  // a badness: B - A in its own units
   else
     std::snprintf(buf, sizeof buf, "%+.2f pp", 100 * *c);
   return buf;

@@ -60,6 +60,13 @@ CREATE TABLE run_figures(
   name TEXT NOT NULL, value REAL NOT NULL,
   PRIMARY KEY(run_id, name));
 )sql",
+    // 4: a hunt recorded as a run of its own series (design.md §4.10): each method's evaluations
+    // and best badness (NULL on a sweep's rows) and the whole hunt.json (NULL for a sweep).
+    R"sql(
+ALTER TABLE method_figures ADD COLUMN evaluations INTEGER;
+ALTER TABLE method_figures ADD COLUMN best_badness REAL;
+ALTER TABLE runs ADD COLUMN hunt TEXT;
+)sql",
 };
 
 }  // namespace

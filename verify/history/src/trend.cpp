@@ -17,6 +17,8 @@ constexpr double tolerance_floor_divisor = 100.0;
 // Median times below this count as this [s]: at that scale a sweep's per-case timing is the
 // timer's and the scheduler's noise (Google Benchmark measures those methods, not the night).
 constexpr double time_floor_s = 1e-4;
+// Best badness below this is alike: a size under a hundredth of its tolerance, the errors' floor.
+constexpr double badness_floor = -2.0;
 
 }  // namespace
 
@@ -35,6 +37,8 @@ std::optional<double> figure_value(const MethodFigures& m, Figure f) {
       return m.median_time_s;
     case Figure::mutation_score:
       return std::nullopt;  // a run figure: run_figure_value
+    case Figure::best_badness:
+      return m.best_badness;
   }
   return std::nullopt;
 }
@@ -50,12 +54,14 @@ std::optional<double> run_figure_value(const RunDetail& d, const FigureRule& rul
 
 double floor_of(const MethodFigures& m, Figure f) {
   if (f == Figure::median_time) return time_floor_s;
+  if (f == Figure::best_badness) return badness_floor;
   const auto tol = f == Figure::worst_error ? m.tolerance_s_max : m.tolerance_feasibility;
   return std::max(rounding_floor, tol.value_or(0.0) / tolerance_floor_divisor);
 }
 
 double to_scale(const FigureRule& rule, double v, double floor) {
-  if (!rule.log_scale) return v;
+  // A badness is a logarithm already: floored on its own scale.
+  if (!rule.log_scale) return rule.of_hunt ? std::max(v, floor) : v;
   return std::log10(std::max(v, floor));
 }
 
@@ -120,13 +126,18 @@ void add_run_series(Trend& t, const std::vector<RunDetail>& details, const Figur
 
 const std::vector<FigureRule>& figure_rules() {
   static const std::vector<FigureRule> rules = {
-      {Figure::ok_rate, "ok_rate", "ok share of the method's results", false, false, 0.005, false},
-      {Figure::worst_error, "worst_error", "worst relative s_max error", true, true, 1.0, false},
-      {Figure::worst_violation, "worst_violation", "worst max |a|/Phi - 1", true, true, 1.0, false},
+      {Figure::ok_rate, "ok_rate", "ok share of the method's results", false, false, 0.005, false,
+       false},
+      {Figure::worst_error, "worst_error", "worst relative s_max error", true, true, 1.0, false,
+       false},
+      {Figure::worst_violation, "worst_violation", "worst max |a|/Phi - 1", true, true, 1.0, false,
+       false},
       {Figure::median_time, "median_time_s", "median time per case [s]", true, true,
-       std::log10(2.0), false},
+       std::log10(2.0), false, false},
       {Figure::mutation_score, "mutation_score", "mutation score (caught of killable mutants)",
-       false, false, 0.005, true},
+       false, false, 0.005, true, false},
+      {Figure::best_badness, "best_badness", "best badness of the hunt (> 0: a flag)", false, true,
+       1.0, false, true},
   };
   return rules;
 }
@@ -173,6 +184,9 @@ Trend build_trend(HistoryStore& store, const std::string& grid_hash, int last) {
         s.values.push_back(m == d.methods.end() ? std::nullopt : figure_value(*m, rule.figure));
         floors.push_back(m == d.methods.end() ? rounding_floor : floor_of(*m, rule.figure));
       }
+      if (rule.of_hunt &&
+          std::none_of(s.values.begin(), s.values.end(), [](auto v) { return v.has_value(); }))
+        continue;
       find_steps(s, floors);
       for (const auto& step : s.steps)
         if (step.regression && step.run + 1 == t.runs.size())

@@ -42,6 +42,22 @@ struct MethodFigures {
   std::optional<double> median_time_s, total_time_s;  // [s]
   long long new_flags = 0, known_flags = 0;
   std::optional<double> tolerance_s_max, tolerance_feasibility;
+  // A hunt's row (add_hunt): the cases judged for the method and its best badness
+  // (design.md §4.10); none on a sweep's.
+  std::optional<long long> evaluations;
+  std::optional<double> best_badness;
+};
+
+// What a hunt adds to its run beyond its summary (design.md §4.10): per method its evaluations
+// and best badness, in the summary's order, and the whole hunt.json.
+struct HuntFigures {
+  struct Method {
+    std::string method;
+    long long evaluations = 0;
+    double best_badness = 0;
+  };
+  std::vector<Method> methods;
+  Json document;  // hunt.json as the hunt wrote it
 };
 
 struct FlagCount {
@@ -86,6 +102,9 @@ class HistoryStore {
   // is written and before the commit (the kill test).
   Added add_run(const Summary& summary, const std::string& run_dir,
                 const std::function<void()>& inside_transaction = {});
+  // A finished hunt as a run of its own series: `summary` as hunt_summary makes it (its grid
+  // the hunt's series), `figures` its methods' evaluations and best badness and its hunt.json.
+  Added add_hunt(const Summary& summary, const std::string& run_dir, const HuntFigures& figures);
 
   // Oldest first. An empty grid_hash: every grid; last > 0: only the last that many.
   std::vector<RunRecord> runs(const std::string& grid_hash = "", int last = 0);
@@ -96,6 +115,11 @@ class HistoryStore {
   Json summary(long long id);
   // The id of the newest run; throws InvalidInput for an empty store.
   long long latest_id();
+  // The id of the newest run that is not a hunt (a report's `--baseline-run latest`); throws
+  // InvalidInput when there is none.
+  long long latest_sweep_id();
+  // The hunt.json of run ID; none for a sweep's run. Throws InvalidInput when there is no run ID.
+  std::optional<Json> hunt(long long id);
 
   // Records (or replaces) a figure of run ID that is no method's, such as the mutation score
   // of its revision; the trend follows it (trend.hpp, run_figure_names()). Throws InvalidInput
@@ -103,6 +127,8 @@ class HistoryStore {
   void set_figure(long long id, const std::string& name, double value);
 
  private:
+  Added add(const Summary& summary, const std::string& run_dir, const HuntFigures* hunt,
+            const std::function<void()>& inside_transaction);
   std::unique_ptr<Database> db_;
 };
 

@@ -9,7 +9,7 @@ namespace arcverify::history {
 class Database;
 
 // The version this build writes; also the number of migrations it knows.
-inline constexpr int latest_schema = 3;
+inline constexpr int latest_schema = 4;
 
 int schema_version(Database& db);
 // Applies migrations up to `target` (default: latest_schema). Throws InvalidInput for a store

@@ -14,8 +14,16 @@ namespace arcverify::history {
 // means the same thing at every level: errors, violations and times change by factors. The
 // method figures come with every run; a run figure only where one was recorded for the run
 // (HistoryStore::set_figure): the mutation score, caught of killable mutants of scripts/mutate,
-// which the nightly recipe measures weekly.
-enum class Figure { ok_rate, worst_error, worst_violation, median_time, mutation_score };
+// which the nightly recipe measures weekly. Best badness only where a hunt recorded its run
+// (HistoryStore::add_hunt): each method's worst case of the night's search (design.md §4.10).
+enum class Figure {
+  ok_rate,
+  worst_error,
+  worst_violation,
+  median_time,
+  mutation_score,
+  best_badness
+};
 
 struct FigureRule {
   Figure figure;
@@ -25,6 +33,7 @@ struct FigureRule {
   bool higher_is_worse;
   double min_step;  // smallest change called a step, on the (log) scale
   bool of_run;      // a run figure (one series, run_series_label), not one series per method
+  bool of_hunt;     // a hunt's only: no series, row or plot where no run of it has a value
 };
 
 // The "method" of a run figure's series, in tables and in latest_regressions.
@@ -38,6 +47,9 @@ inline constexpr const char* run_series_label = "(run)";
 // count as 100 µs (timer and scheduler noise; the benchmarks measure the fast methods).
 // Mutation score: half a percentage point (one mutant of up to 200), in either direction; it is
 // deterministic for a revision, so any drop is a test lost or a mutant no longer caught.
+// Best badness (log10 of size / tolerance, design.md §4.10): 1, a factor of 10 in the size as
+// for the errors, higher worse, all alike below -2 (the errors' tolerance / 100); a badness is
+// a logarithm already, so its scale is itself.
 const std::vector<FigureRule>& figure_rules();
 
 // The run figures' names, as `history figure --name` takes them.
