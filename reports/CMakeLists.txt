@@ -34,11 +34,13 @@ arcverify_library(reports SOURCES
   reproduce/reproduce_report.cpp
   paper/paper.cpp
   hunt/hunt_report.cpp
+  hunt/hunt_summary.cpp
   site/site.cpp
   site/site_model.cpp
   site/sparkline.cpp
   site/index_page.cpp
   site/run_page.cpp
+  site/run_page_hunt.cpp
   site/compare_page.cpp
   site/atom_feed.cpp
   PUBLIC arcverify::verify

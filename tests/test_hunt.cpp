@@ -3,7 +3,10 @@
 // more), a fault in one corner of the box, one within 1e-6 of one n's switch; no false alarm on a
 // correct candidate and closed_form; the shrunk case reproduces with `solve --check`; a killed hunt
 // resumed ends as an uninterrupted one, and a resume of another hunt is refused; one worker or two
-// judge the same cases. The badness is tested at its boundary against certified.
+// judge the same cases. The badness is tested at its boundary against certified. Recorded with
+// --history, hunts are runs of one series: the registry makes a finding known, a finding the
+// previous night had is not one that appeared, a resume records once, the site shows the
+// findings, a hunt is never a report's baseline, and a store path that cannot be one is refused.
 #define BOOST_TEST_MODULE hunt
 #include <algorithm>
 #include <boost/test/unit_test.hpp>
@@ -11,6 +14,7 @@
 #include <cstdlib>
 #include <fstream>
 
+#include "arcverify/history/history_store.hpp"
 #include "arcverify/hunt/badness.hpp"
 #include "arcverify/methods/catalogue.hpp"
 #include "test_support.hpp"
@@ -211,4 +215,148 @@ BOOST_AUTO_TEST_CASE(resume_of_another_hunt_is_refused) {
   std::ifstream after(out + "/evaluations.jsonl");
   BOOST_TEST((text == std::string((std::istreambuf_iterator<char>(after)),
                                   std::istreambuf_iterator<char>())));
+}
+
+namespace {
+
+// The corner fault is at one of the box's 16 corners, judged first: 120 evaluations find it.
+constexpr int recorded_evaluations = 120;
+
+// A hunt of the corner fault recorded into the store DB.
+Run hunt_into(const std::string& db, const std::string& out, int seed,
+              const std::string& extra = "") {
+  return run_arcverify("hunt -q --methods certified --candidate 'p=" + planted +
+                       " corner' --evaluations " + std::to_string(recorded_evaluations) +
+                       " --seed " + std::to_string(seed) + " --history " + db + " --out " + out +
+                       extra);
+}
+
+// As the site's pages escape text (reports' escape_xml).
+std::string xml_escaped(const std::string& text) {
+  std::string out;
+  for (const char ch : text) {
+    if (ch == '&')
+      out += "&amp;";
+    else if (ch == '<')
+      out += "&lt;";
+    else if (ch == '>')
+      out += "&gt;";
+    else if (ch == '"')
+      out += "&quot;";
+    else
+      out += ch;
+  }
+  return out;
+}
+
+const history::MethodFigures& figures_of(const history::RunDetail& d, const std::string& m) {
+  for (const auto& f : d.methods)
+    if (f.method == m) return f;
+  BOOST_FAIL("no figures of " << m << " in run " << d.run.id);
+  return d.methods.front();
+}
+
+}  // namespace
+
+// Three nights of one hunt (seeds 1, 2, 3) into one store: one series; each night's finding is
+// new by the registry until an entry names it (night 3), and night 2's is not one that appeared
+// against night 1 (history compare); the best badness is the status verdict's.
+BOOST_AUTO_TEST_CASE(
+    hunts_recorded_in_a_store_are_one_series_and_the_registry_makes_findings_known) {
+  TempDir dir;
+  const std::string db = dir.path + "/h.sqlite";
+  BOOST_TEST_REQUIRE(hunt_into(db, dir.path + "/n1", 1).exit_code == 1);
+  BOOST_TEST_REQUIRE(hunt_into(db, dir.path + "/n2", 2).exit_code == 1);
+  const std::string registry =
+      write_file(dir.path, "known.toml",
+                 "[[finding]]\nid = \"planted-corner\"\nmethod = \"p\"\nkind = \"status\"\n"
+                 "reason = \"planted: the candidate fails in one corner\"\n");
+  const auto third = hunt_into(db, dir.path + "/n3", 3, " --registry " + registry);
+  BOOST_TEST_REQUIRE(third.exit_code == 0, third.err);
+  history::HistoryStore store(db);
+  const auto runs = store.runs();
+  BOOST_TEST_REQUIRE(runs.size() == 3u);
+  for (const auto& r : runs) {
+    BOOST_TEST(r.grid_hash == runs[0].grid_hash);
+    BOOST_TEST(r.grid_source == "hunt:built-in default");
+  }
+  BOOST_TEST(runs[0].grid_hash.rfind("hunt-", 0) == 0u, runs[0].grid_hash);
+  const json night1 = read_json(dir.path + "/n1/hunt.json");
+  const auto d1 = store.detail(runs[0].id), d3 = store.detail(runs[2].id);
+  BOOST_TEST(*figures_of(d1, "p").best_badness == hunt_badness::verdict_badness);
+  BOOST_TEST(*figures_of(d1, "p").evaluations ==
+             night1.at("methods").at(0).at("evaluations").get<long long>());
+  BOOST_TEST_REQUIRE(d1.flags.size() == 1u);
+  BOOST_TEST(d1.flags[0].kind == "status");
+  BOOST_TEST(d1.flags[0].finding.empty());
+  BOOST_TEST((d1.run.new_flags == 1 && d3.run.new_flags == 0 && d3.run.known_flags == 1));
+  BOOST_TEST_REQUIRE(d3.flags.size() == 1u);
+  BOOST_TEST(d3.flags[0].finding == "planted-corner");
+  const auto compared =
+      run_arcverify("history compare --db " + db + " " + std::to_string(runs[0].id) + " " +
+                    std::to_string(runs[1].id) + " --format json");
+  BOOST_TEST(compared.exit_code == 0, compared.out << compared.err);
+  BOOST_TEST(json::parse(compared.out).at("appeared").empty(), compared.out);
+}
+
+// The site of such a store: the series on the index, and each hunt's run page with its
+// findings (kind, new or known, the previous night's, the reproduce command of hunt.json).
+BOOST_AUTO_TEST_CASE(the_published_site_shows_a_hunts_findings_and_a_resume_records_once) {
+  TempDir dir;
+  const std::string db = dir.path + "/h.sqlite", site = dir.path + "/site";
+  BOOST_TEST_REQUIRE(hunt_into(db, dir.path + "/n1", 1).exit_code == 1);
+  BOOST_TEST_REQUIRE(hunt_into(db, dir.path + "/n2", 2).exit_code == 1);
+  const auto again = hunt_into(db, dir.path + "/n2", 2, " --resume");
+  BOOST_TEST(again.exit_code == 1, again.err);
+  BOOST_TEST(again.out.find("already in " + db + " as run 2") != std::string::npos, again.out);
+  const auto published = run_arcverify("history publish --db " + db + " --out " + site);
+  BOOST_TEST_REQUIRE(published.exit_code == 0, published.out << published.err);
+  const std::string hash = history::HistoryStore(db).runs().at(0).grid_hash;
+  BOOST_TEST(history::HistoryStore(db).runs().size() == 2u);
+  BOOST_TEST(slurp(site + "/index.html").find(hash) != std::string::npos);
+  const std::string page = slurp(site + "/runs/2.html");
+  const json finding = findings(dir.path + "/n2").at(0);
+  BOOST_TEST(page.find("Hunt findings") != std::string::npos);
+  BOOST_TEST(
+      page.find(xml_escaped(finding.at("reproduce").get<std::string>())) != std::string::npos,
+      finding.at("reproduce"));
+  BOOST_TEST(page.find("<td>status</td><td>new</td><td>yes (run 1)</td>") != std::string::npos,
+             page);
+}
+
+// --history that cannot be a store (a directory; a file in a directory that does not exist):
+// exit 2 naming it, before the hunt, so neither --out nor the store is written.
+BOOST_AUTO_TEST_CASE(a_history_that_cannot_be_a_store_is_refused_with_nothing_written) {
+  TempDir dir;
+  for (const std::string& bad : {dir.path, dir.path + "/no/such/h.sqlite"}) {
+    const auto r = run_arcverify("hunt -q --methods closed_form --evaluations 5 --history " + bad +
+                                 " --out " + dir.path + "/h");
+    BOOST_TEST(r.exit_code == 2, bad << ": " << r.err);
+    BOOST_TEST(r.err.find(bad) != std::string::npos, r.err);
+    BOOST_TEST(!fs::exists(dir.path + "/h"), bad);
+    BOOST_TEST(!fs::exists(dir.path + "/no"), bad);
+  }
+}
+
+// A hunt in the store is of its own series and never a report's baseline: `latest` passes over
+// it to the newest sweep, and its id is refused by name.
+BOOST_AUTO_TEST_CASE(a_hunt_is_never_a_reports_baseline) {
+  TempDir dir;
+  const std::string db = dir.path + "/h.sqlite", run = dir.path + "/run";
+  const std::string grid = write_file(dir.path, "g.toml",
+                                      "[grid]\nn = [4]\nkappa = [2.0]\ntf = [1.0]\nc = [1.0]\n"
+                                      "[run]\nmethods = [\"closed_form\", \"certified\"]\n");
+  BOOST_TEST_REQUIRE(
+      run_arcverify("run -q --grid " + grid + " --history " + db + " --out " + run).exit_code == 0);
+  BOOST_TEST_REQUIRE(run_arcverify("hunt -q --grid " + grid + " --evaluations 5 --history " + db +
+                                   " --out " + dir.path + "/h")
+                         .exit_code == 0);
+  const auto latest =
+      run_arcverify("report " + run + " --baseline-db " + db + " --baseline-run latest");
+  BOOST_TEST(latest.exit_code == 0, latest.err);
+  BOOST_TEST(read_json(run + "/summary.json").at("baseline").at("source") == db + " run 1");
+  const auto hunt_run =
+      run_arcverify("report " + run + " --baseline-db " + db + " --baseline-run 2");
+  BOOST_TEST(hunt_run.exit_code == 2, hunt_run.err);
+  BOOST_TEST(hunt_run.err.find("run 2 of " + db + " is a hunt") != std::string::npos, hunt_run.err);
 }

@@ -113,9 +113,55 @@ Document hunt_document(const HuntResult& hunt, const Json& doc) {
   return d;
 }
 
+HuntDocument::Case case_from(const Json& c) {
+  return {c.at("n").get<int>(), c.at("tf").get<double>(), c.at("phi").get<double>(),
+          c.at("c").get<double>(), c.at("kappa").get<double>()};
+}
+
+HuntDocument::Finding finding_from(const Json& f) {
+  return {f.at("kind").get<std::string>(),
+          f.at("known").get<bool>(),
+          case_from(f.at("case")),
+          f.at("badness").get<double>(),
+          case_from(f.at("shrunk").at("case")),
+          f.at("shrunk").at("badness").get<double>(),
+          f.at("reproduce").get<std::string>()};
+}
+
+HuntBox box_from(const Json& b) {
+  return {b.at("n").at(0).get<int>(),        b.at("n").at(1).get<int>(),
+          b.at("kappa").at(0).get<double>(), b.at("kappa").at(1).get<double>(),
+          b.at("tf").at(0).get<double>(),    b.at("tf").at(1).get<double>(),
+          b.at("c").at(0).get<double>(),     b.at("c").at(1).get<double>()};
+}
+
 }  // namespace
 
-void write_hunt_report(const HuntResult& hunt, const Grid& grid, const std::string& registry_path,
+HuntDocument hunt_document_from_json(const Json& j, const std::string& where) {
+  try {
+    HuntDocument d;
+    d.seed = j.at("seed").get<std::uint64_t>();
+    d.evaluations = j.at("evaluations").get<long long>();
+    d.evaluations_limit = j.at("evaluations_limit").get<long long>();
+    d.budget_cut = j.at("budget_cut").get<bool>();
+    d.wall_time_s = j.at("wall_time_s").get<double>();
+    d.box = box_from(j.at("box"));
+    for (const auto& m : j.at("methods")) {
+      HuntDocument::Method method{m.at("method").get<std::string>(),
+                                  m.at("evaluations").get<long long>(),
+                                  m.at("best_badness").get<double>(),
+                                  case_from(m.at("best_case")),
+                                  {}};
+      for (const auto& f : m.at("findings")) method.findings.push_back(finding_from(f));
+      d.methods.push_back(std::move(method));
+    }
+    return d;
+  } catch (const Json::exception& e) {
+    throw InvalidInput(where + ": not a hunt.json (" + e.what() + ")");
+  }
+}
+
+Json write_hunt_report(const HuntResult& hunt, const Grid& grid, const std::string& registry_path,
                        const std::string& out_dir) {
   const ReproduceContext context = reproduce_context(grid, registry_path, this_program_word());
   Json methods = Json::array();
@@ -140,6 +186,7 @@ void write_hunt_report(const HuntResult& hunt, const Grid& grid, const std::stri
   const Document page = hunt_document(hunt, doc);
   write_text_atomically(out_dir + "/hunt.md", to_markdown(page));
   write_text_atomically(out_dir + "/hunt.html", to_html(page));
+  return doc;
 }
 
 }  // namespace arcverify::reports

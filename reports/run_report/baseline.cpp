@@ -70,7 +70,13 @@ Baseline load_baseline(const ReportOptions& o) {
     b.source = o.baseline_dir;
   } else if (!o.baseline_db.empty()) {
     history::HistoryStore store(o.baseline_db);
-    const long long id = o.baseline_run == "latest" ? store.latest_id() : run_id(o.baseline_run);
+    // A hunt's run is of its own series, never a report's baseline: `latest` passes over it.
+    const long long id =
+        o.baseline_run == "latest" ? store.latest_sweep_id() : run_id(o.baseline_run);
+    if (store.hunt(id))
+      throw InvalidInput("--baseline-run " + o.baseline_run + ": run " + std::to_string(id) +
+                         " of " + o.baseline_db +
+                         " is a hunt, not a run a report can diff against");
     b.source = o.baseline_db + " run " + std::to_string(id);
     b.summary = summary_from_json(store.summary(id), "baseline " + b.source);
   } else {

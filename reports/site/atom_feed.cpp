@@ -63,6 +63,7 @@ Json site_json(const std::vector<SiteSeries>& series,
                       {"known_flags", r.known_flags},
                       {"page", run_page(r.id)},
                       {"summary", summary_json(s.summaries[i])}});
+      if (s.hunts[i]) runs.back()["hunt"] = *s.hunts[i];
     }
     out["series"].push_back({{"grid_hash", t.grid_hash},
                              {"grid_source", t.runs.back().grid_source},

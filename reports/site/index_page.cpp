@@ -61,7 +61,10 @@ Document index_document(const std::vector<SiteSeries>& series,
     doc.heading(t.runs.back().grid_source + " (" + t.grid_hash + ")", 3);
     const std::string svg = sparklines(t);
     doc.plot({"spark-" + file_word(t.grid_hash), "Key figures over all runs",
-              "ok rate, worst error (log), median time (log): a line per method, oldest left.",
+              is_hunt_series(t)
+                  ? "best badness of the hunt (> 0: a flag): a line per method, oldest left."
+                  : "ok rate, worst error (log), median time (log): a line per method, oldest "
+                    "left.",
               svg});
   }
   return doc;

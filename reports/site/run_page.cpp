@@ -116,7 +116,7 @@ Document run_document(const SiteSeries& series, std::size_t i, bool has_report) 
   doc.table(std::move(links));
   doc.paragraph(fmt::format("Grid `{}` (`{}`), {} cases, {} results; revision `{}`.", r.grid_source,
                             r.grid_hash, r.cases, r.results, r.revision));
-  figures_table(doc, series.details[i]);
+  if (!hunt_sections(doc, series, i)) figures_table(doc, series.details[i]);
   flags_sections(doc, series.summaries[i]);
   versions_section(doc, r, series.summaries[i]);
   return doc;

@@ -54,6 +54,7 @@ std::vector<SiteSeries> read_series(history::HistoryStore& store) {
     for (const auto& r : s.trend.runs) {
       s.details.push_back(store.detail(r.id));
       s.summaries.push_back(summary_from_json(store.summary(r.id), "run " + std::to_string(r.id)));
+      s.hunts.push_back(store.hunt(r.id));
     }
     out.push_back(std::move(s));
   }

@@ -15,6 +15,7 @@ struct SiteSeries {
   history::Trend trend;                     // every run of the grid, oldest first
   std::vector<history::RunDetail> details;  // as trend.runs
   std::vector<Summary> summaries;           // as trend.runs
+  std::vector<std::optional<Json>> hunts;   // as trend.runs: a hunt's hunt.json, else none
 };
 
 // A regression step of a series' trend: one entry of regressions.xml.

@@ -15,6 +15,9 @@ Document series_document(const SiteSeries& series, Plotter& plotter);
 // Run `i` of `series`; `has_report`: its report.html was copied into the site.
 Document run_document(const SiteSeries& series, std::size_t i, bool has_report);
 Document compare_document(const history::RunComparison& c);
+// The hunt's part of run `i`'s page (run_page_hunt.cpp): the hunt's settings, each method's
+// evaluations and best badness, and its findings; false, adding nothing, for a sweep's run.
+bool hunt_sections(Document& doc, const SiteSeries& series, std::size_t i);
 
 // regressions.xml: Atom 1.0 (RFC 4287), one entry per regression step, newest first; its
 // `updated` is the newest entry's (or run's), never the time of publishing.

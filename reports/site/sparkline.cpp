@@ -59,10 +59,18 @@ const std::vector<history::Figure>& key_figures() {
   return figures;
 }
 
+bool is_hunt_series(const history::Trend& trend) {
+  return std::any_of(trend.series.begin(), trend.series.end(), [](const history::TrendSeries& s) {
+    return s.figure == history::Figure::best_badness;
+  });
+}
+
 std::string sparklines(const history::Trend& trend) {
   std::string panels;
   int x = 0;
-  for (const auto f : key_figures()) {
+  // A hunt's series has no ok tally, errors or times: its key figure is its best badness.
+  static const std::vector<history::Figure> hunt_figures = {history::Figure::best_badness};
+  for (const auto f : is_hunt_series(trend) ? hunt_figures : key_figures()) {
     panels += panel(trend, history::rule_of(f), x);
     x += panel_width + 3 * margin;
   }

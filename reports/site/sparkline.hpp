@@ -12,7 +12,11 @@ namespace arcverify::reports {
 // The index's key figures: ok rate, worst error, median time.
 const std::vector<history::Figure>& key_figures();
 
-// One <svg> with a panel per key figure; empty when no figure has a value.
+// A hunt's series (design.md §4.10): its runs have a best badness, and its key figure is that.
+bool is_hunt_series(const history::Trend& trend);
+
+// One <svg> with a panel per key figure (a hunt's series: its best badness); empty when no
+// figure has a value.
 std::string sparklines(const history::Trend& trend);
 
 }  // namespace arcverify::reports

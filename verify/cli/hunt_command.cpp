@@ -2,12 +2,18 @@
 // each method's worst case; exit 1 when it finds a new flag, 0 when none, 2 on bad input.
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
+#include "arcverify/history/history_store.hpp"
 #include "arcverify/hunt/hunt.hpp"
+#include "arcverify/hunt/hunt_series.hpp"
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/reports/hunt_report.hpp"
+#include "arcverify/reports/hunt_summary.hpp"
+#include "arcverify/results/shell_command.hpp"
+#include "arcverify/sweep/manifest.hpp"
 #include "commands.hpp"
 
 namespace arcverify::cli {
@@ -15,7 +21,7 @@ namespace {
 
 struct HuntArgs {
   GridArgs grid;
-  std::string out, registry;
+  std::string out, registry, history;
   int jobs = 1;
   long long evaluations = 400;
   double budget_s = 0.0;
@@ -53,8 +59,49 @@ void check_args(const HuntArgs& a) {
   }
 }
 
+// The hunt as run, its seed and budget always in it (the store's record of the night).
+std::string hunt_command_line(const HuntArgs& a) {
+  std::string text = "arcverify hunt" + recorded_arguments(a.grid) +
+                     fmt::format(" --evaluations {} --budget-s {} --seed {} --jobs {}",
+                                 a.evaluations, Json(a.budget_s).dump(), a.seed, a.jobs);
+  if (!a.registry.empty()) text += " --registry " + shell_word(a.registry);
+  return text + " --out " + shell_word(a.out);
+}
+
+// The run a --resume of this directory and seed recorded when it finished before: a hunt
+// records once (a resumed one replays the same evaluations to the same end).
+std::optional<long long> recorded_before(history::HistoryStore& store, const std::string& hash,
+                                         const std::string& out, std::uint64_t seed) {
+  const std::string dir = std::filesystem::absolute(out).lexically_normal().string();
+  for (const auto& r : store.runs(hash)) {
+    const auto doc = store.hunt(r.id);
+    if (r.run_dir == dir && doc &&
+        reports::hunt_document_from_json(*doc, "run " + std::to_string(r.id)).seed == seed)
+      return r.id;
+  }
+  return std::nullopt;
+}
+
+void record_hunt(const HuntArgs& a, const HuntResult& hunt, const Grid& grid,
+                 const HuntOptions& options, const Json& document, const std::string& started) {
+  const reports::HuntRecord r = reports::hunt_record(hunt, grid, options, document,
+                                                     {hunt_command_line(a), started, utc_now()});
+  history::HistoryStore store(a.history, history::HistoryStore::Open::create);
+  const auto before = a.out_flags.resume
+                          ? recorded_before(store, r.summary.manifest.grid.hash, a.out, hunt.seed)
+                          : std::nullopt;
+  if (before) {
+    std::cout << "hunt: already in " << a.history << " as run " << *before << "\n";
+    return;
+  }
+  const auto added = store.add_hunt(r.summary, a.out, r.figures);
+  std::cout << "hunt: added to " << a.history << " as run " << added.id << " (series "
+            << r.summary.manifest.grid.hash << ")\n";
+}
+
 int hunt_main(const HuntArgs& a) {
   check_args(a);
+  const std::string started = utc_now();
   Grid grid = grid_from(a.grid);
   HuntOptions options;
   options.methods = hunted_methods(grid);
@@ -67,9 +114,13 @@ int hunt_main(const HuntArgs& a) {
   options.out_dir = a.out;
   options.resume = a.out_flags.resume;
   options.progress = !a.quiet;
+  // Refused before any work: a store that cannot be opened (a directory, a foreign file).
+  if (!a.history.empty())
+    history::HistoryStore check(a.history, history::HistoryStore::Open::create);
   claim_out("hunt", a.out, a.out_flags);
   const HuntResult hunt = run_hunt(grid, options);
-  reports::write_hunt_report(hunt, grid, a.registry, a.out);
+  const Json document = reports::write_hunt_report(hunt, grid, a.registry, a.out);
+  if (!a.history.empty()) record_hunt(a, hunt, grid, options, document, started);
   if (!a.quiet) {
     for (const auto& m : hunt.methods) {
       std::cout << fmt::format("{}: {} evaluations, best badness {:.3g}, {} findings\n", m.method,
@@ -100,6 +151,9 @@ void add_hunt_command(CLI::App& app, std::function<int()>& run) {
                   "worker processes for the search's batches (default 1: in process)");
   cmd->add_option("--registry", args->registry,
                   "known findings (default: " + reports::default_registry_path() + ")");
+  cmd->add_option("--history", args->history,
+                  "a history store (SQLite) to record the finished hunt in, as a run of its "
+                  "series (the box, methods and budget)");
   add_out_flags(cmd, "hunt", args->out_flags);
   cmd->add_flag("--quiet,-q", args->quiet, "no summary on stdout");
   cmd->callback([args, &run] { run = [args] { return hunt_main(*args); }; });

@@ -8,5 +8,6 @@ arcverify_library(hunt SOURCES
   src/evaluator.cpp
   src/shrink.cpp
   src/hunt.cpp
+  src/hunt_series.cpp
   PUBLIC arcverify::sweep arcverify::compare arcverify::results
   PRIVATE fmt::fmt)
