@@ -13,7 +13,9 @@
 #                report is the run's mutation.json, its score (caught of killable) the run's
 #                figure mutation_score in the store, before the trend; a survivor fails the night
 #   --hunt S     also hunt the grid's box for S seconds with a fresh seed (design.md §4.10),
-#                printed and kept in hunts/<UTC stamp>/hunt.json; a new finding fails the night
+#                printed and kept in hunts/<UTC stamp>/hunt.json, and recorded in the store as
+#                a run of the hunt's own series (its command holds the seed); a new finding
+#                fails the night
 #   ARCVERIFY    the arcverify executable (default: arcverify on PATH, else ./build/arcverify)
 #   MUTATE       the harness command (default: python3 scripts/mutate of this checkout)
 set -uo pipefail
@@ -28,7 +30,7 @@ while [ $# -gt 0 ]; do
     --mutate) mutate="$2"; shift 2 ;;
     --) shift; break ;;
     --hunt) hunt="$2"; shift 2 ;;
-    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
     *) echo "nightly.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -96,7 +98,8 @@ hunted=0
 if [ -n "$hunt" ]; then
   hunt_seed=$(( $(od -An -N4 -tu4 /dev/urandom) % 2147483647 + 1 ))
   hunt_out="$root/hunts/$(basename "$out")"
-  hunt_args=(hunt --out "$hunt_out" --budget-s "$hunt" --evaluations 10000000 --seed "$hunt_seed" -q)
+  hunt_args=(hunt --out "$hunt_out" --budget-s "$hunt" --evaluations 10000000 --seed "$hunt_seed"
+             --history "$db" -q)
   [ -n "$grid" ] && hunt_args+=(--grid "$grid")
   echo "nightly.sh: hunting $hunt s, seed $hunt_seed ($hunt_out)"
   "$arcverify" "${hunt_args[@]}"
