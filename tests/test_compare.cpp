@@ -2,7 +2,9 @@
 // of the catalogue that has a tolerance, and every check with a tolerance of its own, an error
 // planted at 2x the tolerance is flagged and one at 0.5x is not. The table is the catalogue and
 // the tolerance headers themselves, so a new method or tolerance gets its test. Then the
-// registry's semantics: each match key narrows, an entry that matches nothing is stale.
+// registry's semantics: each match key narrows, an entry that matches nothing is stale. Every
+// comparison here is made twice, by `compare` and by the judgement of a few cases
+// (case_judgement.hpp), which must raise the same flags (flags_of).
 #define BOOST_TEST_MODULE compare
 #include <algorithm>
 #include <boost/test/unit_test.hpp>
@@ -17,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "arcverify/compare/case_judgement.hpp"
 #include "arcverify/compare/check_tolerances.hpp"
 #include "arcverify/compare/checks.hpp"
 #include "arcverify/compare/comparison.hpp"
@@ -53,8 +56,56 @@ ResultRow exact_row(const Problem& p, const std::string& method) {
   return {case_id(p), p, r};
 }
 
-std::vector<Flag> flags_of(std::vector<ResultRow> rows, const ToleranceOverrides& overrides = {}) {
-  return compare(std::move(rows), overrides, {}).flags;
+bool same_number(double a, double b) {
+  return a == b || (std::isnan(a) && std::isnan(b));
+}
+
+// The judgement of a few cases against compare on the same rows: compare's flags but
+// consistency (which compares cases), field by field in the same order, and each row's errors.
+void require_same_judgement(const std::vector<ResultRow>& rows, const Comparison& cmp,
+                            const CaseJudgement& judged) {
+  std::vector<const Flag*> expected;
+  for (const auto& f : cmp.flags) {
+    if (f.kind != CheckKind::consistency) expected.push_back(&f);
+  }
+  BOOST_TEST_REQUIRE(judged.flags.size() == expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    const Flag &a = *expected[i], &b = judged.flags[i];
+    BOOST_TEST_CONTEXT("flag " << i << ": compare's " << a.method << " " << check_name(a.kind)
+                               << " " << a.detail << ", the judgement's " << b.method << " "
+                               << check_name(b.kind) << " " << b.detail) {
+      BOOST_TEST((a.case_id == b.case_id && a.method == b.method && a.kind == b.kind &&
+                  a.detail == b.detail && a.row == b.row && a.known_id == b.known_id &&
+                  a.known_reason == b.known_reason && a.over_bound == b.over_bound));
+      BOOST_TEST(same_number(a.size, b.size));
+      BOOST_TEST(same_number(a.tolerance, b.tolerance));
+    }
+  }
+  const bool consistency = expected.size() != cmp.flags.size();
+  std::size_t i = 0;
+  for (const auto& row : cmp.rows) {
+    const RowErrors &a = row.errors, &b = judged.errors.at(i);
+    BOOST_TEST_CONTEXT("row " << i << " " << rows[i].result.method) {
+      BOOST_TEST(
+          (same_number(a.s_max_rel, b.s_max_rel) && same_number(a.lambda1_rel, b.lambda1_rel) &&
+           same_number(a.lambda2_rel, b.lambda2_rel) && same_number(a.violation, b.violation) &&
+           same_number(a.end_velocity_rel, b.end_velocity_rel)));
+      if (!consistency) BOOST_TEST((a.flags == b.flags && a.new_flags == b.new_flags));
+    }
+    ++i;
+  }
+  BOOST_TEST(i == rows.size());
+  if (!consistency) {
+    BOOST_TEST(judged.new_flags == cmp.new_flags);
+    BOOST_TEST(judged.known_flags == cmp.known_flags);
+  }
+}
+
+std::vector<Flag> flags_of(const std::vector<ResultRow>& rows,
+                           const ToleranceOverrides& overrides = {}) {
+  Comparison cmp = compare(rows, overrides, {});
+  require_same_judgement(rows, cmp, judge_rows(rows, overrides, {}));
+  return std::move(cmp.flags);
 }
 
 // The kinds some test below saw raised: the last test requires every kind of the table.
@@ -852,6 +903,66 @@ BOOST_AUTO_TEST_CASE(closed_form_and_certified_earn_no_flag_over_the_widest_box)
                      << count << " cases (" << redraws << " redraws), largest n " << largest_n
                      << ", " << flags << " flags; as computed: worst |v(t_f)| t_f / s_max "
                      << worst_end_velocity << ", worst violation " << worst_violation);
+}
+
+// The judgement of a few cases (case_judgement.hpp) against compare over several cases at once,
+// with the methods' own results, faults planted in some and the shipped registry with a bounded
+// entry added: the same flags, marks and errors row by row (require_same_judgement), and the
+// planted faults among them, so the equality is not that of two empty lists.
+BOOST_AUTO_TEST_CASE(the_judgement_of_a_few_cases_raises_compares_flags_row_by_row) {
+  const std::vector<Problem> cases{example,
+                                   {3, 1.0, 5000.0, 1.0},
+                                   {5, 1.0, switch_kappa(5), 1.0},
+                                   {8, 2.0, 0.125, 2.0},
+                                   {6, 1.5, 3.0, 0.5}};
+  std::vector<ResultRow> rows;
+  for (const auto& p : cases) {
+    for (const char* m : {"certified", "closed_form", "paper_printed", "nlopt_slsqp",
+                          "general_poly_slsqp", "physical_limit"}) {
+      rows.push_back({case_id(p), p, run_method(*find_method(m), p, {})});
+    }
+  }
+  auto row = [&](std::size_t c, const char* method) -> MethodResult& {
+    for (auto& r : rows) {
+      if (r.case_id == case_id(cases[c]) && r.result.method == method) return r.result;
+    }
+    throw std::logic_error("no row");
+  };
+  row(0, "closed_form").s_max *= 1 + 1e-6;  // s_max_error, known by the bounded entry
+  row(1, "closed_form").s_max *= 1 + 1e-6;  // the second: past its max_count, new
+  row(2, "nlopt_slsqp").status = Status::failed;
+  row(3, "certified").status = Status::failed;  // the case has no reference
+  row(4, "closed_form").lambda1 = NAN;          // ok with a non-finite number
+  row(1, "closed_form").claimed_s_max = row(1, "closed_form").s_max * (1 + 1e-9);
+  auto& other = row(0, "closed_form");
+  other.active_bound = other.active_bound == ActiveBound::velocity_peak
+                           ? ActiveBound::end_deceleration
+                           : ActiveBound::velocity_peak;
+  auto registry = load_registry(ARCVERIFY_SOURCE_DIR "/reports/known_findings.toml");
+  KnownFinding bounded;
+  bounded.id = "planted-bounded";
+  bounded.reason = "the test's";
+  bounded.method = "closed_form";
+  bounded.kind = "s_max_error";
+  bounded.max_count = 1;
+  registry.push_back(bounded);
+
+  const Comparison cmp = compare(rows, {}, registry);
+  const CaseJudgement judged = judge_rows(rows, {}, registry);
+  require_same_judgement(rows, cmp, judged);
+  std::set<std::string> kinds;
+  long long over_bound = 0;
+  for (const auto& f : judged.flags) {
+    kinds.insert(std::string(check_name(f.kind)));
+    over_bound += !f.over_bound.empty();
+  }
+  for (const char* kind :
+       {"s_max_error", "status", "reference", "active_bound", "claim", "erratum"}) {
+    BOOST_TEST(kinds.count(kind) == 1u, kind);
+  }
+  BOOST_TEST(over_bound == 1);
+  BOOST_TEST(judged.known_flags > 0);
+  BOOST_TEST(judged.new_flags > over_bound);
 }
 
 // Last (Boost.Test runs a file's cases in order): every kind of the table was raised by the
