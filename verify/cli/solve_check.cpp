@@ -1,11 +1,12 @@
-// `solve --check` (docs/design.md §4.6): the one case judged by the comparison the report uses,
-// so that a flag's `reproduce` command says again what the report said.
+// `solve --check` (docs/design.md §4.6): the one case judged by the report's checks and registry
+// (judge_rows, case_judgement.hpp: the comparison's own row checks), so that a flag's `reproduce`
+// command says again what the report said.
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <iostream>
 
-#include "arcverify/compare/comparison.hpp"
+#include "arcverify/compare/case_judgement.hpp"
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/results/case_id.hpp"
 #include "commands.hpp"
@@ -72,15 +73,16 @@ int check_solved_case(const SolveCheck& check, const Problem& problem,
   std::vector<ResultRow> rows;
   const std::string id = case_id(problem);
   for (const auto& r : results) rows.push_back({id, problem, r});
-  const Comparison cmp = compare(rows, tolerances, load_registry(registry));
-  for (const auto& f : cmp.flags) {
+  const CaseJudgement judged = judge_rows(rows, tolerances, load_registry(registry));
+  for (const auto& f : judged.flags) {
     out << fmt::format("{} {} {}: size {} tolerance {}{}{}\n", f.known() ? "known" : "FLAG",
                        f.method, check_name(f.kind), number_or_dash(f.size),
                        number_or_dash(f.tolerance), f.detail.empty() ? "" : ": " + f.detail,
                        f.known() ? " (" + f.known_id + ")" : "");
   }
-  out << fmt::format("check {}: {} new flags, {} known\n", id, cmp.new_flags, cmp.known_flags);
-  return cmp.new_flags == 0 ? exit_code::ok : exit_code::new_flags;
+  out << fmt::format("check {}: {} new flags, {} known\n", id, judged.new_flags,
+                     judged.known_flags);
+  return judged.new_flags == 0 ? exit_code::ok : exit_code::new_flags;
 }
 
 }  // namespace arcverify::cli

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "arcverify/compare/case_judgement.hpp"
 #include "arcverify/compare/check_tolerances.hpp"
-#include "arcverify/compare/comparison.hpp"
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/results/case_id.hpp"
 
@@ -18,9 +18,9 @@ double term(double size, double tolerance) {
 }
 
 // The measured checks of the row, below their tolerances as well as above.
-double measured_badness(const ComparedRow& row, const ToleranceOverrides& tolerances) {
-  const RowErrors& e = row.errors;
-  const MethodTolerance tol = effective_tolerance(row.result.method, tolerances);
+double measured_badness(const std::string& method, const RowErrors& e,
+                        const ToleranceOverrides& tolerances) {
+  const MethodTolerance tol = effective_tolerance(method, tolerances);
   return std::max({term(e.s_max_rel, tol.s_max_rel), term(e.lambda1_rel, tol.s_max_rel),
                    term(e.lambda2_rel, tol.s_max_rel), term(e.violation, tol.feasibility),
                    term(e.end_velocity_rel, check_tol::end_velocity_rel)});
@@ -57,26 +57,24 @@ std::vector<std::vector<MethodVerdict>> judge_cases(const std::vector<JudgedCase
       case_of.push_back(c);
     }
   }
-  const Comparison cmp = compare(rows, tolerances, registry);
+  const CaseJudgement judged = judge_rows(rows, tolerances, registry);
   std::vector<std::vector<MethodVerdict>> verdicts(cases.size());
-  std::vector<std::pair<std::size_t, std::size_t>> verdict_of(rows.size(), {SIZE_MAX, 0});
-  std::size_t index = 0;
-  for (const ComparedRow& row : cmp.rows) {
-    const std::size_t c = case_of[index];
-    if (!has_role(row.result.method, MethodRole::reference)) {
-      verdict_of[index] = {c, verdicts[c].size()};
-      verdicts[c].push_back(
-          {row.result.method, std::min(measured_badness(row, tolerances), 0.0), "", false});
-    }
-    ++index;
+  std::vector<std::size_t> verdict_of(rows.size(), SIZE_MAX);  // row -> its verdict in its case
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const std::string& method = rows[i].result.method;
+    if (has_role(method, MethodRole::reference)) continue;
+    const std::size_t c = case_of[i];
+    verdict_of[i] = verdicts[c].size();
+    verdicts[c].push_back(
+        {method, std::min(measured_badness(method, judged.errors[i], tolerances), 0.0), "", false});
   }
-  for (const Flag& f : cmp.flags) {
-    if (f.kind == CheckKind::consistency) continue;  // compares cases, not one
+  // The judgement raises no consistency flag: it compares cases, not one.
+  for (const Flag& f : judged.flags) {
     const std::size_t c = case_of[f.row];
     if (has_role(f.method, MethodRole::reference)) {
       for (auto& v : verdicts[c]) raise(v, f);
     } else {
-      raise(verdicts[c][verdict_of[f.row].second], f);
+      raise(verdicts[c][verdict_of[f.row]], f);
     }
   }
   return verdicts;

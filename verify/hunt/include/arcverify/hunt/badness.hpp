@@ -35,17 +35,17 @@ struct MethodVerdict {
   bool known = false;  // that flag is expected by the registry (known, not new)
 };
 
-// Judges `results` (the reference's first, then the methods') of one case with the comparison
-// `solve --check` uses (compare on that one case), and returns one verdict per method other than
-// the reference, in their order. The reference's own flags (unproved, reference) go to every
+// Judges `results` (the reference's first, then the methods') of one case with the judgement
+// `solve --check` uses (judge_rows, case_judgement.hpp), and returns one verdict per method other
+// than the reference, in their order. The reference's own flags (unproved, reference) go to every
 // method's verdict: a case the reference cannot judge is a case to report.
 std::vector<MethodVerdict> judge_case(const Problem& problem,
                                       const std::vector<MethodResult>& results,
                                       const ToleranceOverrides& tolerances,
                                       const std::vector<KnownFinding>& registry);
 
-// The same for several cases in one comparison (one pass, one spill file), each case judged as
-// alone: the consistency check, which compares cases with each other, is left out.
+// The same for several cases in one judgement (the registry's bounds count over them all), each
+// case judged as alone: the consistency check, which compares cases with each other, is not made.
 struct JudgedCase {
   Problem problem;
   std::vector<MethodResult> results;  // the reference's first
