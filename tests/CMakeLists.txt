@@ -39,6 +39,8 @@ target_include_directories(test_coarse_cpu_clock PRIVATE ${CMAKE_SOURCE_DIR}/ver
 arcverify_test(test_dense_kkt_solver arcverify::verify PkgConfig::IPOPT)
 target_include_directories(test_dense_kkt_solver PRIVATE ${CMAKE_SOURCE_DIR}/verify/methods/src)
 arcverify_test(test_sweep arcverify::verify)
+# the worker pool kept open for the hunt: its rows, its workers kept, a crash costing one task
+arcverify_test(test_row_pool arcverify::verify)
 add_dependencies(test_sweep arcverify)
 add_dependencies(test_optimizers arcverify)
 # `arcverify` with test-only methods that crash and hang: a program of the tests, not a switch in

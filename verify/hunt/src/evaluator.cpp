@@ -74,7 +74,8 @@ long long Evaluator::remaining() const {
 }
 
 // Each case's results, the reference's first: in process (one session per candidate, kept
-// open for the whole hunt) for one case or one job, else in the sweep's worker pool.
+// open for the whole hunt) for one case or one job, else in the sweep's worker pool, started
+// once and kept open (pool_rows.hpp).
 std::vector<std::vector<MethodResult>> Evaluator::solve(const std::vector<HuntCase>& cases,
                                                         const std::vector<std::string>& methods) {
   std::vector<std::string> all{reference_method()};
@@ -88,23 +89,30 @@ std::vector<std::vector<MethodResult>> Evaluator::solve(const std::vector<HuntCa
     }
     return results;
   }
-  Grid batch = grid_;
-  batch.cases.clear();
-  for (const auto& c : cases) batch.cases.push_back({c.problem()});
-  batch.methods = all;
-  const auto rows =
-      run_in_pool(batch, std::min<int>(options_.jobs, static_cast<int>(cases.size())));
+  if (!pool_) {
+    Grid settings = grid_;
+    settings.cases.clear();
+    // Every method the hunt judges, so that one pool serves every batch, whichever it asks for.
+    settings.methods = {reference_method()};
+    settings.methods.insert(settings.methods.end(), options_.methods.begin(),
+                            options_.methods.end());
+    pool_ = std::make_unique<RowPool>(settings, options_.jobs);
+  }
+  std::vector<GridCase> batch;
+  for (const auto& c : cases) batch.push_back({c.problem()});
+  auto rows = pool_->run(batch, all);
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    results[i / all.size()].push_back(rows[i].result);
+    results[i / all.size()].push_back(std::move(rows[i].result));
   }
   return results;
 }
 
-void Evaluator::append(const Evaluation& e) {
-  const std::string line = evaluation_json(e).dump() + "\n";
+// The lines of one chunk in one write: a killed hunt loses the chunk in flight, as it would
+// lose its evaluations, and a chunk costs one system call, not one an evaluation.
+void Evaluator::append(const std::string& lines) {
   std::size_t done = 0;
-  while (done < line.size()) {
-    const ssize_t w = ::write(out_fd_, line.data() + done, line.size() - done);
+  while (done < lines.size()) {
+    const ssize_t w = ::write(out_fd_, lines.data() + done, lines.size() - done);
     if (w < 0 && errno == EINTR) continue;
     if (w <= 0) throw std::runtime_error(std::string("evaluations.jsonl: ") + std::strerror(errno));
     done += static_cast<std::size_t>(w);
@@ -159,13 +167,15 @@ std::vector<Evaluation> Evaluator::run(const std::vector<HuntCase>& asked,
       judged.push_back({batch[i].problem(), std::move(results[i])});
     }
     auto verdicts = judge_cases(judged, grid_.tolerances, options_.registry);
+    std::string lines;
     for (std::size_t i = 0; i < batch.size(); ++i) {
       Evaluation e{static_cast<long long>(all_.size()), phase, batch[i], std::move(verdicts[i])};
-      append(e);
+      lines += evaluation_json(e).dump() + "\n";
       out.push_back(e);
       all_.push_back(std::move(e));
       counted_ += counted ? 1 : 0;
     }
+    append(lines);
     next += take;
   }
   return out;

@@ -1,14 +1,17 @@
 #pragma once
-// Internal to the hunt: judges batches of cases, in process or in the sweep's worker pool, and
+// Internal to the hunt: judges batches of cases, in process or in the sweep's worker pool (kept
+// open for the whole hunt), and
 // streams each evaluation to DIR/evaluations.jsonl; on --resume it first replays what that file
 // holds, checking that the strategy asks for the same cases in the same order.
 #include <chrono>
+#include <memory>
 #include <string>
 #include <unordered_map>
 #include <vector>
 
 #include "arcverify/hunt/hunt.hpp"
 #include "arcverify/results/result_fields.hpp"
+#include "arcverify/sweep/pool_rows.hpp"
 
 namespace arcverify::detail {
 
@@ -30,7 +33,7 @@ class Evaluator {
  private:
   std::vector<std::vector<MethodResult>> solve(const std::vector<HuntCase>& cases,
                                                const std::vector<std::string>& methods);
-  void append(const Evaluation& e);
+  void append(const std::string& lines);
 
   const Grid& grid_;
   const HuntOptions& options_;
@@ -41,6 +44,7 @@ class Evaluator {
   bool budget_cut_ = false;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   std::vector<Evaluation> all_;
+  std::unique_ptr<RowPool> pool_;  // with --jobs > 1: started by the first batch, kept open
 };
 
 // evaluations.jsonl: the first line the hunt's settings, then one evaluation a line.

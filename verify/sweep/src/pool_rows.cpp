@@ -1,35 +1,77 @@
 #include "arcverify/sweep/pool_rows.hpp"
 
+#include <signal.h>
+
+#include <algorithm>
 #include <csignal>
+#include <exception>
 #include <stdexcept>
 #include <string>
-#include <unordered_map>
 
 #include "worker_pool.hpp"
 
 namespace arcverify {
+namespace {
 
-std::vector<ResultRow> run_in_pool(const Grid& grid, int jobs) {
-  std::vector<detail::Task> tasks;
-  std::unordered_map<std::string, std::size_t> slot_of;  // "case_id method" -> its row
-  for (std::uint32_t c = 0; c < grid.cases.size(); ++c) {
-    for (std::uint32_t m = 0; m < grid.methods.size(); ++m) {
-      slot_of.emplace(grid.cases[c].id() + ' ' + grid.methods[m], tasks.size());
-      tasks.push_back({c, m});
-    }
+// While a batch runs, SIGPIPE is ignored: a write to a worker that has just died fails with
+// EPIPE instead of killing the caller, and the pool's poll records the loss (worker_pool.hpp).
+class IgnoreSigpipe {
+ public:
+  IgnoreSigpipe() {
+    struct sigaction ignore {};
+    ignore.sa_handler = SIG_IGN;
+    sigemptyset(&ignore.sa_mask);
+    sigaction(SIGPIPE, &ignore, &old_);
   }
-  std::vector<ResultRow> rows(tasks.size());
-  auto record = [&](std::string_view case_part, std::string_view method_part, bool) {
-    ResultRow row = row_from_line(Json::parse(std::string(case_part) + std::string(method_part)));
-    const auto at = slot_of.find(row.case_id + ' ' + row.result.method);
-    if (at == slot_of.end()) throw std::runtime_error("a worker answered no task: " + row.case_id);
-    rows[at->second] = std::move(row);
-  };
+  ~IgnoreSigpipe() { sigaction(SIGPIPE, &old_, nullptr); }
+  IgnoreSigpipe(const IgnoreSigpipe&) = delete;
+  IgnoreSigpipe& operator=(const IgnoreSigpipe&) = delete;
+
+ private:
+  struct sigaction old_ {};
+};
+
+}  // namespace
+
+RowPool::RowPool(const Grid& settings, int jobs) : grid_(settings), jobs_(jobs) {
+  grid_.cases.clear();
+}
+
+RowPool::~RowPool() {
+  // Closing the task pipes ends the workers (and their candidates' sessions) in order; on an
+  // exception's path they are killed.
+  if (pool_) pool_->shutdown(std::uncaught_exceptions() > 0);
+}
+
+std::vector<ResultRow> RowPool::run(const std::vector<GridCase>& cases,
+                                    const std::vector<std::string>& methods) {
+  std::vector<std::uint32_t> indices;
+  for (const auto& m : methods) {
+    const auto at = std::find(grid_.methods.begin(), grid_.methods.end(), m);
+    if (at == grid_.methods.end()) throw std::invalid_argument("RowPool: no method " + m);
+    indices.push_back(static_cast<std::uint32_t>(at - grid_.methods.begin()));
+  }
+  const IgnoreSigpipe pipe_errors;
+  grid_.cases = cases;
+  tasks_.clear();
+  for (std::uint32_t c = 0; c < cases.size(); ++c) {
+    for (const std::uint32_t m : indices) tasks_.push_back({c, m});
+  }
+  rows_.assign(tasks_.size(), {});
+  if (!pool_) {
+    auto record = [this](std::size_t task, std::string_view case_part, std::string_view method_part,
+                         bool) {
+      rows_.at(task) =
+          row_from_line(Json::parse(std::string(case_part) + std::string(method_part)));
+    };
+    pool_ = std::make_unique<detail::WorkerPool>(
+        grid_, tasks_, jobs_, record, [] {}, detail::TaskCases::sent);
+  } else {
+    pool_->restart();
+  }
   static const volatile std::sig_atomic_t never = 0;
-  detail::WorkerPool pool(grid, tasks, jobs, record, [] {});
-  pool.run(never);
-  pool.shutdown(false);
-  return rows;
+  pool_->run(never);
+  return std::move(rows_);
 }
 
 }  // namespace arcverify

@@ -207,7 +207,7 @@ SweepSummary run_sweep(const Grid& grid, const SweepOptions& options) {
   {
     detail::WorkerPool pool(
         grid, tasks, jobs,
-        [&](std::string_view case_part, std::string_view method_part, bool ok) {
+        [&](std::size_t, std::string_view case_part, std::string_view method_part, bool ok) {
           results.append(case_part, method_part);
           ++summary.written;
           if (!ok) ++summary.not_ok;

@@ -36,9 +36,12 @@ int write_all(int fd, std::string_view data) {
 
 namespace {
 
+constexpr std::size_t max_batch = 256, batch_depth = 2;  // WorkerPool::dispatch
+
 // A worker's result pipe: room for a few batches' lines, 1 MiB, but at most 32 MiB over all
 // workers, half of what Linux lets a user's pipes hold before it shrinks new ones (the
 // default pipe-user-pages-soft).
+
 int result_pipe_bytes(int jobs) {
   return std::clamp((32 << 20) / std::max(jobs, 1), 64 << 10, 1 << 20);
 }
@@ -49,61 +52,145 @@ int result_pipe_bytes(int jobs) {
   _exit(code);
 }
 
-// A worker: reads batches of tasks, "first count" a line, and answers each task with one line,
-// its status ('1' ok, '0' not) and then its results line without the case's part, which the
-// parent adds (a case id and four numbers, which the parent has: made there, they cost the
-// worker no time and the pipe no bytes). Lines are written together (at the batch's end, past
-// 256 KiB, or once the methods have run 5 ms since the last write: their own wall times,
-// summed, so that no clock is read for it), since every write and the wake-up of the parent it
-// causes is a fixed cost that the fastest methods would otherwise pay per result; a crash or
-// hang therefore loses the lines not yet written, and the parent runs those tasks again one at a
-// time (WorkerPool::lose). Nothing may unwind out of it into the parent's code: any exception
-// ends the process (exit code 3), which the parent records as the task's crash.
+// The task pipe's lines, read a chunk at a time.
+class TaskLines {
+ public:
+  explicit TaskLines(int fd) : fd_(fd) {}
+  // The next line without its newline; false once the pipe ends (the parent closed it).
+  bool next(std::string& line) {
+    while (true) {
+      const std::size_t newline = buffer_.find('\n', at_);
+      if (newline != std::string::npos) {
+        line.assign(buffer_, at_, newline - at_);
+        at_ = newline + 1;
+        return true;
+      }
+      buffer_.erase(0, at_);
+      at_ = 0;
+      char chunk[4096];
+      const ssize_t r = ::read(fd_, chunk, sizeof chunk);
+      if (r < 0 && errno == EINTR) continue;
+      if (r <= 0) return false;
+      buffer_.append(chunk, static_cast<std::size_t>(r));
+    }
+  }
+
+ private:
+  int fd_;
+  std::string buffer_;
+  std::size_t at_ = 0;
+};
+
+std::uint64_t bits_of(double v) {
+  std::uint64_t u = 0;
+  std::memcpy(&u, &v, sizeof u);
+  return u;
+}
+
+double double_of(std::uint64_t u) {
+  double v = 0.0;
+  std::memcpy(&v, &u, sizeof v);
+  return v;
+}
+
+// A task with its case, as TaskCases::sent carries it: "method n tf phi c", the three numbers
+// as their bit patterns in hexadecimal (exact).
+std::string sent_task_text(std::uint32_t method, const Problem& p) {
+  return fmt::format("{} {} {:x} {:x} {:x}\n", method, p.n, bits_of(p.tf), bits_of(p.phi),
+                     bits_of(p.c));
+}
+
+struct SentTask {
+  std::uint32_t method_index = 0;
+  Problem problem;
+};
+
+SentTask parse_sent_task(const std::string& line) {
+  SentTask t;
+  char* at = nullptr;
+  t.method_index = static_cast<std::uint32_t>(std::strtoul(line.c_str(), &at, 10));
+  t.problem.n = static_cast<int>(std::strtol(at, &at, 10));
+  t.problem.tf = double_of(std::strtoull(at, &at, 16));
+  t.problem.phi = double_of(std::strtoull(at, &at, 16));
+  t.problem.c = double_of(std::strtoull(at, &at, 16));
+  if (*at != '\0') throw std::runtime_error("a task line that does not parse: " + line);
+  return t;
+}
+
+// A worker's answers: each task's line, its status ('1' ok, '0' not) and then its results
+// line without the case's part, which the parent adds (a case id and four numbers, which the
+// parent has: made there, they cost the worker no time and the pipe no bytes). Lines are
+// written together (at the batch's end, past 256 KiB, or once the methods have run 5 ms since
+// the last write: their own wall times, summed, so that no clock is read for it), since every
+// write and the wake-up of the parent it causes is a fixed cost that the fastest methods would
+// otherwise pay per result; a crash or hang therefore loses the lines not yet written, and the
+// parent runs those tasks again one at a time (WorkerPool::lose).
+class WorkerAnswers {
+ public:
+  WorkerAnswers(int result_fd, const Grid& grid) : fd_(result_fd), grid_(grid) {
+    // What stays the same from line to line, made once: each method's spec and options text.
+    for (const auto& name : grid.methods) specs_.push_back(find_method(name));
+    options_texts_.resize(grid.methods.size());
+  }
+
+  void run(std::uint32_t method_index, const Problem& problem, bool last_of_batch) {
+    constexpr std::size_t flush_bytes = 256 << 10;
+    constexpr double flush_after_s = 5e-3;
+    const MethodResult r = run_method(*specs_.at(method_index), problem, grid_.options);
+    lines_ += r.status == Status::ok ? '1' : '0';
+    append_method_text(lines_, r, options_texts_.at(method_index), numbers_);
+    lines_ += '\n';
+    unwritten_s_ += r.wall_time_s;
+    if (last_of_batch || lines_.size() >= flush_bytes || unwritten_s_ >= flush_after_s) {
+      if (write_all(fd_, lines_) != 0) leave(1);
+      lines_.clear();
+      unwritten_s_ = 0.0;
+    }
+  }
+
+ private:
+  int fd_;
+  const Grid& grid_;
+  std::vector<const MethodSpec*> specs_;
+  std::vector<OptionsText> options_texts_;
+  NumberText numbers_;  // one for all methods: a case's methods share many numbers
+  std::string lines_;
+  double unwritten_s_ = 0.0;  // the methods' time since the last write
+};
+
+// A worker: reads batches of tasks, "first count" a line (with TaskCases::sent, followed by
+// each task's line) and answers each task (WorkerAnswers). Nothing may unwind out of it into
+// the parent's code: any exception ends the process (exit code 3), which the parent records
+// as the task's crash.
 [[noreturn]] void worker_main(int task_fd, int result_fd, const Grid& grid,
-                              const std::vector<Task>& tasks) {
-  constexpr std::size_t flush_bytes = 256 << 10;
-  constexpr double flush_after_s = 5e-3;
+                              const std::vector<Task>& tasks, TaskCases cases) {
   prctl(PR_SET_PDEATHSIG, SIGKILL);  // never outlive the sweep (kill -9 of the parent)
   signal(SIGINT, SIG_IGN);           // the parent decides what an interrupt means
   signal(SIGTERM, SIG_DFL);          // not the parent's handler
   try {
-    std::string buffer, lines;
-    char chunk[256];
-    // What stays the same from line to line, made once: each method's spec and options text.
-    std::vector<const MethodSpec*> specs;
-    for (const auto& name : grid.methods) specs.push_back(find_method(name));
-    std::vector<OptionsText> options_texts(grid.methods.size());
-    NumberText numbers;  // one for all methods: a case's methods share many numbers
-    while (true) {
-      const std::size_t newline = buffer.find('\n');
-      if (newline == std::string::npos) {
-        const ssize_t r = ::read(task_fd, chunk, sizeof chunk);
-        if (r < 0 && errno == EINTR) continue;
-        if (r <= 0) leave(0);
-        buffer.append(chunk, static_cast<std::size_t>(r));
-        continue;
-      }
+    TaskLines in(task_fd);
+    WorkerAnswers answers(result_fd, grid);
+    std::string line;
+    std::vector<SentTask> sent;
+    while (in.next(line)) {
       char* end = nullptr;
-      const std::size_t first = std::strtoul(buffer.c_str(), &end, 10);
+      const std::size_t first = std::strtoul(line.c_str(), &end, 10);
       const std::size_t count = std::strtoul(end, nullptr, 10);
-      buffer.erase(0, newline + 1);
-      double unwritten_s = 0.0;  // the methods' time since the last write
-      for (std::size_t index = first; index < first + count; ++index) {
-        const Task& t = tasks.at(index);
-        const MethodResult r =
-            run_method(*specs.at(t.method_index), grid.cases[t.case_index].problem, grid.options);
-        lines += r.status == Status::ok ? '1' : '0';
-        append_method_text(lines, r, options_texts[t.method_index], numbers);
-        lines += '\n';
-        unwritten_s += r.wall_time_s;
-        if (index + 1 == first + count || lines.size() >= flush_bytes ||
-            unwritten_s >= flush_after_s) {
-          if (write_all(result_fd, lines) != 0) leave(1);
-          lines.clear();
-          unwritten_s = 0.0;
+      sent.clear();
+      for (std::size_t i = 0; i < count && cases == TaskCases::sent; ++i) {
+        if (!in.next(line)) leave(0);
+        sent.push_back(parse_sent_task(line));
+      }
+      for (std::size_t i = 0; i < count; ++i) {
+        if (cases == TaskCases::sent) {
+          answers.run(sent[i].method_index, sent[i].problem, i + 1 == count);
+        } else {
+          const Task& t = tasks.at(first + i);
+          answers.run(t.method_index, grid.cases.at(t.case_index).problem, i + 1 == count);
         }
       }
     }
+    leave(0);
   } catch (...) {
     leave(3);
   }
@@ -112,14 +199,16 @@ int result_pipe_bytes(int jobs) {
 }  // namespace
 
 WorkerPool::WorkerPool(const Grid& grid, const std::vector<Task>& tasks, int jobs, Record record,
-                       Flush flush)
+                       Flush flush, TaskCases cases)
     : grid_(grid),
       tasks_(tasks),
       record_(std::move(record)),
       flush_(std::move(flush)),
+      cases_(cases),
       pipe_bytes_(result_pipe_bytes(jobs)) {
   try {
-    for (int i = 0; i < jobs && !tasks.empty(); ++i) workers_.push_back(spawn());
+    const bool fed_later = cases == TaskCases::sent;
+    for (int i = 0; i < jobs && (fed_later || !tasks.empty()); ++i) workers_.push_back(spawn());
   } catch (...) {
     shutdown(true);  // no destructor runs for a constructor that throws: reap what started
     throw;
@@ -155,7 +244,7 @@ WorkerPool::Worker WorkerPool::spawn() {
     }
     close(task_pipe[1]);
     close(result_pipe[0]);
-    worker_main(task_pipe[0], result_pipe[1], grid_, tasks_);
+    worker_main(task_pipe[0], result_pipe[1], grid_, tasks_, cases_);
   }
   close(task_pipe[0]);
   close(result_pipe[1]);
@@ -201,23 +290,34 @@ void WorkerPool::record_lost(std::size_t task, Status status, const std::string&
   OptionsText options_text;
   NumberText numbers;
   append_method_text(method_part, r, options_text, numbers);
-  record_(case_part, method_part, false);
+  record_(task, case_part, method_part, false);
   flush_();
   ++finished_;
 }
 
 // Tasks go out in batches, so that a worker costs the sweep a message and a write per batch,
 // not per task: at most max_batch (a larger one slowed the fastest methods' sweep:
-// docs/performance.md),
-// and fewer as the end nears (a quarter of a fair share), so that no worker holds the last
-// tasks while the others idle. Each worker holds two batches, so that the next one is already
-// in its pipe when it ends one (with one, it would idle for the parent's read, record and answer
-// after every batch). The suspects of a lost batch go out first, one at a time; then the
-// batches a lost worker never started.
+// docs/performance.md), and fewer as the end nears (a quarter of a fair share), so that no
+// worker holds the last tasks while the others idle. A pool fed small runs (TaskCases::sent,
+// the hunt's chunks of a few dozen cases) cuts each run into depth batches a worker from the
+// start instead: the shrinking shares would cost a small run a dozen round trips to the
+// workers, each a wake-up of two processes, for tasks of microseconds.
+std::size_t WorkerPool::batch_size() const {
+  if (cases_ == TaskCases::sent) {
+    const std::size_t shares = batch_depth * workers_.size();
+    return std::clamp<std::size_t>((tasks_.size() + shares - 1) / shares, 1, max_batch);
+  }
+  const std::size_t fair = (tasks_.size() - next_) / (4 * workers_.size());
+  return std::clamp<std::size_t>(fair, 1, max_batch);
+}
+
+// Each worker holds batch_depth batches, so that the next one is already in its pipe when it
+// ends one (with one, it would idle for the parent's read, record and answer after every
+// batch). The suspects of a lost batch go out first, one at a time; then the batches a lost
+// worker never started.
 void WorkerPool::dispatch() {
-  constexpr std::size_t max_batch = 256, depth = 2;
   for (auto& w : workers_) {
-    while (w.batches.size() < depth) {
+    while (w.batches.size() < batch_depth) {
       Batch b;
       if (!suspects_.empty()) {
         b = {suspects_.front(), suspects_.front() + 1};
@@ -226,8 +326,7 @@ void WorkerPool::dispatch() {
         b = returned_.front();
         returned_.pop_front();
       } else if (next_ < tasks_.size()) {
-        const std::size_t fair = (tasks_.size() - next_) / (4 * workers_.size());
-        b = {next_, next_ + std::clamp<std::size_t>(fair, 1, max_batch)};
+        b = {next_, std::min(next_ + batch_size(), tasks_.size())};
         next_ = b.end;
       } else {
         break;
@@ -235,9 +334,27 @@ void WorkerPool::dispatch() {
       if (!w.busy()) w.started = Clock::now();
       w.batches.push_back(b);
       // A failed write means the worker is gone: the poll sees its end and records the loss.
-      (void)write_all(w.to, fmt::format("{} {}\n", b.next, b.end - b.next));
+      (void)write_all(w.to, batch_message(b));
     }
   }
+}
+
+std::string WorkerPool::batch_message(const Batch& b) const {
+  std::string message = fmt::format("{} {}\n", b.next, b.end - b.next);
+  if (cases_ == TaskCases::sent) {
+    for (std::size_t t = b.next; t < b.end; ++t) {
+      message += sent_task_text(tasks_[t].method_index, grid_.cases[tasks_[t].case_index].problem);
+    }
+  }
+  return message;
+}
+
+void WorkerPool::restart() {
+  if (finished_ != next_ || !suspects_.empty() || !returned_.empty()) {
+    throw std::logic_error("WorkerPool::restart with tasks unrecorded");
+  }
+  next_ = finished_ = 0;
+  for (auto& w : workers_) w.text_case = SIZE_MAX;  // the indices name other cases now
 }
 
 // A worker died or hung with tasks of its running batch unreported. With one, that task is the
@@ -273,7 +390,8 @@ void WorkerPool::read_from(Worker& w) {
       append_case_text(w.case_text, c.id(), c.problem);
       w.text_case = case_index;
     }
-    record_(w.case_text, std::string_view(w.buffer).substr(start + 1, newline - start - 1),
+    record_(w.batches.front().next, w.case_text,
+            std::string_view(w.buffer).substr(start + 1, newline - start - 1),
             w.buffer[start] == '1');
     start = newline + 1;
     ++finished_;

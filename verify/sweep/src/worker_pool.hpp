@@ -23,27 +23,37 @@ struct Task {
   std::uint32_t method_index;
 };
 
+// Where a worker finds a task's case: in the grid it was forked with (a sweep, whose cases are
+// all known before its workers start), or in the batch's message, which then carries each
+// task's method and case (a pool kept open and fed cases as they come: pool_rows.hpp).
+enum class TaskCases : std::uint8_t { forked, sent };
+
 // Writes all of data to fd, again after EINTR: 0, or the errno of the write that failed (EIO
 // for one that wrote nothing). What was written before a failure stays written.
 int write_all(int fd, std::string_view data);
 
 class WorkerPool {
  public:
-  // Called once per finished task with its results line in two parts, the case's (made here:
-  // append_case_text) and the rest (the worker's); ok: its status is ok.
-  using Record =
-      std::function<void(std::string_view case_part, std::string_view method_part, bool ok)>;
+  // Called once per finished task (its index in `tasks`) with its results line in two parts,
+  // the case's (made here: append_case_text) and the rest (the worker's); ok: its status is ok.
+  using Record = std::function<void(std::size_t task, std::string_view case_part,
+                                    std::string_view method_part, bool ok)>;
   // Called after the lines of one read (or a lost task's) are recorded: the moment to flush.
   using Flush = std::function<void()>;
 
-  WorkerPool(const Grid& grid, const std::vector<Task>& tasks, int jobs, Record record,
-             Flush flush);
+  // `grid` and `tasks` are read, never copied: with TaskCases::sent their owner may append to
+  // them (or, after every task is recorded, replace them and call restart()) and run again.
+  WorkerPool(const Grid& grid, const std::vector<Task>& tasks, int jobs, Record record, Flush flush,
+             TaskCases cases = TaskCases::forked);
   ~WorkerPool();  // kills and reaps any worker still running (an exception's path)
   WorkerPool(const WorkerPool&) = delete;
   WorkerPool& operator=(const WorkerPool&) = delete;
 
   // Runs until every task is recorded or `stop` is set (by a signal handler).
   void run(const volatile std::sig_atomic_t& stop);
+  // Once every task is recorded and the owner has replaced the tasks (TaskCases::sent): the
+  // next run starts at the first of them, with the same workers.
+  void restart();
   // Ends the workers: they finish when their task pipe closes, or are killed.
   void shutdown(bool kill);
 
@@ -75,6 +85,8 @@ class WorkerPool {
   void replace_dead(Worker& w);
   void replace_hung(Worker& w);
   void record_lost(std::size_t task, Status status, const std::string& why);
+  std::size_t batch_size() const;
+  std::string batch_message(const Batch& b) const;
   static void stop_worker(Worker& w, bool kill);
 
   const Grid& grid_;
@@ -86,6 +98,7 @@ class WorkerPool {
   std::deque<Batch> returned_;        // batches a lost worker never started, to send again
   std::size_t next_ = 0;
   std::size_t finished_ = 0;
+  const TaskCases cases_;
   const int pipe_bytes_;                                          // of each result pipe
   std::vector<char> read_buffer_ = std::vector<char>(256 << 10);  // one read from a worker
 };
