@@ -16,9 +16,12 @@
 #include "arcverify/candidates/candidate_session.hpp"
 #include "arcverify/candidates/candidate_spec.hpp"
 #include "arcverify/candidates/candidate_table.hpp"
+#include "arcverify/compare/case_judgement.hpp"
+#include "arcverify/compare/comparison.hpp"
 #include "arcverify/methods/catalogue.hpp"
 #include "arcverify/proof/bracket_proof.hpp"
 #include "arcverify/proof/interval_proof.hpp"
+#include "arcverify/results/case_id.hpp"
 #include "arcverify/results/result_line_writer.hpp"
 #include "arcverify/solver/certified.hpp"
 #include "arcverify/solver/certified_max.hpp"
@@ -257,6 +260,51 @@ void BM_method_text(benchmark::State& state, const char* name) {
   state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * line.size()));
 }
 
+// One case's judgement, as `solve --check` and each evaluation of the hunt make it
+// (docs/design.md §4.10): certified (prove = 0) and closed_form on one case of cases(), in turn,
+// judged with the shipped registry. BM_judge_case is the judgement of a few cases
+// (case_judgement.hpp); BM_compare_case the run's comparison on the same rows, with its spill
+// file and order statistics (docs/performance.md, the hunt against the sweep).
+std::vector<std::vector<arcverify::ResultRow>> judged_rows() {
+  arcverify::OptionOverrides overrides;
+  arcverify::add_override(overrides, "certified.prove=0");
+  std::vector<std::vector<arcverify::ResultRow>> out;
+  for (const auto& p : cases()) {
+    auto& rows = out.emplace_back();
+    for (const char* m : {"certified", "closed_form"}) {
+      rows.push_back({arcverify::case_id(p), p,
+                      arcverify::run_method(*arcverify::find_method(m), p, overrides)});
+    }
+  }
+  return out;
+}
+
+template <typename Judge>
+void judge_each_case(benchmark::State& state, Judge judge) {
+  const auto rows = judged_rows();
+  const auto registry = arcverify::load_registry(ARCVERIFY_REGISTRY);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    auto flags = judge(rows[i++ % rows.size()], registry);
+    benchmark::DoNotOptimize(flags);
+  }
+  state.SetLabel("per case, mean over " + std::to_string(rows.size()) + " cases");
+}
+
+void BM_judge_case(benchmark::State& state) {
+  judge_each_case(state, [](const auto& rows, const auto& registry) {
+    return arcverify::judge_rows(rows, {}, registry).flags.size();
+  });
+}
+
+void BM_compare_case(benchmark::State& state) {
+  judge_each_case(state, [](const auto& rows, const auto& registry) {
+    return arcverify::compare(rows, {}, registry).flags.size();
+  });
+}
+
+BENCHMARK(BM_judge_case);
+BENCHMARK(BM_compare_case)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_closed_form_formula);
 BENCHMARK(BM_physical_limit_formula);
 BENCHMARK(BM_candidate_round_trip);

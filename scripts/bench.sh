@@ -6,6 +6,7 @@
 # prints numbers, and says which targets it meets.
 #
 #   bash scripts/bench.sh [BUILD_DIR]       (default: build; a Release build of this checkout)
+#   BENCH_ONLY=7 bash scripts/bench.sh      (section 7 alone: it needs nothing of the others)
 #
 # How long it takes on the machine of docs/performance.md is said there (section 6, the
 # 3,000,000-result report, runs only with BENCH_BIG: see there). Scratch goes to a temporary
@@ -19,6 +20,8 @@ for program in "$exe" "$bench"; do
   [[ -x $program ]] || { echo "bench.sh: $program is missing: build first (README)" >&2; exit 2; }
 done
 command -v python3 >/dev/null || { echo "bench.sh: python3 is missing (scripts/setup-debian.sh)" >&2; exit 2; }
+only=${BENCH_ONLY:-}
+[[ -z $only || $only == 7 ]] || { echo "bench.sh: BENCH_ONLY=$only: allowed: 7, or unset (every section)" >&2; exit 2; }
 scratch=$(mktemp -d "${TMPDIR:-/tmp}/arcverify-bench.XXXXXX")
 trap 'rm -rf "$scratch"' EXIT
 
@@ -45,6 +48,8 @@ verdict() {  # verdict NAME VALUE OP TARGET
   python3 -c "import sys; v, t = float(sys.argv[2]), float(sys.argv[4]); ok = v <= t if sys.argv[3] == '<=' else v >= t; print(f'{sys.argv[1]}: {v:.4g} (target {sys.argv[3]} {t:g}): ' + ('met' if ok else 'NOT met'))" "$@"
 }
 
+# Sections 1 to 6 (not indented: the if only skips them under BENCH_ONLY=7).
+if [[ -z $only ]]; then
 echo "## 1. Google Benchmark medians (3 repetitions)"
 ARCVERIFY_BENCH_OPTIONS="certified.prove=0" "$bench" \
   --benchmark_filter='BM_method/(closed_form|certified|ipopt|nlopt_mma|nlopt_isres)$|BM_method_text|BM_bound_method|BM_physical_limit' \
@@ -225,16 +230,38 @@ TOML
   verdict "  report peak RSS [MB]" "$((kb / 1024))" "<=" 500
   verdict "  report wall [s]" "$seconds" "<=" 120
 fi
-
 echo
+fi  # sections 1 to 6
+
 echo "## 7. The hunt against the sweep (closed_form + certified, prove = 0, the default box, --jobs 2)"
-# The same number of cases each: the default grid's 2160 swept, and a hunt of 2160 evaluations
-# (design.md §4.10), its refinement in process; cases judged per second of wall time.
-/usr/bin/time -f "%e" -o "$scratch/sweep_time.txt" "$exe" sweep -q --methods closed_form,certified \
-  -o certified.prove=0 --jobs 2 --out "$scratch/hunt_sweep" >/dev/null
-/usr/bin/time -f "%e" -o "$scratch/hunt_time.txt" "$exe" hunt -q --methods closed_form \
-  -o certified.prove=0 --evaluations 2160 --jobs 2 --out "$scratch/hunt" >/dev/null || true
-sweep_s=$(tail -n 1 "$scratch/sweep_time.txt")
-hunt_s=$(tail -n 1 "$scratch/hunt_time.txt")
-echo "  sweep 2160 cases in ${sweep_s} s; hunt 2160 evaluations in ${hunt_s} s"
-verdict "  hunt's rate / sweep's rate" "$(python3 -c "print($sweep_s / $hunt_s)")" ">=" 0.5
+# The same number of cases each, in three rounds: the default grid's 2160 swept, and a hunt of 2160
+# evaluations (design.md §4.10), with --jobs 2 and, beside it, --jobs 1 (in process); cases judged
+# per second by each command's wall time, and by each one's own clock (the sweep's summary line,
+# hunt.json's wall_time_s), which leaves out the process's start and, for the hunt, its report
+# (gnuplot's plot of every evaluation). The medians of the rounds.
+hunt_own() { python3 -c "import json, sys; print(json.load(open(sys.argv[1]))['wall_time_s'])" "$1/hunt.json"; }
+rm -f "$scratch/hunt_rounds.txt"
+for round in 1 2 3; do
+  rm -rf "$scratch/hunt_sweep" "$scratch/hunt" "$scratch/hunt1"
+  /usr/bin/time -f "%e" -o "$scratch/sweep_time.txt" "$exe" sweep -q --methods closed_form,certified \
+    -o certified.prove=0 --jobs 2 --out "$scratch/hunt_sweep" >/dev/null 2>"$scratch/hunt_sweep.log"
+  /usr/bin/time -f "%e" -o "$scratch/hunt_time.txt" "$exe" hunt -q --methods closed_form \
+    -o certified.prove=0 --evaluations 2160 --jobs 2 --out "$scratch/hunt" >/dev/null || true
+  /usr/bin/time -f "%e" -o "$scratch/hunt1_time.txt" "$exe" hunt -q --methods closed_form \
+    -o certified.prove=0 --evaluations 2160 --jobs 1 --out "$scratch/hunt1" >/dev/null || true
+  sweep_results_per_s=$(grep -oE '[0-9.]+ results/s' "$scratch/hunt_sweep.log" | tail -1 | cut -d' ' -f1)
+  # The sweep's own clock: 4320 results of two methods, so its cases/s are half its results/s.
+  echo "$(tail -n 1 "$scratch/sweep_time.txt") $(tail -n 1 "$scratch/hunt_time.txt") $(tail -n 1 "$scratch/hunt1_time.txt") $(python3 -c "print(4320 / $sweep_results_per_s)") $(hunt_own "$scratch/hunt") $(hunt_own "$scratch/hunt1")" >>"$scratch/hunt_rounds.txt"
+  read -r a b c d e f < <(tail -n 1 "$scratch/hunt_rounds.txt")
+  echo "  round $round: sweep 2160 cases in $a s ($d s by its own clock); hunt 2160 evaluations in $b s ($e s), with --jobs 1 in $c s ($f s)"
+done
+read -r sweep_s hunt_s hunt1_s sweep_own hunt_own hunt1_own < <(python3 - "$scratch/hunt_rounds.txt" <<'PY'
+import statistics, sys
+rounds = [[float(x) for x in line.split()] for line in open(sys.argv[1])]
+print(*(statistics.median(r[i] for r in rounds) for i in range(6)))
+PY
+)
+echo "  medians: sweep $sweep_s s ($sweep_own s own), hunt $hunt_s s ($hunt_own s own), hunt --jobs 1 $hunt1_s s ($hunt1_own s own)"
+verdict "  hunt's rate / sweep's rate, by their own clocks" "$(python3 -c "print($sweep_own / $hunt_own)")" ">=" 0.5
+verdict "  hunt's rate / sweep's rate, by the commands' wall times" "$(python3 -c "print($sweep_s / $hunt_s)")" ">=" 0.5
+echo "  with --jobs 1: $(python3 -c "print(f'{$sweep_own / $hunt1_own:.3g} by their own clocks, {$sweep_s / $hunt1_s:.3g} by wall times')")"
