@@ -234,14 +234,15 @@ echo
 fi  # sections 1 to 6
 
 echo "## 7. The hunt against the sweep (closed_form + certified, prove = 0, the default box, --jobs 2)"
-# The same number of cases each, in three rounds: the default grid's 2160 swept, and a hunt of 2160
+# The same number of cases each, in five rounds (the machine's other load moves each round's
+# figures by up to a factor of two): the default grid's 2160 swept, and a hunt of 2160
 # evaluations (design.md §4.10), with --jobs 2 and, beside it, --jobs 1 (in process); cases judged
 # per second by each command's wall time, and by each one's own clock (the sweep's summary line,
 # hunt.json's wall_time_s), which leaves out the process's start and, for the hunt, its report
 # (gnuplot's plot of every evaluation). The medians of the rounds.
-hunt_own() { python3 -c "import json, sys; print(json.load(open(sys.argv[1]))['wall_time_s'])" "$1/hunt.json"; }
+hunt_own() { python3 -c "import json, sys; print(f\"{json.load(open(sys.argv[1]))['wall_time_s']:.3f}\")" "$1/hunt.json"; }
 rm -f "$scratch/hunt_rounds.txt"
-for round in 1 2 3; do
+for round in 1 2 3 4 5; do
   rm -rf "$scratch/hunt_sweep" "$scratch/hunt" "$scratch/hunt1"
   /usr/bin/time -f "%e" -o "$scratch/sweep_time.txt" "$exe" sweep -q --methods closed_form,certified \
     -o certified.prove=0 --jobs 2 --out "$scratch/hunt_sweep" >/dev/null 2>"$scratch/hunt_sweep.log"
@@ -251,14 +252,14 @@ for round in 1 2 3; do
     -o certified.prove=0 --evaluations 2160 --jobs 1 --out "$scratch/hunt1" >/dev/null || true
   sweep_results_per_s=$(grep -oE '[0-9.]+ results/s' "$scratch/hunt_sweep.log" | tail -1 | cut -d' ' -f1)
   # The sweep's own clock: 4320 results of two methods, so its cases/s are half its results/s.
-  echo "$(tail -n 1 "$scratch/sweep_time.txt") $(tail -n 1 "$scratch/hunt_time.txt") $(tail -n 1 "$scratch/hunt1_time.txt") $(python3 -c "print(4320 / $sweep_results_per_s)") $(hunt_own "$scratch/hunt") $(hunt_own "$scratch/hunt1")" >>"$scratch/hunt_rounds.txt"
+  echo "$(tail -n 1 "$scratch/sweep_time.txt") $(tail -n 1 "$scratch/hunt_time.txt") $(tail -n 1 "$scratch/hunt1_time.txt") $(python3 -c "print(f'{4320 / $sweep_results_per_s:.3f}')") $(hunt_own "$scratch/hunt") $(hunt_own "$scratch/hunt1")" >>"$scratch/hunt_rounds.txt"
   read -r a b c d e f < <(tail -n 1 "$scratch/hunt_rounds.txt")
   echo "  round $round: sweep 2160 cases in $a s ($d s by its own clock); hunt 2160 evaluations in $b s ($e s), with --jobs 1 in $c s ($f s)"
 done
 read -r sweep_s hunt_s hunt1_s sweep_own hunt_own hunt1_own < <(python3 - "$scratch/hunt_rounds.txt" <<'PY'
 import statistics, sys
 rounds = [[float(x) for x in line.split()] for line in open(sys.argv[1])]
-print(*(statistics.median(r[i] for r in rounds) for i in range(6)))
+print(*(f"{statistics.median(r[i] for r in rounds):.3f}" for i in range(6)))
 PY
 )
 echo "  medians: sweep $sweep_s s ($sweep_own s own), hunt $hunt_s s ($hunt_own s own), hunt --jobs 1 $hunt1_s s ($hunt1_own s own)"

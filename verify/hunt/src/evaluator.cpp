@@ -74,14 +74,15 @@ long long Evaluator::remaining() const {
 }
 
 // Each case's results, the reference's first: in process (one session per candidate, kept
-// open for the whole hunt) for one case or one job, else in the sweep's worker pool, started
-// once and kept open (pool_rows.hpp).
+// open for the whole hunt) for one case, one job or Solving::in_process, else in the sweep's worker
+// pool, started once and kept open (pool_rows.hpp).
 std::vector<std::vector<MethodResult>> Evaluator::solve(const std::vector<HuntCase>& cases,
-                                                        const std::vector<std::string>& methods) {
+                                                        const std::vector<std::string>& methods,
+                                                        Solving solving) {
   std::vector<std::string> all{reference_method()};
   all.insert(all.end(), methods.begin(), methods.end());
   std::vector<std::vector<MethodResult>> results(cases.size());
-  if (options_.jobs <= 1 || cases.size() <= 1) {
+  if (options_.jobs <= 1 || cases.size() <= 1 || solving == Solving::in_process) {
     for (std::size_t i = 0; i < cases.size(); ++i) {
       for (const auto& m : all) {
         results[i].push_back(run_method(*find_method(m), cases[i].problem(), grid_.options));
@@ -119,9 +120,77 @@ void Evaluator::append(const std::string& lines) {
   }
 }
 
+// In chunks of a few cases per worker (one judgement each), so that --budget-s ends the phase
+// within about one evaluation of each worker; without a time budget, 32 cases a chunk. Without
+// one the chunks ahead are known (their sizes follow from the counts alone), so that the pool
+// solves up to pool_chunks_ahead of them in one run (fewer round trips to the workers, each a
+// wake-up of every process); each chunk is judged alone all the same.
+std::vector<std::size_t> Evaluator::chunk_sizes(std::size_t next, std::size_t total,
+                                                bool counted) const {
+  constexpr std::size_t pool_chunks_ahead = 8;
+  const std::size_t per_job = options_.budget_s > 0.0 ? 1 : 32;
+  const std::size_t chunk = per_job * static_cast<std::size_t>(std::max(options_.jobs, 1));
+  const std::size_t ahead = options_.budget_s > 0.0 || options_.jobs <= 1 ? 1 : pool_chunks_ahead;
+  auto left = static_cast<std::size_t>(remaining());
+  std::vector<std::size_t> sizes;
+  while (sizes.size() < ahead && next < total) {
+    std::size_t take = std::min(chunk, total - next);
+    if (counted) take = std::min(take, left);
+    if (take == 0) break;
+    sizes.push_back(take);
+    next += take;
+    left -= std::min(left, take);
+  }
+  return sizes;
+}
+
+// One chunk judged, recorded and written.
+void Evaluator::judge_chunk(const HuntCase* cases, std::vector<MethodResult>* results,
+                            std::size_t count, const std::string& phase, bool counted,
+                            std::vector<Evaluation>& out) {
+  std::vector<JudgedCase> judged;
+  for (std::size_t i = 0; i < count; ++i) {
+    judged.push_back({cases[i].problem(), std::move(results[i])});
+  }
+  auto verdicts = judge_cases(judged, grid_.tolerances, options_.registry);
+  std::string lines;
+  for (std::size_t i = 0; i < count; ++i) {
+    Evaluation e{static_cast<long long>(all_.size()), phase, cases[i], std::move(verdicts[i])};
+    lines += evaluation_json(e).dump() + "\n";
+    out.push_back(e);
+    all_.push_back(std::move(e));
+    counted_ += counted ? 1 : 0;
+  }
+  append(lines);
+}
+
+void Evaluator::evaluate(const std::vector<HuntCase>& cases, std::size_t next,
+                         const std::vector<std::string>& methods, const std::string& phase,
+                         bool counted, Solving solving, std::vector<Evaluation>& out) {
+  while (next < cases.size()) {
+    if (counted && exhausted()) {
+      budget_cut_ = counted_ < options_.evaluations;
+      return;
+    }
+    const auto sizes = chunk_sizes(next, cases.size(), counted);
+    if (sizes.empty()) return;
+    std::size_t end = next;
+    for (const std::size_t n : sizes) end += n;
+    const std::vector<HuntCase> batch(cases.begin() + static_cast<std::ptrdiff_t>(next),
+                                      cases.begin() + static_cast<std::ptrdiff_t>(end));
+    auto results = solve(batch, methods, solving);
+    std::size_t at = 0;
+    for (const std::size_t n : sizes) {
+      judge_chunk(batch.data() + at, results.data() + at, n, phase, counted, out);
+      at += n;
+    }
+    next = end;
+  }
+}
+
 std::vector<Evaluation> Evaluator::run(const std::vector<HuntCase>& asked,
                                        const std::vector<std::string>& methods,
-                                       const std::string& phase, bool counted) {
+                                       const std::string& phase, bool counted, Solving solving) {
   // A point of the box whose coefficients leave the double-precision domain (validate) is no
   // case: passed over, neither judged nor counted.
   std::vector<HuntCase> cases;
@@ -148,36 +217,7 @@ std::vector<Evaluation> Evaluator::run(const std::vector<HuntCase>& asked,
     ++replayed_;
     counted_ += counted ? 1 : 0;
   }
-  // In chunks of a few cases per worker (one comparison each), so that --budget-s ends the
-  // phase within about one evaluation of each worker; without a time budget, 32 cases a chunk.
-  const std::size_t per_job = options_.budget_s > 0.0 ? 1 : 32;
-  const std::size_t chunk = per_job * static_cast<std::size_t>(std::max(options_.jobs, 1));
-  while (next < cases.size()) {
-    if (counted && exhausted()) {
-      budget_cut_ = counted_ < options_.evaluations;
-      break;
-    }
-    std::size_t take = std::min(chunk, cases.size() - next);
-    if (counted) take = std::min<std::size_t>(take, static_cast<std::size_t>(remaining()));
-    const std::vector<HuntCase> batch(cases.begin() + static_cast<std::ptrdiff_t>(next),
-                                      cases.begin() + static_cast<std::ptrdiff_t>(next + take));
-    auto results = solve(batch, methods);
-    std::vector<JudgedCase> judged;
-    for (std::size_t i = 0; i < batch.size(); ++i) {
-      judged.push_back({batch[i].problem(), std::move(results[i])});
-    }
-    auto verdicts = judge_cases(judged, grid_.tolerances, options_.registry);
-    std::string lines;
-    for (std::size_t i = 0; i < batch.size(); ++i) {
-      Evaluation e{static_cast<long long>(all_.size()), phase, batch[i], std::move(verdicts[i])};
-      lines += evaluation_json(e).dump() + "\n";
-      out.push_back(e);
-      all_.push_back(std::move(e));
-      counted_ += counted ? 1 : 0;
-    }
-    append(lines);
-    next += take;
-  }
+  evaluate(cases, next, methods, phase, counted, solving, out);
   return out;
 }
 

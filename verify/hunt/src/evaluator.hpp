@@ -4,6 +4,7 @@
 // streams each evaluation to DIR/evaluations.jsonl; on --resume it first replays what that file
 // holds, checking that the strategy asks for the same cases in the same order.
 #include <chrono>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <unordered_map>
@@ -15,6 +16,11 @@
 
 namespace arcverify::detail {
 
+// Where a batch's methods run with --jobs > 1: in the worker pool (a phase's chunks), or in
+// this process (the refinement's, which NLopt asks for one point after another: a round trip to
+// the workers would cost more than the few cases it holds).
+enum class Solving : std::uint8_t { in_pool, in_process };
+
 class Evaluator {
  public:
   Evaluator(const Grid& grid, const HuntOptions& options, std::vector<Evaluation> recorded,
@@ -23,7 +29,7 @@ class Evaluator {
   // Stops short (fewer results) when the budget ends, unless `counted` is false.
   std::vector<Evaluation> run(const std::vector<HuntCase>& cases,
                               const std::vector<std::string>& methods, const std::string& phase,
-                              bool counted = true);
+                              bool counted = true, Solving solving = Solving::in_pool);
   bool exhausted() const;
   long long counted() const { return counted_; }
   long long remaining() const;
@@ -32,7 +38,14 @@ class Evaluator {
 
  private:
   std::vector<std::vector<MethodResult>> solve(const std::vector<HuntCase>& cases,
-                                               const std::vector<std::string>& methods);
+                                               const std::vector<std::string>& methods,
+                                               Solving solving);
+  std::vector<std::size_t> chunk_sizes(std::size_t next, std::size_t total, bool counted) const;
+  void judge_chunk(const HuntCase* cases, std::vector<MethodResult>* results, std::size_t count,
+                   const std::string& phase, bool counted, std::vector<Evaluation>& out);
+  void evaluate(const std::vector<HuntCase>& cases, std::size_t next,
+                const std::vector<std::string>& methods, const std::string& phase, bool counted,
+                Solving solving, std::vector<Evaluation>& out);
   void append(const std::string& lines);
 
   const Grid& grid_;

@@ -24,6 +24,7 @@ namespace {
 
 using detail::Evaluator;
 using detail::HuntRandom;
+using detail::Solving;
 
 // The phases' shares of --evaluations: the corners at most a quarter, the sample a third, the
 // refinement the rest (it climbs from what the first two found).
@@ -98,7 +99,7 @@ struct Refiner {
         near.push_back({at.n + d, at.kappa, at.tf, at.c});
     }
     bool moved = false;
-    for (const auto& e : evaluator.run(near, {method}, "refine")) {
+    for (const auto& e : evaluator.run(near, {method}, "refine", true, Solving::in_process)) {
       if (e.verdicts.front().badness > best) {
         best = e.verdicts.front().badness;
         at = e.hunt_case;
