@@ -44,9 +44,15 @@ std::set<std::string> listing(const std::string& dir) {
 
 struct Bad {
   const char* name;
-  std::string args;  // after `arcverify`; {dir} is the test's directory
-  const char* says;  // stderr must contain this
+  std::string args;      // after `arcverify`; {dir} is the test's directory
+  const char* says;      // stderr must contain this
+  std::string env = "";  // NAME=VALUE words it runs with (a job engine's variables)
 };
+
+// Every row runs without a job engine's variables but those it sets, so that the table means
+// the same inside a Slurm array task.
+const char* const no_engine =
+    "-u SLURM_ARRAY_TASK_ID -u SLURM_ARRAY_TASK_COUNT -u JOB_COMPLETION_INDEX -u HTCONDOR_PROCESS ";
 
 // `{dir}` in args is the test's directory; the search resumes after each replacement (the
 // directory's random name may itself contain anything).
@@ -78,8 +84,10 @@ std::string sweep_with_manifest(const TempDir& t, const std::string& name,
 
 void check_refused(const Bad& bad, const std::string& dir) {
   const auto before = listing(dir);
-  const auto r = run_arcverify(in_dir(bad.args, dir));
-  BOOST_TEST_CONTEXT(bad.name << ": arcverify " << in_dir(bad.args, dir) << "\n" << r.err) {
+  const auto r = arcverify::test::run_program(
+      "/usr/bin/env", no_engine + bad.env + " '" + ARCVERIFY_EXE + "' " + in_dir(bad.args, dir));
+  BOOST_TEST_CONTEXT(bad.name << ": " << bad.env << " arcverify " << in_dir(bad.args, dir) << "\n"
+                              << r.err) {
     BOOST_TEST(r.exit_code == 2);
     BOOST_TEST(r.err.find(bad.says) != std::string::npos);
     BOOST_TEST(std::count(r.err.begin(), r.err.end(), '\n') == 1);
@@ -140,6 +148,88 @@ BOOST_AUTO_TEST_CASE(command_line_values_are_refused_naming_them) {
       {"no grid file", "sweep -q --grid {dir}/missing.toml --out {dir}/out", "missing.toml"},
       {"report out is a file", "report " + good_sweep(t, "r") + " --out " + t.path + "/a_file",
        "exists and is not a directory"},
+  };
+  for (const auto& bad : cases) check_refused(bad, t.path);
+}
+
+BOOST_AUTO_TEST_CASE(hunt_values_are_refused_naming_them) {
+  TempDir t;
+  const std::string g = write_file(t.path + "/one.toml", one_case);
+  const std::string hunt = "hunt -q --grid " + g + " --out {dir}/hunt ";
+  const Bad cases[] = {
+      {"hunt evaluations 0", hunt + "--evaluations 0", "--evaluations 0: allowed 1..10000000"},
+      {"hunt evaluations negative", hunt + "--evaluations -5",
+       "--evaluations -5: allowed 1..10000000"},
+      {"hunt evaluations not a number", hunt + "--evaluations many",
+       "--evaluations many: must be an integer"},
+      {"hunt budget negative", hunt + "--budget-s -1",
+       "--budget-s -1: allowed a finite number >= 0 (0: none)"},
+      {"hunt seed not a number", hunt + "--seed x1", "--seed x1: must be a whole number >= 0"},
+      {"hunt unknown method", hunt + "--methods nope", "unknown method 'nope'"},
+      {"hunt jobs 0", hunt + "--jobs 0", "--jobs must be in [1, 256], got 0"},
+      {"hunt no grid file", "hunt -q --grid {dir}/missing.toml --out {dir}/hunt", "missing.toml"},
+      {"hunt candidate without a command", hunt + "--candidate mine",
+       "--candidate mine: must be NAME=COMMAND"},
+  };
+  for (const auto& bad : cases) check_refused(bad, t.path);
+}
+
+// --shard auto reads a job engine's variables (docs/design.md §4.4): none set, a count missing,
+// a count of 0 and an index past the count are refused naming them.
+BOOST_AUTO_TEST_CASE(shard_auto_is_refused_without_an_engine_or_a_count) {
+  TempDir t;
+  const std::string g = write_file(t.path + "/one.toml", one_case);
+  const std::string sweep = "sweep -q --grid " + g;
+  const Bad cases[] = {
+      {"shard auto without an engine", sweep + " --out {dir}/out --shard auto",
+       "--shard auto: no job engine's index in the environment (SLURM_ARRAY_TASK_ID, "
+       "JOB_COMPLETION_INDEX, HTCONDOR_PROCESS)"},
+      {"shard auto without its count", sweep + " --out {dir}/out --shard auto",
+       "--shard auto: JOB_COMPLETION_INDEX is set; --shard-count N (the number of tasks) is "
+       "required",
+       "JOB_COMPLETION_INDEX=0"},
+      {"shard count 0", sweep + " --out {dir}/out --shard auto --shard-count 0",
+       "--shard-count 0: must be from 1 to 1000000", "JOB_COMPLETION_INDEX=0"},
+      {"shard index past the count", sweep + " --out {dir}/out --shard auto --shard-count 3",
+       "--shard auto: JOB_COMPLETION_INDEX=3 gives shard 4/3, outside 1..3",
+       "JOB_COMPLETION_INDEX=3"},
+      {"shard count without auto", sweep + " --out {dir}/out --shard-count 2",
+       "--shard-count 2: goes with --shard auto"},
+  };
+  for (const auto& bad : cases) check_refused(bad, t.path);
+}
+
+// A store of two runs of different grids (ids 1 and 2), for `history compare` and `publish`.
+std::string two_series_store(const TempDir& t) {
+  const std::string db = t.path + "/h.sqlite";
+  for (const char* grid : {"3", "4"}) {
+    const std::string g =
+        write_file(t.path + "/n" + grid + ".toml",
+                   "[grid]\nn = [" + std::string(grid) + "]\ntf = [1.0]\nphi = [1.0]\nc = [1.0]\n");
+    const auto r = run_arcverify("run -q --grid " + g + " --out " + t.path + "/run" + grid +
+                                 " --methods closed_form,certified --history " + db);
+    BOOST_TEST_REQUIRE(r.exit_code == 0, r.err);
+  }
+  return db;
+}
+
+BOOST_AUTO_TEST_CASE(history_compare_and_publish_are_refused_naming_the_value) {
+  TempDir t;
+  write_file(t.path + "/a_file", "not a directory");
+  const std::string db = two_series_store(t);
+  const Bad cases[] = {
+      {"compare an unknown run", "history compare --db " + db + " 1 9", "run 9: no such run in"},
+      {"compare past the store", "history compare --db " + db + " latest~9 latest",
+       "run 'latest~9': the latest run's grid has 1 runs, so at most latest~0"},
+      {"compare without a store", "history compare --db {dir}/none.sqlite 1 2",
+       "none.sqlite: no history store there"},
+      {"compare runs of two series", "history compare --db " + db + " 1 2",
+       "runs 1 and 2 are of different grids"},
+      {"publish without a store", "history publish --out {dir}/site --db {dir}/none.sqlite",
+       "none.sqlite: no history store there"},
+      {"publish runs root not a directory",
+       "history publish --out {dir}/site --db " + db + " --runs-root {dir}/a_file",
+       "a_file: not a directory"},
   };
   for (const auto& bad : cases) check_refused(bad, t.path);
 }

@@ -1,5 +1,6 @@
 #include <cstdlib>
 #include <memory>
+#include <optional>
 
 #include "arcverify/results/shell_command.hpp"
 #include "arcverify/sweep/sweep.hpp"
@@ -12,21 +13,23 @@ struct SweepArgs {
   GridArgs grid;
   std::string out;
   int jobs = 1;
-  std::string shard;    // empty: 1/1, or with --resume the recorded shard; auto: the engine's
-  int shard_count = 0;  // with --shard auto; 0: not given
+  std::string shard;  // empty: 1/1, or with --resume the recorded shard; auto: the engine's
+  std::optional<int> shard_count;  // with --shard auto; none: not given
   OutFlags out_flags;
   bool quiet = false;
 };
 
 int sweep_main(const SweepArgs& a) {
   check_jobs(a.jobs);
-  if (a.shard_count != 0 && a.shard != "auto")
-    throw InvalidInput("--shard-count " + std::to_string(a.shard_count) +
+  if (a.shard_count && a.shard != "auto")
+    throw InvalidInput("--shard-count " + std::to_string(*a.shard_count) +
                        ": goes with --shard auto");
-  if (a.shard_count < 0 || a.shard_count > limits::shards_max)
-    throw InvalidInput("--shard-count " + std::to_string(a.shard_count) + ": must be from 1 to " +
+  // Given, it is a count: 0 is refused as such, not taken for "not given".
+  if (a.shard_count && (*a.shard_count < 1 || *a.shard_count > limits::shards_max))
+    throw InvalidInput("--shard-count " + std::to_string(*a.shard_count) + ": must be from 1 to " +
                        std::to_string(limits::shards_max));
-  std::string shard = a.shard == "auto" ? shard_from_environment(a.shard_count, ::getenv) : a.shard;
+  std::string shard =
+      a.shard == "auto" ? shard_from_environment(a.shard_count.value_or(0), ::getenv) : a.shard;
   Grid grid = sweep_grid(a.grid, a.out, a.out_flags.resume, shard);
   claim_out("sweep", a.out, a.out_flags);
   SweepOptions options;

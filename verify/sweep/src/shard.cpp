@@ -75,8 +75,8 @@ std::string shard_from_environment(int shard_count, const Environment& environme
   }
   const std::string shard = std::to_string(k) + "/" + std::to_string(n);
   if (k < 1 || k > n)
-    throw InvalidInput(std::string("--shard auto: ") + e.variable + " gives shard " + shard +
-                       ", outside 1.." + std::to_string(n));
+    throw InvalidInput(std::string("--shard auto: ") + e.variable + "=" + environment(e.variable) +
+                       " gives shard " + shard + ", outside 1.." + std::to_string(n));
   return shard;
 }
 
