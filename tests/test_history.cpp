@@ -695,13 +695,22 @@ BOOST_AUTO_TEST_CASE(the_site_shows_the_regression_and_republishing_rewrites_onl
   // The section (the last mention; the contents list the headings first) names the new kind.
   const auto appeared = cmp.rfind("Flags that appeared in B");
   BOOST_TEST(cmp.find("bound_violation", appeared) < cmp.rfind("Flags that disappeared"));
+  // The feed: the step, then run 3's new flags (its predecessor had none of that kind), linking
+  // the comparison that names them.
   const std::string feed = slurp(site + "/regressions.xml");
-  BOOST_TEST(occurrences(feed, "<entry>") == 1u);
-  BOOST_TEST(feed.find("<id>urn:arcverify:regression:g1:nlopt_slsqp:ok_rate:run-3</id>") !=
-             std::string::npos);
+  BOOST_TEST(occurrences(feed, "<entry>") == 2u);
+  const auto step = feed.find("<id>urn:arcverify:regression:g1:nlopt_slsqp:ok_rate:run-3</id>");
+  const auto flags =
+      feed.find("<id>urn:arcverify:new-flags:g1:nlopt_slsqp:bound_violation:run-3</id>");
+  BOOST_TEST(step < flags);
+  BOOST_TEST(flags != std::string::npos);
+  BOOST_TEST(feed.find("href=\"compare/2-3.html\"", flags) != std::string::npos);
+  BOOST_TEST(feed.find("arcverify solve --n 5 --tf 5", flags) != std::string::npos);
   const auto j = json::parse(slurp(site + "/index.json"));
   BOOST_TEST(j["series"][0]["runs"].size() == 3u);
-  BOOST_TEST(j["regressions"].size() == 1u);
+  BOOST_TEST(j["regressions"].size() == 2u);
+  BOOST_TEST(j["regressions"][1]["type"] == "new_flags");
+  BOOST_TEST(j["regressions"][1]["count"] == 1);
   every_link_resolves(site);
 
   // The same store again: nothing written. A fourth night: only what it changes.
@@ -726,6 +735,8 @@ BOOST_AUTO_TEST_CASE(the_site_shows_the_regression_and_republishing_rewrites_onl
   BOOST_TEST(outcome.unchanged == 6);
   BOOST_TEST((fs::last_write_time(site + "/runs/1.html") == run1_time));
   BOOST_TEST(outcome.latest_regressions.empty());
+  // Night 4 has as many new bound_violation flags as night 3, not more: no entry of its own.
+  BOOST_TEST(occurrences(slurp(site + "/regressions.xml"), "<entry>") == 2u);
   every_link_resolves(site);
 }
 

@@ -144,9 +144,11 @@ SiteOutcome publish_site(const SiteOptions& o) {
   store.latest_id();  // an empty store: refused before anything is written
   const auto series = read_series(store);
   std::vector<SiteRegression> regressions;
+  std::vector<SiteNewFlags> new_flags;
   SiteOutcome outcome;
   for (const auto& s : series) {
     for (auto& r : regressions_of(s)) regressions.push_back(std::move(r));
+    for (auto& n : new_flags_of(s)) new_flags.push_back(std::move(n));
     for (const auto& r : s.trend.latest_regressions)
       outcome.latest_regressions.push_back(s.trend.grid_hash + " " + r);
     outcome.runs += static_cast<long long>(s.trend.runs.size());
@@ -164,8 +166,8 @@ SiteOutcome publish_site(const SiteOptions& o) {
   SiteWriter w(o.out_dir, outcome);
   // The index, its JSON and the feed first: a publish killed midway leaves a site this command
   // recognises as its own (index.json, regressions.xml) and completes when run again.
-  w.write(site_marker, site_json(series, regressions, compare_names).dump(1) + "\n");
-  w.write("regressions.xml", atom_feed(series, regressions));
+  w.write(site_marker, site_json(series, regressions, new_flags, compare_names).dump(1) + "\n");
+  w.write("regressions.xml", atom_feed(series, regressions, new_flags));
   w.write("index.html", to_html(index_document(series, regressions)));
   Plotter plotter;
   for (const auto& s : series) write_series(w, s, o, plotter);

@@ -22,6 +22,50 @@ std::vector<SiteRegression> regressions_of(const SiteSeries& s) {
   return out;
 }
 
+std::string SiteNewFlags::id() const {
+  return "urn:arcverify:new-flags:" + file_word(grid_hash) + ":" + file_word(method) + ":" +
+         file_word(kind) + ":run-" + std::to_string(run_id);
+}
+
+namespace {
+
+// The new (not known) flags of (method, kind) in `s`, with the first of them.
+SiteNewFlags count_new(const Summary& s, const std::string& method, const std::string& kind) {
+  SiteNewFlags out;
+  for (const auto& f : s.flags) {
+    if (f.known || f.method != method || f.kind != kind) continue;
+    if (out.count++ == 0) {
+      out.case_id = f.case_id;
+      if (f.reproduce) out.reproduce = f.reproduce->command;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<SiteNewFlags> new_flags_of(const SiteSeries& s) {
+  std::vector<SiteNewFlags> out;
+  for (std::size_t i = 1; i < s.trend.runs.size(); ++i) {
+    const auto c =
+        history::compare_runs(s.details[i - 1], s.summaries[i - 1], s.details[i], s.summaries[i]);
+    for (const auto& group : c.new_flags) {
+      const auto space = group.find(' ');
+      const std::string method = group.substr(0, space), kind = group.substr(space + 1);
+      SiteNewFlags n = count_new(s.summaries[i], method, kind);
+      n.grid_hash = s.trend.grid_hash;
+      n.method = method;
+      n.kind = kind;
+      n.run_id = s.trend.runs[i].id;
+      n.previous_id = s.trend.runs[i - 1].id;
+      n.started = s.trend.runs[i].started;
+      n.previous = count_new(s.summaries[i - 1], n.method, n.kind).count;
+      out.push_back(std::move(n));
+    }
+  }
+  return out;
+}
+
 std::string file_word(const std::string& text) {
   std::string out;
   for (const unsigned char ch : text) {

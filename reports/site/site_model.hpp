@@ -30,6 +30,22 @@ struct SiteRegression {
 
 std::vector<SiteRegression> regressions_of(const SiteSeries& s);
 
+// New flags of one (method, kind) that a run has and its predecessor in the series had fewer of
+// (`history compare`'s new flags, the rule that makes a comparison WORSE): one entry of
+// regressions.xml, as a step is, since a flag with no figure to step (an active bound, an end
+// velocity) or an error just past its tolerance would otherwise never reach the feed.
+struct SiteNewFlags {
+  std::string grid_hash, method, kind;
+  long long run_id = 0, previous_id = 0;
+  std::string started;                   // the run's
+  long long count = 0, previous = 0;     // the new flags of (method, kind) in each run
+  std::string case_id;                   // the first of them in the run's summary
+  std::optional<std::string> reproduce;  // its reproduce command; none where no solve can
+  std::string id() const;                // stable: urn:arcverify:new-flags:GRID:METHOD:KIND:run-ID
+};
+
+std::vector<SiteNewFlags> new_flags_of(const SiteSeries& s);
+
 // A name made of any text for a file: letters, digits, '-' and '_' kept, every other byte "~XX".
 std::string file_word(const std::string& text);
 std::string series_page(const std::string& grid_hash);  // series/WORD.html

@@ -16,12 +16,14 @@ Document series_document(const SiteSeries& series, Plotter& plotter);
 Document run_document(const SiteSeries& series, std::size_t i, bool has_report);
 Document compare_document(const history::RunComparison& c);
 
-// regressions.xml: Atom 1.0 (RFC 4287), one entry per regression step, newest first; its
-// `updated` is the newest entry's (or run's), never the time of publishing.
+// regressions.xml: Atom 1.0 (RFC 4287), one entry per regression step and per new flags of a
+// (method, kind), newest first; its `updated` is the newest run's, never the time of publishing.
 std::string atom_feed(const std::vector<SiteSeries>& series,
-                      const std::vector<SiteRegression>& regressions);
+                      const std::vector<SiteRegression>& regressions,
+                      const std::vector<SiteNewFlags>& new_flags);
 Json site_json(const std::vector<SiteSeries>& series,
                const std::vector<SiteRegression>& regressions,
+               const std::vector<SiteNewFlags>& new_flags,
                const std::vector<std::string>& compare_pages);
 
 }  // namespace arcverify::reports

@@ -11,7 +11,7 @@ publish/a_thousand_runs_over_three_series_publish, kept with `-- --site DIR`), t
     pages.py: every plot has a size, in-page links resolve, the browser fetched nothing;
   - parses regressions.xml as Atom 1.0 (xml.etree, against RFC 4287's required elements:
     feed/id, title, updated, author; each entry/id, title, updated, link), one entry per
-    regression step that index.json lists, ids unique, newest first;
+    regression step or new flags that index.json lists, ids unique, newest first;
   - prints the time index.html took to load (docs/performance.md keeps it) and fails past 2 s.
 Exits 1 naming the page and what failed; a missing Chromium fails.
 """
@@ -92,11 +92,11 @@ def check_feed(site):
         steps = json.load(f)["regressions"]
     ids = [e.find(ATOM + "id").text for e in entries]
     if ids != [s["id"] for s in steps] or len(set(ids)) != len(ids):
-        pages.fail(f"regressions.xml: entries {ids} are not index.json's steps, newest first")
+        pages.fail(f"regressions.xml: entries {ids} are not index.json's, newest first")
     updated = [e.find(ATOM + "updated").text for e in entries]
     if updated != sorted(updated, reverse=True):
         pages.fail("regressions.xml: entries not newest first")
-    print(f"browser site: regressions.xml is Atom with {len(entries)} entries, one per step")
+    print(f"browser site: regressions.xml is Atom with {len(entries)} entries, index.json's")
 
 
 def open_page(browser, page, name, plots_expected):
