@@ -91,16 +91,29 @@ int main(int argc, char** argv) {
               },
               std::nullopt});
   // closed_form, ARCVERIFY_FAULT_SLOW_MS milliseconds slower per case (default 0): a planted
-  // speed regression that changes no result and no grid hash (the nightly test).
+  // speed regression that changes no result and no grid hash (the nightly test). With
+  // ARCVERIFY_FAULT_S_MAX_REL = r, also a planted wrong answer on the cases with n = 5: λ1, λ2
+  // and s_max each (1 + r) times closed_form's (the same trajectory: scaling both multipliers
+  // leaves the control as it was), which the checks catch against certified (s_max_error,
+  // lambda1_error, lambda2_error) once r passes closed_form's tolerance.
   add_method({"fault_slow",
-              "test only: closed_form, slowed by ARCVERIFY_FAULT_SLOW_MS milliseconds a case",
+              "test only: closed_form, slowed by ARCVERIFY_FAULT_SLOW_MS milliseconds a case, "
+              "scaled by 1 + ARCVERIFY_FAULT_S_MAX_REL on n = 5",
               MethodRole::subject,
               tol::method::closed_form,
               {},
               [](const Problem& p, const Options&) {
                 if (const char* ms = std::getenv("ARCVERIFY_FAULT_SLOW_MS"))
                   std::this_thread::sleep_for(std::chrono::milliseconds(std::atoi(ms)));
-                return find_method("closed_form")->run(p, {});
+                MethodResult r = find_method("closed_form")->run(p, {});
+                const char* rel = std::getenv("ARCVERIFY_FAULT_S_MAX_REL");
+                if (rel && p.n == 5) {
+                  const double scale = 1.0 + std::atof(rel);
+                  r.lambda1 *= scale;
+                  r.lambda2 *= scale;
+                  r.s_max *= scale;
+                }
+                return r;
               },
               std::nullopt});
   return cli::run_cli(argc, argv);
