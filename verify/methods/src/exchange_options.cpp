@@ -19,8 +19,9 @@ const std::vector<OptionField<ExchangeOptions>>& exchange_fields() {
       number_option("active_tol", &E::active_tol, 0.0, 1.0,
                     "a point whose certified max |a|/Phi is below 1 - active_tol is not optimal "
                     "[-]"),
-      number_option("scale_samples", &E::scale_samples, 1, 100000,
-                    "uniform tau samples for the a-priori scale U of the variables")};
+      number_option(
+          "scale_samples", &E::scale_samples, 1, 100000,
+          "tau samples, uniform in tau^(n-1), for the a-priori scale U of the variables")};
   return fields;
 }
 

@@ -8,12 +8,17 @@
 
 namespace arcverify {
 
+// Samples uniform in u = tau^(n-1), not in tau: the features that bind (the velocity peak at
+// 1 - tau = 1/(n-1), the end at tau = 1) sit within O(1/n) of tau = 1, where u = e^(-(n-1)(1-tau))
+// spreads them over (0, 1] for every n (docs/design.md §2.6). Every sample bounds theta2*.
 double a_priori_scale(const Problem& problem, int samples) {
   const double k = arcverify::kappa(problem);
+  const double inverse_degree = 1.0 / (problem.n - 1.0);
   double bound = std::numeric_limits<double>::infinity();
   for (int i = 1; i <= samples; ++i) {
-    bound =
-        std::min(bound, largest_feasible_theta2_at(problem.n, k, static_cast<double>(i) / samples));
+    const double tau =
+        i == samples ? 1.0 : std::pow(static_cast<double>(i) / samples, inverse_degree);
+    bound = std::min(bound, largest_feasible_theta2_at(problem.n, k, tau));
   }
   return bound;
 }

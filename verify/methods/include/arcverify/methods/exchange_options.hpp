@@ -17,7 +17,7 @@ struct ExchangeOptions {
   // Add the start point's worst tau as a node before the first solve (it saves Ipopt a re-solve,
   // docs/performance.md; SLSQP then stops on roundoff on a few velocity-peak cases).
   bool start_exchange = false;
-  // Uniform tau samples (tau = 1 among them) for the a-priori scale U of the variables.
+  // Samples for the a-priori scale U of the variables, uniform in tau^(n-1) (tau = 1 among them).
   int scale_samples = 8;
 };
 

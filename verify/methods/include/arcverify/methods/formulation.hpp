@@ -3,8 +3,8 @@
 // Ipopt and NLopt solve exactly the same thing.
 //
 // Variables y = (theta1, theta2) / U, with U an a-priori upper bound on theta2* (the smallest
-// single-point bound over a few uniform tau: valid whichever points bind, and within a modest
-// factor of the optimum in both regimes, so y is O(1)).
+// single-point bound over a few tau uniform in tau^(n-1): valid whichever points bind, and within
+// a few percent of the optimum for every n and kappa, so y is O(1) and the start is feasible).
 //   minimize    f(y) = -n (y1 + y2)                      (= -s(t_f) n / (c U))
 //   subject to  e(y) = n y1 + (n-1) y2 = 0               (v(t_f) = 0, eq. 6a)
 //               c_j(y) = (P_j^2 + Q_j^4) / kappa^2 - 1 <= 0 at every node tau_j
@@ -61,7 +61,7 @@ class Formulation {
   std::vector<Node> nodes_;
 };
 
-// theta2 upper bound from `samples` uniform tau (including tau = 1) [rad].
+// theta2 upper bound from `samples` tau with tau^(n-1) = i / samples, i = 1..samples [rad].
 double a_priori_scale(const Problem& problem, int samples);
 
 }  // namespace arcverify
