@@ -81,9 +81,9 @@ MethodResult solve_with_exchange(const Problem& problem, const ExchangeOptions& 
   } else if (r.status == Status::ok && !active) {
     r.status = Status::failed;
     r.message += fmt::format(
-        "; stopped with the constraint inactive (certified max |a|/phi = {:.6g} < 1 - "
-        "active_tol): not an optimum",
-        r.max_accel_ratio);
+        "; stopped with the constraint inactive (1 - certified max |a|/phi = {:.3g} > "
+        "active_tol ({:g})): not an optimum",
+        1.0 - r.max_accel_ratio, options.active_tol);
   }
   return r;
 }
