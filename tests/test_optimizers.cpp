@@ -253,6 +253,54 @@ BOOST_AUTO_TEST_CASE(a_judged_point_is_ok_only_when_feasible_and_active) {
   }
 }
 
+// The a-priori scale U (docs/design.md §2.6) bounds theta2* from above, and by at most
+// `start_feasible_factor`: the start theta2 = start * U is feasible, since |a| grows with theta2
+// at every tau, only if U <= theta2* / start. The truth is the certified reference; the cases
+// reach from the end-deceleration regime to the velocity peak within 1/n of tau = 1.
+BOOST_AUTO_TEST_CASE(the_a_priori_scale_is_within_a_factor_of_the_certified_optimum) {
+  const ExchangeOptions defaults;
+  const double start_feasible_factor = 1.0 / defaults.start;
+  const double upper_bound_rounding = 1e-12;  // U and certified's hi: one function, a few ulps
+  double worst = 1.0;
+  for (const int n : {3, 12, 200, 5000}) {
+    for (const double kappa : {1e-150, 1e-2, 1.0, switch_kappa(n), 1e10, 1e50, 1e150}) {
+      const Problem p{n, 1.0, kappa, 1.0};  // t_f = c = 1: theta2 = lambda2, kappa = Phi
+      const double truth = certified(p).lambda2;
+      const double ratio = a_priori_scale(p, defaults.scale_samples) / truth;
+      worst = std::max(worst, ratio);
+      BOOST_TEST_CONTEXT(describe(p) << ": U / theta2*(certified) = " << ratio) {
+        BOOST_TEST(ratio >= 1.0 - upper_bound_rounding);
+        BOOST_TEST(ratio <= start_feasible_factor);
+      }
+    }
+  }
+  BOOST_TEST_MESSAGE("largest U / theta2*(certified) with " << defaults.scale_samples
+                                                            << " samples: " << worst);
+}
+
+// At large n the binding point sits within 1/n of tau = 1: with the scale right there, Ipopt and
+// SLSQP solve the velocity-peak regime up to kappa = 1e150 and agree with the certified reference
+// within their own tolerances (docs/science.md §5: the widest box's corner).
+BOOST_AUTO_TEST_CASE(ipopt_and_slsqp_solve_degree_5000_up_to_kappa_1e150) {
+  for (const int n : {2000, 5000}) {
+    for (const double kappa : {1e10, 1e150}) {
+      const Problem p{n, 1.0, kappa, 1.0};
+      const auto reference = certified(p);
+      BOOST_TEST_REQUIRE(!reference.failure, describe(p));
+      for (const char* name : {"ipopt", "nlopt_slsqp"}) {
+        const auto r = run_method(*find_method(name), p, {});
+        const auto& tolerance = *find_method(name)->tolerance;
+        BOOST_TEST_CONTEXT(name << " " << describe(p) << ": " << r.message) {
+          BOOST_TEST_REQUIRE(r.status == Status::ok);
+          BOOST_TEST(rel_diff(r.s_max, reference.s_max) <= tolerance.s_max_rel,
+                     name << " s_max " << r.s_max << " vs certified " << reference.s_max);
+          BOOST_TEST(r.max_accel_ratio - 1.0 <= tolerance.feasibility);
+        }
+      }
+    }
+  }
+}
+
 BOOST_AUTO_TEST_CASE(exchange_adds_the_worst_point) {
   // n = 12, kappa = 900: the velocity peak tau* = 10/11 is not one of 16 uniform nodes, so
   // the first solve overshoots between nodes and the exchange must add it.
@@ -473,10 +521,11 @@ BOOST_AUTO_TEST_CASE(an_nlopt_algorithm_that_cannot_take_the_constraint_is_refus
 // nodes binding at one value of its variable) it converges to the certified optimum; where the
 // maximum changes node at the optimum it runs out of evaluations and the nodes apart finish it.
 // The nodes apart, and a value that is neither, are options too.
-// ISRES's population of 25 ends with every node slack at some high degrees (a soak's cases,
-// n = 41 and 55); above population_up_to_degree (36) it takes NLopt's, and is then accurate.
-// The boundary: with the rule at 40 the n = 41 case takes NLopt's population and is ok; at 41 it
-// keeps 25 and fails.
+// ISRES takes NLopt's population above population_up_to_degree (36); on a soak's cases (n = 41
+// and 55) it is accurate. The rule was set where a population of 25 ended with every node slack,
+// a symptom of the a-priori scale that sampled tau uniformly (docs/design.md §2.6); with U right,
+// both populations solve these cases. The boundary: with the rule at 40 the n = 41 case takes
+// NLopt's population, at 41 it keeps 25 — two different searches, both ok.
 BOOST_AUTO_TEST_CASE(isres_takes_nlopts_population_above_its_degree_limit) {
   const Problem cases[] = {{5, 5, 1, 1},
                            {41, 0.6459777008657351, 4268917.052298188, 0.22939695586776446},
@@ -494,10 +543,14 @@ BOOST_AUTO_TEST_CASE(isres_takes_nlopts_population_above_its_degree_limit) {
     add_override(o, "nlopt_isres.population_up_to_degree=" + rule);
     return run_method(*find_method("nlopt_isres"), cases[1], o);
   };
-  BOOST_TEST(run_with("40").status == Status::ok);
+  const auto nlopts = run_with("40");
   const auto kept = run_with("41");
-  BOOST_TEST(kept.status == Status::failed, kept.message);
-  BOOST_TEST(kept.message.find("constraint inactive") != std::string::npos, kept.message);
+  const double truth = certified(cases[1]).s_max;
+  for (const auto* r : {&nlopts, &kept}) {
+    BOOST_TEST(r->status == Status::ok, r->message);
+    BOOST_TEST(rel_diff(r->s_max, truth) <= tol::method::nlopt_isres.s_max_rel);
+  }
+  BOOST_TEST(nlopts.s_max != kept.s_max, "the rule at 40 and at 41 ran the same search");
   OptionOverrides bad;
   BOOST_CHECK_THROW(add_override(bad, "nlopt_isres.population_up_to_degree=-1"), InvalidInput);
 }
