@@ -50,6 +50,8 @@ packages=(
   # the Debian package's test (cpack -G DEB): dpkg-shlibdeps computes its dependencies, lintian
   # judges it
   dpkg-dev lintian
+  # scripts/fresh-debian: the release tarball and the .deb tried in a fresh debootstrap'd bookworm
+  debootstrap
 )
 
 missing=()
