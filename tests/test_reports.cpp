@@ -26,10 +26,9 @@ namespace {
 // Both regimes, the default grid's methods (all but the slow limit_transcription, which
 // test_optimizers covers, and nlopt_auglag); away from the switch so the known switch weaknesses
 // stay out. nlopt_auglag's known line-search failure (the registry's auglag-lbfgs-line-search,
-// bounded by a share of its results) comes and goes with the last digits of its start point: on
-// these 36 cases it failed 12 times (the bound) before the a-priori scale was mended and 20 after,
-// while over the default grid its share fell (567 to 558 of 2160). A clean report cannot rest on
-// that coin; the default run (default_run) reports nlopt_auglag on the default grid.
+// bounded by a share of its results) comes and goes with the last digits of its start point, so
+// on 36 cases its share is a coin toss about the bound (docs/science.md §5); a clean report cannot
+// rest on it, and default_run reports nlopt_auglag on the default grid.
 const char* const grid_text = R"(
 [grid]
 n = [3, 4, 6]

@@ -9,15 +9,8 @@
 namespace arcverify {
 namespace {
 
-// The grid's own hash function (verify/sweep's grid.cpp): FNV-1a, 64 bits.
-std::uint64_t fnv1a(const std::string& text) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (const unsigned char ch : text) {
-    h ^= ch;
-    h *= 1099511628211ull;
-  }
-  return h;
-}
+// FNV-1a's offset basis, where the series' hashes start (a grid's start from its own, §4.1).
+constexpr std::uint64_t fnv1a_basis = 14695981039346656037ULL;
 
 }  // namespace
 
@@ -32,7 +25,7 @@ HuntSeries hunt_series(const Grid& grid, const HuntOptions& options) {
                     {"evaluations", options.evaluations},
                     {"budget_s", options.budget_s},
                     {"grid_hash", grid.hash}};
-  return {"hunt:" + grid.source, fmt::format("hunt-{:016x}", fnv1a(key.dump()))};
+  return {"hunt:" + grid.source, fmt::format("hunt-{:016x}", fnv1a(fnv1a_basis, key.dump()))};
 }
 
 }  // namespace arcverify

@@ -57,14 +57,6 @@ std::string option_text(const toml::node& node) {
   return "";
 }
 
-std::uint64_t fnv1a(std::uint64_t h, const std::string& text) {
-  for (unsigned char ch : text) {
-    h ^= ch;
-    h *= 1099511628211ull;
-  }
-  return h;
-}
-
 void check_top_level(const toml::table& root, const std::string& source) {
   for (const auto& [key, node] : root) {
     const std::string k(key.str());
@@ -289,6 +281,14 @@ void parse_tolerances(Grid& grid, const toml::table& tolerances) {
 }
 
 }  // namespace
+
+std::uint64_t fnv1a(std::uint64_t h, std::string_view text) {
+  for (const unsigned char ch : text) {
+    h ^= ch;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
 
 // Streams the case ids into the hash: no copy of the expansion is built.
 void refresh_hash(Grid& grid) {

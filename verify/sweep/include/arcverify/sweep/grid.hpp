@@ -19,8 +19,10 @@
 //   [variants.ipopt_adaptive]   # a method under another name and defaults (named_variant.hpp)
 //   method = "ipopt"
 //   options = { mu_strategy = "adaptive" }
+#include <cstdint>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "arcverify/candidates/candidate_spec.hpp"
@@ -59,6 +61,11 @@ Grid parse_grid(const std::string& text, const std::string& source);
 Grid load_grid_file(const std::string& path);
 Grid default_grid();
 const std::string& default_grid_text();
+
+// One FNV-1a (64-bit) step over `text` from the state `h`: the hash of a grid, and of the series
+// its hunts are runs of (verify/hunt). refresh_hash starts from its own basis, recorded in every
+// store and manifest since the first grid, so it stays.
+std::uint64_t fnv1a(std::uint64_t h, std::string_view text);
 
 // Replaces the grid's methods (from --methods) and recomputes the hash.
 void set_methods(Grid& grid, const std::vector<std::string>& methods);
